@@ -1,0 +1,21 @@
+#pragma once
+// Model parameters from and to JSON. Keys carry units; absent keys keep the
+// defaults of DESIGN §1. Extra terms sit under "terms", keyed by the effect names.
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/core/json_reader.h"
+#include "pipeline/model/parameters.h"
+
+namespace windbob::model {
+
+// Reads {"ball_mass_kg", "ball_diameter_m", "length_m", "air_density_kg_m3",
+// "air_viscosity_pa_s", "gravity_m_s2", "drag_coefficient", "terms": {...}}
+// on top of `base`.
+ParamsD params_from_json(const JsonReader& in, ParamsD base = {});
+nlohmann::json params_to_json(const ParamsD& params);
+
+ExtraTerms<double> terms_from_json(const JsonReader& in);
+nlohmann::json terms_to_json(const ExtraTerms<double>& terms);
+
+}  // namespace windbob::model

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Set up, configure, build and run every test. Exits non-zero on any failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+build=${WINDBOB_BUILD_DIR:-build}
+jobs=${WINDBOB_JOBS:-$(nproc)}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j "$jobs"
+# The slow hidden-effect suite is labelled 'slow' and runs from scripts/bench.sh.
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE slow "$@"
