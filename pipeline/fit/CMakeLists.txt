@@ -1,0 +1,10 @@
+add_library(windbob_fit
+  fit_parameters.cc
+  trajectory_fit.cc)
+target_include_directories(windbob_fit PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(windbob_fit PUBLIC windbob_model Ceres::ceres Eigen3::Eigen)
+
+add_executable(windbob_fit_test
+  trajectory_fit_test.cc)
+target_link_libraries(windbob_fit_test PRIVATE windbob_fit GTest::gtest_main)
+gtest_discover_tests(windbob_fit_test DISCOVERY_TIMEOUT 60)
