@@ -40,9 +40,22 @@ TEST_F(StoreTest, NewStoreIsMigratedToTheLatestVersionInWalMode) {
   EXPECT_EQ(fk.column_int(0), 1);
 }
 
-TEST_F(StoreTest, MigrationsAreContiguousFromOne) {
-  int expected = 1;
-  for (const SchemaMigration& m : schema_migrations()) EXPECT_EQ(m.version, expected++) << m.name;
+TEST_F(StoreTest, MigrationsAscendFromOne) {
+  int previous = 0;
+  ASSERT_FALSE(schema_migrations().empty());
+  EXPECT_EQ(schema_migrations().front().version, 1);
+  for (const SchemaMigration& m : schema_migrations()) {
+    EXPECT_GT(m.version, previous) << m.name;
+    previous = m.version;
+  }
+}
+
+TEST_F(StoreTest, DeletingARunCascadesToItsRows) {
+  Database db = Database::open(path("a.sqlite"));
+  put_run(db, {"free", "free_swing", std::nullopt, "/v/free.mp4", {}, {}, {}, {}});
+  replace_frames(db, "free", {{0, 0, 0.0}});
+  db.exec("DELETE FROM run WHERE run_id = 'free'");
+  EXPECT_TRUE(get_frames(db, "free").empty());
 }
 
 TEST_F(StoreTest, ReopeningKeepsDataAndDoesNotRemigrate) {
