@@ -13,3 +13,6 @@ add_executable(windbob_model_test
   scenario_test.cc)
 target_link_libraries(windbob_model_test PRIVATE windbob_model Ceres::ceres GTest::gtest_main)
 gtest_discover_tests(windbob_model_test DISCOVERY_TIMEOUT 60)
+
+add_executable(model_bench model_bench.cc)
+target_link_libraries(model_bench PRIVATE windbob_model benchmark::benchmark)
