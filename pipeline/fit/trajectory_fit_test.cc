@@ -1,5 +1,6 @@
 // The trajectory fitter against simulated truth: data from the model's Cartesian
-// simulator (an independent integrator, 1 ms steps), seeded noise, dropped frames.
+// simulator (an independent integrator, 1 ms steps), seeded noise, dropped frames
+// (every 17th missing in the free swing).
 
 #include "pipeline/fit/trajectory_fit.h"
 
@@ -9,37 +10,28 @@
 #include <numbers>
 #include <random>
 
-#include "pipeline/model/simulator.h"
+#include "pipeline/fit/test_support.h"
 
 namespace windbob::fit {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-// θ(t) at `fps` from the Cartesian simulator, with Gaussian noise and every
-// `drop_every`-th frame missing (0: none). `wind_on_s` ≥ 0 starts a steady wind
-// then (the window is cut to start after it, as the stage does).
 RunSamples simulate_samples(const model::ParamsD& truth, double theta0_rad, double wind_m_s,
                             double duration_s, double fps, double noise_rad, unsigned seed,
                             int drop_every = 0, double time_scale = 1.0,
                             const std::string& id = "run") {
-  const auto states = model::simulate(truth, model::constant_wind({wind_m_s, 0.0}),
-                                      model::state_from_spherical(truth.length_m, theta0_rad, 0, 0, 0),
-                                      duration_s * time_scale, time_scale / fps);
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, noise_rad);
-  RunSamples r;
-  r.run_id = id;
-  r.wind_run = wind_m_s != 0;
-  r.wind_guess_m_s = wind_m_s * 0.9;
-  for (size_t k = 0; k < states.size(); ++k) {
-    if (drop_every > 0 && k % drop_every == 3) continue;
-    r.t_s.push_back(static_cast<double>(k) / fps);  // stated time
-    // Signed in-plane angle (the sample's θ is the polar angle, always ≥ 0).
-    const Eigen::Vector3d& p = states[k].p_m;
-    r.theta_rad.push_back(std::atan2(p.x(), -p.z()) + noise(rng));
-  }
-  return r;
+  testing::SimulatedRun s;
+  s.run_id = id;
+  s.theta0_rad = theta0_rad;
+  s.wind_m_s = wind_m_s;
+  s.duration_s = duration_s;
+  s.fps = fps;
+  s.noise_rad = noise_rad;
+  s.seed = seed;
+  s.drop_every = drop_every;
+  s.time_scale = time_scale;
+  return testing::simulate_run_samples(truth, s);
 }
 
 TEST(TrajectoryFit, RecoversDragFromAn84DegreeFreeSwing) {

@@ -1,0 +1,47 @@
+#pragma once
+// windbob-fit: identifies the drag coefficient (and any other global parameter
+// asked for) from the free-swing run(s) of a store, optionally with the wind
+// runs, and stores the fit (schema 003) with the theoretical C_d(Re) beside it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pipeline/fit/trajectory_fit.h"
+#include "pipeline/store/database.h"
+#include "pipeline/store/fits.h"
+
+namespace windbob::fit {
+
+struct FitStageOptions {
+  bool include_wind_runs = false;       // add wind runs (each with its own wind)
+  std::vector<std::string> extra_free;  // more global parameters, by name (e.g. length_m)
+  std::vector<std::string> run_ids;     // empty: every run of the chosen kinds
+  bool force = false;                   // refit even when inputs are unchanged
+  double max_step_s = 1.0 / 150;
+};
+
+struct FitStageOutcome {
+  bool skipped = false;  // inputs and parameters unchanged since the last fit
+  store::FitRecord fit;  // the stored (or, when skipped, the newest) fit
+  std::string message;   // one line for the log
+};
+
+// The runs a fit uses, read from the store and cut to their fit windows.
+std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_free,
+                                      bool include_wind, const std::vector<std::string>& run_ids);
+
+// Drag-power weighted sphere C_d(Re) along the fitted trajectories: the constant
+// C_d that theory says would dissipate the same energy (and its Re).
+std::pair<double, double> theoretical_cd(const FitResult& fit, const std::vector<RunSamples>& runs);
+
+// A fit result as a store record (model name, rows of globals, per-run terms).
+store::FitRecord fit_record(const FitResult& fit, const std::vector<RunSamples>& runs,
+                            const std::string& model);
+
+// Runs the stage: reads the manifest and kinematics, fits, writes one fit and
+// its stage_run row in one transaction. Throws windbob::InputError or
+// std::runtime_error with a clear message (no free-swing run, no angles, …).
+FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& options);
+
+}  // namespace windbob::fit
