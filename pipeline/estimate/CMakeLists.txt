@@ -1,0 +1,23 @@
+add_library(windbob_estimate
+  angle_history.cc
+  still_noise.cc
+  planar_partials.cc
+  equilibrium_estimator.cc
+  dynamic_estimator.cc
+  ekf.cc
+  rts_smoother.cc)
+target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(windbob_estimate PUBLIC windbob_model Eigen3::Eigen PRIVATE Ceres::ceres)
+
+# Simulated angle histories with known truth, for tests and the benchmark.
+add_library(windbob_estimate_testing simulated_history.cc)
+target_link_libraries(windbob_estimate_testing PUBLIC windbob_estimate windbob_model)
+
+add_executable(windbob_estimate_test
+  planar_partials_test.cc
+  equilibrium_estimator_test.cc
+  dynamic_estimator_test.cc
+  ekf_test.cc)
+target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_estimate_testing
+                      Ceres::ceres GTest::gtest_main)
+gtest_discover_tests(windbob_estimate_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,215 @@
+// The EKF and its RTS smoother against simulated truth: the paper's Fig. 7
+// demo, steady winds with noisy angles, gusts, missing frames, and the
+// consistency of its own uncertainty.
+
+#include "pipeline/estimate/ekf.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "pipeline/estimate/rts_smoother.h"
+#include "pipeline/estimate/simulated_history.h"
+#include "pipeline/estimate/still_noise.h"
+
+namespace windbob::estimate {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kNoise = 0.02 * kDeg;  // tracked-angle noise of good 1080p video
+
+struct Stats {
+  double mean = 0, std = 0;
+};
+Stats last_seconds(const WindSeries& s, double seconds) {
+  const double t0 = s.t_s.back() - seconds;
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (s.t_s[k] >= t0) {
+      sum += s.wind_m_s[k];
+      sum2 += s.wind_m_s[k] * s.wind_m_s[k];
+      ++n;
+    }
+  const double mean = sum / n;
+  return {mean, std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1)))};
+}
+
+// First time after which |W − truth| stays within `fraction` of the truth.
+double settling_time_s(const WindSeries& s, const std::vector<double>& truth, double fraction) {
+  double t = s.t_s.front();
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (std::abs(s.wind_m_s[k] - truth[k]) > fraction * std::abs(truth[k])) t = s.t_s[k];
+  return t;
+}
+
+TEST(Ekf, Fig7DemoConvergesWithinOneSecondAndStays) {
+  // The paper's demo: ball at rest, W = 4.35 m/s from t = 0, filter told 2.5.
+  for (double noise : {0.0, kNoise}) {
+    SimulationSpec spec;
+    spec.wind = model::constant_wind({4.35, 0});
+    spec.duration_s = 30;
+    spec.theta_noise_rad = noise;
+    spec.seed = 7;
+    const SimulatedRun run = simulate_history(spec);
+    EkfOptions o;
+    o.initial_wind_m_s = 2.5;
+    o.measurement_noise_rad = std::max(noise, 1e-5);  // no still start in this demo
+    const WindSeries s = ekf_wind(run.history, run_ekf(spec.params, run.history, o));
+    const double t = settling_time_s(s, run.true_wind_m_s, 0.02);
+    RecordProperty("settling_time_s_noise_" + std::to_string(noise), std::to_string(t));
+    std::printf("Fig. 7 demo, noise %.3g rad: within 2%% of 4.35 m/s from t = %.3f s\n", noise, t);
+    EXPECT_LT(t, 1.0) << "noise " << noise;
+  }
+}
+
+class EkfSteady : public ::testing::TestWithParam<double> {};
+
+TEST_P(EkfSteady, LastTenSecondsWithinOnePercentAndQuiet) {
+  const double W = GetParam();
+  SimulationSpec spec;
+  spec.wind = model::ramped_wind({W, 0}, 2.0, 1.0);  // still start, then the blower
+  spec.duration_s = 60;
+  spec.theta_noise_rad = kNoise;
+  spec.seed = static_cast<std::uint32_t>(100 * W);
+  const SimulatedRun run = simulate_history(spec);
+  const EkfPass pass = run_ekf(spec.params, run.history);  // R from the still start
+  EXPECT_NEAR(pass.measurement_noise_rad / kNoise, 1.0, 0.35);
+  const Stats f = last_seconds(ekf_wind(run.history, pass), 10);
+  const Stats sm = last_seconds(smoothed_wind(run.history, rts_smooth(pass)), 10);
+  std::printf("W = %.2f: ekf mean %.4f std %.4f; smoothed mean %.4f std %.4f (m/s)\n", W, f.mean,
+              f.std, sm.mean, sm.std);
+  EXPECT_NEAR(f.mean, W, 0.01 * W);
+  EXPECT_LE(f.std, 0.05);
+  EXPECT_NEAR(sm.mean, W, 0.01 * W);
+  EXPECT_LE(sm.std, 0.05);
+}
+INSTANTIATE_TEST_SUITE_P(Throttles, EkfSteady, ::testing::Values(1.35, 2.4, 3.5, 4.35, 5.5, 6.7));
+
+TEST(Ekf, InnovationsAreConsistentWithTheirPredictedVariance) {
+  // With the process noise the truth really has (none: a steady wind), the
+  // normalised innovation squared is χ²₁ per frame, mean 1.
+  double nis = 0;
+  int n = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    SimulationSpec spec;
+    spec.wind = model::constant_wind({3.0, 0});
+    spec.duration_s = 60;
+    spec.theta_noise_rad = kNoise;
+    spec.seed = seed;
+    const SimulatedRun run = simulate_history(spec);
+    EkfOptions o;
+    o.measurement_noise_rad = kNoise;
+    o.accel_noise_rad2_s3 = 1e-7;
+    o.wind_walk_m2_s3 = 1e-6;
+    const EkfPass pass = run_ekf(spec.params, run.history, o);
+    for (std::size_t k = 5 * 30; k < pass.steps.size(); ++k) {
+      const EkfStep& s = pass.steps[k];
+      nis += std::pow(s.innovation_rad / s.innovation_sigma_rad, 2);
+      ++n;
+    }
+  }
+  EXPECT_NEAR(nis / n, 1.0, 0.1);  // 6600 frames: 1σ of the mean ≈ 0.02
+}
+
+TEST(Ekf, StillStartNoiseEstimateMatchesTheTruth) {
+  double worst = 0;
+  for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+    SimulationSpec spec;
+    spec.wind = model::ramped_wind({3.0, 0}, 2.0, 1.0);
+    spec.duration_s = 3;
+    spec.theta_noise_rad = kNoise;
+    spec.seed = seed;
+    const SimulatedRun run = simulate_history(spec);
+    worst = std::max(worst, std::abs(still_theta_noise_rad(run.history, 1.5) / kNoise - 1));
+  }
+  EXPECT_LT(worst, 0.3);  // 45 frames: 1σ ≈ 11 %
+}
+
+TEST(Ekf, TracksASlowGustAndTheSmootherDoesBetter) {
+  SimulationSpec spec;
+  const auto gust = [](double t) {
+    const double ramp = t < 2 ? 0.0 : t < 3 ? 0.5 - 0.5 * std::cos(std::numbers::pi * (t - 2)) : 1.0;
+    return Eigen::Vector2d(ramp * (4.0 + 0.3 * std::sin(2 * std::numbers::pi * 0.1 * t)), 0);
+  };
+  spec.wind = gust;
+  spec.duration_s = 40;
+  spec.theta_noise_rad = kNoise;
+  const SimulatedRun run = simulate_history(spec);
+  const EkfPass pass = run_ekf(spec.params, run.history);
+  const WindSeries f = ekf_wind(run.history, pass);
+  const WindSeries sm = smoothed_wind(run.history, rts_smooth(pass));
+  double ef = 0, es = 0, true_mean = 0, est_mean = 0;
+  int n = 0;
+  for (std::size_t k = 10 * 30; k < f.size(); ++k) {
+    ef += std::pow(f.wind_m_s[k] - run.true_wind_m_s[k], 2);
+    es += std::pow(sm.wind_m_s[k] - run.true_wind_m_s[k], 2);
+    if (f.t_s[k] >= f.t_s.back() - 10) {
+      true_mean += run.true_wind_m_s[k];
+      est_mean += f.wind_m_s[k];
+      ++n;
+    }
+  }
+  std::printf("gust: rms error ekf %.4f, smoothed %.4f m/s\n", std::sqrt(ef / (f.size() - 300)),
+              std::sqrt(es / (f.size() - 300)));
+  EXPECT_LT(std::sqrt(ef / (f.size() - 300)), 0.1);
+  EXPECT_LT(es, ef);
+  EXPECT_NEAR(est_mean / n, true_mean / n, 0.1);
+  // The smoother ends where the filter ends.
+  EXPECT_DOUBLE_EQ(sm.wind_m_s.back(), f.wind_m_s.back());
+}
+
+TEST(Ekf, PredictsThroughMissingFramesWithGrowingUncertainty) {
+  SimulationSpec spec;
+  spec.wind = model::ramped_wind({4.0, 0}, 2.0, 1.0);
+  spec.duration_s = 40;
+  spec.theta_noise_rad = kNoise;
+  SimulatedRun run = simulate_history(spec);
+  std::mt19937 rng(9);
+  std::bernoulli_distribution drop(0.1);
+  for (std::size_t k = 30; k < run.history.size(); ++k)
+    if (drop(rng)) run.history.theta_rad[k] = std::nan("");
+  const std::size_t gap_begin = 25 * 30, gap_end = 26 * 30;  // a 1 s loss of the ball
+  for (std::size_t k = gap_begin; k < gap_end; ++k) run.history.theta_rad[k] = std::nan("");
+  const EkfPass pass = run_ekf(spec.params, run.history);
+  const WindSeries f = ekf_wind(run.history, pass);
+  for (std::size_t k = 0; k < f.size(); ++k) ASSERT_TRUE(std::isfinite(f.wind_m_s[k])) << k;
+  EXPECT_GT(pass.steps[gap_end - 1].P_filt(0, 0), 10 * pass.steps[gap_begin - 1].P_filt(0, 0));
+  EXPECT_GT(f.sigma_m_s[gap_end - 1], f.sigma_m_s[gap_begin - 1]);
+  EXPECT_NEAR(last_seconds(f, 10).mean, 4.0, 0.04);
+  const WindSeries sm = smoothed_wind(run.history, rts_smooth(pass));
+  EXPECT_LT(sm.sigma_m_s[gap_begin + 15], f.sigma_m_s[gap_begin + 15]);
+}
+
+TEST(Ekf, GateRejectsATrackingGlitch) {
+  SimulationSpec spec;
+  spec.wind = model::ramped_wind({3.0, 0}, 2.0, 1.0);
+  spec.duration_s = 20;
+  spec.theta_noise_rad = kNoise;
+  SimulatedRun run = simulate_history(spec);
+  run.history.theta_rad[400] += 0.2;  // the tracker jumped to a pink object
+  EkfOptions o;
+  o.gate_sigma = 6;
+  const WindSeries f = ekf_wind(run.history, run_ekf(spec.params, run.history, o));
+  EXPECT_TRUE(f.outlier[400]);
+  // While the blower ramps (2–3 s) the filter lags by more than 6σ for a few
+  // frames, which the gate's run limit lets through; in steady wind only the
+  // glitch is refused.
+  int rejected = 0;
+  for (std::size_t k = 5 * 30; k < f.size(); ++k) rejected += f.outlier[k];
+  EXPECT_EQ(rejected, 1);
+  EXPECT_NEAR(f.wind_m_s[401], run.true_wind_m_s[401], 0.05);
+}
+
+TEST(Ekf, NoMeasuredFrameIsAnError) {
+  AngleHistory h;
+  h.frame = {0, 1};
+  h.t_s = {0, 0.1};
+  h.theta_rad = {std::nan(""), std::nan("")};
+  EXPECT_THROW(run_ekf(model::ParamsD{}, h), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace windbob::estimate

@@ -1,0 +1,23 @@
+#pragma once
+// Method 1 of DESIGN §2: W = sign(θ) sqrt(m g |tan θ| / c) at every frame
+// (model::wind_from_equilibrium_m_s), as if the ball hung still at each θ.
+
+#include "pipeline/estimate/angle_history.h"
+#include "pipeline/model/parameters.h"
+
+namespace windbob::estimate {
+
+struct EquilibriumOptions {
+  // σ of θ; 0 measures it on the still start (still_theta_noise_rad).
+  double measurement_noise_rad = 0;
+  double still_duration_s = 1.5;
+  double min_measurement_noise_rad = 1e-5;  // floor for noise-free input
+};
+
+// sigma_m_s is the angle noise carried through the relation, half the spread
+// of W(|θ| ± σ) (finite at θ = 0, where dW/dθ is not); it does not include the
+// method's bias while the ball swings. Method name "equilibrium".
+WindSeries estimate_equilibrium(const model::ParamsD& params, const AngleHistory& history,
+                                const EquilibriumOptions& options = {});
+
+}  // namespace windbob::estimate

@@ -1,0 +1,93 @@
+// The analytic partials of the planar equation against Ceres automatic
+// differentiation of model::planar_theta_ddot itself, with and without every
+// extra term; and the EKF's propagation against its own linearisation.
+
+#include "pipeline/estimate/planar_partials.h"
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "pipeline/estimate/ekf.h"
+#include "pipeline/model/pendulum.h"
+
+namespace windbob::estimate {
+namespace {
+
+model::ParamsD all_terms() {
+  model::ParamsD P;
+  P.terms.added_mass_coeff = 0.5;
+  P.terms.buoyancy = true;
+  P.terms.linear_damping_kg_s = 2e-4;
+  P.terms.coulomb_torque_n_m = 2e-6;
+  P.terms.pivot_stiffness_n_m_rad = 3e-4;
+  P.terms.reynolds_cd_exponent = -0.1;
+  P.terms.wind_shear_per_m = 0.8;
+  P.terms.wake_asymmetry = 0.1;
+  return P;
+}
+
+using Jet = ceres::Jet<double, 3>;
+
+Jet autodiff(const model::ParamsD& P, double th, double om, double w) {
+  const model::Params<Jet> PJ = P.cast<Jet>();
+  return model::planar_theta_ddot<Jet>(PJ, Jet(th, 0), Jet(om, 1), Jet(w, 2));
+}
+
+TEST(PlanarPartials, MatchAutodiffOfTheModelEverywhere) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> th(-1.3, 1.3), om(-4.0, 4.0), wind(-8.0, 8.0);
+  for (const model::ParamsD& P : {model::ParamsD{}, all_terms()}) {
+    for (int i = 0; i < 2000; ++i) {
+      // Every fourth point near the non-smooth places: rest, θ̇ = 0, W = 0.
+      const double t = i % 4 == 0 ? 1e-4 * th(rng) : th(rng);
+      const double o = i % 4 == 1 ? 1e-4 * om(rng) : om(rng);
+      const double w = i % 4 == 2 ? 1e-4 * wind(rng) : wind(rng);
+      const PlanarPartials a = planar_partials(P, t, o, w);
+      const Jet j = autodiff(P, t, o, w);
+      const double tol = 1e-10 * (1 + j.v.norm());
+      EXPECT_NEAR(a.theta_ddot_rad_s2, j.a, 1e-12 * (1 + std::abs(j.a))) << i;
+      EXPECT_NEAR(a.d_theta, j.v[0], tol) << i;
+      EXPECT_NEAR(a.d_theta_dot, j.v[1], tol) << i;
+      EXPECT_NEAR(a.d_wind, j.v[2], tol) << i;
+    }
+  }
+}
+
+TEST(PlanarPartials, EkfJacobianIsTheAutodiffJacobianOfItsDynamics) {
+  const model::ParamsD P = all_terms();
+  const Vector3 x(0.3, -0.7, 4.2);
+  const Jet j = autodiff(P, x(0), x(1), x(2));
+  Matrix3 expected = Matrix3::Zero();
+  expected(0, 1) = 1;
+  expected.row(1) = j.v.transpose();
+  EXPECT_LT((ekf_jacobian(P, x) - expected).norm(), 1e-10);
+  EXPECT_NEAR(ekf_dynamics(P, x)(1), j.a, 1e-12);
+  EXPECT_EQ(ekf_dynamics(P, x)(2), 0.0);
+}
+
+TEST(EkfPropagation, TransitionMatrixMatchesFiniteDifferencesOfTheMean) {
+  const model::ParamsD P;
+  const Vector3 x(0.2, 0.5, 3.0);
+  const double dt = 1.0 / 30;
+  const Matrix3 zero = Matrix3::Zero();
+  const Propagated base = ekf_propagate(P, x, Matrix3::Identity(), zero, dt, 1.0 / 240);
+  for (int i = 0; i < 3; ++i) {
+    const double h = 1e-6;
+    Vector3 dx = Vector3::Zero();
+    dx(i) = h;
+    const Vector3 plus = ekf_propagate(P, x + dx, zero, zero, dt, 1.0 / 240).x;
+    const Vector3 minus = ekf_propagate(P, x - dx, zero, zero, dt, 1.0 / 240).x;
+    const Vector3 column = (plus - minus) / (2 * h);
+    EXPECT_LT((column - base.phi.col(i)).norm(), 1e-6 * (1 + column.norm())) << i;
+  }
+  // Without process noise the covariance is carried by the transition alone.
+  const Matrix3 P0 = Vector3(1e-4, 4e-2, 1.0).asDiagonal();
+  const Propagated p = ekf_propagate(P, x, P0, zero, dt, 1.0 / 240);
+  const Matrix3 expected = p.phi * P0 * p.phi.transpose();
+  EXPECT_LT((p.P - expected).norm(), 1e-6 * expected.norm());
+}
+
+}  // namespace
+}  // namespace windbob::estimate
