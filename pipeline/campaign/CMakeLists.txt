@@ -1,0 +1,7 @@
+add_library(windbob_campaign manifest.cc)
+target_include_directories(windbob_campaign PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(windbob_campaign PUBLIC windbob_core windbob_model)
+
+add_executable(windbob_campaign_test manifest_test.cc)
+target_link_libraries(windbob_campaign_test PRIVATE windbob_campaign GTest::gtest_main)
+gtest_discover_tests(windbob_campaign_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,95 @@
+#pragma once
+// The campaign manifest (DESIGN §3): what the whole pipeline reads. A campaign is
+// one apparatus filmed by one camera over several runs (a free swing and wind runs
+// at blower throttle settings), each with its video and optionally an anemometer
+// log or a single reading.
+//
+// read_manifest() validates everything: every error is a windbob::InputError
+// naming the file, the JSON path (e.g. /runs/2/throttle_pct) and what was
+// expected; unknown keys are errors too (a typo must not silently become a
+// default). Paths in the file are relative to the manifest's folder; the Manifest
+// holds them resolved (manifest folder / path), and write_manifest() writes them
+// back relative to the folder it writes into. Every key is documented in
+// schema/manifest.schema.json and README.md ("## Manifest").
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/model/parameters.h"
+
+namespace windbob::campaign {
+
+enum class RunKind { kFreeSwing, kWind };
+const char* run_kind_name(RunKind kind);  // "free_swing" | "wind"
+
+struct Apparatus {
+  double ball_mass_kg = 0.0027;
+  double ball_diameter_m = 0.040;
+  // Free string from the pivot to the ball's surface, as a user measures it
+  // (required in the file). The pendulum length L adds the ball's radius.
+  double string_length_m = 0.58;
+  double air_density_kg_m3 = 1.225;
+  double air_viscosity_pa_s = 1.81e-5;
+  double gravity_m_s2 = 9.81;
+
+  double length_m() const { return string_length_m + 0.5 * ball_diameter_m; }
+  // Model parameters with the model's default drag coefficient (to be fitted).
+  model::ParamsD params() const;
+};
+
+struct Camera {
+  // Pivot pixel (x right, y down) shared by all runs; absent means find it.
+  std::optional<std::array<double, 2>> pivot_px;
+  std::string calibration_file;  // optional, resolved; empty when absent
+};
+
+struct Tracking {
+  // OpenCV HSV range of the ball (H 0..179, S and V 0..255); absent = automatic.
+  std::optional<std::array<double, 3>> hsv_low, hsv_high;
+};
+
+struct Run {
+  std::string id;
+  RunKind kind = RunKind::kWind;
+  std::optional<double> throttle_pct;   // blower throttle, 0..100
+  std::string video;                    // resolved path
+  std::string anemometer_log;           // resolved path; empty when absent
+  std::optional<double> anemometer_m_s; // single reading instead of a log
+  // ISO-8601 local clock time of the video's first frame, e.g.
+  // "2026-03-14T10:02:00"; lets a log with clock times be aligned to the video.
+  std::string video_start_clock;
+};
+
+struct Manifest {
+  std::string file;  // where it was read from (empty for one built in code)
+  std::string campaign;
+  Apparatus apparatus;
+  Camera camera;
+  Tracking tracking;
+  std::vector<Run> runs;
+
+  const Run* find_run(const std::string& id) const;  // nullptr when absent
+};
+
+struct ManifestReadOptions {
+  bool require_files = true;  // videos, logs and calibration files must exist
+};
+
+// Reads and validates `path`; throws windbob::InputError.
+Manifest read_manifest(const std::string& path, const ManifestReadOptions& options = {});
+// Validates an already parsed document; relative paths resolve against the folder
+// of `file`.
+Manifest manifest_from_json(const nlohmann::json& doc, const std::string& file,
+                            const ManifestReadOptions& options = {});
+
+// The JSON form, with paths written relative to `base_dir`.
+nlohmann::json manifest_to_json(const Manifest& manifest, const std::string& base_dir);
+// Writes atomically (temporary file, then rename) with paths relative to the
+// manifest's own folder.
+void write_manifest(const Manifest& manifest, const std::string& path);
+
+}  // namespace windbob::campaign

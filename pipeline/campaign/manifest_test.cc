@@ -1,0 +1,168 @@
+// The manifest reader against hand-written documents: values, resolved paths,
+// a write/read round trip, and errors that name the file, the JSON path and what
+// was expected.
+
+#include "pipeline/campaign/manifest.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "pipeline/core/error.h"
+#include "pipeline/core/json_reader.h"
+
+namespace windbob::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class ManifestTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("windbob_manifest_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "videos");
+    for (const char* f : {"videos/free.mp4", "videos/t40.mp4", "t40_anemometer.csv"})
+      std::ofstream(dir_ / f) << "x";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static json good() {
+    return json::parse(R"({
+      "campaign": "lab", 
+      "apparatus": {"ball_mass_kg": 0.0027, "ball_diameter_m": 0.04,
+                    "string_length_m": 0.58, "air_density_kg_m3": 1.2},
+      "camera": {"pivot_px": [960.5, 92.0]},
+      "tracking": {"hsv_low": [160, 80, 80], "hsv_high": [179, 255, 255]},
+      "runs": [
+        {"id": "free", "kind": "free_swing", "video": "videos/free.mp4"},
+        {"id": "t40", "kind": "wind", "throttle_pct": 40, "video": "videos/t40.mp4",
+         "anemometer_log": "t40_anemometer.csv", "video_start_clock": "2026-03-14T10:02:00"},
+        {"id": "t50", "kind": "wind", "throttle_pct": 50, "video": "videos/t40.mp4",
+         "anemometer_m_s": 4.4}]})");
+  }
+
+  std::string write(const json& doc) const {
+    const std::string path = (dir_ / "manifest.json").string();
+    std::ofstream(path) << doc.dump(2);
+    return path;
+  }
+
+  // Reads `doc` and returns the error; fails the test when there is none.
+  InputError error_of(const json& doc) const {
+    const std::string path = write(doc);
+    try {
+      read_manifest(path);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      return e;
+    }
+    ADD_FAILURE() << "no error for " << doc.dump();
+    return InputError("", "", "");
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ManifestTest, ReadsValuesAndResolvesPathsAgainstTheManifest) {
+  const Manifest m = read_manifest(write(good()));
+  EXPECT_EQ(m.campaign, "lab");
+  EXPECT_DOUBLE_EQ(m.apparatus.string_length_m, 0.58);
+  EXPECT_DOUBLE_EQ(m.apparatus.length_m(), 0.60);  // string + D/2
+  EXPECT_DOUBLE_EQ(m.apparatus.air_density_kg_m3, 1.2);
+  EXPECT_DOUBLE_EQ(m.apparatus.gravity_m_s2, 9.81);  // default
+  EXPECT_DOUBLE_EQ(m.apparatus.params().length_m, 0.60);
+  ASSERT_TRUE(m.camera.pivot_px.has_value());
+  EXPECT_DOUBLE_EQ((*m.camera.pivot_px)[0], 960.5);
+  ASSERT_EQ(m.runs.size(), 3u);
+  EXPECT_EQ(m.runs[0].kind, RunKind::kFreeSwing);
+  EXPECT_FALSE(m.runs[0].throttle_pct.has_value());
+  EXPECT_EQ(fs::path(m.runs[1].video), (dir_ / "videos/t40.mp4").lexically_normal());
+  EXPECT_EQ(fs::path(m.runs[1].anemometer_log), (dir_ / "t40_anemometer.csv").lexically_normal());
+  EXPECT_EQ(m.runs[1].video_start_clock, "2026-03-14T10:02:00");
+  EXPECT_DOUBLE_EQ(*m.runs[2].anemometer_m_s, 4.4);
+  EXPECT_EQ(m.find_run("t50"), &m.runs[2]);
+  EXPECT_EQ(m.find_run("t99"), nullptr);
+}
+
+TEST_F(ManifestTest, WriteThenReadGivesTheSameManifestWithRelativePaths) {
+  const Manifest a = read_manifest(write(good()));
+  const std::string out = (dir_ / "copy.json").string();
+  write_manifest(a, out);
+  const json written = JsonReader::parse_file(out);
+  EXPECT_EQ(written["runs"][1]["video"], "videos/t40.mp4");
+  EXPECT_EQ(written["runs"][1]["anemometer_log"], "t40_anemometer.csv");
+  const Manifest b = read_manifest(out);
+  EXPECT_EQ(manifest_to_json(a, dir_.string()), manifest_to_json(b, dir_.string()));
+  EXPECT_EQ(b.runs[1].video, a.runs[1].video);
+  EXPECT_FALSE(fs::exists(out + ".tmp"));
+}
+
+TEST_F(ManifestTest, ErrorsNameTheJsonPathAndWhatWasExpected) {
+  struct Case {
+    std::string pointer;  // where to change the good document
+    json value;           // new value; null removes the key
+    std::string where, says;
+  };
+  const std::vector<Case> cases = {
+      {"/apparatus/ball_mass_kg", "heavy", "/apparatus/ball_mass_kg", "expected a number"},
+      {"/apparatus/ball_diameter_m", -0.04, "/apparatus/ball_diameter_m", "> 0"},
+      {"/apparatus/string_length_m", nullptr, "/apparatus/string_length_m", "missing"},
+      {"/apparatus/string_lenght_m", 0.5, "/apparatus/string_lenght_m", "unknown key"},
+      {"/camera/pivot_px", json::array({1.0}), "/camera/pivot_px", "[x, y]"},
+      {"/runs/1/kind", "breeze", "/runs/1/kind", "\"free_swing\" or \"wind\""},
+      {"/runs/1/throttle_pct", 140, "/runs/1/throttle_pct", "[0, 100]"},
+      {"/runs/1/video", "missing.mp4", "/runs/1/video", "file not found"},
+      {"/runs/2/id", "t40", "/runs/2/id", "duplicate run id"},
+      {"/runs/2/anemometer_log", "t40_anemometer.csv", "/runs/2/anemometer_m_s", "not both"},
+      {"/runs/0/anemometer_m_s", 3.0, "/runs/0/anemometer_m_s", "free_swing"},
+      {"/runs/1/video_start_clock", "10:02", "/runs/1/video_start_clock", "YYYY-MM-DD"},
+      {"/tracking/hsv_high", nullptr, "/tracking/hsv_high", "come together"},
+      {"/runs", json::array(), "/runs", "at least one run"},
+      {"/campaign", nullptr, "/campaign", "missing"},
+  };
+  for (const Case& c : cases) {
+    json doc = good();
+    const json::json_pointer ptr(c.pointer);
+    if (c.value.is_null()) {
+      doc[ptr.parent_pointer()].erase(ptr.back());
+    } else {
+      doc[ptr] = c.value;
+    }
+    const InputError e = error_of(doc);
+    EXPECT_EQ(e.where(), c.where) << c.pointer << ": " << e.what();
+    EXPECT_NE(e.problem().find(c.says), std::string::npos) << c.pointer << ": " << e.what();
+  }
+}
+
+TEST_F(ManifestTest, BadSyntaxAndMissingFileNameTheFile) {
+  const std::string path = (dir_ / "broken.json").string();
+  std::ofstream(path) << "{\"campaign\": ";
+  EXPECT_THROW(
+      {
+        try {
+          read_manifest(path);
+        } catch (const InputError& e) {
+          EXPECT_EQ(e.file(), path);
+          EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos);
+          throw;
+        }
+      },
+      InputError);
+  EXPECT_THROW(read_manifest((dir_ / "absent.json").string()), InputError);
+}
+
+TEST_F(ManifestTest, FilesNeedNotExistWhenTheCallerSaysSo) {
+  json doc = good();
+  doc["runs"][1]["video"] = "later.mp4";
+  EXPECT_THROW(read_manifest(write(doc)), InputError);
+  const Manifest m = read_manifest(write(doc), {.require_files = false});
+  EXPECT_EQ(fs::path(m.runs[1].video), (dir_ / "later.mp4").lexically_normal());
+}
+
+}  // namespace
+}  // namespace windbob::campaign
