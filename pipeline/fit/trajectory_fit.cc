@@ -167,8 +167,11 @@ FitResult fit_trajectories(const std::vector<RunSamples>& runs, const FitOptions
   for (GlobalParam p : o.free_global) g[static_cast<int>(p)] = nonzero_start(p, g[static_cast<int>(p)]);
   std::vector<std::array<double, kNumRunParams>> r;
   double longest_s = 0;
-  for (const RunSamples& run : runs) {
-    r.push_back(initial_run_values(run));
+  if (!o.initial_runs.empty() && o.initial_runs.size() != runs.size())
+    throw std::invalid_argument("trajectory fit: initial_runs does not match the runs");
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const RunSamples& run = runs[k];
+    r.push_back(o.initial_runs.empty() ? initial_run_values(run) : o.initial_runs[k]);
     longest_s = std::max(longest_s, run.t_s.back() - run.t_s.front());
   }
 
@@ -179,6 +182,7 @@ FitResult fit_trajectories(const std::vector<RunSamples>& runs, const FitOptions
   so.gradient_tolerance = 1e-14;
   so.parameter_tolerance = 1e-12;
   so.logging_type = ceres::SILENT;
+  so.num_threads = o.num_threads;
 
   FitResult res;
   ceres::Solver::Summary summary;

@@ -33,6 +33,11 @@ struct FitOptions {
   double max_step_s = 1.0 / 150;         // RK4 step bound
   double first_horizon_s = 2.0;          // continuation: 2, 4, 8, … s
   int max_iterations_per_horizon = 60;
+  int num_threads = 1;
+  // Warm start: each run's nuisance block (same order as the runs); empty means
+  // initial_run_values(). With a warm start, first_horizon_s = ∞ skips the
+  // continuation.
+  std::vector<std::array<double, kNumRunParams>> initial_runs;
 };
 
 struct Estimate {

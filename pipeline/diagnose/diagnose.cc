@@ -1,0 +1,410 @@
+#include "pipeline/diagnose/diagnose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <set>
+
+#include "pipeline/diagnose/turbulence.h"
+
+namespace windbob::diagnose {
+
+namespace {
+
+using fit::GlobalParam;
+constexpr double kDeg = 180 / std::numbers::pi;
+
+struct ModelSpec {
+  std::set<GlobalParam> free = {GlobalParam::cd};
+  std::vector<std::string> effects;
+  bool buoyancy() const { return free.count(GlobalParam::added_mass_coeff) > 0; }
+};
+
+class Workflow {
+ public:
+  Workflow(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& o) : runs_(runs), o_(o) {
+    for (const DiagnoseRun& r : runs) {
+      samples_.push_back(r.samples);
+      phi_.push_back(r.phi_rad);
+      // Training part: the first (1 − heldout_fraction) of the window.
+      fit::RunSamples t = r.samples;
+      const double cut = t.t_s.front() + (1 - o.heldout_fraction) * (t.t_s.back() - t.t_s.front());
+      size_t n = 0;
+      while (n < t.t_s.size() && t.t_s[n] <= cut) ++n;
+      t.t_s.resize(n);
+      t.theta_rad.resize(n);
+      train_.push_back(std::move(t));
+    }
+  }
+
+  fit::FitResult fit_model(const ModelSpec& m, const fit::FitResult* warm,
+                           const std::vector<fit::RunSamples>& data) const {
+    fit::FitOptions fo;
+    fo.base = warm ? warm->params : o_.manifest;
+    fo.base.terms.buoyancy = m.buoyancy();
+    fo.time_scale = warm ? warm->time_scale : 1.0;
+    fo.free_global = m.free;
+    fo.max_step_s = o_.max_step_s;
+    fo.num_threads = o_.num_threads;
+    if (warm) {
+      for (const auto& r : warm->runs) fo.initial_runs.push_back(r.values);
+      fo.first_horizon_s = 1e9;  // warm start: no continuation needed
+      fo.max_iterations_per_horizon = 100;
+    }
+    return fit::fit_trajectories(data, fo);
+  }
+
+  fit::FitResult fit_full(const ModelSpec& m, const fit::FitResult* warm) const {
+    return fit_model(m, warm, samples_);
+  }
+
+  // RMS over the held-out ends of every run, predicted by a fit to the rest.
+  double heldout_rms(const ModelSpec& m, const fit::FitResult& warm) const {
+    const fit::FitResult f = fit_model(m, &warm, train_);
+    double s = 0;
+    long n = 0;
+    for (size_t k = 0; k < samples_.size(); ++k) {
+      const auto sim = fit::simulate_run(f.params, f.time_scale, f.runs[k].values, samples_[k].t_s,
+                                         o_.max_step_s);
+      for (size_t i = train_[k].t_s.size(); i < sim.size(); ++i) {
+        const double d = samples_[k].theta_rad[i] - sim[i];
+        s += d * d;
+        ++n;
+      }
+    }
+    return n > 0 ? std::sqrt(s / static_cast<double>(n)) : NAN;
+  }
+
+  const std::vector<fit::RunSamples>& samples() const { return samples_; }
+  const std::vector<std::vector<double>>& phi() const { return phi_; }
+
+ private:
+  const std::vector<DiagnoseRun>& runs_;
+  const DiagnoseOptions& o_;
+  std::vector<fit::RunSamples> samples_, train_;
+  std::vector<std::vector<double>> phi_;
+};
+
+double rss(const fit::FitResult& f) {
+  double s = 0;
+  for (const auto& r : f.runs)
+    for (double x : r.residual_rad) s += x * x;
+  return s;
+}
+
+double n_eff(const fit::FitResult& f) {
+  double n = 0;
+  for (const auto& r : f.runs)
+    n += static_cast<double>(r.residual_rad.size()) / correlation_length(r.residual_rad);
+  return n;
+}
+
+std::vector<RunGap> gaps(const fit::FitResult& before, const fit::FitResult* after) {
+  std::vector<RunGap> g;
+  for (size_t k = 0; k < before.runs.size(); ++k)
+    g.push_back({before.runs[k].run_id, before.runs[k].rms_rad,
+                 after ? after->runs[k].rms_rad : before.runs[k].rms_rad});
+  return g;
+}
+
+std::string fmt(const char* f, double a) {
+  char b[128];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+
+// The disagreement numbers that bear on a candidate, as one clause.
+std::string evidence(const Candidate& c, const Disagreement& d) {
+  std::string s;
+  for (const RunMetrics& m : d.runs) {
+    if (m.wind_run) continue;
+    const auto& p = m.period_shift;
+    const auto& a = m.amplitude_shift;
+    s += "free swing " + m.run_id + ": period " + fmt("%+.2f", 100 * p[0]) + "/" +
+         fmt("%+.2f", 100 * p[1]) + "/" + fmt("%+.2f", 100 * p[2]) +
+         " % vs model (early/middle/late), amplitude " + fmt("%+.1f", 100 * a[0]) + "/" +
+         fmt("%+.1f", 100 * a[1]) + "/" + fmt("%+.1f", 100 * a[2]) + " %";
+    break;
+  }
+  double worst = 0;
+  const RunMetrics* w = nullptr;
+  for (const RunMetrics& m : d.runs)
+    if (m.wind_run && m.rms_rad > worst) worst = m.rms_rad, w = &m;
+  if (w) {
+    if (!s.empty()) s += "; ";
+    s += "worst wind run " + w->run_id + " (W " + fmt("%.2f", w->wind_m_s) + " m/s): RMS " +
+         fmt("%.4f", w->rms_rad * kDeg) + "°, period " + fmt("%+.2f", 100 * w->period_shift[0]) +
+         " %, with/against-wind asymmetry " + fmt("%+.4f", w->asymmetry_rad * kDeg) + "°";
+  }
+  (void)c;
+  return s;
+}
+
+}  // namespace
+
+Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& o) {
+  if (runs.empty()) throw std::invalid_argument("diagnose: no runs");
+  Workflow wf(runs, o);
+  Diagnosis out;
+
+  std::vector<const Candidate*> library;
+  for (const Candidate& c : candidate_library())
+    if (o.effects.empty() || std::count(o.effects.begin(), o.effects.end(), c.effect)) library.push_back(&c);
+
+  ModelSpec model;
+  fit::FitResult current = wf.fit_full(model, nullptr);
+  out.base_fit = current;
+  double heldout_current = wf.heldout_rms(model, current);
+  std::set<std::string> added;
+  bool model_changed = true;
+  struct Refit {
+    CandidateOutcome row;
+    fit::FitResult fit;
+    double excess_after = 0;
+    bool significant = false;
+  };
+  std::vector<Refit> cached_refits;
+
+  for (int step = 1; step <= o.max_steps; ++step) {
+    DiagnoseStep st;
+    st.step = step;
+    st.before = measure_disagreement(current, wf.samples(), wf.phi());
+    const double rss0 = rss(current);
+    const double n_total = static_cast<double>(current.n_samples);
+    const double noise2 = st.before.noise_rad * st.before.noise_rad;
+    const double excess0 = rss0 - n_total * noise2;
+
+    // Deterministic candidates: refit with one more free parameter.
+    // The refits only change when the planar model did (not after naming an
+    // effect seen outside it): then the previous step's are reused.
+    if (model_changed) cached_refits.clear();
+    std::vector<Refit>& refits = cached_refits;
+    for (const Candidate* c : library) {
+      if (!model_changed) break;
+      if (c->kind != CandidateKind::refit || added.count(c->effect)) continue;
+      ModelSpec m = model;
+      m.free.insert(c->global);
+      Refit r;
+      r.fit = wf.fit_full(m, &current);
+      CandidateOutcome& row = r.row;
+      row.step = step;
+      row.effect = c->effect;
+      row.parameter = c->parameter;
+      const fit::Estimate* e = r.fit.find(fit::name(c->global));
+      row.value = effect_magnitude(*c, e->value, o.manifest);
+      row.sigma = std::abs(effect_magnitude_slope(*c, e->value)) * e->sigma;
+      row.rms_before_rad = current.residual_rms_rad;
+      row.rms_after_rad = r.fit.residual_rms_rad;
+      const double rss1 = rss(r.fit);
+      const double ne = n_eff(r.fit);
+      row.score = ne * std::log(rss1 / rss0) + std::log(ne);
+      row.explained = excess0 > 0 ? (rss0 - rss1) / excess0 : 0.0;
+      r.excess_after = rss1 - n_total * noise2;
+      row.heldout_rms_before_rad = heldout_current;
+      const bool promising = row.score < -o.bic_threshold && row.explained >= o.min_explained;
+      // Held-out prediction only for candidates that pass the in-sample tests.
+      if (promising) row.heldout_rms_after_rad = wf.heldout_rms(m, r.fit);
+      r.significant = promising && std::isfinite(row.heldout_rms_after_rad) &&
+                      row.heldout_rms_after_rad < (1 - o.min_heldout_gain) * heldout_current;
+      row.runs = gaps(current, &r.fit);
+      refits.push_back(std::move(r));
+    }
+    model_changed = false;
+
+    // The winner and its look-alikes.
+    const Refit* best = nullptr;
+    for (const Refit& r : refits)
+      if (r.significant && (!best || r.row.score < best->row.score)) best = &r;
+    std::vector<const Refit*> group;
+    if (best) {
+      const double margin = 2 * o.bic_threshold * noise2 * (n_total / std::max(n_eff(best->fit), 1.0));
+      for (const Refit& r : refits)
+        if (r.significant &&
+            (&r == best || r.excess_after <= o.ambiguity_factor * std::max(best->excess_after, 0.0) + margin))
+          group.push_back(&r);
+    }
+    const std::string ev = evidence(*find_candidate(best ? best->row.effect : "turbulence"), st.before);
+    for (Refit& r : refits) {
+      CandidateOutcome row = r.row;
+      row.step = step;
+      const bool in_group = std::find(group.begin(), group.end(), &r) != group.end();
+      char head[512];
+      std::snprintf(head, sizeof head,
+                    "%s = %.4g ± %.2g; RMS %.4f° → %.4f°, explains %.0f %% of the excess over the "
+                    "noise floor, ΔBIC %.1f, held-out RMS %.4f° → %.4f°",
+                    row.parameter.c_str(), row.value, row.sigma, row.rms_before_rad * kDeg,
+                    row.rms_after_rad * kDeg, 100 * row.explained, row.score,
+                    row.heldout_rms_before_rad * kDeg, row.heldout_rms_after_rad * kDeg);
+      row.message = head;
+      if (!in_group) {
+        row.verdict = "rejected";
+        row.message += r.significant ? " (significant, but explains clearly less than " + best->row.effect + ")"
+                                     : " (not significant)";
+      } else if (group.size() == 1) {
+        row.verdict = "added";
+        row.message = ev + " → " + row.effect + " (acts on " + find_candidate(row.effect)->acts_on +
+                      "): " + row.message;
+      } else {
+        row.verdict = "ambiguous";
+        std::string others;
+        for (const Refit* g : group)
+          if (g != &r) {
+            others += (others.empty() ? "" : "; ") + g->row.effect + ": " +
+                      separating_experiment(row.effect, g->row.effect);
+          }
+        row.message = ev + " → " + row.effect + " explains the data as well as its look-alike(s): " +
+                      row.message + ". To separate: " + others;
+      }
+      st.candidates.push_back(row);
+    }
+
+    if (best) {
+      // Add the winner (the best of an ambiguous group) and go on.
+      const Candidate* c = find_candidate(best->row.effect);
+      model.free.insert(c->global);
+      model.effects.push_back(c->effect);
+      added.insert(c->effect);
+      st.added.push_back(c->effect);
+      out.named.push_back(c->effect);
+      for (const Refit* g : group)
+        if (g != best) added.insert(g->row.effect);  // look-alikes are not tried again
+      current = best->fit;
+      heldout_current = best->row.heldout_rms_after_rad;
+      model_changed = true;
+      out.steps.push_back(std::move(st));
+      continue;
+    }
+
+    // No deterministic term left: effects seen outside the planar residual.
+    CandidateOutcome extra;
+    bool named_extra = false;
+    for (const Candidate* c : library) {
+      if (c->kind == CandidateKind::refit || added.count(c->effect)) continue;
+      CandidateOutcome row;
+      row.step = step;
+      row.effect = c->effect;
+      row.parameter = c->parameter;
+      row.rms_before_rad = row.rms_after_rad = current.residual_rms_rad;
+      row.runs = gaps(current, nullptr);
+      bool significant = false;
+      if (c->kind == CandidateKind::out_of_plane) {
+        double sw = 0, swx = 0;
+        long runs_with_phi = 0;
+        for (const RunMetrics& m : st.before.runs) {
+          if (!m.wind_run || !m.phi_mean_rad || m.n_phi < 20) continue;
+          const double se = std::max(*m.phi_noise_rad, 1e-6) / std::sqrt(static_cast<double>(m.n_phi));
+          sw += 1 / (se * se);
+          swx += *m.phi_mean_rad / (se * se);
+          ++runs_with_phi;
+        }
+        if (runs_with_phi == 0) {
+          row.message = "no out-of-plane angle measured in any wind run";
+        } else {
+          const double mean = swx / sw, se = 1 / std::sqrt(sw);
+          // Run-to-run scatter can exceed the per-sample noise: use the larger.
+          double scatter = 0;
+          for (const RunMetrics& m : st.before.runs)
+            if (m.wind_run && m.phi_mean_rad) scatter += std::pow(*m.phi_mean_rad - mean, 2);
+          const double se_runs = runs_with_phi > 1 ? std::sqrt(scatter / (runs_with_phi - 1) / runs_with_phi) : 0;
+          const double sigma = std::max(se, se_runs);
+          row.value = mean * kDeg;
+          row.sigma = sigma * kDeg;
+          row.score = -std::abs(mean) / sigma;
+          significant = std::abs(mean) >= o.phi_sigmas * sigma && std::abs(mean) >= o.min_azimuth_rad;
+          row.message = "the ball hangs out of the camera's plane in steady wind: azimuth φ = " +
+                        fmt("%.2f", row.value) + " ± " + fmt("%.2f", row.sigma) + "° over " +
+                        std::to_string(runs_with_phi) + " wind run(s)";
+        }
+      } else {  // turbulence
+        double var = 0, noise = 0, corr = 0, i2 = 0;
+        std::vector<double> intensities;
+        for (size_t k = 0; k < st.before.runs.size(); ++k) {
+          const RunMetrics& m = st.before.runs[k];
+          if (!m.wind_run) continue;
+          const auto& res = current.runs[k].residual_rad;
+          const size_t h = res.size() / 2;
+          std::vector<double> t(wf.samples()[k].t_s.begin() + static_cast<long>(h), wf.samples()[k].t_s.end());
+          std::vector<double> r(res.begin() + static_cast<long>(h), res.end());
+          double v = 0;
+          for (double x : r) v += x * x;
+          var += v;
+          noise += m.noise_rad * m.noise_rad * static_cast<double>(r.size());
+          corr += correlation_length(r);
+          const GustEstimate g = estimate_gusts(current.params, m.wind_m_s, t, r, m.noise_rad);
+          intensities.push_back(g.intensity);
+          i2 += g.intensity * g.intensity;
+        }
+        if (intensities.empty()) {
+          row.message = "no wind run to look for gusts in";
+        } else {
+          const double ratio = noise > 0 ? var / noise : 0;
+          corr /= static_cast<double>(intensities.size());
+          row.value = std::sqrt(i2 / static_cast<double>(intensities.size()));
+          double sd = 0;
+          for (double x : intensities) sd += (x - row.value) * (x - row.value);
+          row.sigma = intensities.size() > 1
+                          ? std::sqrt(sd / static_cast<double>(intensities.size() - 1) /
+                                      static_cast<double>(intensities.size()))
+                          : NAN;
+          row.score = -ratio;
+          significant = ratio >= o.turbulence_variance_ratio && corr > 3;
+          row.message = "settled wind runs keep moving: residual variance " + fmt("%.1f", ratio) +
+                        "× the measurement noise, correlated over " + fmt("%.0f", corr) +
+                        " samples; gust intensity from the residual spectrum over the pendulum's "
+                        "response: " + fmt("%.3f", row.value) + " ± " + fmt("%.3f", row.sigma) +
+                        " (a stochastic forcing: it does not shrink a deterministic residual)";
+        }
+      }
+      row.verdict = "rejected";
+      if (significant && !named_extra) {
+        row.verdict = "added";
+        named_extra = true;
+        added.insert(row.effect);
+        st.added.push_back(row.effect);
+        out.named.push_back(row.effect);
+        model.effects.push_back(row.effect);
+      } else if (!significant) {
+        row.message += " (not significant)";
+      }
+      st.candidates.push_back(row);
+    }
+    if (named_extra) {
+      out.steps.push_back(std::move(st));
+      continue;
+    }
+    CandidateOutcome none;
+    none.step = step;
+    none.effect = "none";
+    none.rms_before_rad = none.rms_after_rad = current.residual_rms_rad;
+    none.verdict = "none";
+    none.message = std::string("no candidate is significant: ") +
+                   (added.count("turbulence") ? "what is left is the named stochastic forcing"
+                                              : "the model explains the data to its noise floor") +
+                   " (noise " + fmt("%.4f", st.before.noise_rad * kDeg) + "°, residual RMS " +
+                   fmt("%.4f", current.residual_rms_rad * kDeg) + "°)";
+    none.runs = gaps(current, nullptr);
+    st.candidates.push_back(none);
+    out.steps.push_back(std::move(st));
+    break;
+  }
+
+  out.final_fit = current;
+  out.model = {"base"};
+  for (const auto& e : model.effects) out.model.push_back(e);
+  // The report.
+  std::string& s = out.summary;
+  s += "base model: C_d = " + fmt("%.4f", out.base_fit.params.drag_coefficient) + ", residual RMS " +
+       fmt("%.4f", out.base_fit.residual_rms_rad * kDeg) + "°\n";
+  for (const DiagnoseStep& st : out.steps) {
+    s += "step " + std::to_string(st.step) + ": " + st.before.summary();
+    for (const CandidateOutcome& c : st.candidates)
+      if (c.verdict != "rejected") s += "  [" + c.verdict + "] " + c.effect + ": " + c.message + "\n";
+  }
+  s += "final model: ";
+  for (size_t i = 0; i < out.model.size(); ++i) s += (i ? " + " : "") + out.model[i];
+  s += ", residual RMS " + fmt("%.4f", out.final_fit.residual_rms_rad * kDeg) + "°\n";
+  return out;
+}
+
+}  // namespace windbob::diagnose

@@ -1,0 +1,83 @@
+#pragma once
+// The discrepancy workflow of issue 7 over measured angle histories: fit the
+// base model to every run, measure the disagreement, try each candidate effect
+// (refit with Ceres), score it by an information criterion and by the error on
+// held-out data, name the winner with its magnitude ± sigma and the evidence,
+// add it, and repeat until nothing significant is left.
+
+#include <string>
+#include <vector>
+
+#include "pipeline/diagnose/candidates.h"
+#include "pipeline/diagnose/disagreement.h"
+#include "pipeline/fit/trajectory_fit.h"
+
+namespace windbob::diagnose {
+
+struct DiagnoseRun {
+  fit::RunSamples samples;     // the fit window
+  std::vector<double> phi_rad; // out-of-plane angle at the same samples (may be empty)
+};
+
+struct DiagnoseOptions {
+  model::ParamsD manifest;          // the apparatus as the manifest describes it
+  std::vector<std::string> effects; // candidates to try; empty: the whole library
+  int max_steps = 4;
+  // Significance: ΔBIC (with the effective sample count of autocorrelated
+  // residuals) below −bic_threshold, at least `min_explained` of the excess
+  // residual variance (over the noise floor) explained, and held-out error down.
+  double bic_threshold = 10;
+  double min_explained = 0.2;
+  double min_heldout_gain = 0.02;
+  // Look-alikes: a candidate whose remaining excess is within this factor of
+  // the winner's (plus the BIC margin) explains the data equally well.
+  double ambiguity_factor = 2.0;
+  double heldout_fraction = 0.4;    // last part of every run predicted, not fitted
+  // Out-of-plane: |mean φ| ≥ this many standard errors and ≥ min_azimuth.
+  double phi_sigmas = 5;
+  double min_azimuth_rad = 0.5 * 3.14159265358979 / 180;
+  // Turbulence: settled residual variance over noise² at least this ratio.
+  double turbulence_variance_ratio = 4;
+  double max_step_s = 1.0 / 150;
+  int num_threads = 1;
+};
+
+struct RunGap {
+  std::string run_id;
+  double rms_before_rad = 0, rms_after_rad = 0;
+};
+
+// One row of the `discrepancy` table (plus what the companions keep).
+struct CandidateOutcome {
+  int step = 0;
+  std::string effect;     // an identifier of candidates.h, or "none"
+  std::string parameter;  // its magnitude's name
+  double value = 0, sigma = NAN;
+  double rms_before_rad = 0, rms_after_rad = 0;  // pooled over the campaign
+  double score = 0;        // ΔBIC against the step's current model (lower is better)
+  std::string verdict;     // added | rejected | ambiguous | none
+  double explained = 0;    // fraction of the excess residual variance explained
+  double heldout_rms_before_rad = NAN, heldout_rms_after_rad = NAN;
+  std::string message;     // evidence, and the separating experiment when ambiguous
+  std::vector<RunGap> runs;
+};
+
+struct DiagnoseStep {
+  int step = 0;
+  Disagreement before;  // the current model's disagreement at the start of the step
+  std::vector<CandidateOutcome> candidates;
+  std::vector<std::string> added;  // effect(s) added to the model in this step
+};
+
+struct Diagnosis {
+  fit::FitResult base_fit;
+  fit::FitResult final_fit;
+  std::vector<DiagnoseStep> steps;
+  std::vector<std::string> named;   // every effect added, in order
+  std::vector<std::string> model;   // the final model's terms ("base", then effects)
+  std::string summary;              // human-readable report of the whole workflow
+};
+
+Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& options);
+
+}  // namespace windbob::diagnose
