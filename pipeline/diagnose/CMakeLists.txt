@@ -1,12 +1,14 @@
 add_library(windbob_diagnose
   candidates.cc
   diagnose.cc
+  diagnose_stage.cc
   disagreement.cc
   turbulence.cc)
 target_include_directories(windbob_diagnose PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_diagnose PUBLIC windbob_fit)
 
 add_executable(windbob_diagnose_test
+  diagnose_stage_test.cc
   diagnose_test.cc)
 target_link_libraries(windbob_diagnose_test PRIVATE windbob_diagnose GTest::gtest_main)
 gtest_discover_tests(windbob_diagnose_test DISCOVERY_TIMEOUT 60)

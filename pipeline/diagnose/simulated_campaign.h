@@ -28,6 +28,7 @@ struct CampaignSpec {
   double noise_deg = 0.02;
   double drag_coefficient = 0.45;
   unsigned seed = 1;
+  bool cut_windows = true;  // false: whole runs, as windbob-kinematics stores them
 };
 
 // Ornstein–Uhlenbeck gusts along the wind (RMS = intensity·W, 0.3 s correlation),
@@ -91,7 +92,9 @@ inline std::vector<DiagnoseRun> simulated_campaign(const CampaignSpec& s, model:
       th.push_back(std::atan2(p.x(), -p.z()) + noise(rng));
       ph.push_back(std::atan2(p.y(), p.x()) + noise(rng) * 10);  // φ is far noisier than θ
     }
-    const size_t i0 = W == 0 ? fit::motion_start_index(t, th) : fit::wind_window_start_index(t, th);
+    const size_t i0 = !s.cut_windows ? 0
+                      : W == 0       ? fit::motion_start_index(t, th)
+                                     : fit::wind_window_start_index(t, th);
     DiagnoseRun r;
     r.samples.run_id = id;
     r.samples.wind_run = W != 0;

@@ -28,7 +28,9 @@ bool wanted(const std::vector<std::string>& ids, const std::string& id) {
 }  // namespace
 
 std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_free,
-                                      bool include_wind, const std::vector<std::string>& run_ids) {
+                                      bool include_wind, const std::vector<std::string>& run_ids,
+                                      std::vector<std::string>* warnings,
+                                      std::vector<std::vector<double>>* phi_rad) {
   std::vector<RunSamples> out;
   for (const store::RunRecord& run : store::list_runs(db)) {
     const bool wind = run.kind == "wind";
@@ -38,13 +40,22 @@ std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_fr
       throw std::runtime_error(db.path() + ": run " + run.run_id + " has " +
                                std::to_string(angles.size()) +
                                " measured angles; run windbob-kinematics first");
-    std::vector<double> t, th;
+    std::vector<double> t, th, ph;
     for (const auto& a : angles) {
       if (!t.empty() && !(a.t_s > t.back())) continue;  // duplicate timestamps
       t.push_back(a.t_s);
       th.push_back(a.theta_rad);
+      ph.push_back(a.phi_rad ? *a.phi_rad : NAN);
     }
-    const size_t start = wind ? wind_window_start_index(t, th) : motion_start_index(t, th);
+    size_t start = 0;
+    try {
+      start = wind ? wind_window_start_index(t, th) : motion_start_index(t, th);
+    } catch (const std::invalid_argument& e) {
+      if (!warnings) throw std::runtime_error("run " + run.run_id + ": " + e.what());
+      warnings->push_back("run " + run.run_id + " left out: " + e.what());
+      continue;
+    }
+    if (phi_rad) phi_rad->emplace_back(ph.begin() + static_cast<long>(start), ph.end());
     RunSamples r;
     r.run_id = run.run_id;
     r.wind_run = wind;

@@ -27,9 +27,14 @@ struct FitStageOutcome {
   std::string message;   // one line for the log
 };
 
-// The runs a fit uses, read from the store and cut to their fit windows.
+// The runs a fit uses, read from the store and cut to their fit windows. A wind
+// run without a usable wind onset is left out with a line in `warnings`; `phi_rad`
+// (when given) receives each run's out-of-plane angle at its samples (NaN where
+// not measured).
 std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_free,
-                                      bool include_wind, const std::vector<std::string>& run_ids);
+                                      bool include_wind, const std::vector<std::string>& run_ids,
+                                      std::vector<std::string>* warnings = nullptr,
+                                      std::vector<std::vector<double>>* phi_rad = nullptr);
 
 // Drag-power weighted sphere C_d(Re) along the fitted trajectories: the constant
 // C_d that theory says would dissipate the same energy (and its Re).

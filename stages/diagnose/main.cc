@@ -1,0 +1,43 @@
+// windbob-diagnose: the discrepancy workflow. Fits the base model to every run
+// in a store, measures where model and data disagree, tries each candidate
+// physical effect, names the one the data supports with its magnitude and the
+// evidence, adds it and repeats until nothing significant is left. Writes the
+// tables discrepancy, discrepancy_run, discrepancy_metric and discrepancy_info.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <spdlog/spdlog.h>
+
+#include "pipeline/diagnose/candidates.h"
+#include "pipeline/diagnose/diagnose_stage.h"
+
+int main(int argc, char** argv) {
+  using namespace windbob;
+  std::string effects_help = "candidate effects to try (default: all):";
+  for (const auto& c : diagnose::candidate_library()) effects_help += " " + c.effect;
+  CLI::App app{
+      "Find where the pendulum model and the measured angles disagree, name the missing\n"
+      "physical effect with its magnitude ± sigma and the evidence, add it, and show the\n"
+      "gap shrink (issue 7). Candidates that explain the data equally well are reported\n"
+      "'ambiguous' with an experiment that would separate them."};
+  std::string store_path;
+  diagnose::DiagnoseStageOptions o;
+  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  app.add_option("--effects", o.effects, effects_help)->delimiter(',');
+  app.add_option("--max-steps", o.max_steps, "most effects to add")->check(CLI::PositiveNumber);
+  app.add_option("--threads", o.num_threads, "solver threads")->check(CLI::PositiveNumber);
+  app.add_flag("--force", o.force, "diagnose again even when inputs are unchanged");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const store::Database db = store::Database::open_existing(store_path);
+    const diagnose::DiagnoseStageOutcome out = diagnose::run_diagnose_stage(db, o);
+    for (const auto& w : out.warnings) spdlog::warn("{}", w);
+    if (out.skipped) spdlog::info("diagnosis is fresh (inputs unchanged); skipped");
+    std::cout << out.record.summary;
+    if (out.record.elapsed_s) spdlog::info("diagnosed in {:.1f} s", *out.record.elapsed_s);
+  } catch (const std::exception& e) {
+    std::cerr << "windbob-diagnose: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
