@@ -1,0 +1,154 @@
+#include "pipeline/kinematics/camera_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace windbob::kinematics {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180;
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+Eigen::Vector2d direction(double angle_from_image_down) {
+  // Image down is (0, 1); positive angles turn towards +x.
+  return {std::sin(angle_from_image_down), std::cos(angle_from_image_down)};
+}
+
+// Centre of a free swing's oscillation, as an angle from image down: the
+// median of the midpoints of successive turning points.
+std::optional<double> oscillation_centre(const RunTrack& run, const Eigen::Vector2d& pivot) {
+  std::vector<double> a;
+  for (const auto& s : run.samples)
+    if (s.seen) a.push_back(image_angle_rad(pivot, {0, 1}, {s.x_px, s.y_px}));
+  struct Extreme {
+    double angle;
+    bool is_max;
+  };
+  std::vector<Extreme> extremes;
+  // A turning point: the strict extreme of its ±3-sample neighbourhood.
+  const int w = 3;
+  for (int k = w; k + w < static_cast<int>(a.size()); ++k) {
+    bool is_max = true, is_min = true;
+    for (int j = k - w; j <= k + w; ++j) {
+      if (j == k) continue;
+      is_max = is_max && a[k] > a[j];
+      is_min = is_min && a[k] < a[j];
+    }
+    if (!is_max && !is_min) continue;
+    // Vertex of the parabola through the three samples about the extreme: the
+    // sampled peak misses the true one by up to θ̈ (Δt/2)² / 2.
+    const double curvature = a[k - 1] - 2 * a[k] + a[k + 1];
+    const double vertex = a[k] - std::pow(a[k + 1] - a[k - 1], 2) / (8 * curvature);
+    extremes.push_back({curvature != 0 ? vertex : a[k], is_max});
+  }
+  // Centre from each three successive alternating extremes x0, x1, x2 by
+  // Aitken's Δ²: exact when the swing decays geometrically about the centre
+  // c, (x1 − c)² = (x0 − c)(x2 − c); simple midpoints would be biased by the decay.
+  std::vector<double> mids;
+  for (size_t i = 2; i < extremes.size(); ++i) {
+    const Extreme &e0 = extremes[i - 2], &e1 = extremes[i - 1], &e2 = extremes[i];
+    if (e0.is_max == e1.is_max || e1.is_max == e2.is_max) continue;
+    if (std::abs(e1.angle - e0.angle) < 2 * kDeg || std::abs(e2.angle - e1.angle) < 2 * kDeg)
+      continue;
+    const double x0 = e0.angle, x1 = e1.angle, x2 = e2.angle;
+    mids.push_back((x0 * x2 - x1 * x1) / (x0 + x2 - 2 * x1));
+  }
+  if (mids.size() < 2) return std::nullopt;
+  return median(mids);
+}
+}  // namespace
+
+double image_angle_rad(const Eigen::Vector2d& pivot, const Eigen::Vector2d& down,
+                       const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = p - pivot;
+  const Eigen::Vector2d side(down.y(), -down.x());
+  return std::atan2(d.dot(side), d.dot(down));
+}
+
+CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSettings& settings) {
+  CameraGeometry g;
+  // Pivot.
+  if (settings.pivot_px) {
+    g.pivot_px = *settings.pivot_px;
+    g.pivot_source = "manifest";
+  } else {
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& r : runs)
+      if (r.kind == "free_swing")
+        for (const auto& s : r.samples)
+          if (s.seen) pts.emplace_back(s.x_px, s.y_px);
+    if (pts.empty())
+      throw std::invalid_argument(
+          "no pivot: the manifest gives no camera pivot and no free swing run has been tracked "
+          "(its wide arc is what locates the pivot)");
+    try {
+      g.pivot_fit = fit_circle(pts);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("pivot from the free swing's arc: ") + e.what());
+    }
+    g.pivot_px = g.pivot_fit->centre_px;
+    g.pivot_source = "fit";
+  }
+
+  // Vertical: median direction and length of the wind runs' still starts.
+  std::vector<double> angles, lengths;
+  for (const auto& r : runs) {
+    if (r.kind != "wind") continue;
+    if (const auto still = find_still_start(r.samples, settings.still)) {
+      const Eigen::Vector2d p(still->x_px, still->y_px);
+      angles.push_back(image_angle_rad(g.pivot_px, {0, 1}, p));
+      lengths.push_back((p - g.pivot_px).norm());
+    }
+  }
+  if (!angles.empty()) {
+    g.rest_px = g.pivot_px + median(lengths) * direction(median(angles));
+    g.vertical_source = "wind_still_starts";
+  } else {
+    std::optional<double> centre;
+    double length = 0;
+    for (const auto& r : runs) {
+      if (r.kind != "free_swing" || centre) continue;
+      centre = oscillation_centre(r, g.pivot_px);
+      std::vector<double> l;
+      for (const auto& s : r.samples)
+        if (s.seen) l.push_back((Eigen::Vector2d(s.x_px, s.y_px) - g.pivot_px).norm());
+      if (!l.empty()) length = median(l);
+    }
+    if (!centre)
+      throw std::invalid_argument(
+          "no vertical: no wind run starts still and no free swing oscillates visibly");
+    g.rest_px = g.pivot_px + length * direction(*centre);
+    g.vertical_source = "free_swing_centre";
+  }
+
+  // Downwind: the wind runs' mean deflection from their rest.
+  if (settings.downwind_sign) {
+    g.downwind_sign = *settings.downwind_sign >= 0 ? 1 : -1;
+    g.downwind_source = "manifest";
+  } else {
+    double sum = 0;
+    int n = 0;
+    const Eigen::Vector2d down = g.down();
+    for (const auto& r : runs) {
+      if (r.kind != "wind") continue;
+      for (const auto& s : r.samples)
+        if (s.seen) sum += image_angle_rad(g.pivot_px, down, {s.x_px, s.y_px}), ++n;
+    }
+    if (n > 0 && std::abs(sum / n) > 0.05 * kDeg) {
+      g.downwind_sign = sum > 0 ? 1 : -1;
+      g.downwind_source = "wind_deflection";
+    } else {
+      g.downwind_sign = 1;
+      g.downwind_source = "default";
+    }
+  }
+  return g;
+}
+
+}  // namespace windbob::kinematics

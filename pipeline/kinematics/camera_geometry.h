@@ -1,0 +1,51 @@
+#pragma once
+// What every run of a campaign's camera shares: the pivot's image position, the
+// true vertical (pivot → rest), and which image direction is downwind.
+//   pivot     from the manifest, or the circle fit of the free swing's arc
+//   vertical  median direction of the wind runs' still starts; without wind
+//             runs, the centre of the free swing's oscillation (midpoints of
+//             successive turning points)
+//   downwind  from the manifest, or the sign of the wind runs' mean deflection
+// Measuring θ from this vertical, not from the image's y axis, removes camera roll.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/kinematics/ball_track.h"
+#include "pipeline/kinematics/circle_fit.h"
+#include "pipeline/kinematics/still_start.h"
+
+namespace windbob::kinematics {
+
+struct CameraSettings {
+  std::optional<Eigen::Vector2d> pivot_px;  // manifest camera.pivot_px
+  std::optional<int> downwind_sign;         // +1: downwind is image +x (after roll)
+  double length_m = 0.62;                   // L, pivot to ball centre
+  StillOptions still;
+  double rest_max_angle_deg = 3;  // a still start further from the vertical is no rest (a held release)
+};
+
+struct CameraGeometry {
+  Eigen::Vector2d pivot_px = Eigen::Vector2d::Zero();
+  std::string pivot_source;                // manifest | fit
+  std::optional<CircleFit> pivot_fit;
+  Eigen::Vector2d rest_px = Eigen::Vector2d::Zero();  // campaign rest position
+  std::string vertical_source;             // wind_still_starts | free_swing_centre
+  int downwind_sign = 1;
+  std::string downwind_source;             // manifest | wind_deflection | default
+  Eigen::Vector2d down() const { return (rest_px - pivot_px).normalized(); }
+};
+
+// Angle of image point p about the pivot, from the given downward direction,
+// positive towards image +x when the vertical is image +y (i.e. towards
+// (down.y, −down.x)).
+double image_angle_rad(const Eigen::Vector2d& pivot, const Eigen::Vector2d& down,
+                       const Eigen::Vector2d& p);
+
+// Throws std::invalid_argument with a clear reason when the runs do not allow it
+// (no free swing and no manifest pivot, no vertical, …).
+CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSettings& settings);
+
+}  // namespace windbob::kinematics

@@ -1,0 +1,57 @@
+#include "pipeline/kinematics/run_kinematics.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace windbob::kinematics {
+
+RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& camera,
+                             const CameraSettings& settings,
+                             const signal::DerivativeOptions& filter) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  RunKinematics out;
+  out.filter = filter;
+  RunReference& ref = out.reference;
+  ref.rest_px = camera.rest_px;
+  ref.rest_source = "campaign";
+  if (const auto still = find_still_start(run.samples, settings.still)) {
+    ref.rest_radius_px = still->radius_px;
+    const Eigen::Vector2d p(still->x_px, still->y_px);
+    const double off_vertical = image_angle_rad(camera.pivot_px, camera.down(), p);
+    if (std::abs(off_vertical) <= settings.rest_max_angle_deg * std::numbers::pi / 180) {
+      ref.rest_px = p;
+      ref.rest_source = "still_start";
+    } else {
+      ref.rest_radius_px.reset();  // held away from the vertical: not the rest radius
+    }
+  }
+  ref.length_px = (ref.rest_px - camera.pivot_px).norm();
+  ref.pixels_per_m = ref.length_px / settings.length_m;
+
+  const Eigen::Vector2d down = (ref.rest_px - camera.pivot_px).normalized();
+  std::vector<double> t, theta;
+  t.reserve(run.samples.size());
+  theta.reserve(run.samples.size());
+  for (const auto& s : run.samples) {
+    t.push_back(s.t_s);
+    theta.push_back(s.seen ? camera.downwind_sign *
+                                 image_angle_rad(camera.pivot_px, down, {s.x_px, s.y_px})
+                           : kNaN);
+  }
+  const signal::Derivatives d = signal::differentiate(t, theta, filter);
+  out.sample_rate_hz = d.sample_rate_hz;
+  out.samples.resize(run.samples.size());
+  for (size_t k = 0; k < run.samples.size(); ++k) {
+    AngleSample& a = out.samples[k];
+    a.frame = run.samples[k].frame;
+    a.t_s = t[k];
+    a.theta_rad = theta[k];
+    a.theta_dot_rad_s = d.first[k];
+    a.theta_ddot_rad_s2 = d.second[k];
+    a.phi_rad = kNaN;
+  }
+  return out;
+}
+
+}  // namespace windbob::kinematics

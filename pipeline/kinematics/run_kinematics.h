@@ -1,0 +1,44 @@
+#pragma once
+// A run's angle history from its ball track and the camera geometry: the run's
+// rest position (its own still start when that hangs on the vertical, else the
+// campaign's), θ from the pivot → rest direction with θ > 0 downwind, and θ̇, θ̈
+// by pipeline/signal. φ is left empty (NaN): a single side-on camera sees the
+// out-of-plane angle only through the apparent radius, which needs the camera
+// distance the manifest does not give.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/kinematics/camera_geometry.h"
+#include "pipeline/signal/derivatives.h"
+
+namespace windbob::kinematics {
+
+struct RunReference {
+  Eigen::Vector2d rest_px = Eigen::Vector2d::Zero();
+  std::optional<double> rest_radius_px;
+  std::string rest_source;  // still_start | campaign
+  double length_px = 0;     // pivot to rest
+  double pixels_per_m = 0;  // length_px / L
+};
+
+struct AngleSample {
+  std::int64_t frame = 0;
+  double t_s = 0;
+  double theta_rad = 0, theta_dot_rad_s = 0, theta_ddot_rad_s2 = 0, phi_rad = 0;  // NaN: none
+};
+
+struct RunKinematics {
+  RunReference reference;
+  std::vector<AngleSample> samples;  // one per frame of the track
+  signal::DerivativeOptions filter;
+  double sample_rate_hz = 0;
+};
+
+RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& camera,
+                             const CameraSettings& settings,
+                             const signal::DerivativeOptions& filter);
+
+}  // namespace windbob::kinematics
