@@ -2,10 +2,12 @@ add_library(windbob_kinematics
   still_start.cc
   circle_fit.cc
   camera_geometry.cc
-  run_kinematics.cc)
+  run_kinematics.cc
+  kinematics_stage.cc)
 target_include_directories(windbob_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_kinematics PUBLIC windbob_signal Eigen3::Eigen Ceres::ceres)
+target_link_libraries(windbob_kinematics PUBLIC windbob_signal windbob_store windbob_campaign
+                      Eigen3::Eigen Ceres::ceres)
 
-add_executable(windbob_kinematics_test kinematics_test.cc)
+add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.cc)
 target_link_libraries(windbob_kinematics_test PRIVATE windbob_kinematics windbob_model GTest::gtest_main)
 gtest_discover_tests(windbob_kinematics_test DISCOVERY_TIMEOUT 60)

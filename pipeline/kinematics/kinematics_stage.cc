@@ -1,0 +1,177 @@
+#include "pipeline/kinematics/kinematics_stage.h"
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+
+#include "pipeline/campaign/manifest.h"
+#include "pipeline/core/params_hash.h"
+#include "pipeline/core/version.h"
+#include "pipeline/kinematics/camera_geometry.h"
+#include "pipeline/kinematics/run_kinematics.h"
+#include "pipeline/store/kinematics.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/store/stage_runs.h"
+
+namespace windbob::kinematics {
+
+namespace {
+std::optional<double> finite(double v) {
+  return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
+
+RunTrack load_track(const store::Database& db, const store::RunRecord& run) {
+  RunTrack t;
+  t.run_id = run.run_id;
+  t.kind = run.kind;
+  for (const auto& d : store::tracked_balls(db, run.run_id)) {
+    BallSample s;
+    s.frame = d.frame;
+    s.t_s = d.t_s;
+    s.seen = d.status == "ok" && d.cx_px && d.cy_px;
+    if (s.seen) {
+      s.x_px = *d.cx_px;
+      s.y_px = *d.cy_px;
+      s.radius_px = d.radius_px.value_or(0);
+    }
+    t.samples.push_back(s);
+  }
+  return t;
+}
+
+nlohmann::json options_json(const KinematicsStageOptions& o) {
+  return {{"method", signal::to_string(o.filter.method)},
+          {"cutoff_hz", o.filter.cutoff_hz},
+          {"order_n", 2},
+          {"min_segment_samples", o.filter.min_segment_samples},
+          {"zero_phase_pad_samples", o.filter.zero_phase_pad_samples},
+          {"still",
+           {{"seed_window_s", o.still.seed_window_s},
+            {"min_tolerance_px", o.still.min_tolerance_px},
+            {"noise_multiple", o.still.noise_multiple},
+            {"max_noise_px", o.still.max_noise_px},
+            {"min_still_s", o.still.min_still_s},
+            {"trim_end_s", o.still.trim_end_s}}}};
+}
+}  // namespace
+
+KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std::string& run_id,
+                                            const KinematicsStageOptions& options) {
+  const auto campaign_row = store::get_campaign(db);
+  if (!campaign_row)
+    throw std::runtime_error(db.path() + ": no campaign in the store (run `windbob run` first)");
+  const campaign::Manifest manifest =
+      campaign::manifest_from_json(nlohmann::json::parse(campaign_row->manifest_json),
+                                   campaign_row->manifest_path, {.require_files = false});
+  const auto runs = store::list_runs(db);
+  const auto this_run = store::get_run(db, run_id);
+  if (!this_run) throw std::runtime_error(db.path() + ": no run '" + run_id + "' in the store");
+
+  CameraSettings camera;
+  if (manifest.camera.pivot_px)
+    camera.pivot_px = Eigen::Vector2d((*manifest.camera.pivot_px)[0], (*manifest.camera.pivot_px)[1]);
+  camera.length_m = manifest.apparatus.length_m();
+  camera.still = options.still;
+
+  // Inputs: options, camera and length, and every run's newest track.
+  nlohmann::json inputs = options_json(options);
+  inputs["length_m"] = camera.length_m;
+  inputs["pivot_px"] = manifest.camera.pivot_px ? nlohmann::json(*manifest.camera.pivot_px)
+                                                : nlohmann::json(nullptr);
+  std::optional<std::int64_t> own_track;
+  for (const auto& r : runs) {
+    const auto t = store::latest_ok_stage_run(db, kTrackStage, r.run_id);
+    inputs["tracks"][r.run_id] = {{"kind", r.kind}, {"stage_run", t ? t->stage_run_id : -1}};
+    if (r.run_id == run_id && t) own_track = t->stage_run_id;
+  }
+  const std::string hash = params_hash(inputs);
+
+  KinematicsStageOutcome out;
+  if (!options.force &&
+      store::stage_is_fresh(db, kKinematicsStage, run_id, hash, code_version())) {
+    out.skipped = true;
+    out.frames = static_cast<std::int64_t>(store::get_kinematics(db, run_id).size());
+    out.message = "kinematics " + run_id + ": fresh, skipped";
+    return out;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::int64_t stage_run =
+      store::begin_stage_run(db, kKinematicsStage, run_id, hash, code_version());
+  try {
+    if (!own_track)
+      throw std::runtime_error("run '" + run_id + "' has no successful track (run windbob-track)");
+    std::vector<RunTrack> tracks;
+    const RunTrack* own = nullptr;
+    for (const auto& r : runs)
+      if (inputs["tracks"][r.run_id]["stage_run"].get<std::int64_t>() >= 0)
+        tracks.push_back(load_track(db, r));
+    for (const auto& t : tracks)
+      if (t.run_id == run_id) own = &t;
+    const CameraGeometry geometry = camera_geometry(tracks, camera);
+    const RunKinematics k = run_kinematics(*own, geometry, camera, options.filter);
+
+    store::ReferenceRecord ref;
+    ref.rest_x_px = k.reference.rest_px.x();
+    ref.rest_y_px = k.reference.rest_px.y();
+    ref.rest_radius_px = k.reference.rest_radius_px;
+    ref.pivot_x_px = geometry.pivot_px.x();
+    ref.pivot_y_px = geometry.pivot_px.y();
+    ref.pivot_source = geometry.pivot_source;
+    if (geometry.pivot_fit) ref.pivot_fit_rms_px = geometry.pivot_fit->rms_px;
+    ref.length_px = k.reference.length_px;
+    ref.downwind_sign = geometry.downwind_sign;
+    ref.pixels_per_m = k.reference.pixels_per_m;
+
+    std::vector<store::KinematicsRow> rows;
+    rows.reserve(k.samples.size());
+    std::int64_t n_theta = 0;
+    for (const auto& s : k.samples) {
+      rows.push_back({s.frame, s.t_s, finite(s.theta_rad), finite(s.theta_dot_rad_s),
+                      finite(s.theta_ddot_rad_s2), finite(s.phi_rad)});
+      n_theta += std::isfinite(s.theta_rad);
+    }
+    nlohmann::json params = options_json(options);
+    params["sample_rate_hz"] = k.sample_rate_hz;
+    params["rest_source"] = k.reference.rest_source;
+    params["vertical_source"] = geometry.vertical_source;
+    params["downwind_source"] = geometry.downwind_source;
+    if (geometry.pivot_fit) {
+      params["pivot_fit"] = {{"rms_px", geometry.pivot_fit->rms_px},
+                             {"arc_deg", geometry.pivot_fit->arc_deg},
+                             {"n_points", geometry.pivot_fit->n_points},
+                             {"radius_px", geometry.pivot_fit->radius_px},
+                             {"solver", geometry.pivot_fit->solver_report}};
+    }
+    store::KinematicsFilterRecord filter{signal::to_string(options.filter.method),
+                                         options.filter.cutoff_hz, 2, params.dump()};
+
+    out.frames = static_cast<std::int64_t>(rows.size());
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.frames_per_s = out.seconds > 0 ? out.frames / out.seconds : 0;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "kinematics %s: %lld frames, θ on %lld; pivot (%.2f, %.2f) px from %s, rest "
+                  "from %s, downwind %+d (%s), %.1f px/m",
+                  run_id.c_str(), static_cast<long long>(out.frames),
+                  static_cast<long long>(n_theta), ref.pivot_x_px, ref.pivot_y_px,
+                  ref.pivot_source.c_str(), k.reference.rest_source.c_str(), ref.downwind_sign,
+                  geometry.downwind_source.c_str(), *ref.pixels_per_m);
+    out.message = line;
+
+    store::Transaction tx(db);
+    store::put_reference(db, run_id, ref);
+    store::replace_kinematics(db, run_id, rows);
+    store::put_kinematics_filter(db, run_id, filter);
+    store::finish_stage_run(db, stage_run, "ok", out.message, out.frames_per_s);
+    tx.commit();
+  } catch (const std::exception& e) {
+    store::finish_stage_run(db, stage_run, "failed", e.what());
+    throw;
+  }
+  return out;
+}
+
+}  // namespace windbob::kinematics

@@ -1,0 +1,42 @@
+#pragma once
+// windbob-kinematics for one run: reads the campaign's detections, finds the
+// camera geometry shared by all its runs (camera_geometry.h), computes the run's
+// angle history (run_kinematics.h) and stores reference, kinematics and filter
+// settings with its stage_run 'ok' in one transaction. A failure is recorded as a
+// failed stage_run and rethrown; the run's previous results stay untouched.
+//
+// Fresh (skipped unless force) when the options, the manifest's camera and
+// apparatus, the code version and the newest successful 'track' of every run of
+// the campaign are unchanged (every run's track feeds the shared geometry).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "pipeline/kinematics/still_start.h"
+#include "pipeline/signal/derivatives.h"
+#include "pipeline/store/database.h"
+
+namespace windbob::kinematics {
+
+constexpr const char* kKinematicsStage = "kinematics";
+constexpr const char* kTrackStage = "track";
+
+struct KinematicsStageOptions {
+  signal::DerivativeOptions filter;
+  StillOptions still;
+  bool force = false;
+};
+
+struct KinematicsStageOutcome {
+  bool skipped = false;
+  std::int64_t frames = 0;
+  double seconds = 0;
+  double frames_per_s = 0;
+  std::string message;  // one line for the log
+};
+
+KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std::string& run_id,
+                                            const KinematicsStageOptions& options = {});
+
+}  // namespace windbob::kinematics
