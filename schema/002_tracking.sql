@@ -14,6 +14,17 @@ CREATE TABLE detection (
   PRIMARY KEY (run_id, frame)
 ) WITHOUT ROWID;
 
+-- How windbob-track saw the ball in a run: the colour range it used (from the
+-- manifest or calibrated from the still first frames) and its other settings.
+CREATE TABLE tracking_settings (
+  run_id        TEXT PRIMARY KEY REFERENCES run (run_id) ON DELETE CASCADE,
+  colour_source TEXT NOT NULL CHECK (colour_source IN ('manifest', 'auto')),
+  h_low  REAL NOT NULL, s_low  REAL NOT NULL, v_low  REAL NOT NULL,  -- OpenCV HSV: H 0..179
+  h_high REAL NOT NULL, s_high REAL NOT NULL, v_high REAL NOT NULL,  -- h_low > h_high wraps through 0
+  decoder       TEXT NOT NULL,   -- e.g. libav:h264 or opencv:image_sequence
+  params_json   TEXT NOT NULL
+);
+
 -- Image geometry of a run: where the ball hangs at rest and where the pivot is.
 CREATE TABLE reference (
   run_id          TEXT PRIMARY KEY REFERENCES run (run_id) ON DELETE CASCADE,

@@ -1,0 +1,48 @@
+// windbob-decode: records each run's frame timeline (packet timestamps), size,
+// frame count, codec and checksum in the store — a cheap pass, no pixels decoded.
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "pipeline/store/runs.h"
+#include "pipeline/video/decode_stage.h"
+
+int main(int argc, char** argv) {
+  using namespace windbob;
+  CLI::App app{"Read the frame timeline of every run's video (or of one run) into the store.\n"
+               "Skips runs whose video, options and code are unchanged since the last success."};
+  std::string store_path, run_id;
+  video::DecodeOptions opt;
+  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  app.add_option("--run", run_id, "only this run (default: every run in the store)");
+  app.add_flag("--force", opt.force, "decode even when the stored timeline is fresh");
+  app.add_option("--image-fps", opt.timeline.image_sequence_fps,
+                 "frame rate of image-sequence runs (images carry no timestamps)")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const store::Database db = store::Database::open_existing(store_path);
+    std::vector<std::string> ids;
+    if (!run_id.empty()) {
+      ids.push_back(run_id);
+    } else {
+      for (const auto& r : store::list_runs(db)) ids.push_back(r.run_id);
+    }
+    if (ids.empty()) spdlog::warn("{}: no runs in the store", store_path);
+    int failed = 0;
+    for (const auto& id : ids) {
+      try {
+        const auto s = video::run_decode(db, id, opt);
+        spdlog::info("decode {}: {}", id, s.message);
+      } catch (const std::exception& e) {
+        ++failed;
+        spdlog::error("decode {}: {}", id, e.what());
+      }
+    }
+    return failed ? 1 : 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}
