@@ -5,7 +5,9 @@ add_library(windbob_estimate
   equilibrium_estimator.cc
   dynamic_estimator.cc
   ekf.cc
-  rts_smoother.cc)
+  rts_smoother.cc
+  window_summary.cc
+  calibration_line.cc)
 target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_estimate PUBLIC windbob_model Eigen3::Eigen PRIVATE Ceres::ceres)
 
@@ -17,7 +19,8 @@ add_executable(windbob_estimate_test
   planar_partials_test.cc
   equilibrium_estimator_test.cc
   dynamic_estimator_test.cc
-  ekf_test.cc)
+  ekf_test.cc
+  window_summary_test.cc)
 target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_estimate_testing
                       Ceres::ceres GTest::gtest_main)
 gtest_discover_tests(windbob_estimate_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,7 @@
+add_library(windbob_anemometer anemometer_log.cc clock_time.cc)
+target_include_directories(windbob_anemometer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(windbob_anemometer PUBLIC windbob_core)
+
+add_executable(windbob_anemometer_test anemometer_log_test.cc clock_time_test.cc)
+target_link_libraries(windbob_anemometer_test PRIVATE windbob_anemometer GTest::gtest_main)
+gtest_discover_tests(windbob_anemometer_test DISCOVERY_TIMEOUT 60)

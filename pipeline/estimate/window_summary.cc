@@ -1,0 +1,49 @@
+#include "pipeline/estimate/window_summary.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+namespace windbob::estimate {
+
+TimeWindow last_window(double run_begin_s, double run_end_s, double window_s) {
+  if (!(window_s > 0)) throw std::invalid_argument("summary window must be > 0 s");
+  const double length = run_end_s - run_begin_s;
+  if (!(length >= window_s - 1e-9)) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg,
+                  "run lasts %.2f s, shorter than the %.2f s summary window; no summary "
+                  "(shorten the window with --window-s)",
+                  length, window_s);
+    throw WindowTooShort(msg);
+  }
+  return {run_end_s - window_s, run_end_s};
+}
+
+WindowStats window_stats(const std::vector<double>& t_s, const std::vector<double>& values,
+                         const TimeWindow& w) {
+  if (t_s.size() != values.size())
+    throw std::invalid_argument("window_stats: times and values differ in length");
+  // Two passes (mean, then squared deviations) for accuracy.
+  WindowStats s;
+  double sum = 0;
+  for (std::size_t k = 0; k < t_s.size(); ++k)
+    if (t_s[k] >= w.begin_s && t_s[k] <= w.end_s && std::isfinite(values[k])) {
+      sum += values[k];
+      ++s.n;
+    }
+  if (s.n == 0) {
+    s.mean = s.std = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  s.mean = sum / static_cast<double>(s.n);
+  double ss = 0;
+  for (std::size_t k = 0; k < t_s.size(); ++k)
+    if (t_s[k] >= w.begin_s && t_s[k] <= w.end_s && std::isfinite(values[k]))
+      ss += (values[k] - s.mean) * (values[k] - s.mean);
+  s.std = s.n > 1 ? std::sqrt(ss / static_cast<double>(s.n - 1)) : 0.0;
+  return s;
+}
+
+}  // namespace windbob::estimate
