@@ -11,6 +11,11 @@ add_library(windbob_estimate
 target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_estimate PUBLIC windbob_model Eigen3::Eigen PRIVATE Ceres::ceres)
 
+# The two stages over the store: windbob-estimate and windbob-summarize.
+add_library(windbob_estimate_stages estimate_stage.cc summarize_stage.cc)
+target_link_libraries(windbob_estimate_stages PUBLIC windbob_estimate windbob_store
+                      PRIVATE windbob_anemometer windbob_fit windbob_core)
+
 # Simulated angle histories with known truth, for tests and the benchmark.
 add_library(windbob_estimate_testing simulated_history.cc)
 target_link_libraries(windbob_estimate_testing PUBLIC windbob_estimate windbob_model)
@@ -20,7 +25,9 @@ add_executable(windbob_estimate_test
   equilibrium_estimator_test.cc
   dynamic_estimator_test.cc
   ekf_test.cc
-  window_summary_test.cc)
+  window_summary_test.cc
+  stages_test.cc)
 target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_estimate_testing
+                      windbob_estimate_stages windbob_store windbob_model
                       Ceres::ceres GTest::gtest_main)
 gtest_discover_tests(windbob_estimate_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,200 @@
+#include "pipeline/estimate/estimate_stage.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "pipeline/core/json_reader.h"
+#include "pipeline/core/params_hash.h"
+#include "pipeline/core/version.h"
+#include "pipeline/estimate/rts_smoother.h"
+#include "pipeline/estimate/still_noise.h"
+#include "pipeline/fit/apparatus.h"
+#include "pipeline/model/params_json.h"
+#include "pipeline/store/fits.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/store/stage_runs.h"
+
+namespace windbob::estimate {
+namespace {
+
+constexpr const char* kStage = "estimate";
+
+nlohmann::json to_json(const EstimateOptions& o) {
+  const EquilibriumOptions& q = o.equilibrium;
+  const DynamicOptions& d = o.dynamic;
+  const EkfOptions& e = o.ekf;
+  return {{"equilibrium",
+           {{"measurement_noise_rad", q.measurement_noise_rad},
+            {"still_duration_s", q.still_duration_s}}},
+          {"dynamic",
+           {{"window_half_width", d.window_half_width},
+            {"acceleration_noise_rad_s2", d.acceleration_noise_rad_s2},
+            {"still_duration_s", d.still_duration_s},
+            {"outlier_factor", d.outlier_factor}}},
+          {"ekf",
+           {{"measurement_noise_rad", e.measurement_noise_rad},
+            {"still_duration_s", e.still_duration_s},
+            {"wind_walk_m2_s3", e.wind_walk_m2_s3},
+            {"accel_noise_rad2_s3", e.accel_noise_rad2_s3},
+            {"initial_wind_m_s", e.initial_wind_m_s},
+            {"initial_wind_sigma_m_s", e.initial_wind_sigma_m_s},
+            {"initial_theta_dot_sigma_rad_s", e.initial_theta_dot_sigma_rad_s},
+            {"max_step_s", e.max_step_s},
+            {"gate_sigma", e.gate_sigma},
+            {"gate_max_rejections", e.gate_max_rejections}}}};
+}
+
+std::optional<double> finite(double x) {
+  return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
+}
+
+std::vector<store::EstimateRow> rows_of(const WindSeries& s, std::int64_t* n_estimates,
+                                        std::int64_t* n_outliers) {
+  std::vector<store::EstimateRow> rows(s.size());
+  *n_estimates = *n_outliers = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    rows[k] = {s.frame[k],          s.t_s[k],          finite(s.wind_m_s[k]),
+               finite(s.sigma_m_s[k]), finite(s.residual[k]), s.outlier[k] != 0};
+    *n_estimates += rows[k].wind_m_s.has_value();
+    *n_outliers += rows[k].outlier;
+  }
+  return rows;
+}
+
+}  // namespace
+
+AngleHistory history_from_rows(const std::vector<store::AngleRow>& rows) {
+  const double nan = std::nan("");
+  AngleHistory h;
+  for (const store::AngleRow& r : rows) {
+    h.frame.push_back(r.frame);
+    h.t_s.push_back(r.t_s);
+    h.theta_rad.push_back(r.theta_rad.value_or(nan));
+    h.theta_dot_rad_s.push_back(r.theta_dot_rad_s.value_or(nan));
+    h.theta_ddot_rad_s2.push_back(r.theta_ddot_rad_s2.value_or(nan));
+  }
+  return h;
+}
+
+RunEstimates estimate_run(const model::ParamsD& P, const AngleHistory& h,
+                          const EstimateOptions& o) {
+  RunEstimates r;
+  r.equilibrium = estimate_equilibrium(P, h, o.equilibrium);
+  r.dynamic = estimate_dynamic(P, h, o.dynamic);
+  const EkfPass pass = run_ekf(P, h, o.ekf);
+  r.measurement_noise_rad = pass.measurement_noise_rad;
+  r.ekf = ekf_wind(h, pass);
+  r.ekf_smoothed = smoothed_wind(h, rts_smooth(pass));
+  return r;
+}
+
+model::ParamsD estimation_params(const store::Database& db,
+                                 const std::optional<double>& drag_coefficient,
+                                 std::optional<std::int64_t>* fit_id) {
+  fit_id->reset();
+  if (drag_coefficient) {
+    const auto campaign = store::get_campaign(db);
+    if (!campaign) throw std::runtime_error(db.path() + ": no campaign in the store");
+    model::ParamsD P = fit::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
+    P.drag_coefficient = *drag_coefficient;
+    return P;
+  }
+  const auto fit = store::latest_fit(db, "base");
+  if (!fit)
+    throw std::runtime_error(db.path() +
+                             ": no model fit in the store; run windbob-fit first (or give --cd)");
+  const nlohmann::json doc = nlohmann::json::parse(fit->params_json);
+  *fit_id = fit->fit_id;
+  return model::params_from_json(
+      JsonReader(doc, db.path() + " (fit " + std::to_string(fit->fit_id) + ")"));
+}
+
+std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
+                                           const EstimateStageOptions& o) {
+  std::optional<std::int64_t> fit_id;
+  const model::ParamsD P = estimation_params(db, o.drag_coefficient, &fit_id);
+  const nlohmann::json params_json = model::params_to_json(P);
+  const nlohmann::json options_json = to_json(o.methods);
+
+  std::vector<store::RunRecord> runs;
+  if (o.run_ids.empty()) {
+    for (const store::RunRecord& r : store::list_runs(db))
+      if (r.kind == "wind") runs.push_back(r);
+  } else {
+    for (const std::string& id : o.run_ids) {
+      const auto r = store::get_run(db, id);
+      if (!r) throw std::runtime_error(db.path() + ": no run '" + id + "' in the store");
+      runs.push_back(*r);
+    }
+  }
+
+  std::vector<RunOutcome> outcomes;
+  for (const store::RunRecord& run : runs) {
+    const auto kin = store::latest_ok_stage_run(db, "kinematics", run.run_id);
+    const nlohmann::json inputs = {{"params", params_json},
+                                   {"fit_id", fit_id ? *fit_id : -1},
+                                   {"options", options_json},
+                                   {"kinematics_stage_run", kin ? kin->stage_run_id : -1}};
+    const std::string hash = params_hash(inputs);
+    // Without a recorded kinematics run the input cannot be traced: always redo.
+    if (!o.force && kin &&
+        store::stage_is_fresh(db, kStage, run.run_id, hash, code_version())) {
+      outcomes.push_back({run.run_id, RunOutcome::Status::kSkipped, "fresh (inputs unchanged)"});
+      continue;
+    }
+    const std::int64_t stage_run =
+        store::begin_stage_run(db, kStage, run.run_id, hash, code_version());
+    try {
+      const auto started = std::chrono::steady_clock::now();
+      const AngleHistory h = history_from_rows(store::read_angle_rows(db, run.run_id));
+      if (h.size() == 0)
+        throw std::runtime_error("run '" + run.run_id +
+                                 "' has no kinematics rows; run windbob-kinematics first");
+      const RunEstimates est = estimate_run(P, h, o.methods);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+      store::Transaction tx(db);
+      std::int64_t n_outliers_dynamic = 0;
+      for (const WindSeries* s : {&est.equilibrium, &est.dynamic, &est.ekf, &est.ekf_smoothed}) {
+        store::EstimateInfo info;
+        info.run_id = run.run_id;
+        info.method = s->method;
+        info.stage_run_id = stage_run;
+        info.fit_id = fit_id;
+        info.params_json = params_json.dump();
+        nlohmann::json opts = options_json;
+        if (s->method == "ekf" || s->method == "ekf_smoothed")
+          opts["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
+        info.options_json = opts.dump();
+        info.n_frames = static_cast<std::int64_t>(s->size());
+        const auto rows = rows_of(*s, &info.n_estimates, &info.n_outliers);
+        if (s->method == "dynamic") n_outliers_dynamic = info.n_outliers;
+        store::replace_estimates(db, info, rows);
+      }
+      // The last EKF value as a one-line sign of life for the log.
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "%zu frames, EKF ends at %.3f ± %.3f m/s (angle noise %.4f°), %lld dynamic "
+                    "outliers",
+                    h.size(), est.ekf.wind_m_s.back(), est.ekf.sigma_m_s.back(),
+                    est.measurement_noise_rad * 180 / std::numbers::pi,
+                    static_cast<long long>(n_outliers_dynamic));
+      store::finish_stage_run(db, stage_run, "ok", msg,
+                              seconds > 0 ? std::optional<double>(h.size() / seconds)
+                                          : std::nullopt);
+      tx.commit();
+      outcomes.push_back({run.run_id, RunOutcome::Status::kOk, msg});
+    } catch (const std::exception& e) {
+      store::finish_stage_run(db, stage_run, "failed", e.what());
+      outcomes.push_back({run.run_id, RunOutcome::Status::kFailed, e.what()});
+    }
+  }
+  return outcomes;
+}
+
+}  // namespace windbob::estimate

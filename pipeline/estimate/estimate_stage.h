@@ -1,0 +1,64 @@
+#pragma once
+// windbob-estimate: every wind run's angle history through the four methods
+// (equilibrium, dynamic, ekf, ekf_smoothed) with the newest fit's model, each
+// run's results and its stage_run row written in one transaction.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/estimate/angle_history.h"
+#include "pipeline/estimate/dynamic_estimator.h"
+#include "pipeline/estimate/ekf.h"
+#include "pipeline/estimate/equilibrium_estimator.h"
+#include "pipeline/model/parameters.h"
+#include "pipeline/store/database.h"
+#include "pipeline/store/estimates.h"
+
+namespace windbob::estimate {
+
+struct EstimateOptions {
+  EquilibriumOptions equilibrium;
+  DynamicOptions dynamic;
+  EkfOptions ekf;
+};
+
+struct EstimateStageOptions {
+  std::vector<std::string> run_ids;  // empty: every wind run
+  EstimateOptions methods;
+  // Use this C_d (with the manifest's apparatus) instead of the newest fit.
+  std::optional<double> drag_coefficient;
+  bool force = false;  // recompute even when inputs and settings are unchanged
+};
+
+// The four series of one run.
+struct RunEstimates {
+  WindSeries equilibrium, dynamic, ekf, ekf_smoothed;
+  double measurement_noise_rad = 0;  // what the EKF used
+};
+
+// Pure: the history from kinematics rows (NULL θ becomes NaN).
+AngleHistory history_from_rows(const std::vector<store::AngleRow>& rows);
+// Pure: every method over one history.
+RunEstimates estimate_run(const model::ParamsD& params, const AngleHistory& history,
+                          const EstimateOptions& options);
+
+struct RunOutcome {
+  std::string run_id;
+  enum class Status { kOk, kSkipped, kFailed } status = Status::kOk;
+  std::string message;
+};
+
+// The model for estimation: the newest 'base' fit's parameters, or the
+// manifest's apparatus with `drag_coefficient`. Throws std::runtime_error
+// with what to do when neither is available. `fit_id` is set when a fit is used.
+model::ParamsD estimation_params(const store::Database& db,
+                                 const std::optional<double>& drag_coefficient,
+                                 std::optional<std::int64_t>* fit_id);
+
+// Runs the stage. A run that fails (no angles, …) is reported in its outcome
+// and recorded as a failed stage_run; the other runs go on.
+std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
+                                           const EstimateStageOptions& options);
+
+}  // namespace windbob::estimate

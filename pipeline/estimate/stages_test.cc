@@ -1,0 +1,224 @@
+// windbob-estimate and windbob-summarize over a store holding simulated
+// kinematics (known wind) and anemometer logs (known speed, seeded noise).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "pipeline/core/error.h"
+#include "pipeline/estimate/estimate_stage.h"
+#include "pipeline/estimate/simulated_history.h"
+#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/model/params_json.h"
+#include "pipeline/store/fits.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/store/stage_runs.h"
+
+namespace windbob::estimate {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNoise = 0.02 * 3.14159265358979 / 180;
+
+// The synthetic campaign's blower: wind = 0.5 + 0.075 · throttle (m/s).
+double wind_at(double throttle_pct) { return 0.5 + 0.075 * throttle_pct; }
+
+class StagesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("windbob_estimate_stages_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+
+  // A wind run with simulated kinematics and a km/h anemometer log.
+  void add_wind_run(const store::Database& db, const std::string& id, double throttle,
+                    double duration_s, bool with_log = true) {
+    const double W = wind_at(throttle);
+    store::RunRecord run{id, "wind", throttle, "/videos/" + id + ".mp4", {}, {}, {}, {}};
+    if (with_log) {
+      run.anemometer_log = file(id + ".csv");
+      std::ofstream f(*run.anemometer_log);
+      std::mt19937 rng(static_cast<unsigned>(throttle));
+      std::normal_distribution<double> n(0, 0.02 * W);
+      f << "time_s,speed_km_h\n";
+      for (double t = 0; t <= duration_s; t += 1.0)
+        f << t << ',' << 3.6 * (t < 2 ? 0.0 : W + n(rng)) << '\n';
+    }
+    store::put_run(db, run);
+    SimulationSpec spec;
+    spec.wind = model::ramped_wind({W, 0}, 2.0, 1.0);
+    spec.duration_s = duration_s;
+    spec.theta_noise_rad = kNoise;
+    spec.seed = static_cast<std::uint32_t>(throttle);
+    const SimulatedRun sim = simulate_history(spec);
+    std::vector<store::AngleRow> rows;
+    for (std::size_t k = 0; k < sim.history.size(); ++k)
+      rows.push_back({sim.history.frame[k], sim.history.t_s[k], sim.history.theta_rad[k],
+                      sim.history.theta_dot_rad_s[k], sim.history.theta_ddot_rad_s2[k], 0.0});
+    rows[100].theta_rad.reset();  // a frame without a ball
+    store::write_angle_rows(db, id, rows);
+  }
+
+  // What windbob-fit leaves behind: the newest 'base' fit with the true model.
+  static void add_fit(const store::Database& db) {
+    store::FitRecord f;
+    f.model = "base";
+    f.params = {{"cd", 0.45, 0.001}};
+    f.params_json = model::params_to_json(model::ParamsD{}).dump();
+    f.solver_report = "test";
+    f.converged = true;
+    store::insert_fit(db, f);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
+  const store::Database db = store::Database::open(file("s.sqlite"));
+  add_fit(db);
+  for (double thr : {30.0, 50.0, 70.0}) add_wind_run(db, "w" + std::to_string(int(thr)), thr, 25);
+  add_wind_run(db, "short", 40, 6);
+  store::put_run(db, {"free", "free_swing", {}, "/videos/free.mp4", {}, {}, {}, {}});
+
+  const auto outcomes = run_estimate_stage(db, {});
+  ASSERT_EQ(outcomes.size(), 4u);  // wind runs only
+  for (const RunOutcome& o : outcomes) EXPECT_EQ(o.status, RunOutcome::Status::kOk) << o.message;
+
+  const auto ekf = store::get_estimates(db, "w50", "ekf");
+  ASSERT_EQ(ekf.size(), 751u);  // 25 s at 30 fps, every frame
+  EXPECT_TRUE(ekf[100].wind_m_s.has_value());  // predicted through the lost frame
+  EXPECT_FALSE(store::get_estimates(db, "w50", "equilibrium")[100].wind_m_s.has_value());
+  EXPECT_EQ(store::estimate_methods(db, "w50"),
+            (std::vector<std::string>{"equilibrium", "dynamic", "ekf", "ekf_smoothed"}));
+  const auto info = store::get_estimate_info(db, "w50", "ekf");
+  ASSERT_TRUE(info && info->fit_id);
+  EXPECT_EQ(info->n_frames, 751);
+
+  const SummarizeOutcome s = run_summarize_stage(db, {});
+  EXPECT_FALSE(s.skipped);
+  ASSERT_EQ(s.summaries.size(), 12u);  // 3 long runs × 4 methods; the short one refused
+  bool warned = false;
+  for (const std::string& w : s.warnings)
+    warned = warned || (w.find("'short'") != std::string::npos &&
+                        w.find("shorter than the 10.00 s summary window") != std::string::npos);
+  EXPECT_TRUE(warned);
+  for (const store::SummaryRecord& r : s.summaries) {
+    const double thr = r.run_id == "w30" ? 30 : r.run_id == "w50" ? 50 : 70;
+    const double W = wind_at(thr);
+    EXPECT_DOUBLE_EQ(r.t_end_s, 25.0);
+    EXPECT_DOUBLE_EQ(r.t_begin_s, 15.0);
+    if (r.method == "ekf" || r.method == "ekf_smoothed") {
+      EXPECT_NEAR(*r.mean_m_s, W, 0.01 * W) << r.run_id << " " << r.method;
+      EXPECT_LE(*r.std_m_s, 0.05) << r.run_id << " " << r.method;
+    }
+    if (r.method == "dynamic") {
+      EXPECT_NEAR(*r.mean_m_s, W, 1e-3) << r.run_id;  // exact rates
+    }
+    // 11 readings at 2 % noise: the mean is within 3σ/√11 of the truth.
+    EXPECT_EQ(r.anemometer_n, 11);
+    EXPECT_NEAR(*r.anemometer_mean_m_s, W, 3 * 0.02 * W / std::sqrt(11.0)) << r.run_id;
+    EXPECT_GT(*r.anemometer_std_m_s, 0.0);
+  }
+  EXPECT_EQ(store::get_anemometer(db, "w50").size(), 26u);
+
+  // Calibration lines recover the blower's line (and the anemometer's).
+  ASSERT_EQ(s.calibrations.size(), 5u);
+  for (const store::CalibrationRecord& c : s.calibrations) {
+    EXPECT_EQ(c.n_runs, 3);
+    const double tol = c.method == "anemometer" ? 0.004 : c.method == "equilibrium" ? 0.002 : 0.0005;
+    EXPECT_NEAR(c.slope_m_s_per_pct, 0.075, tol) << c.method;
+    EXPECT_TRUE(c.slope_sigma_m_s_per_pct.has_value());
+  }
+  const std::string table = format_summary_table(store::list_runs(db), s.summaries, s.calibrations);
+  EXPECT_NE(table.find("w50"), std::string::npos);
+  EXPECT_NE(table.find("(no summary)"), std::string::npos);  // the short run
+  std::printf("%s", table.c_str());
+
+  // Unchanged inputs: summarize skips (estimate is skipped only when its
+  // kinematics are traceable to a stage run, checked below).
+  EXPECT_TRUE(run_summarize_stage(db, {}).skipped);
+  SummarizeOptions five;
+  five.window_s = 5;
+  EXPECT_EQ(run_summarize_stage(db, five).summaries.front().window_s, 5.0);
+}
+
+TEST_F(StagesTest, EstimateSkipsWhenKinematicsAndSettingsAreUnchanged) {
+  const store::Database db = store::Database::open(file("s.sqlite"));
+  add_fit(db);
+  add_wind_run(db, "w40", 40, 12, false);
+  const std::int64_t k = store::begin_stage_run(db, "kinematics", std::string("w40"), "h", "v");
+  store::finish_stage_run(db, k, "ok");
+  EXPECT_EQ(run_estimate_stage(db, {}).front().status, RunOutcome::Status::kOk);
+  EXPECT_EQ(run_estimate_stage(db, {}).front().status, RunOutcome::Status::kSkipped);
+  EstimateStageOptions changed;
+  changed.methods.ekf.wind_walk_m2_s3 = 0.02;
+  EXPECT_EQ(run_estimate_stage(db, changed).front().status, RunOutcome::Status::kOk);
+  // A newer kinematics run makes it stale again.
+  const std::int64_t k2 = store::begin_stage_run(db, "kinematics", std::string("w40"), "h2", "v");
+  store::finish_stage_run(db, k2, "ok");
+  EXPECT_EQ(run_estimate_stage(db, changed).front().status, RunOutcome::Status::kOk);
+}
+
+TEST_F(StagesTest, MissingFitAndMissingAnglesAreClearErrors) {
+  const store::Database db = store::Database::open(file("s.sqlite"));
+  store::put_run(db, {"w1", "wind", 30.0, "/v.mp4", {}, {}, {}, {}});
+  try {
+    run_estimate_stage(db, {});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("run windbob-fit first"), std::string::npos);
+  }
+  add_fit(db);
+  const auto out = run_estimate_stage(db, {});
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].status, RunOutcome::Status::kFailed);
+  EXPECT_NE(out[0].message.find("no kinematics rows"), std::string::npos);
+  EXPECT_EQ(store::latest_ok_stage_run(db, "estimate", std::string("w1")), std::nullopt);
+}
+
+TEST_F(StagesTest, BadAnemometerLogFailsAndKeepsThePreviousSummaries) {
+  const store::Database db = store::Database::open(file("s.sqlite"));
+  add_fit(db);
+  add_wind_run(db, "w30", 30, 12);
+  add_wind_run(db, "w60", 60, 12);
+  run_estimate_stage(db, {});
+  ASSERT_EQ(run_summarize_stage(db, {}).summaries.size(), 8u);
+  {
+    std::ofstream f(file("w60.csv"), std::ios::app);
+    f << "13,fast\n";
+  }
+  try {
+    run_summarize_stage(db, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file("w60.csv"));
+    EXPECT_EQ(e.where(), "line 15");
+  }
+  EXPECT_EQ(store::list_summaries(db).size(), 8u);
+}
+
+TEST_F(StagesTest, SingleManifestReadingStandsForTheRun) {
+  const store::Database db = store::Database::open(file("s.sqlite"));
+  add_fit(db);
+  add_wind_run(db, "w50", 50, 12, false);
+  store::RunRecord r = *store::get_run(db, "w50");
+  r.anemometer_m_s = 4.3;
+  store::put_run(db, r);
+  run_estimate_stage(db, {});
+  const SummarizeOutcome s = run_summarize_stage(db, {});
+  ASSERT_FALSE(s.summaries.empty());
+  EXPECT_DOUBLE_EQ(*s.summaries.front().anemometer_mean_m_s, 4.3);
+  EXPECT_FALSE(s.summaries.front().anemometer_std_m_s.has_value());
+  EXPECT_EQ(s.summaries.front().anemometer_n, 1);
+}
+
+}  // namespace
+}  // namespace windbob::estimate

@@ -1,0 +1,255 @@
+#include "pipeline/estimate/summarize_stage.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/anemometer/anemometer_log.h"
+#include "pipeline/core/params_hash.h"
+#include "pipeline/core/version.h"
+#include "pipeline/estimate/calibration_line.h"
+#include "pipeline/estimate/window_summary.h"
+#include "pipeline/store/stage_runs.h"
+
+namespace windbob::estimate {
+namespace {
+
+constexpr const char* kStage = "summarize";
+
+std::optional<double> finite(double x) {
+  return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
+}
+
+// What identifies an anemometer log's content without reading it.
+nlohmann::json file_stamp(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return {{"path", path}, {"missing", true}};
+  const auto mtime = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
+  return {{"path", path}, {"size", size}, {"mtime", mtime}};
+}
+
+struct RunAnemometer {
+  store::AnemometerSource source;
+  std::vector<store::AnemometerReading> readings;
+};
+
+std::optional<RunAnemometer> load_anemometer(const store::RunRecord& run) {
+  if (run.anemometer_log) {
+    const anemometer::AnemometerLog log =
+        anemometer::read_anemometer_log(*run.anemometer_log, run.video_start_clock);
+    RunAnemometer a;
+    a.source.log_path = *run.anemometer_log;
+    a.source.unit = log.unit;
+    a.source.clock_time = log.clock_time;
+    for (std::size_t i = 0; i < log.t_s.size(); ++i)
+      a.readings.push_back({log.t_s[i], log.speed_m_s[i]});
+    return a;
+  }
+  if (run.anemometer_m_s) {
+    RunAnemometer a;
+    a.source.unit = "m/s";
+    a.readings.push_back({std::nullopt, *run.anemometer_m_s});
+    return a;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeOptions& o) {
+  std::vector<store::RunRecord> runs;
+  for (const store::RunRecord& r : store::list_runs(db))
+    if (r.kind == "wind") runs.push_back(r);
+
+  nlohmann::json inputs = {{"window_s", o.window_s}};
+  bool traceable = true;
+  for (const store::RunRecord& r : runs) {
+    const auto est = store::latest_ok_stage_run(db, "estimate", r.run_id);
+    traceable = traceable && est.has_value();
+    inputs["runs"][r.run_id] = {{"estimate", est ? est->stage_run_id : -1},
+                                {"throttle_pct", r.throttle_pct ? *r.throttle_pct : -1.0},
+                                {"anemometer_m_s", r.anemometer_m_s ? *r.anemometer_m_s : -1.0},
+                                {"video_start_clock", r.video_start_clock.value_or("")},
+                                {"log", r.anemometer_log ? file_stamp(*r.anemometer_log)
+                                                         : nlohmann::json()}};
+  }
+  const std::string hash = params_hash(inputs);
+  SummarizeOutcome out;
+  if (!o.force && traceable && store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+    out.skipped = true;
+    out.summaries = store::list_summaries(db);
+    out.calibrations = store::list_calibrations(db);
+    out.message = "summaries are fresh (inputs unchanged); skipped";
+    return out;
+  }
+
+  const std::int64_t stage_run = store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
+  try {
+    std::map<std::string, RunAnemometer> anemometers;
+    // Per method: (throttle, mean) of each summarised run, for the calibration.
+    std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> points;
+    for (const store::RunRecord& run : runs) {
+      const std::vector<std::string> methods = store::estimate_methods(db, run.run_id);
+      if (methods.empty()) {
+        out.warnings.push_back("run '" + run.run_id + "' has no estimates; run windbob-estimate");
+        continue;
+      }
+      const std::optional<RunAnemometer> anem = load_anemometer(run);
+      bool anemometer_done = false;
+      for (const std::string& method : methods) {
+        const std::vector<store::EstimateRow> rows = store::get_estimates(db, run.run_id, method);
+        if (rows.empty()) continue;
+        std::vector<double> t, w;
+        for (const store::EstimateRow& r : rows) {
+          t.push_back(r.t_s);
+          w.push_back(r.wind_m_s.value_or(std::nan("")));
+        }
+        TimeWindow window;
+        try {
+          window = last_window(t.front(), t.back(), o.window_s);
+        } catch (const WindowTooShort& e) {
+          out.warnings.push_back("run '" + run.run_id + "': " + e.what());
+          break;  // the same for every method
+        }
+        const WindowStats s = window_stats(t, w, window);
+        store::SummaryRecord rec;
+        rec.run_id = run.run_id;
+        rec.method = method;
+        rec.window_s = o.window_s;
+        rec.t_begin_s = window.begin_s;
+        rec.t_end_s = window.end_s;
+        rec.mean_m_s = finite(s.mean);
+        rec.std_m_s = s.n > 1 ? finite(s.std) : std::nullopt;
+        rec.n = static_cast<std::int64_t>(s.n);
+        if (anem) {
+          std::vector<double> at, av;
+          for (const store::AnemometerReading& r : anem->readings) {
+            // A single reading stands for the whole run.
+            at.push_back(r.t_s.value_or(0.5 * (window.begin_s + window.end_s)));
+            av.push_back(r.speed_m_s);
+          }
+          const WindowStats a = window_stats(at, av, window);
+          rec.anemometer_n = static_cast<std::int64_t>(a.n);
+          rec.anemometer_mean_m_s = finite(a.mean);
+          rec.anemometer_std_m_s = a.n > 1 ? finite(a.std) : std::nullopt;
+          if (a.n == 0 && !anemometer_done)
+            out.warnings.push_back("run '" + run.run_id +
+                                   "': no anemometer reading inside the summary window");
+          if (!anemometer_done && rec.anemometer_mean_m_s && run.throttle_pct) {
+            points["anemometer"].first.push_back(*run.throttle_pct);
+            points["anemometer"].second.push_back(*rec.anemometer_mean_m_s);
+          }
+          anemometer_done = true;
+        }
+        if (rec.mean_m_s && run.throttle_pct) {
+          points[method].first.push_back(*run.throttle_pct);
+          points[method].second.push_back(*rec.mean_m_s);
+        }
+        out.summaries.push_back(rec);
+      }
+      if (anem) anemometers[run.run_id] = *anem;
+    }
+
+    for (const auto& [method, xy] : points) {
+      try {
+        const CalibrationLine line = fit_calibration_line(xy.first, xy.second);
+        out.calibrations.push_back({method, o.window_s, static_cast<std::int64_t>(line.n),
+                                    line.slope_m_s_per_pct, line.slope_sigma_m_s_per_pct,
+                                    line.intercept_m_s, line.intercept_sigma_m_s,
+                                    line.slope_intercept_correlation, line.residual_rms_m_s});
+      } catch (const std::invalid_argument& e) {
+        out.warnings.push_back(method + ": no calibration line: " + e.what());
+      }
+    }
+
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "%zu summaries over the last %.1f s, %zu calibration lines, %zu warning(s)",
+                  out.summaries.size(), o.window_s, out.calibrations.size(), out.warnings.size());
+    out.message = msg;
+    std::string full = out.message;
+    for (const std::string& w : out.warnings) full += "; " + w;
+
+    store::Transaction tx(db);
+    for (const auto& [run_id, a] : anemometers)
+      store::replace_anemometer(db, run_id, a.source, a.readings);
+    store::replace_summaries(db, out.summaries, out.calibrations);
+    store::finish_stage_run(db, stage_run, "ok", full);
+    tx.commit();
+    // Read back in the store's order (by throttle).
+    out.summaries = store::list_summaries(db);
+    out.calibrations = store::list_calibrations(db);
+    return out;
+  } catch (const std::exception& e) {
+    store::finish_stage_run(db, stage_run, "failed", e.what());
+    throw;
+  }
+}
+
+std::string format_summary_table(const std::vector<store::RunRecord>& runs,
+                                 const std::vector<store::SummaryRecord>& summaries,
+                                 const std::vector<store::CalibrationRecord>& calibrations) {
+  static const char* const kMethods[] = {"equilibrium", "dynamic", "ekf", "ekf_smoothed"};
+  std::map<std::string, std::map<std::string, const store::SummaryRecord*>> by_run;
+  for (const store::SummaryRecord& s : summaries) by_run[s.run_id][s.method] = &s;
+  auto cell = [](std::optional<double> mean, std::optional<double> std) {
+    char b[40];
+    if (!mean) return std::string("—");
+    if (std)
+      std::snprintf(b, sizeof b, "%.2f ± %.2f", *mean, *std);
+    else
+      std::snprintf(b, sizeof b, "%.2f", *mean);
+    return std::string(b);
+  };
+  std::string out;
+  char line[400];
+  double window = summaries.empty() ? 0 : summaries.front().window_s;
+  std::snprintf(line, sizeof line, "wind (m/s), mean ± std over the last %.0f s of each run\n", window);
+  out += line;
+  std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s\n", "run", "throttle",
+                "equilibrium", "dynamic", "ekf", "ekf_smoothed", "anemometer");
+  out += line;
+  for (const store::RunRecord& r : runs) {
+    if (r.kind != "wind") continue;
+    const auto it = by_run.find(r.run_id);
+    std::string cols[5];
+    const store::SummaryRecord* any = nullptr;
+    for (int m = 0; m < 4; ++m) {
+      const store::SummaryRecord* s = nullptr;
+      if (it != by_run.end()) {
+        const auto f = it->second.find(kMethods[m]);
+        if (f != it->second.end()) s = f->second;
+      }
+      cols[m] = s ? cell(s->mean_m_s, s->std_m_s) : "—";
+      if (s) any = s;
+    }
+    cols[4] = any ? cell(any->anemometer_mean_m_s, any->anemometer_std_m_s) : "—";
+    char thr[16] = "—";
+    if (r.throttle_pct) std::snprintf(thr, sizeof thr, "%.0f %%", *r.throttle_pct);
+    std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s%s\n", r.run_id.c_str(), thr,
+                  cols[0].c_str(), cols[1].c_str(), cols[2].c_str(), cols[3].c_str(),
+                  cols[4].c_str(), any ? "" : "   (no summary)");
+    out += line;
+  }
+  if (!calibrations.empty()) out += "calibration: wind = intercept + slope · throttle\n";
+  for (const store::CalibrationRecord& c : calibrations) {
+    char slope[64], icpt[64];
+    if (c.slope_sigma_m_s_per_pct)
+      std::snprintf(slope, sizeof slope, "%.4f ± %.4f", c.slope_m_s_per_pct, *c.slope_sigma_m_s_per_pct);
+    else
+      std::snprintf(slope, sizeof slope, "%.4f", c.slope_m_s_per_pct);
+    if (c.intercept_sigma_m_s)
+      std::snprintf(icpt, sizeof icpt, "%.3f ± %.3f", c.intercept_m_s, *c.intercept_sigma_m_s);
+    else
+      std::snprintf(icpt, sizeof icpt, "%.3f", c.intercept_m_s);
+    std::snprintf(line, sizeof line, "  %-13s slope %s m/s per %%, intercept %s m/s, rms %.3f m/s (%lld runs)\n",
+                  c.method.c_str(), slope, icpt, c.residual_rms_m_s,
+                  static_cast<long long>(c.n_runs));
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace windbob::estimate

@@ -1,0 +1,123 @@
+// Round trips of the estimation tables (schema 004): NULLs stay NULL, series
+// are replaced not appended, method order is the paper's, deletion cascades.
+
+#include "pipeline/store/estimates.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "pipeline/store/runs.h"
+
+namespace windbob::store {
+namespace {
+
+namespace fs = std::filesystem;
+
+class EstimatesStoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("windbob_estimates_store_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    db_.emplace(Database::open((dir_ / "s.sqlite").string()));
+    put_run(*db_, {"w30", "wind", 30.0, "/v/w30.mp4", {}, {}, {}, {}});
+    put_run(*db_, {"w60", "wind", 60.0, "/v/w60.mp4", {}, {}, {}, {}});
+  }
+  void TearDown() override {
+    db_.reset();
+    fs::remove_all(dir_);
+  }
+  std::optional<Database> db_;
+  fs::path dir_;
+};
+
+TEST_F(EstimatesStoreTest, EstimatesRoundTripAndAreReplaced) {
+  const Database& db = *db_;
+  EstimateInfo info{"w30", "ekf", std::nullopt, 7, "{}", "{\"q\":1}", 3, 2, 1};
+  replace_estimates(db, info,
+                    {{0, 0.0, 1.5, 0.2, 1e-4, false},
+                     {1, 1.0 / 30, std::nullopt, std::nullopt, std::nullopt, false},
+                     {2, 2.0 / 30, 1.6, 0.1, -3e-4, true}});
+  auto rows = get_estimates(db, "w30", "ekf");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_DOUBLE_EQ(*rows[0].wind_m_s, 1.5);
+  EXPECT_FALSE(rows[1].wind_m_s || rows[1].sigma_m_s || rows[1].residual);
+  EXPECT_TRUE(rows[2].outlier);
+  EXPECT_DOUBLE_EQ(*rows[2].residual, -3e-4);
+  const auto got = get_estimate_info(db, "w30", "ekf");
+  ASSERT_TRUE(got);
+  EXPECT_EQ(*got->fit_id, 7);
+  EXPECT_FALSE(got->stage_run_id);
+  EXPECT_EQ(got->options_json, "{\"q\":1}");
+  EXPECT_EQ(got->n_outliers, 1);
+
+  replace_estimates(db, info, {{5, 0.5, 2.0, 0.1, std::nullopt, false}});
+  rows = get_estimates(db, "w30", "ekf");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].frame, 5);
+
+  for (const char* m : {"ekf_smoothed", "dynamic", "equilibrium"})
+    replace_estimates(db, {"w30", m, {}, {}, "{}", "{}", 0, 0, 0}, {});
+  EXPECT_EQ(estimate_methods(db, "w30"),
+            (std::vector<std::string>{"equilibrium", "dynamic", "ekf", "ekf_smoothed"}));
+  // The method name is checked by the schema.
+  EXPECT_THROW(replace_estimates(db, {"w30", "guess", {}, {}, "{}", "{}", 0, 0, 0}, {{0, 0.0, 1.0, 0.1, {}, false}}),
+               StoreError);
+
+  db.exec("DELETE FROM run WHERE run_id = 'w30'");
+  EXPECT_TRUE(get_estimates(db, "w30", "ekf").empty());
+  EXPECT_FALSE(get_estimate_info(db, "w30", "ekf"));
+}
+
+TEST_F(EstimatesStoreTest, AnemometerSummariesAndCalibrationRoundTrip) {
+  const Database& db = *db_;
+  replace_anemometer(db, "w30", {"/logs/w30.csv", "km_h", false}, {{0.0, 2.0}, {1.0, 2.5}});
+  replace_anemometer(db, "w30", {"/logs/w30.csv", "km_h", false}, {{0.0, 2.1}});
+  const auto a = get_anemometer(db, "w30");
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_DOUBLE_EQ(a[0].speed_m_s, 2.1);
+  replace_anemometer(db, "w60", {std::nullopt, "m/s", false}, {{std::nullopt, 4.3}});
+  EXPECT_FALSE(get_anemometer(db, "w60")[0].t_s);
+
+  SummaryRecord s60{"w60", "ekf", 10, 50, 60, 4.3, 0.05, 301, 4.2, std::nullopt, 1};
+  SummaryRecord s30{"w30", "ekf_smoothed", 10, 50, 60, 2.3, 0.01, 301, std::nullopt, std::nullopt, 0};
+  SummaryRecord s30b{"w30", "equilibrium", 10, 50, 60, std::nullopt, std::nullopt, 0, 2.1, 0.1, 11};
+  CalibrationRecord c{"ekf", 10, 2, 0.075, std::nullopt, 0.5, std::nullopt, std::nullopt, 0.0};
+  replace_summaries(db, {s60, s30, s30b}, {c});
+  auto got = list_summaries(db);
+  ASSERT_EQ(got.size(), 3u);
+  // By throttle, then method.
+  EXPECT_EQ(got[0].run_id, "w30");
+  EXPECT_EQ(got[0].method, "equilibrium");
+  EXPECT_FALSE(got[0].mean_m_s);
+  EXPECT_DOUBLE_EQ(*got[0].anemometer_std_m_s, 0.1);
+  EXPECT_EQ(got[1].method, "ekf_smoothed");
+  EXPECT_EQ(got[2].run_id, "w60");
+  EXPECT_EQ(got[2].n, 301);
+  EXPECT_FALSE(got[2].anemometer_std_m_s);
+  const auto cal = list_calibrations(db);
+  ASSERT_EQ(cal.size(), 1u);
+  EXPECT_DOUBLE_EQ(cal[0].slope_m_s_per_pct, 0.075);
+  EXPECT_FALSE(cal[0].slope_sigma_m_s_per_pct);
+  // A rerun replaces everything.
+  replace_summaries(db, {s60}, {});
+  EXPECT_EQ(list_summaries(db).size(), 1u);
+  EXPECT_TRUE(list_calibrations(db).empty());
+}
+
+TEST_F(EstimatesStoreTest, AngleRowsRoundTripWithMissingAngles) {
+  const Database& db = *db_;
+  write_angle_rows(db, "w30", {{0, 0.0, 0.01, 0.0, 0.0, 0.0}, {1, 0.04, std::nullopt, {}, {}, {}}});
+  const auto rows = read_angle_rows(db, "w30");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(*rows[0].theta_rad, 0.01);
+  EXPECT_FALSE(rows[1].theta_rad);
+  EXPECT_DOUBLE_EQ(rows[1].t_s, 0.04);
+}
+
+}  // namespace
+}  // namespace windbob::store

@@ -1,0 +1,41 @@
+// windbob-summarize: per wind run and method, the mean and std of the wind over
+// the run's last seconds beside the anemometer, and the throttle → wind
+// calibration line per method. Prints the per-throttle table.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <spdlog/spdlog.h>
+
+#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/store/runs.h"
+
+int main(int argc, char** argv) {
+  using namespace windbob;
+  CLI::App app{
+      "Summarise a campaign's wind estimates: for every wind run and method the mean\n"
+      "and standard deviation over the run's last --window-s seconds, the anemometer's\n"
+      "over the same window (its CSV log, or the single reading of the manifest), and a\n"
+      "least-squares line wind = intercept + slope · throttle per method with standard\n"
+      "errors. A run shorter than the window gets no summary and a warning. Writes\n"
+      "tables anemometer, summary and calibration; prints the per-throttle table."};
+  std::string store_path;
+  estimate::SummarizeOptions o;
+  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  app.add_option("--window-s", o.window_s, "summary window at the end of each run, s")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--force", o.force, "recompute even when inputs are unchanged");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const store::Database db = store::Database::open_existing(store_path);
+    const estimate::SummarizeOutcome out = estimate::run_summarize_stage(db, o);
+    for (const std::string& w : out.warnings) spdlog::warn("{}", w);
+    spdlog::info("{}", out.message);
+    std::cout << estimate::format_summary_table(store::list_runs(db), out.summaries,
+                                                out.calibrations);
+  } catch (const std::exception& e) {
+    std::cerr << "windbob-summarize: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
