@@ -31,3 +31,7 @@ target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_est
                       windbob_estimate_stages windbob_store windbob_model
                       Ceres::ceres GTest::gtest_main)
 gtest_discover_tests(windbob_estimate_test DISCOVERY_TIMEOUT 60)
+
+add_executable(estimate_bench estimate_bench.cc)
+target_link_libraries(estimate_bench PRIVATE windbob_estimate windbob_estimate_testing
+                      benchmark::benchmark)

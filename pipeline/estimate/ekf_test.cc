@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -159,6 +161,44 @@ TEST(Ekf, TracksASlowGustAndTheSmootherDoesBetter) {
   EXPECT_NEAR(est_mean / n, true_mean / n, 0.1);
   // The smoother ends where the filter ends.
   EXPECT_DOUBLE_EQ(sm.wind_m_s.back(), f.wind_m_s.back());
+}
+
+// Gusts as the synthetic blower makes them: an Ornstein–Uhlenbeck process
+// (3 % RMS of the mean, 0.3 s correlation) on a 5 ms grid, scaled by the ramp.
+model::WindFunction turbulent_wind(double mean_m_s, double intensity, std::uint32_t seed) {
+  const double dt = 0.005, tau = 0.3, rms = intensity * mean_m_s;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0, 1);
+  auto gust = std::make_shared<std::vector<double>>(1, 0.0);
+  const double a = std::exp(-dt / tau), b = rms * std::sqrt(1 - a * a);
+  for (int i = 0; i < 70 / dt; ++i) gust->push_back(a * gust->back() + b * n(rng));
+  return [=](double t) {
+    const double ramp = t < 2 ? 0.0 : t < 3 ? 0.5 - 0.5 * std::cos(std::numbers::pi * (t - 2)) : 1.0;
+    const double x = std::clamp(t / dt, 0.0, static_cast<double>(gust->size() - 2));
+    const std::size_t i = static_cast<std::size_t>(x);
+    const double g = (*gust)[i] + (x - i) * ((*gust)[i + 1] - (*gust)[i]);
+    return Eigen::Vector2d(ramp * (mean_m_s + g), 0);
+  };
+}
+
+TEST(Ekf, MildTurbulenceMeanWithinATenthOfTheTrueMean) {
+  for (double W : {1.35, 4.0, 6.7}) {
+    SimulationSpec spec;
+    spec.wind = turbulent_wind(W, 0.03, static_cast<std::uint32_t>(10 * W));
+    spec.duration_s = 60;
+    spec.theta_noise_rad = kNoise;
+    const SimulatedRun run = simulate_history(spec);
+    const EkfPass pass = run_ekf(spec.params, run.history);
+    const Stats f = last_seconds(ekf_wind(run.history, pass), 10);
+    WindSeries truth = ekf_wind(run.history, pass);
+    truth.wind_m_s = run.true_wind_m_s;
+    const Stats t = last_seconds(truth, 10);
+    std::printf("turbulence 3 %% at %.2f m/s: true mean %.3f std %.3f; ekf mean %.3f std %.3f\n", W,
+                t.mean, t.std, f.mean, f.std);
+    EXPECT_NEAR(f.mean, t.mean, 0.1) << W;
+    // The filter follows the gusts it can see, so its scatter is of the same order.
+    EXPECT_LT(f.std, 2 * t.std + 0.02) << W;
+  }
 }
 
 TEST(Ekf, PredictsThroughMissingFramesWithGrowingUncertainty) {
