@@ -5,8 +5,38 @@
 
 #include "pipeline/estimate/still_noise.h"
 #include "pipeline/model/derived.h"
+#include "pipeline/model/pendulum.h"
 
 namespace windbob::estimate {
+namespace {
+
+bool base_model(const model::ExtraTerms<double>& X) {
+  return X.added_mass_coeff == 0 && !X.buoyancy && X.linear_damping_kg_s == 0 &&
+         X.coulomb_torque_n_m == 0 && X.pivot_stiffness_n_m_rad == 0 &&
+         X.reynolds_cd_exponent == 0 && X.wind_shear_per_m == 0 && X.wake_asymmetry == 0;
+}
+
+// W with θ̈(θ, 0, W) = 0 in the full planar model, by bisection on W between 0
+// and 100 m/s on θ's side (θ̈ grows with the wind pushing towards θ).
+double wind_from_equilibrium_full(const model::ParamsD& P, double theta) {
+  const double side = theta < 0 ? -1.0 : 1.0;
+  auto f = [&](double w) { return side * model::planar_theta_ddot<double>(P, theta, 0.0, side * w); };
+  double lo = 0, hi = 100;
+  if (f(lo) >= 0) return 0;  // stiffness or friction alone holds it there
+  if (f(hi) <= 0) return std::nan("");
+  for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) < 0 ? lo : hi) = mid;
+  }
+  return side * 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+double wind_from_equilibrium(const model::ParamsD& P, double theta_rad) {
+  return base_model(P.terms) ? model::wind_from_equilibrium_m_s(P, theta_rad)
+                             : wind_from_equilibrium_full(P, theta_rad);
+}
 
 WindSeries estimate_equilibrium(const model::ParamsD& P, const AngleHistory& h,
                                 const EquilibriumOptions& o) {
@@ -20,10 +50,13 @@ WindSeries estimate_equilibrium(const model::ParamsD& P, const AngleHistory& h,
   for (std::size_t k = 0; k < h.size(); ++k) {
     if (!h.has_theta(k)) continue;
     const double th = h.theta_rad[k];
-    out.wind_m_s[k] = model::wind_from_equilibrium_m_s(P, th);
-    const double hi = model::wind_from_equilibrium_m_s(P, std::abs(th) + sigma);
-    const double lo = model::wind_from_equilibrium_m_s(P, std::max(std::abs(th) - sigma, 0.0));
-    out.sigma_m_s[k] = 0.5 * (hi - lo);
+    const double w = wind_from_equilibrium(P, th);
+    out.wind_m_s[k] = w;
+    // Half the spread of W over θ ± σ, on θ's side (finite at θ = 0).
+    const double side = th < 0 ? -1.0 : 1.0, a = std::abs(th);
+    const double hi = wind_from_equilibrium(P, side * (a + sigma));
+    const double lo = wind_from_equilibrium(P, side * std::max(a - sigma, 0.0));
+    out.sigma_m_s[k] = 0.5 * std::abs(hi - lo);
   }
   return out;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // Method 1 of DESIGN §2: W = sign(θ) sqrt(m g |tan θ| / c) at every frame
 // (model::wind_from_equilibrium_m_s), as if the ball hung still at each θ.
+// With extra terms in the model (a fit found them), the same idea on the full
+// planar equation: the W for which θ̈(θ, θ̇ = 0, W) = 0.
 
 #include "pipeline/estimate/angle_history.h"
 #include "pipeline/model/parameters.h"
@@ -13,6 +15,9 @@ struct EquilibriumOptions {
   double still_duration_s = 1.5;
   double min_measurement_noise_rad = 1e-5;  // floor for noise-free input
 };
+
+// The wind that holds the ball still at θ (NaN beyond 100 m/s).
+double wind_from_equilibrium(const model::ParamsD& params, double theta_rad);
 
 // sigma_m_s is the angle noise carried through the relation, half the spread
 // of W(|θ| ± σ) (finite at θ = 0, where dW/dθ is not); it does not include the

@@ -35,6 +35,21 @@ TEST(EquilibriumEstimator, InvertsTheEquilibriumAngleAtEveryWind) {
   }
 }
 
+TEST(EquilibriumEstimator, WithExtraTermsInvertsTheFullModelEquilibrium) {
+  model::ParamsD P;
+  P.terms.added_mass_coeff = 0.5;
+  P.terms.buoyancy = true;
+  P.terms.pivot_stiffness_n_m_rad = 3e-4;
+  P.terms.wind_shear_per_m = 0.8;
+  P.terms.reynolds_cd_exponent = -0.1;
+  for (double w : {-2.0, 1.35, 4.35, 6.7}) {
+    // The model's own bisection for θ_eq(W) is the oracle.
+    const double th = model::equilibrium_theta_rad(P, w);
+    EXPECT_NEAR(wind_from_equilibrium(P, th), w, 1e-9) << w;
+    EXPECT_GT(std::abs(model::wind_from_equilibrium_m_s(P, th) - w), 0.01) << w;  // base form is off
+  }
+}
+
 TEST(EquilibriumEstimator, SettledSimulationGivesTheTrueWind) {
   SimulationSpec spec;
   spec.wind = model::constant_wind({3.5, 0});
