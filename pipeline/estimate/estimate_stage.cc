@@ -67,10 +67,10 @@ std::vector<store::EstimateRow> rows_of(const WindSeries& s, std::int64_t* n_est
 
 }  // namespace
 
-AngleHistory history_from_rows(const std::vector<store::AngleRow>& rows) {
+AngleHistory history_from_rows(const std::vector<store::KinematicsRow>& rows) {
   const double nan = std::nan("");
   AngleHistory h;
-  for (const store::AngleRow& r : rows) {
+  for (const store::KinematicsRow& r : rows) {
     h.frame.push_back(r.frame);
     h.t_s.push_back(r.t_s);
     h.theta_rad.push_back(r.theta_rad.value_or(nan));
@@ -150,7 +150,7 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
         store::begin_stage_run(db, kStage, run.run_id, hash, code_version());
     try {
       const auto started = std::chrono::steady_clock::now();
-      const AngleHistory h = history_from_rows(store::read_angle_rows(db, run.run_id));
+      const AngleHistory h = history_from_rows(store::get_kinematics(db, run.run_id));
       if (h.size() == 0)
         throw std::runtime_error("run '" + run.run_id +
                                  "' has no kinematics rows; run windbob-kinematics first");

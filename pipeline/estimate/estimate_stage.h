@@ -14,6 +14,7 @@
 #include "pipeline/model/parameters.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
+#include "pipeline/store/kinematics.h"
 
 namespace windbob::estimate {
 
@@ -38,7 +39,7 @@ struct RunEstimates {
 };
 
 // Pure: the history from kinematics rows (NULL θ becomes NaN).
-AngleHistory history_from_rows(const std::vector<store::AngleRow>& rows);
+AngleHistory history_from_rows(const std::vector<store::KinematicsRow>& rows);
 // Pure: every method over one history.
 RunEstimates estimate_run(const model::ParamsD& params, const AngleHistory& history,
                           const EstimateOptions& options);

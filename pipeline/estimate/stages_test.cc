@@ -59,12 +59,12 @@ class StagesTest : public ::testing::Test {
     spec.theta_noise_rad = kNoise;
     spec.seed = static_cast<std::uint32_t>(throttle);
     const SimulatedRun sim = simulate_history(spec);
-    std::vector<store::AngleRow> rows;
+    std::vector<store::KinematicsRow> rows;
     for (std::size_t k = 0; k < sim.history.size(); ++k)
       rows.push_back({sim.history.frame[k], sim.history.t_s[k], sim.history.theta_rad[k],
                       sim.history.theta_dot_rad_s[k], sim.history.theta_ddot_rad_s2[k], 0.0});
     rows[100].theta_rad.reset();  // a frame without a ball
-    store::write_angle_rows(db, id, rows);
+    store::replace_kinematics(db, id, rows);
   }
 
   // What windbob-fit leaves behind: the newest 'base' fit with the true model.

@@ -8,34 +8,6 @@ constexpr const char* kMethodOrder =
     "WHEN 'ekf_smoothed' THEN 3 ELSE 4 END";
 }  // namespace
 
-std::vector<AngleRow> read_angle_rows(const Database& db, const std::string& run_id) {
-  Statement st = db.prepare(
-      "SELECT frame, t_s, theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, phi_rad FROM kinematics "
-      "WHERE run_id = ? ORDER BY frame");
-  st.bind_all(run_id);
-  std::vector<AngleRow> out;
-  while (st.step())
-    out.push_back({st.column_int(0), st.column_double(1), st.column_optional_double(2),
-                   st.column_optional_double(3), st.column_optional_double(4),
-                   st.column_optional_double(5)});
-  return out;
-}
-
-void write_angle_rows(const Database& db, const std::string& run_id,
-                      const std::vector<AngleRow>& rows) {
-  Statement del = db.prepare("DELETE FROM kinematics WHERE run_id = ?");
-  del.bind_all(run_id);
-  del.run();
-  Statement ins = db.prepare(
-      "INSERT INTO kinematics (run_id, frame, t_s, theta_rad, theta_dot_rad_s, "
-      "theta_ddot_rad_s2, phi_rad) VALUES (?, ?, ?, ?, ?, ?, ?)");
-  for (const AngleRow& r : rows) {
-    ins.bind_all(run_id, r.frame, r.t_s, r.theta_rad, r.theta_dot_rad_s, r.theta_ddot_rad_s2,
-                 r.phi_rad);
-    ins.run();
-  }
-}
-
 void replace_estimates(const Database& db, const EstimateInfo& info,
                        const std::vector<EstimateRow>& rows) {
   Statement del = db.prepare("DELETE FROM estimate WHERE run_id = ? AND method = ?");

@@ -1,7 +1,7 @@
 #pragma once
 // Typed access to wind estimation (schema 004): estimates per run, method and
 // frame; anemometer readings; per-run summaries and the campaign's calibration
-// lines. Also the angle histories estimation reads from `kinematics`.
+// lines. (Estimation reads its angles through kinematics.h.)
 
 #include <cstdint>
 #include <optional>
@@ -11,19 +11,6 @@
 #include "pipeline/store/database.h"
 
 namespace windbob::store {
-
-// ---- kinematics, as estimation reads it ----
-struct AngleRow {
-  std::int64_t frame = 0;
-  double t_s = 0;
-  std::optional<double> theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, phi_rad;
-};
-// Every kinematics row of a run, in frame order (θ NULL where no ball).
-std::vector<AngleRow> read_angle_rows(const Database& db, const std::string& run_id);
-// Replaces a run's kinematics rows. For tests and tools; windbob-kinematics
-// has its own calls.
-void write_angle_rows(const Database& db, const std::string& run_id,
-                      const std::vector<AngleRow>& rows);
 
 // ---- estimates ----
 struct EstimateRow {

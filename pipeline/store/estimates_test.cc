@@ -109,15 +109,5 @@ TEST_F(EstimatesStoreTest, AnemometerSummariesAndCalibrationRoundTrip) {
   EXPECT_TRUE(list_calibrations(db).empty());
 }
 
-TEST_F(EstimatesStoreTest, AngleRowsRoundTripWithMissingAngles) {
-  const Database& db = *db_;
-  write_angle_rows(db, "w30", {{0, 0.0, 0.01, 0.0, 0.0, 0.0}, {1, 0.04, std::nullopt, {}, {}, {}}});
-  const auto rows = read_angle_rows(db, "w30");
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_DOUBLE_EQ(*rows[0].theta_rad, 0.01);
-  EXPECT_FALSE(rows[1].theta_rad);
-  EXPECT_DOUBLE_EQ(rows[1].t_s, 0.04);
-}
-
 }  // namespace
 }  // namespace windbob::store
