@@ -12,6 +12,7 @@
 #include "pipeline/core/version.h"
 #include "pipeline/diagnose/simulated_campaign.h"
 #include "pipeline/store/fits.h"
+#include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
 
@@ -34,16 +35,13 @@ class DiagnoseStageTest : public ::testing::Test {
   fs::path dir_;
 };
 
-// Stand-in for windbob-kinematics until its typed writer exists: the contract
-// columns of `kinematics`, and its stage_run row.
+// What windbob-kinematics leaves: the angle history and its stage_run row.
 void put_kinematics(const store::Database& db, const DiagnoseRun& r) {
-  store::Statement st = db.prepare(
-      "INSERT INTO kinematics (run_id, frame, t_s, theta_rad, phi_rad) VALUES (?, ?, ?, ?, ?)");
   const auto& s = r.samples;
-  for (size_t i = 0; i < s.t_s.size(); ++i) {
-    st.bind_all(s.run_id, static_cast<std::int64_t>(i), s.t_s[i], s.theta_rad[i], r.phi_rad[i]);
-    st.run();
-  }
+  std::vector<store::KinematicsRow> rows;
+  for (size_t i = 0; i < s.t_s.size(); ++i)
+    rows.push_back({static_cast<std::int64_t>(i), s.t_s[i], s.theta_rad[i], {}, {}, r.phi_rad[i]});
+  store::replace_kinematics(db, s.run_id, rows);
   const auto id = store::begin_stage_run(db, "kinematics", s.run_id, "h", code_version());
   store::finish_stage_run(db, id, "ok");
 }

@@ -11,6 +11,7 @@
 #include "pipeline/model/derived.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/model/simulator.h"
+#include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
 
@@ -35,7 +36,9 @@ std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_fr
   for (const store::RunRecord& run : store::list_runs(db)) {
     const bool wind = run.kind == "wind";
     if ((wind && !include_wind) || (!wind && !include_free) || !wanted(run_ids, run.run_id)) continue;
-    const auto angles = store::measured_angles(db, run.run_id);
+    std::vector<store::KinematicsRow> angles;
+    for (const auto& k : store::get_kinematics(db, run.run_id))
+      if (k.theta_rad) angles.push_back(k);  // frames without a ball are left out
     if (angles.size() < 10)
       throw std::runtime_error(db.path() + ": run " + run.run_id + " has " +
                                std::to_string(angles.size()) +
@@ -44,7 +47,7 @@ std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_fr
     for (const auto& a : angles) {
       if (!t.empty() && !(a.t_s > t.back())) continue;  // duplicate timestamps
       t.push_back(a.t_s);
-      th.push_back(a.theta_rad);
+      th.push_back(*a.theta_rad);
       ph.push_back(a.phi_rad ? *a.phi_rad : NAN);
     }
     size_t start = 0;

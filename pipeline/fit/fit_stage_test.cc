@@ -11,6 +11,7 @@
 #include "pipeline/core/error.h"
 #include "pipeline/fit/test_support.h"
 #include "pipeline/model/derived.h"
+#include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 
 namespace windbob::fit {
@@ -33,15 +34,11 @@ class FitStageTest : public ::testing::Test {
   fs::path dir_;
 };
 
-// Stand-in for windbob-kinematics until its typed writer exists: the contract
-// columns of `kinematics`.
 void put_angles(const store::Database& db, const RunSamples& r) {
-  store::Statement st = db.prepare(
-      "INSERT INTO kinematics (run_id, frame, t_s, theta_rad) VALUES (?, ?, ?, ?)");
-  for (size_t i = 0; i < r.t_s.size(); ++i) {
-    st.bind_all(r.run_id, static_cast<std::int64_t>(std::lround(r.t_s[i] * 30)), r.t_s[i], r.theta_rad[i]);
-    st.run();
-  }
+  std::vector<store::KinematicsRow> rows;
+  for (size_t i = 0; i < r.t_s.size(); ++i)
+    rows.push_back({std::lround(r.t_s[i] * 30), r.t_s[i], r.theta_rad[i], {}, {}, {}});
+  store::replace_kinematics(db, r.run_id, rows);
 }
 
 TEST_F(FitStageTest, FitsDragFromTheFreeSwingAndStoresIt) {

@@ -127,16 +127,4 @@ std::optional<FitRecord> latest_fit(const Database& db, const std::string& model
   return get_fit(db, st.column_int(0));
 }
 
-std::vector<MeasuredAngle> measured_angles(const Database& db, const std::string& run_id) {
-  Statement st = db.prepare(
-      "SELECT frame, t_s, theta_rad, phi_rad FROM kinematics WHERE run_id = ? AND theta_rad IS "
-      "NOT NULL ORDER BY frame");
-  st.bind_all(run_id);
-  std::vector<MeasuredAngle> out;
-  while (st.step())
-    out.push_back({st.column_int(0), st.column_double(1), st.column_double(2),
-                   st.column_optional_double(3)});
-  return out;
-}
-
 }  // namespace windbob::store

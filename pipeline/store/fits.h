@@ -1,6 +1,6 @@
 #pragma once
-// Typed access to model fits (schema 003): write one fit in a call, read the
-// newest fit of a model, and read the measured angles a fit uses.
+// Typed access to model fits (schema 003): write one fit in a call, read a fit
+// and the newest fit of a model.
 
 #include <cstdint>
 #include <optional>
@@ -51,14 +51,5 @@ std::int64_t insert_fit(const Database& db, const FitRecord& fit);
 std::optional<FitRecord> get_fit(const Database& db, std::int64_t fit_id);
 // The newest fit of `model` (largest fit_id), or nullopt when none.
 std::optional<FitRecord> latest_fit(const Database& db, const std::string& model = "base");
-
-// One measured angle (kinematics rows with θ present, in frame order).
-struct MeasuredAngle {
-  std::int64_t frame = 0;
-  double t_s = 0;
-  double theta_rad = 0;
-  std::optional<double> phi_rad;
-};
-std::vector<MeasuredAngle> measured_angles(const Database& db, const std::string& run_id);
 
 }  // namespace windbob::store

@@ -74,18 +74,5 @@ TEST_F(FitsTest, RoundTripAndNewestWins) {
   EXPECT_FALSE(latest_fit(db, "base+added_mass").has_value());
 }
 
-TEST_F(FitsTest, MeasuredAnglesSkipFramesWithoutTheBall) {
-  Database db = Database::open(path());
-  put_run(db, {"free", "free_swing", std::nullopt, "/v/free.mp4", {}, {}, {}, {}});
-  db.exec("INSERT INTO kinematics (run_id, frame, t_s, theta_rad, phi_rad) VALUES "
-          "('free', 0, 0.0, 1.4, NULL), ('free', 1, 0.033, NULL, NULL), ('free', 2, 0.067, 1.3, 0.01)");
-  const auto a = measured_angles(db, "free");
-  ASSERT_EQ(a.size(), 2u);
-  EXPECT_EQ(a[1].frame, 2);
-  EXPECT_DOUBLE_EQ(a[1].theta_rad, 1.3);
-  EXPECT_DOUBLE_EQ(*a[1].phi_rad, 0.01);
-  EXPECT_FALSE(a[0].phi_rad.has_value());
-}
-
 }  // namespace
 }  // namespace windbob::store
