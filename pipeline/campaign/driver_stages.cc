@@ -1,0 +1,76 @@
+#include "pipeline/campaign/driver_stages.h"
+
+#include <stdexcept>
+
+#include "pipeline/estimate/estimate_stage.h"
+#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/fit/fit_stage.h"
+#include "pipeline/kinematics/kinematics_stage.h"
+#include "pipeline/video/decode_stage.h"
+
+namespace windbob::campaign {
+
+namespace {
+using Scope = StageScope;
+
+StageReport from_video(const video::StageSummary& s) {
+  return {s.skipped, s.frames, s.frames_per_s, s.message};
+}
+
+StageReport decode(const StageContext& c) {
+  video::DecodeOptions o;
+  o.force = c.force;
+  o.progress = c.progress;
+  return from_video(video::run_decode(c.db, c.run_id, o));
+}
+
+StageReport kinematics(const StageContext& c) {
+  kinematics::KinematicsStageOptions o;
+  o.force = c.force;
+  const auto out = kinematics::run_kinematics_stage(c.db, c.run_id, o);
+  return {out.skipped, out.frames, out.frames_per_s, out.message};
+}
+
+StageReport fit(const StageContext& c) {
+  fit::FitStageOptions o;
+  o.force = c.force;
+  const auto out = fit::run_fit_stage(c.db, o);
+  return {out.skipped, 0, 0, out.message};
+}
+
+StageReport estimate(const StageContext& c) {
+  estimate::EstimateStageOptions o;
+  o.run_ids = {c.run_id};
+  o.force = c.force;
+  StageReport r;
+  for (const auto& out : estimate::run_estimate_stage(c.db, o)) {
+    if (out.status == estimate::RunOutcome::Status::kFailed) throw std::runtime_error(out.message);
+    r.skipped = out.status == estimate::RunOutcome::Status::kSkipped;
+    r.message = out.message;
+  }
+  return r;
+}
+
+StageReport summarize(const StageContext& c) {
+  estimate::SummarizeOptions o;
+  o.force = c.force;
+  const auto out = estimate::run_summarize_stage(c.db, o);
+  return {out.skipped, 0, 0, out.message};
+}
+
+bool wind_runs(const store::RunRecord& r) { return r.kind == "wind"; }
+}  // namespace
+
+const std::vector<StageEntry>& driver_stages() {
+  //  name          scope            after_all_runs  applies    run
+  static const std::vector<StageEntry> table = {
+      {"decode",     Scope::kPerRun,   false, nullptr,   decode},
+      {"kinematics", Scope::kPerRun,   true,  nullptr,   kinematics},
+      {"fit",        Scope::kCampaign, false, nullptr,   fit},
+      {"estimate",   Scope::kPerRun,   false, wind_runs, estimate},
+      {"summarize",  Scope::kCampaign, false, nullptr,   summarize},
+  };
+  return table;
+}
+
+}  // namespace windbob::campaign
