@@ -1,0 +1,51 @@
+#include <cstdio>
+
+#include "pipeline/model/derived.h"
+#include "reports/figures.h"
+#include "reports/run_simulation.h"
+
+namespace windbob::reports {
+
+PageFigure draw(PageFigure figure, const FigureSpec& spec, const FigureTarget& target) {
+  try {
+    const FigureFiles files = render_figure(spec, target.dir, target.ctx->options.gnuplot);
+    const auto href = [&](const std::filesystem::path& p) {
+      return target.href_dir + "/" + p.filename().string();
+    };
+    figure.png = href(files.png);
+    figure.svg = href(files.svg);
+    figure.data = href(files.data);
+    figure.script = href(files.script);
+  } catch (const FigureError& e) {
+    figure.note = std::string("This figure could not be drawn: ") + e.what();
+    figure.failed = true;
+  }
+  return figure;
+}
+
+PageFigure missing(PageFigure figure, std::string note) {
+  figure.note = std::move(note);
+  return figure;
+}
+
+const char* series_colour(std::size_t i) {
+  static const char* const kColours[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00",
+                                         "#CC79A7", "#56B4E9", "#000000", "#999999"};
+  return kColours[i % (sizeof kColours / sizeof kColours[0])];
+}
+
+RunWind overlay_wind(const ReportContext& ctx, const store::RunRecord& run,
+                     const store::AngleTrack& track) {
+  char buf[160];
+  if (run.anemometer_m_s) {
+    std::snprintf(buf, sizeof buf, "anemometer %.2f m/s", *run.anemometer_m_s);
+    return {*run.anemometer_m_s, buf};
+  }
+  const WindowStats late = last_window_theta(track, ctx.options.summary_window_s);
+  const double w = late.n ? model::wind_from_equilibrium_m_s(ctx.params, late.mean) : 0.0;
+  std::snprintf(buf, sizeof buf, "%.2f m/s from the equilibrium angle of the last %.0f s", w,
+                ctx.options.summary_window_s);
+  return {w, buf};
+}
+
+}  // namespace windbob::reports

@@ -1,0 +1,51 @@
+#pragma once
+// The report's figures, one function per figure (one file each, figNN_*.cc).
+// Each draws from the store and the model only and returns the page entry: the
+// drawn files, or a note saying what data is missing.
+
+#include <filesystem>
+#include <string>
+
+#include "pipeline/store/report_queries.h"
+#include "reports/gnuplot_figure.h"
+#include "reports/html_page.h"
+#include "reports/report_context.h"
+
+namespace windbob::reports {
+
+// Where figures are drawn: `dir` on disk, `href_dir` as index.html links it.
+struct FigureTarget {
+  const ReportContext* ctx = nullptr;
+  std::filesystem::path dir;
+  std::string href_dir = "figures";
+};
+
+// Renders `spec` and fills the figure's file links; a gnuplot failure becomes a
+// failed note (the report still completes, and says so).
+PageFigure draw(PageFigure figure, const FigureSpec& spec, const FigureTarget& target);
+// The figure replaced by a note.
+PageFigure missing(PageFigure figure, std::string note);
+
+// Colours of the Okabe–Ito palette, readable by colour-blind readers and in print.
+const char* series_colour(std::size_t i);
+
+// The wind a run's simulated overlay uses: the anemometer when the store has a
+// reading, else the equilibrium estimate from the run's last-window mean angle.
+struct RunWind {
+  double wind_m_s = 0;
+  std::string source;  // e.g. "anemometer 4.15 m/s"
+};
+RunWind overlay_wind(const ReportContext& ctx, const store::RunRecord& run,
+                     const store::AngleTrack& track);
+
+PageFigure fig07_simulated_estimators(const FigureTarget& target);
+PageFigure fig09_free_swing_fit(const FigureTarget& target);
+PageFigure fig10_pixel_track(const FigureTarget& target);
+PageFigure fig11_angles(const FigureTarget& target);
+PageFigure fig12a_throttle_histories(const FigureTarget& target);
+PageFigure fig12b_equilibrium_angle(const FigureTarget& target);
+PageFigure fig13_run_estimators(const FigureTarget& target);
+PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target);
+PageFigure discrepancy_figure(const FigureTarget& target);
+
+}  // namespace windbob::reports

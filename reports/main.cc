@@ -1,0 +1,48 @@
+// windbob-report: regenerates a campaign's report (figures, CSV exports,
+// index.html) from its store, without touching the videos.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <spdlog/spdlog.h>
+
+#include "reports/report.h"
+
+int main(int argc, char** argv) {
+  using namespace windbob;
+  CLI::App app{
+      "Draw a campaign's report from its store: the paper's figures (PNG + SVG, each with its\n"
+      "data file and gnuplot script), CSV exports of every table and an index.html that a\n"
+      "browser opens offline. Figures whose data is not in the store yet are replaced by a\n"
+      "note. Prints the path of index.html."};
+  std::string store_path;
+  reports::ReportOptions options;
+  std::string out_dir;
+  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  app.add_option("--out", out_dir, "report folder (default: <store stem>_report beside the store); "
+                                   "replaced as a whole when the new report is complete");
+  app.add_option("--run", options.featured_run_id,
+                 "run of the single-run figures 10, 11 and 13 (default: the wind run nearest "
+                 "40 % throttle)");
+  app.add_option("--window-s", options.summary_window_s,
+                 "last seconds of each run averaged in the run table")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--gnuplot", options.gnuplot.executable, "gnuplot executable")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  options.out_dir = out_dir;
+
+  try {
+    const store::Database db = store::Database::open_existing(store_path);
+    const reports::ReportResult r = reports::run_report(db, options);
+    for (const auto& n : r.notes) spdlog::info("not drawn: {}", n);
+    spdlog::info("{} figures drawn, {} replaced by notes, {} failed; {} tables exported; {:.1f} s",
+                 r.figures_drawn, r.figures_missing, r.figures_failed, r.tables_exported,
+                 r.elapsed_s);
+    std::cout << r.index_html.string() << '\n';
+    return r.figures_failed > 0 ? 3 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "windbob-report: error: " << e.what() << '\n';
+    return 1;
+  }
+}

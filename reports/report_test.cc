@@ -1,0 +1,262 @@
+// The whole report from a synthetic store: every figure drawn and non-empty,
+// values in the figures' data files against the model's closed forms, notes
+// (not crashes) where data is missing, and the folder replaced in one step.
+
+#include "reports/report.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "pipeline/model/derived.h"
+#include "pipeline/store/report_queries.h"
+#include "reports/csv_export.h"
+#include "reports/test_store.h"
+
+namespace windbob::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Rows of block `index` of a figure data file (comment lines skipped).
+std::vector<std::vector<double>> data_block(const fs::path& file, int index) {
+  std::ifstream f(file);
+  std::vector<std::vector<double>> rows;
+  int block = 0, blank = 0;
+  for (std::string line; std::getline(f, line);) {
+    if (line.empty()) {
+      if (++blank == 2) ++block;
+      continue;
+    }
+    blank = 0;
+    if (line[0] == '#' || block != index) continue;
+    std::istringstream in(line);
+    std::vector<double> row;
+    for (std::string v; in >> v;) row.push_back(std::strtod(v.c_str(), nullptr));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("windbob_report_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  fs::path dir_;
+};
+
+TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
+  const std::string store_path = (dir_ / "c.sqlite").string();
+  testing::build_test_store(store_path);
+  const store::Database db = store::Database::open_existing(store_path);
+  ReportOptions options;
+  options.out_dir = dir_ / "report";
+  const ReportResult r = run_report(db, options);
+  EXPECT_EQ(r.figures_failed, 0);
+  EXPECT_GE(r.figures_drawn, 5);
+  EXPECT_TRUE(fs::exists(r.index_html));
+  const fs::path figs = r.dir / "figures";
+  for (const char* stem : {"fig07_simulated_estimators", "fig10_pixel_track", "fig11_angles",
+                           "fig12a_throttle_histories", "fig12b_equilibrium_angle"}) {
+    for (const char* ext : {".png", ".svg", ".dat", ".gp"}) {
+      const fs::path p = figs / (std::string(stem) + ext);
+      ASSERT_TRUE(fs::exists(p)) << p;
+      EXPECT_GT(fs::file_size(p), 100u) << p;
+    }
+  }
+  const std::string html = read_text(r.index_html);
+  for (const char* id : {"fig07", "fig09", "fig10", "fig11", "fig12a", "fig12b", "fig13",
+                         "fig14", "discrepancy"})
+    EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
+  EXPECT_EQ(html.find("http://"), std::string::npos) << "the page must work offline";
+  EXPECT_EQ(html.find("https://"), std::string::npos) << "the page must work offline";
+}
+
+
+// Builds the default test store once per test and reports it into dir_/report.
+class SyntheticReportTest : public ReportTest {
+ protected:
+  void SetUp() override {
+    ReportTest::SetUp();
+    store_path_ = (dir_ / "c.sqlite").string();
+    testing::build_test_store(store_path_, spec_);
+  }
+  ReportResult report(ReportOptions options = {}) {
+    const store::Database db = store::Database::open_existing(store_path_);
+    if (options.out_dir.empty()) options.out_dir = dir_ / "report";
+    return run_report(db, options);
+  }
+  testing::TestCampaign spec_;
+  std::string store_path_;
+};
+
+TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
+  const ReportResult r = report();
+  const fs::path figs = r.dir / "figures";
+  const model::ParamsD P = spec_.truth;
+
+  // Fig. 12b: the curve is tan θ_eq = c W² / (m g).
+  const auto curve = data_block(figs / "fig12b_equilibrium_angle.dat", 0);
+  ASSERT_GT(curve.size(), 100u);
+  for (const auto& row : curve) {
+    const double analytic =
+        std::atan(P.drag_constant_kg_m() * row[0] * row[0] / (P.ball_mass_kg * P.gravity_m_s2));
+    EXPECT_NEAR(row[1], analytic * 180 / M_PI, 1e-6) << "W = " << row[0];
+  }
+  // Its points: each run's last-10-s mean angle at the anemometer reading (the
+  // test store's anemometer is the true wind), near the curve.
+  const auto points = data_block(figs / "fig12b_equilibrium_angle.dat", 1);
+  ASSERT_EQ(points.size(), spec_.throttles_pct.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_NEAR(points[i][0], testing::true_wind_m_s(spec_.throttles_pct[i]), 1e-9);
+    EXPECT_NEAR(points[i][1], model::equilibrium_theta_rad(P, points[i][0]) * 180 / M_PI,
+                3 * points[i][2] + 0.05);
+  }
+
+  // Fig. 7: dynamic exact, EKF within 2 % of 4.35 m/s by the end, equilibrium
+  // settled by 10 s (the decay rate σ = (c/2m) W (1 + cos² θ_eq) ≈ 0.5 /s).
+  const auto f7 = data_block(figs / "fig07_simulated_estimators.dat", 0);
+  ASSERT_GT(f7.size(), 250u);
+  for (std::size_t k = 1; k < f7.size(); ++k) EXPECT_NEAR(f7[k][3], 4.35, 1e-5) << f7[k][0];
+  EXPECT_NEAR(f7.back()[4], 4.35, 0.02 * 4.35);
+  EXPECT_NEAR(f7.back()[2], 4.35, 0.05);
+  EXPECT_NEAR(f7[0][4], 2.5, 0.5) << "the EKF starts low";
+
+  // Fig. 11: the overlay, simulated from rest with the ramp placed by the
+  // measured rise, reproduces the store's θ (which the same model made).
+  const auto meas = data_block(figs / "fig11_angles.dat", 0);
+  const auto sim = data_block(figs / "fig11_angles.dat", 1);
+  ASSERT_EQ(meas.size(), sim.size());
+  double sum2 = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < meas.size(); ++k) {
+    if (std::isnan(meas[k][1])) continue;
+    sum2 += (meas[k][1] - sim[k][1]) * (meas[k][1] - sim[k][1]);
+    ++n;
+  }
+  EXPECT_LT(std::sqrt(sum2 / n), 0.15) << "RMS of measured − simulated θ, degrees";
+
+  // Fig. 10: pixel centres as the store holds them.
+  const auto px = data_block(figs / "fig10_pixel_track.dat", 0);
+  const store::Database db = store::Database::open_existing(store_path_);
+  const store::PixelTrack track = store::read_pixel_track(db, "t40");
+  ASSERT_EQ(px.size(), track.size());
+  for (std::size_t k = 0; k < px.size(); k += 37)
+    if (std::isfinite(track.cx_px[k])) EXPECT_NEAR(px[k][1], track.cx_px[k], 1e-6);
+}
+
+TEST_F(SyntheticReportTest, CsvExportsRoundTripEveryTable) {
+  const ReportResult r = report();
+  const store::Database db = store::Database::open_existing(store_path_);
+  const auto tables = store::list_tables(db);
+  EXPECT_EQ(r.tables_exported, tables.size());
+  for (const std::string& table : tables) {
+    SCOPED_TRACE(table);
+    const store::TableDump dump = store::dump_table(db, table);
+    std::ifstream f(r.dir / "csv" / (table + ".csv"));
+    ASSERT_TRUE(f) << table;
+    const CsvDocument doc = parse_csv(f, table + ".csv");
+    ASSERT_EQ(doc.header, dump.columns);
+    ASSERT_EQ(doc.rows.size(), dump.rows.size());
+    for (std::size_t i = 0; i < dump.rows.size(); ++i)
+      for (std::size_t j = 0; j < dump.columns.size(); ++j) {
+        const store::Cell& want = dump.rows[i][j];
+        const CsvField& got = doc.rows[i][j];
+        if (std::holds_alternative<std::monostate>(want))
+          EXPECT_TRUE(got.is_null()) << dump.columns[j];
+        else if (const auto* v = std::get_if<std::int64_t>(&want))
+          EXPECT_EQ(std::stoll(got.text), *v) << dump.columns[j];
+        else if (const auto* d = std::get_if<double>(&want))
+          EXPECT_EQ(std::strtod(got.text.c_str(), nullptr), *d) << dump.columns[j];
+        else
+          EXPECT_EQ(got.text, std::get<std::string>(want)) << dump.columns[j];
+      }
+  }
+  for (const char* t : {"campaign", "run", "detection", "kinematics", "stage_run"})
+    EXPECT_TRUE(fs::exists(r.dir / "csv" / (std::string(t) + ".csv"))) << t;
+}
+
+TEST_F(ReportTest, MissingDataGivesNotesNotACrash) {
+  const std::string store_path = (dir_ / "partial.sqlite").string();
+  testing::TestCampaign spec;
+  spec.free_swing = false;
+  spec.kinematics = false;  // tracked, but no angles yet
+  spec.throttles_pct = {30};
+  testing::build_test_store(store_path, spec);
+  const store::Database db = store::Database::open_existing(store_path);
+  ReportOptions options;
+  options.out_dir = dir_ / "report";
+  const ReportResult r = run_report(db, options);
+  EXPECT_EQ(r.figures_failed, 0);
+  const std::string html = read_text(r.index_html);
+  EXPECT_NE(html.find("The campaign has no free-swing run"), std::string::npos);
+  EXPECT_NE(html.find("has no angles yet"), std::string::npos);
+  // Fig. 10 needs detections only, Fig. 7 and 12b the model only.
+  EXPECT_TRUE(fs::exists(r.dir / "figures" / "fig10_pixel_track.png"));
+  EXPECT_TRUE(fs::exists(r.dir / "figures" / "fig07_simulated_estimators.png"));
+  EXPECT_TRUE(fs::exists(r.dir / "figures" / "fig12b_equilibrium_angle.png"));
+  EXPECT_FALSE(fs::exists(r.dir / "figures" / "fig11_angles.png"));
+
+  // A store with nothing but its schema.
+  const store::Database empty = store::Database::open((dir_ / "empty.sqlite").string());
+  options.out_dir = dir_ / "empty_report";
+  const ReportResult e = run_report(empty, options);
+  EXPECT_EQ(e.figures_failed, 0);
+  EXPECT_EQ(e.figures_drawn, 2);  // Figs. 7 and 12b, from the model
+  EXPECT_NE(read_text(e.index_html).find("No run with tracked frames"), std::string::npos);
+}
+
+TEST_F(SyntheticReportTest, ReplacesAnOldReportWholeAndLeavesNoTemporaryFolder) {
+  const fs::path out = dir_ / "report";
+  fs::create_directories(out);
+  std::ofstream(out / "stale.txt") << "from an older report";
+  const ReportResult r = report();
+  EXPECT_EQ(r.dir, out);
+  EXPECT_FALSE(fs::exists(out / "stale.txt"));
+  EXPECT_TRUE(fs::exists(out / "index.html"));
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".report.tmp"), std::string::npos) << e.path();
+}
+
+TEST_F(SyntheticReportTest, AFailedReportLeavesWhatWasThere) {
+  // The target is a file: nothing may be replaced, and no temporary folder left.
+  const fs::path out = dir_ / "taken";
+  std::ofstream(out) << "not a folder";
+  ReportOptions options;
+  options.out_dir = out;
+  EXPECT_THROW(report(options), std::exception);
+  EXPECT_EQ(read_text(out), "not a folder");
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST_F(SyntheticReportTest, BrokenGnuplotBecomesFailedNotesOnACompletePage) {
+  ReportOptions options;
+  options.gnuplot.executable = "/nonexistent/gnuplot";
+  const ReportResult r = report(options);
+  EXPECT_EQ(r.figures_drawn, 0);
+  EXPECT_GE(r.figures_failed, 5);
+  EXPECT_NE(read_text(r.index_html).find("cannot run"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace windbob::reports
