@@ -28,7 +28,7 @@ add_executable(windbob_estimate_test
   window_summary_test.cc
   stages_test.cc)
 target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_estimate_testing
-                      windbob_estimate_stages windbob_store windbob_model
+                      windbob_estimate_stages windbob_store windbob_model windbob_signal
                       Ceres::ceres GTest::gtest_main)
 gtest_discover_tests(windbob_estimate_test DISCOVERY_TIMEOUT 60)
 

@@ -96,8 +96,23 @@ WindSeries estimate_dynamic(const model::ParamsD& P, const AngleHistory& h,
     out.wind_m_s[k] = ok ? wind : std::nan("");
     out.sigma_m_s[k] = ok && sum_j2 > 0 ? noise / std::sqrt(sum_j2) : std::nan("");
     out.residual[k] = rms;
-    out.outlier[k] = !ok || rms > o.outlier_factor * noise;
+    out.outlier[k] = !ok;
   }
+  // Outliers against the larger of the θ̈ noise and the run's typical residual
+  // (its median), so that noise the still start does not show (in θ or θ̇)
+  // does not flag every frame.
+  std::vector<double> residuals;
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::isfinite(out.residual[k])) residuals.push_back(out.residual[k]);
+  double typical = 0;
+  if (!residuals.empty()) {
+    auto mid = residuals.begin() + static_cast<long>(residuals.size() / 2);
+    std::nth_element(residuals.begin(), mid, residuals.end());
+    typical = *mid;
+  }
+  const double threshold = o.outlier_factor * std::max(noise, typical);
+  for (std::size_t k = 0; k < n; ++k)
+    if (out.residual[k] > threshold) out.outlier[k] = 1;
   return out;
 }
 

@@ -17,8 +17,9 @@ struct DynamicOptions {
   double acceleration_noise_rad_s2 = 0;
   double still_duration_s = 1.5;
   double min_acceleration_noise_rad_s2 = 1e-6;  // floor for noise-free input
-  // A frame is an outlier when its window's RMS residual exceeds this many σ
-  // of θ̈, or when the solver fails.
+  // A frame is an outlier when its window's RMS residual exceeds this many
+  // times the larger of σ(θ̈) and the run's median residual, or when the solver
+  // fails.
   double outlier_factor = 4.0;
 };
 

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "pipeline/estimate/simulated_history.h"
+#include "pipeline/signal/derivatives.h"
 
 namespace windbob::estimate {
 namespace {
@@ -76,6 +77,43 @@ TEST(DynamicEstimator, NoisyAccelerationSigmaIsHonestAndSpikesAreFlagged) {
   EXPECT_NEAR(mean, 4.0, 0.01);
   EXPECT_LE(flagged_clean, 2);
   for (std::size_t k : {400u, 450u, 500u}) EXPECT_TRUE(s.outlier[k]) << k;
+}
+
+TEST(DynamicEstimator, OnKinematicsFilteredRatesOfNoisyAngles) {
+  // What windbob-kinematics hands over: θ̇, θ̈ from 0.02° noisy θ by zero-phase
+  // differentiation (5 Hz). Frames the method flags (e.g. filter end effects)
+  // are left out, as windbob-summarize does.
+  for (double W : {2.4, 4.35, 6.7}) {
+    SimulationSpec spec;
+    spec.wind = model::ramped_wind({W, 0}, 3.0, 1.0);
+    spec.duration_s = 60;
+    spec.theta_noise_rad = 3.5e-4;
+    spec.seed = 3;
+    SimulatedRun run = simulate_history(spec);
+    signal::DerivativeOptions d;
+    d.method = signal::DerivativeMethod::zero_phase;
+    const signal::Derivatives rates = signal::differentiate(run.history.t_s, run.history.theta_rad, d);
+    run.history.theta_dot_rad_s = rates.first;
+    run.history.theta_ddot_rad_s2 = rates.second;
+    const WindSeries s = estimate_dynamic(spec.params, run.history);
+    double sum = 0, sum2 = 0;
+    int n = 0, flagged = 0;
+    for (std::size_t k = 50 * 30; k < s.size(); ++k) {
+      if (s.outlier[k] || !std::isfinite(s.wind_m_s[k])) {
+        ++flagged;
+        continue;
+      }
+      sum += s.wind_m_s[k];
+      sum2 += s.wind_m_s[k] * s.wind_m_s[k];
+      ++n;
+    }
+    const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    std::printf("dynamic on zero-phase rates, W = %.2f: mean %.4f std %.4f, %d flagged\n", W, mean,
+                sd, flagged);
+    EXPECT_NEAR(mean, W, 0.005 * W);
+    EXPECT_LT(sd, 0.05);
+    EXPECT_LT(flagged, 10);
+  }
 }
 
 TEST(DynamicEstimator, MissingFramesHaveNoEstimate) {

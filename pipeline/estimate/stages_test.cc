@@ -119,8 +119,10 @@ TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
       EXPECT_NEAR(*r.mean_m_s, W, 0.01 * W) << r.run_id << " " << r.method;
       EXPECT_LE(*r.std_m_s, 0.05) << r.run_id << " " << r.method;
     }
+    ASSERT_TRUE(r.mean_m_s) << r.run_id << " " << r.method;
     if (r.method == "dynamic") {
       EXPECT_NEAR(*r.mean_m_s, W, 1e-3) << r.run_id;  // exact rates
+      EXPECT_GT(r.n, 290);                            // hardly any frame flagged
     }
     // 11 readings at 2 % noise: the mean is within 3σ/√11 of the truth.
     EXPECT_EQ(r.anemometer_n, 11);

@@ -105,7 +105,8 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
         std::vector<double> t, w;
         for (const store::EstimateRow& r : rows) {
           t.push_back(r.t_s);
-          w.push_back(r.wind_m_s.value_or(std::nan("")));
+          // A flagged frame (dynamic residual, EKF gate) does not enter the mean.
+          w.push_back(r.outlier ? std::nan("") : r.wind_m_s.value_or(std::nan("")));
         }
         TimeWindow window;
         try {

@@ -1,6 +1,7 @@
 #pragma once
 // windbob-summarize: per wind run and method, mean and std of the wind over the
-// run's last `window_s` seconds beside the anemometer's over the same window;
+// run's last `window_s` seconds (frames flagged as outliers left out, n counts
+// the rest) beside the anemometer's over the same window;
 // then per method the throttle → wind calibration line. The whole campaign is
 // recomputed and written in one transaction with its stage_run row.
 
