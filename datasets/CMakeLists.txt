@@ -1,0 +1,21 @@
+add_library(windbob_datasets
+  effects.cc
+  campaign_spec.cc
+  camera.cc
+  blower_wind.cc
+  scene.cc
+  frame_renderer.cc
+  video_encoder.cc
+  anemometer_log.cc
+  generate.cc)
+target_include_directories(windbob_datasets PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(windbob_datasets
+  PUBLIC windbob_model windbob_campaign windbob_core opencv_core opencv_imgproc Eigen3::Eigen
+  PRIVATE PkgConfig::FFMPEG Threads::Threads)
+
+add_executable(windbob-synth main.cc)
+target_link_libraries(windbob-synth PRIVATE windbob_datasets CLI11::CLI11 spdlog::spdlog)
+
+add_executable(windbob_datasets_test synth_test.cc)
+target_link_libraries(windbob_datasets_test PRIVATE windbob_datasets opencv_videoio GTest::gtest_main)
+gtest_discover_tests(windbob_datasets_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,70 @@
+#include "datasets/camera.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace windbob::synth {
+
+Eigen::Vector2d PinholeCamera::project(const Eigen::Vector3d& p_m) const {
+  const Eigen::Vector3d c = to_camera(p_m);
+  return principal_px + focal_px * Eigen::Vector2d(c.x() / c.z(), c.y() / c.z());
+}
+
+double PinholeCamera::sphere_radius_px(const Eigen::Vector3d& p_m, double radius_m) const {
+  const double dist = (p_m - centre_m).norm();
+  return focal_px * radius_m / std::sqrt(dist * dist - radius_m * radius_m);
+}
+
+double PinholeCamera::pixels_per_m_at_swing_plane() const {
+  // Distance from the camera centre to the plane y = 0 along the optical axis.
+  const Eigen::Vector3d axis = world_to_camera.row(2).transpose();
+  return focal_px * std::abs(axis.y()) / std::abs(centre_m.y());
+}
+
+Eigen::Matrix<double, 2, 3> PinholeCamera::roll_affine() const {
+  const double a = roll_deg * std::numbers::pi / 180.0;
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Matrix<double, 2, 3> m;
+  const double cx = principal_px.x(), cy = principal_px.y();
+  m << c, -s, cx - c * cx + s * cy, s, c, cy - s * cx - c * cy;
+  return m;
+}
+
+nlohmann::json PinholeCamera::to_json() const {
+  nlohmann::json r = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i)
+    r.push_back({world_to_camera(i, 0), world_to_camera(i, 1), world_to_camera(i, 2)});
+  return {{"model", "pinhole, no distortion"},
+          {"width_px", width_px},
+          {"height_px", height_px},
+          {"focal_px", focal_px},
+          {"principal_px", {principal_px.x(), principal_px.y()}},
+          {"centre_m", {centre_m.x(), centre_m.y(), centre_m.z()}},
+          {"world_to_camera", r},
+          {"roll_deg", roll_deg},
+          {"pixels_per_m", pixels_per_m_at_swing_plane()}};
+}
+
+PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg) {
+  PinholeCamera cam;
+  const double s = width_px / 1920.0;
+  cam.width_px = width_px;
+  cam.height_px = height_px;
+  cam.focal_px = 1664.0 * s;
+  cam.principal_px = {width_px / 2.0, height_px / 2.0};
+  const double distance_m = 1.28;
+  const double pivot_v_px = 92.0 * s;
+  // v = c_y + f (z_c − z)/d for a point of the swing plane at height z.
+  const double zc = (pivot_v_px - cam.principal_px.y()) * distance_m / cam.focal_px;
+  cam.centre_m = {0.0, -distance_m, zc};
+  Eigen::Matrix3d unrolled;
+  unrolled << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  const double a = roll_deg * std::numbers::pi / 180.0;
+  Eigen::Matrix3d roll;
+  roll << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
+  cam.world_to_camera = roll * unrolled;
+  cam.roll_deg = roll_deg;
+  return cam;
+}
+
+}  // namespace windbob::synth

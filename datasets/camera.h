@@ -1,0 +1,44 @@
+#pragma once
+// The synthetic webcam: an ideal pinhole (no lens distortion) looking along +y at
+// the swing plane (the x–z plane through the pivot), image x along world x
+// (downwind to the right), image y along −z. It may be rolled about its optical
+// axis. A ball nearer the camera (y < 0) looks bigger, as on film.
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace windbob::synth {
+
+struct PinholeCamera {
+  int width_px = 1920, height_px = 1080;
+  double focal_px = 1664;              // ≈ 60° horizontal field of view
+  Eigen::Vector2d principal_px{960, 540};
+  Eigen::Vector3d centre_m{0, -1.28, -0.345};  // camera centre in the pivot frame
+  Eigen::Matrix3d world_to_camera;     // rows: camera x (right), y (down), z (forward)
+  double roll_deg = 0;
+
+  // Camera coordinates of a world point (z_cam > 0 in front).
+  Eigen::Vector3d to_camera(const Eigen::Vector3d& p_m) const {
+    return world_to_camera * (p_m - centre_m);
+  }
+  Eigen::Vector2d project(const Eigen::Vector3d& p_m) const;
+  // Apparent radius of a sphere of radius r centred at p: f·tan(asin(r/dist)),
+  // the disc the ball is drawn as (the exact perspective outline is an ellipse
+  // whose centre differs from the projected centre by < 0.25 px at the frame's
+  // edge at 1080p; the generator draws and reports the projected centre).
+  double sphere_radius_px(const Eigen::Vector3d& p_m, double radius_m) const;
+  // Pixels per metre in the swing plane along the optical axis: f / distance.
+  double pixels_per_m_at_swing_plane() const;
+  // Rotation of the image about the principal point by the roll (the map from an
+  // unrolled image to this camera's image).
+  Eigen::Matrix<double, 2, 3> roll_affine() const;
+
+  nlohmann::json to_json() const;
+};
+
+// The campaign's camera at a scale (1 → 1920×1080): distance 1.28 m from the
+// swing plane, horizontal optical axis below the pivot so that the pivot sits at
+// (960, 92)·scale and the ball at rest near (960, 872)·scale before any roll.
+PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg);
+
+}  // namespace windbob::synth

@@ -1,0 +1,417 @@
+#include "datasets/generate.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "datasets/frame_renderer.h"
+#include "datasets/scene.h"
+#include "datasets/video_encoder.h"
+#include "pipeline/model/derived.h"
+#include "pipeline/model/params_json.h"
+
+namespace windbob::synth {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kExposureSamples = 9;      // odd: the middle one is the frame's timestamp
+constexpr double kOccludedFraction = 0.3;
+constexpr double kHandCrossing_s = 1.6;  // a hand sweeps across the frame in this time
+constexpr double kRunSpacing_s = 120;    // clock time between run starts
+
+uint64_t splitmix(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error(path + ": cannot open for writing");
+    f << text;
+    if (!f.flush()) throw std::runtime_error(path + ": write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+std::pair<int, int> fps_rational(double fps) {
+  const int den = 1000;
+  const int num = static_cast<int>(std::lround(fps * den));
+  const int g = std::gcd(num, den);
+  return {num / g, den / g};
+}
+
+}  // namespace
+
+model::ParamsD nominal_params(const CampaignSpec& spec) {
+  model::ParamsD p = spec.apparatus.params();
+  p.drag_coefficient = spec.drag_coefficient;
+  return p;
+}
+
+model::ParamsD true_params(const CampaignSpec& spec) {
+  return apply_physics_effects(nominal_params(spec), spec.effects);
+}
+
+PinholeCamera campaign_camera(const CampaignSpec& spec) {
+  return make_campaign_camera(spec.width_px(), spec.height_px(),
+                              spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"));
+}
+
+uint64_t run_seed(const CampaignSpec& spec, size_t run_index) {
+  return splitmix(splitmix(spec.seed) + 0x51ed270b27c1ULL * (run_index + 1));
+}
+
+BlowerWind run_wind(const CampaignSpec& spec, size_t run_index) {
+  const RunSpec& run = spec.runs.at(run_index);
+  BlowerWindSpec w;
+  if (run.kind == campaign::RunKind::kWind) {
+    const double az = effect_or(spec.effects, "out_of_plane") * std::numbers::pi / 180.0;
+    w.mean_m_s = run.wind_m_s * Eigen::Vector2d(std::cos(az), std::sin(az));
+  }
+  w.start_s = spec.still_s;
+  w.ramp_s = spec.ramp_s;
+  w.turbulence_intensity = effect_or(spec.effects, "turbulence");
+  w.end_s = spec.run_duration_s(run) * 1.6 + 2;  // covers any frame_rate error
+  w.seed = run_seed(spec, run_index) ^ 0x77;
+  return BlowerWind(w);
+}
+
+RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
+  validate(spec);
+  const RunSpec& run = spec.runs.at(run_index);
+  RunTruth truth;
+  truth.spec = run;
+  truth.duration_s = spec.run_duration_s(run);
+  truth.nominal_fps = spec.fps;
+  truth.true_fps = spec.fps * (1.0 + effect_or(spec.effects, "frame_rate"));
+  truth.exposure_s = spec.exposure_frames / truth.true_fps;
+  truth.video = run.id + ".mp4";
+  const bool wind_run = run.kind == campaign::RunKind::kWind;
+  if (wind_run) truth.anemometer_log = run.id + "_anemometer.csv";
+
+  const model::ParamsD params = true_params(spec);
+  const PinholeCamera camera = campaign_camera(spec);
+  const BlowerWind wind = run_wind(spec, run_index);
+  truth.wind_m_s = wind.spec().mean_m_s;
+  truth.wind_start_s = wind.spec().start_s;
+  truth.wind_ramp_s = wind.spec().ramp_s;
+
+  const double theta0 = run.theta0_deg * std::numbers::pi / 180.0;
+  const model::CartesianState initial = model::state_from_spherical(params.length_m, theta0, 0, 0, 0);
+  const bool held = run.kind == campaign::RunKind::kFreeSwing && spec.release_s > 0;
+  truth.release_s = held ? spec.release_s : 0;
+  const double t0 = held ? spec.release_s : -truth.exposure_s / 2;
+  model::Simulator sim(params, wind.function(), initial, t0);
+  model::CartesianState held_state = initial;
+  held_state.p_m *= params.length_m / held_state.p_m.norm();
+
+  const long n_frames = std::max<long>(1, std::lround(truth.duration_s * spec.fps));
+  const int K = spec.exposure_frames > 0 ? kExposureSamples : 1;
+  truth.frames.reserve(static_cast<size_t>(n_frames));
+  for (long k = 0; k < n_frames; ++k) {
+    FrameTruth f;
+    f.t_s = static_cast<double>(k) / truth.true_fps;
+    model::Sample mid;
+    for (int j = 0; j < K; ++j) {
+      const double t = K == 1 ? f.t_s : f.t_s + truth.exposure_s * (static_cast<double>(j) / (K - 1) - 0.5);
+      model::Sample s;
+      if (held && t < spec.release_s) {
+        s = model::make_sample(params, t, held_state, wind.at(t));
+      } else {
+        sim.advance_to(t);
+        s = sim.sample();
+      }
+      f.exposure_p_m.push_back(s.p_m);
+      if (j == K / 2) mid = s;
+    }
+    f.theta_rad = mid.theta_rad;
+    f.phi_rad = mid.phi_rad;
+    f.theta_xz_rad = std::atan2(mid.p_m.x(), -mid.p_m.z());
+    f.p_m = mid.p_m;
+    f.centre_px = camera.project(mid.p_m);
+    f.radius_px = camera.sphere_radius_px(mid.p_m, params.radius_m());
+    truth.frames.push_back(std::move(f));
+  }
+  truth.slack = sim.slack();
+
+  const double t_end = truth.frames.back().t_s;
+  truth.last_10s = wind_stats(wind, std::max(0.0, t_end - 10), t_end);
+  if (wind_run && truth.wind_m_s.norm() > 0) {
+    const double t_up = truth.wind_start_s + truth.wind_ramp_s;
+    const Eigen::Vector2d dir = truth.wind_m_s.normalized();
+    double sum = 0, sq = 0;
+    long n = 0;
+    for (double t = t_up; t <= t_end; t += 1e-3, ++n) {
+      const double a = wind.at(t).dot(dir);
+      sum += a;
+      sq += a * a;
+    }
+    if (n > 1) truth.turbulence_rms_m_s = std::sqrt(std::max(0.0, sq / n - (sum / n) * (sum / n)));
+    truth.equilibrium_theta_rad = model::equilibrium_theta_rad(params, truth.wind_m_s.norm());
+  }
+
+  // The run's clock: runs start kRunSpacing_s apart, at a random fraction of a
+  // second, so the meter's whole-second readings are not aligned to frame 0.
+  std::mt19937_64 rng(run_seed(spec, run_index));
+  std::uniform_real_distribution<double> uniform(0, 1);
+  const double frac = std::round(uniform(rng) * 1000) / 1000;
+  const double start_clock = iso_clock_to_s(spec.video_start_clock) +
+                             kRunSpacing_s * static_cast<double>(run_index) + frac;
+  truth.video_start_clock = s_to_iso_clock(start_clock, 3);
+  if (wind_run) {
+    std::normal_distribution<double> noise(0, run.anemometer_noise);
+    // A reading at clock second c is the mean speed over the second before it.
+    for (double c = std::ceil(start_clock + 1); c - start_clock <= t_end + 1e-9; c += 1) {
+      const double t = c - start_clock;
+      double mean = 0;
+      for (int i = 0; i < 100; ++i) mean += wind.at(t - 1 + (i + 0.5) / 100).norm() / 100;
+      truth.anemometer.push_back({t, std::max(0.0, mean * (1 + noise(rng)))});
+    }
+  }
+
+  if (run.occlusion) {
+    const double windows[2][2] = {{0.25, 0.40}, {0.60, 0.75}};
+    for (const auto& w : windows) {
+      OcclusionEvent e;
+      e.start_s = t_end * (w[0] + (w[1] - w[0]) * uniform(rng));
+      e.end_s = e.start_s + kHandCrossing_s;
+      const size_t mid = std::min(truth.frames.size() - 1,
+                                  static_cast<size_t>((e.start_s + e.end_s) / 2 * truth.true_fps));
+      e.y_px = truth.frames[mid].centre_px.y() + 20.0 * spec.scale;
+      truth.occlusions.push_back(e);
+    }
+  }
+  return truth;
+}
+
+FrameContent frame_content(const CampaignSpec& spec, const PinholeCamera& camera,
+                           const RunTruth& truth, size_t frame_index) {
+  const FrameTruth& f = truth.frames.at(frame_index);
+  FrameContent c;
+  c.pivot_px = camera.project(Eigen::Vector3d::Zero());
+  for (const auto& p : f.exposure_p_m) c.ball_centres_px.push_back(camera.project(p));
+  c.ball_radius_px = f.radius_px;
+  c.time_s = f.t_s;
+  c.hand_scale = spec.scale;
+  const double W = camera.width_px;
+  for (const OcclusionEvent& e : truth.occlusions) {
+    if (f.t_s < e.start_s || f.t_s > e.end_s) continue;
+    const double u = (f.t_s - e.start_s) / (e.end_s - e.start_s);
+    c.hand = true;  // sweeping right to left, palm at the ball's height
+    c.hand_px = {W + 150 * spec.scale - u * (W + 300 * spec.scale), e.y_px};
+  }
+  return c;
+}
+
+RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::string& out_dir) {
+  RunTruth truth = simulate_run(spec, run_index);
+  const RunSpec& run = truth.spec;
+  const PinholeCamera camera = campaign_camera(spec);
+  SceneOptions scene;
+  scene.distractor = run.distractor;
+  scene.seed = spec.seed;  // one room for the whole campaign
+  SensorOptions sensor;
+  sensor.seed = run_seed(spec, run_index) ^ 0x5e;
+  FrameRenderer renderer(paint_background(camera, scene), sensor);
+  const auto [num, den] = fps_rational(spec.fps);
+  H264Writer video((fs::path(out_dir) / truth.video).string(), camera.width_px, camera.height_px,
+                   num, den, spec.encoder);
+  for (size_t k = 0; k < truth.frames.size(); ++k) {
+    FrameTruth& f = truth.frames[k];
+    const FrameContent c = frame_content(spec, camera, truth, k);
+    video.write(renderer.render(c));
+    f.occluded_fraction = renderer.occluded_fraction();
+    f.occluded = f.occluded_fraction >= kOccludedFraction;
+  }
+  video.finish();
+  if (!truth.anemometer_log.empty()) {
+    AnemometerLogSpec log;
+    log.unit = run.anemometer_unit;
+    log.clock = run.anemometer_clock;
+    log.video_start_clock = truth.video_start_clock;
+    write_anemometer_log((fs::path(out_dir) / truth.anemometer_log).string(), log, truth.anemometer);
+  }
+  return truth;
+}
+
+campaign::Manifest campaign_manifest(const CampaignSpec& spec, const std::vector<RunTruth>& runs,
+                                     const std::string& out_dir) {
+  campaign::Manifest m;
+  m.campaign = spec.name;
+  m.apparatus = spec.apparatus;
+  if (spec.write_pivot_px) {
+    const Eigen::Vector2d p = campaign_camera(spec).project(Eigen::Vector3d::Zero());
+    m.camera.pivot_px = std::array<double, 2>{p.x(), p.y()};
+  }
+  for (const RunTruth& t : runs) {
+    campaign::Run r;
+    r.id = t.spec.id;
+    r.kind = t.spec.kind;
+    if (t.spec.kind == campaign::RunKind::kWind) r.throttle_pct = t.spec.throttle_pct;
+    r.video = (fs::path(out_dir) / t.video).string();
+    if (!t.anemometer_log.empty()) r.anemometer_log = (fs::path(out_dir) / t.anemometer_log).string();
+    r.video_start_clock = t.video_start_clock;
+    m.runs.push_back(r);
+  }
+  return m;
+}
+
+nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTruth>& runs) {
+  using nlohmann::json;
+  const PinholeCamera cam = campaign_camera(spec);
+  const Eigen::Vector2d pivot = cam.project(Eigen::Vector3d::Zero());
+  json camera = cam.to_json();
+  camera["pivot_px"] = {pivot.x(), pivot.y()};
+  json effects = json::object();
+  for (const auto& [id, v] : spec.effects) effects[id] = v;
+  json jruns = json::array();
+  for (const RunTruth& t : runs) {
+    json fr = {{"frame", json::array()},    {"t_s", json::array()},     {"theta_rad", json::array()},
+               {"phi_rad", json::array()},  {"theta_xz_rad", json::array()}, {"x_m", json::array()},
+               {"y_m", json::array()},      {"z_m", json::array()},     {"cx_px", json::array()},
+               {"cy_px", json::array()},    {"radius_px", json::array()}, {"occluded", json::array()},
+               {"occluded_fraction", json::array()}};
+    for (size_t k = 0; k < t.frames.size(); ++k) {
+      const FrameTruth& f = t.frames[k];
+      fr["frame"].push_back(k);
+      fr["t_s"].push_back(f.t_s);
+      fr["theta_rad"].push_back(f.theta_rad);
+      fr["phi_rad"].push_back(f.phi_rad);
+      fr["theta_xz_rad"].push_back(f.theta_xz_rad);
+      fr["x_m"].push_back(f.p_m.x());
+      fr["y_m"].push_back(f.p_m.y());
+      fr["z_m"].push_back(f.p_m.z());
+      fr["cx_px"].push_back(f.centre_px.x());
+      fr["cy_px"].push_back(f.centre_px.y());
+      fr["radius_px"].push_back(f.radius_px);
+      fr["occluded"].push_back(f.occluded);
+      fr["occluded_fraction"].push_back(f.occluded_fraction);
+    }
+    json occ = json::array();
+    for (const auto& e : t.occlusions) occ.push_back({{"start_s", e.start_s}, {"end_s", e.end_s}});
+    json anem = {{"unit", t.spec.anemometer_unit},
+                 {"clock", t.spec.anemometer_clock},
+                 {"noise", t.spec.anemometer_noise},
+                 {"t_s", json::array()},
+                 {"speed_m_s", json::array()}};
+    for (const auto& r : t.anemometer) {
+      anem["t_s"].push_back(r.t_s);
+      anem["speed_m_s"].push_back(r.speed_m_s);
+    }
+    json run = {{"id", t.spec.id},
+                {"kind", campaign::run_kind_name(t.spec.kind)},
+                {"video", t.video},
+                {"video_start_clock", t.video_start_clock},
+                {"duration_s", t.duration_s},
+                {"frame_count", t.frames.size()},
+                {"nominal_fps", t.nominal_fps},
+                {"true_fps", t.true_fps},
+                {"exposure_s", t.exposure_s},
+                {"occlusion", t.spec.occlusion},
+                {"distractor", t.spec.distractor},
+                {"occlusion_events", occ},
+                {"slack_steps", t.slack.slack_steps},
+                {"frames", fr}};
+    if (t.spec.kind == campaign::RunKind::kFreeSwing) {
+      run["theta0_rad"] = t.spec.theta0_deg * std::numbers::pi / 180.0;
+      run["release_s"] = t.release_s;
+    } else {
+      run["throttle_pct"] = t.spec.throttle_pct;
+      run["anemometer_log"] = t.anemometer_log;
+      run["anemometer"] = anem;
+      run["wind_start_s"] = t.wind_start_s;
+      run["wind_ramp_s"] = t.wind_ramp_s;
+      run["wind_m_s"] = {t.wind_m_s.x(), t.wind_m_s.y()};
+      run["wind_speed_m_s"] = t.wind_m_s.norm();
+      run["wind_last10s_mean_m_s"] = {t.last_10s.mean_m_s.x(), t.last_10s.mean_m_s.y()};
+      run["wind_last10s_std_m_s"] = {t.last_10s.std_m_s.x(), t.last_10s.std_m_s.y()};
+      run["wind_speed_last10s_mean_m_s"] = t.last_10s.speed_mean_m_s;
+      run["wind_speed_last10s_std_m_s"] = t.last_10s.speed_std_m_s;
+      run["turbulence_rms_m_s"] = t.turbulence_rms_m_s;
+      run["equilibrium_theta_rad"] = t.equilibrium_theta_rad;
+    }
+    jruns.push_back(std::move(run));
+  }
+  const model::ParamsD truep = true_params(spec);
+  return {{"format", "windbob-synth truth"},
+          {"format_version", 1},
+          {"seed", spec.seed},
+          {"spec", spec_to_json(spec)},
+          {"params", model::params_to_json(truep)},
+          {"nominal_params", model::params_to_json(nominal_params(spec))},
+          {"drag_coefficient", truep.drag_coefficient},
+          {"length_m", truep.length_m},
+          {"effects", effects},
+          {"camera", camera},
+          {"image_convention", "pixel (0, 0) is the centre of the top-left pixel; x right, y down"},
+          {"runs", jruns}};
+}
+
+GeneratedCampaign generate_campaign(const CampaignSpec& spec, const std::string& out_dir,
+                                    const GenerateOptions& options) {
+  validate(spec);
+  const auto start = std::chrono::steady_clock::now();
+  fs::create_directories(out_dir);
+  const size_t n = spec.runs.size();
+  std::vector<RunTruth> truths(n);
+  int jobs = options.jobs;
+  if (jobs <= 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  jobs = std::min<int>(jobs, static_cast<int>(n));
+  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto worker = [&]() {
+    for (;;) {
+      const size_t i = next++;
+      if (i >= n) return;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (failure) return;
+      }
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        truths[i] = render_run(spec, i, out_dir);
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::lock_guard<std::mutex> lock(mutex);
+        if (options.on_run_done) options.on_run_done(truths[i], secs);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  GeneratedCampaign out;
+  out.out_dir = out_dir;
+  out.truth = (fs::path(out_dir) / "truth.json").string();
+  out.manifest = (fs::path(out_dir) / "manifest.json").string();
+  write_text_atomically(out.truth, truth_to_json(spec, truths).dump() + "\n");
+  campaign::write_manifest(campaign_manifest(spec, truths, out_dir), out.manifest);
+  for (const RunTruth& t : truths) {
+    out.videos.push_back((fs::path(out_dir) / t.video).string());
+    out.anemometer_logs.push_back(t.anemometer_log.empty() ? "" : (fs::path(out_dir) / t.anemometer_log).string());
+  }
+  out.runs = std::move(truths);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace windbob::synth

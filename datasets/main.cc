@@ -1,0 +1,94 @@
+// windbob-synth: makes a synthetic campaign (videos, anemometer logs, manifest and
+// truth) with optional hidden effects. A thin main over generate_campaign().
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <spdlog/spdlog.h>
+
+#include "datasets/generate.h"
+
+int main(int argc, char** argv) {
+  using namespace windbob;
+  CLI::App app{
+      "Make a synthetic windbob campaign: one H.264 video per run, manifest.json (the\n"
+      "pipeline's input), one anemometer log per wind run and truth.json. Without a\n"
+      "SPEC.json it makes the default campaign (free swing from 84 deg, wind runs at\n"
+      "throttle 20..70 %, 60 s each, 1920x1080 at 30 fps, 3 % turbulence).\n\n"
+      "Examples:\n"
+      "  windbob-synth --out campaign                     # the default campaign\n"
+      "  windbob-synth --out small --scale 0.25 --duration-s 10\n"
+      "  windbob-synth --out am --effect added_mass=0.5 --effect turbulence=0\n"};
+  std::string spec_path, out_dir;
+  double scale = 0, duration_s = 0;
+  long long seed = -1;
+  int jobs = 0;
+  std::vector<std::string> effects;
+  bool list_effects = false;
+  app.add_option("spec", spec_path, "campaign spec JSON (see README '## windbob-synth')")
+      ->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "output folder (created)");
+  app.add_option("--scale", scale, "resolution scale: 1 = 1920x1080, 0.25 = 480x270");
+  app.add_option("--duration-s", duration_s, "duration of every run in seconds");
+  app.add_option("--seed", seed, "random seed (gusts, noise, clutter, meter)");
+  app.add_option("--effect", effects,
+                 "hidden effect ID=VALUE (or ID for its default magnitude); repeatable. "
+                 "--list-effects shows ids, units and defaults");
+  app.add_option("--jobs", jobs, "runs rendered in parallel (default: hardware threads)");
+  app.add_flag("--list-effects", list_effects, "print the hidden effects and exit");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (list_effects) {
+      for (const auto& e : synth::effect_catalogue())
+        std::cout << e.id << "  [" << e.unit << "]  default " << e.default_value << "  " << e.meaning
+                  << '\n';
+      return 0;
+    }
+    if (out_dir.empty()) {
+      std::cerr << "windbob-synth: --out DIR is required\n" << app.help();
+      return 2;
+    }
+    synth::CampaignSpec spec;
+    if (!spec_path.empty())
+      spec = synth::spec_from_json(JsonReader(JsonReader::parse_file(spec_path), spec_path));
+    if (scale > 0) spec.scale = scale;
+    if (duration_s > 0) {
+      spec.duration_s = duration_s;
+      for (auto& r : spec.runs) r.duration_s = 0;
+    }
+    if (seed >= 0) spec.seed = static_cast<uint64_t>(seed);
+    for (const std::string& e : effects) {
+      const auto eq = e.find('=');
+      const std::string id = e.substr(0, eq);
+      synth::require_known_effect(id);
+      double value = synth::find_effect(id)->default_value;
+      if (eq != std::string::npos) {
+        try {
+          size_t used = 0;
+          value = std::stod(e.substr(eq + 1), &used);
+          if (used != e.size() - eq - 1) throw std::invalid_argument("trailing characters");
+        } catch (const std::exception&) {
+          throw std::invalid_argument("--effect " + e + ": expected ID=NUMBER");
+        }
+      }
+      spec.effects[id] = value;
+    }
+    synth::validate(spec);
+    spdlog::info("making {} runs at {}x{}, {} s each, seed {}, into {}", spec.runs.size(),
+                 spec.width_px(), spec.height_px(), spec.duration_s, spec.seed, out_dir);
+    for (const auto& [id, v] : spec.effects) spdlog::info("effect {} = {}", id, v);
+    synth::GenerateOptions options;
+    options.jobs = jobs;
+    options.on_run_done = [](const synth::RunTruth& t, double secs) {
+      spdlog::info("run {}: {} frames in {:.1f} s ({:.0f} fps){}", t.spec.id, t.frames.size(), secs,
+                   t.frames.size() / secs,
+                   t.slack.slack_steps > 0 ? " — warning: string went slack" : "");
+    };
+    const auto out = synth::generate_campaign(spec, out_dir, options);
+    spdlog::info("done in {:.1f} s: {} and {}", out.seconds, out.manifest, out.truth);
+  } catch (const std::exception& e) {
+    std::cerr << "windbob-synth: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,413 @@
+// The generator against independent oracles: the ball's rendered mask against
+// the truth's projected centre, the truth's θ against the model simulated
+// directly, the frame-rate effect against its exact period ratio, every hidden
+// effect against the direction physics says, anemometer logs parsed back
+// against the true wind, and a small campaign decoded back.
+
+#include "datasets/generate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "datasets/scene.h"
+#include "pipeline/campaign/manifest.h"
+#include "pipeline/core/json_reader.h"
+
+namespace windbob::synth {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+CampaignSpec small_spec(double duration_s) {
+  CampaignSpec s;
+  s.scale = 0.25;
+  s.duration_s = duration_s;
+  return s;
+}
+
+RunSpec wind_run(const std::string& id, double wind_m_s) {
+  RunSpec r;
+  r.id = id;
+  r.throttle_pct = 50;
+  r.wind_m_s = wind_m_s;
+  return r;
+}
+
+RunSpec free_run() { return CampaignSpec::default_runs().front(); }
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("windbob_synth_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Upward zero crossings of θ_xz − level against a time axis, interpolated.
+std::vector<double> crossings(const RunTruth& t, double level, bool frame_axis, double after_s = 0) {
+  std::vector<double> out;
+  for (size_t k = 1; k < t.frames.size(); ++k) {
+    if (t.frames[k - 1].t_s < after_s) continue;
+    const double a = t.frames[k - 1].theta_xz_rad - level, b = t.frames[k].theta_xz_rad - level;
+    if (a < 0 && b >= 0) {
+      const double x0 = frame_axis ? k - 1.0 : t.frames[k - 1].t_s;
+      const double x1 = frame_axis ? static_cast<double>(k) : t.frames[k].t_s;
+      out.push_back(x0 + (x1 - x0) * (-a) / (b - a));
+    }
+  }
+  return out;
+}
+
+double mean_period(const std::vector<double>& c) {
+  return c.size() < 2 ? NAN : (c.back() - c.front()) / static_cast<double>(c.size() - 1);
+}
+
+// Largest |θ_xz| in [t0, t1].
+double amplitude(const RunTruth& t, double t0, double t1) {
+  double m = 0;
+  for (const auto& f : t.frames)
+    if (f.t_s >= t0 && f.t_s <= t1) m = std::max(m, std::abs(f.theta_xz_rad));
+  return m;
+}
+
+double mean_theta(const RunTruth& t, double t0, double t1) {
+  double s = 0;
+  int n = 0;
+  for (const auto& f : t.frames)
+    if (f.t_s >= t0 && f.t_s <= t1) s += f.theta_xz_rad, ++n;
+  return s / n;
+}
+
+TEST(SynthRender, BallMaskCentroidMatchesTruthCentre) {
+  CampaignSpec spec = small_spec(3);
+  spec.runs = {free_run(), wind_run("t70", 6.7)};
+  const PinholeCamera camera = campaign_camera(spec);
+  for (size_t r = 0; r < spec.runs.size(); ++r) {
+    const RunTruth truth = simulate_run(spec, r);
+    FrameRenderer renderer(paint_background(camera, {}), {});
+    double worst = 0;
+    for (size_t k = 0; k < truth.frames.size(); ++k) {
+      renderer.render(frame_content(spec, camera, truth, k));
+      const Eigen::Vector2d c = alpha_centroid_px(renderer.ball());
+      const double err = (c - truth.frames[k].centre_px).norm();
+      worst = std::max(worst, err);
+      // The mask's area is the disc's: π r² (motion blur keeps the integral).
+      double area = 0;
+      for (int y = 0; y < renderer.ball().alpha.rows; ++y)
+        for (int x = 0; x < renderer.ball().alpha.cols; ++x) area += renderer.ball().alpha(y, x);
+      ASSERT_NEAR(area, std::numbers::pi * std::pow(truth.frames[k].radius_px, 2),
+                  0.03 * area) << spec.runs[r].id << " frame " << k;
+    }
+    EXPECT_LE(worst, 0.2) << spec.runs[r].id;
+  }
+}
+
+TEST(SynthRender, DecodedVideoShowsThePinkBallAtTheTruth) {
+  const fs::path dir = temp_dir("decode");
+  CampaignSpec spec = small_spec(4);
+  spec.scale = 0.5;
+  spec.runs = {wind_run("t40", 3.3)};
+  const auto out = generate_campaign(spec, dir.string());
+  cv::VideoCapture cap(out.videos[0]);
+  ASSERT_TRUE(cap.isOpened());
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), 960);
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 540);
+  EXPECT_NEAR(cap.get(cv::CAP_PROP_FPS), 30.0, 1e-6);
+  const RunTruth& truth = out.runs[0];
+  cv::Mat bgr, hsv, mask;
+  double worst = 0;
+  int frames = 0;
+  for (size_t k = 0; cap.read(bgr); ++k, ++frames) {
+    if (k % 10) continue;
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    // Pink: hue around 165 (of 180), saturated; the glare spot is filled by
+    // taking the blob's moments over a filled contour.
+    cv::inRange(hsv, cv::Scalar(155, 90, 60), cv::Scalar(178, 255, 255), mask);
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    ASSERT_FALSE(contours.empty()) << "frame " << k;
+    const auto biggest = std::max_element(contours.begin(), contours.end(), [](auto& a, auto& b) {
+      return cv::contourArea(a) < cv::contourArea(b);
+    });
+    cv::Mat1b filled = cv::Mat1b::zeros(mask.size());
+    cv::drawContours(filled, contours, static_cast<int>(biggest - contours.begin()), 255, cv::FILLED);
+    const cv::Moments m = cv::moments(filled, true);
+    const Eigen::Vector2d c(m.m10 / m.m00, m.m01 / m.m00);
+    worst = std::max(worst, (c - truth.frames[k].centre_px).norm());
+  }
+  EXPECT_EQ(frames, static_cast<int>(truth.frames.size()));
+  // A plain threshold on a noisy, compressed frame: a fraction of a pixel.
+  EXPECT_LE(worst, 0.5);
+  fs::remove_all(dir);
+}
+
+TEST(SynthTruth, ThetaEqualsTheModelSimulatedDirectly) {
+  CampaignSpec spec = small_spec(12);
+  spec.runs = {free_run(), wind_run("t50", 4.35)};
+  for (size_t r = 0; r < 2; ++r) {
+    const RunTruth truth = simulate_run(spec, r);
+    const model::ParamsD P = true_params(spec);
+    EXPECT_DOUBLE_EQ(P.length_m, 0.60);
+    EXPECT_DOUBLE_EQ(P.drag_coefficient, 0.50);
+    const bool free = r == 0;
+    const auto initial = model::state_from_spherical(P.length_m, free ? 84 * kDeg : 0, 0, 0, 0);
+    const double t0 = free ? spec.release_s : -truth.exposure_s / 2;
+    model::Simulator sim(P, run_wind(spec, r).function(), initial, t0, 0.5e-3);
+    double worst = 0;
+    for (const FrameTruth& f : truth.frames) {
+      if (f.t_s < t0) {
+        EXPECT_NEAR(f.theta_rad, 84 * kDeg, 1e-12);
+        continue;
+      }
+      sim.advance_to(f.t_s);
+      const auto s = sim.sample();
+      worst = std::max(worst, std::abs(s.theta_rad - f.theta_rad));
+      ASSERT_NEAR((s.p_m - f.p_m).norm(), 0, 1e-6);
+    }
+    EXPECT_LT(worst, 1e-6) << spec.runs[r].id;
+    EXPECT_NEAR(truth.frames[1].t_s - truth.frames[0].t_s, 1 / 30.0, 1e-12);
+  }
+}
+
+TEST(SynthTruth, CameraProjectsThePivotAndScalesWithDepth) {
+  const CampaignSpec spec;  // full size
+  const PinholeCamera cam = campaign_camera(spec);
+  const Eigen::Vector2d pivot = cam.project(Eigen::Vector3d::Zero());
+  EXPECT_NEAR(pivot.x(), 960, 1e-9);
+  EXPECT_NEAR(pivot.y(), 92, 1e-9);
+  EXPECT_NEAR(cam.pixels_per_m_at_swing_plane(), 1664 / 1.28, 1e-9);
+  // Rest position: L below the pivot, L·ppm pixels lower in the image.
+  const Eigen::Vector2d rest = cam.project(Eigen::Vector3d(0, 0, -0.6));
+  EXPECT_NEAR(rest.y() - pivot.y(), 0.6 * 1300, 1e-6);
+  // Nearer the camera the ball looks bigger, in proportion to 1/distance.
+  const double r0 = cam.sphere_radius_px({0, 0, -0.6}, 0.02);
+  const double r1 = cam.sphere_radius_px({0, -0.1, -0.6}, 0.02);
+  const double dist = std::hypot(1.28, cam.centre_m.z() + 0.6);
+  EXPECT_NEAR(r0, 1664 * 0.02 / std::sqrt(dist * dist - 0.02 * 0.02), 1e-9);
+  EXPECT_NEAR(r1 / r0, std::hypot(1.28, cam.centre_m.z() + 0.6) / std::hypot(1.18, cam.centre_m.z() + 0.6), 1e-3);
+}
+
+TEST(SynthEffects, FrameRateErrorShiftsTheApparentPeriodByItsRatio) {
+  CampaignSpec spec = small_spec(20);
+  spec.runs = {free_run()};
+  const RunTruth base = simulate_run(spec, 0);
+  spec.effects["frame_rate"] = -0.04;
+  const RunTruth slow = simulate_run(spec, 0);
+  EXPECT_NEAR(slow.true_fps, 28.8, 1e-12);
+  EXPECT_EQ(slow.nominal_fps, 30);
+  // Apparent period: frames per swing over the container's 30 fps; the camera
+  // really runs at 28.8 fps, so a swing spans 4 % fewer frames.
+  const double apparent_base = mean_period(crossings(base, 0, true, 1)) / 30;
+  const double apparent_slow = mean_period(crossings(slow, 0, true, 1)) / 30;
+  EXPECT_NEAR(apparent_slow / apparent_base, 0.96, 2e-3);  // fewer frames per swing
+  // In true time the swing is the same.
+  EXPECT_NEAR(mean_period(crossings(slow, 0, false, 1)) / mean_period(crossings(base, 0, false, 1)), 1, 2e-3);
+}
+
+TEST(SynthEffects, EachPhysicsEffectChangesTheTruthAsPhysicsSays) {
+  CampaignSpec spec = small_spec(30);
+  spec.effects = {};  // steady wind: effects stand out cleanly
+  spec.runs = {free_run(), wind_run("t70", 6.7)};
+  auto with = [&](const std::string& id, double value, size_t run) {
+    CampaignSpec s = spec;
+    s.effects[id] = value;
+    return simulate_run(s, run);
+  };
+  const RunTruth free0 = simulate_run(spec, 0), wind0 = simulate_run(spec, 1);
+  const double T0 = mean_period(crossings(free0, 0, false, 1));
+  const double A0 = amplitude(free0, 20, 30);
+  const double mean0 = mean_theta(wind0, 20, 30);
+
+  // Inertia: added mass (and buoyancy) lengthen the period.
+  EXPECT_GT(mean_period(crossings(with("added_mass", 0.5, 0), 0, false, 1)), T0 * 1.003);
+  // A torsional spring at the pivot stiffens the swing: shorter period.
+  EXPECT_LT(mean_period(crossings(with("pivot_stiffness", 3e-4, 0), 0, false, 1)), T0 * 0.995);
+  // A longer true string: longer period, by about sqrt(L'/L).
+  EXPECT_NEAR(mean_period(crossings(with("length_offset", 0.012, 0), 0, false, 1)) / T0,
+              std::sqrt(0.612 / 0.600), 2e-3);
+  // Extra damping, viscous or dry: smaller amplitude later on.
+  EXPECT_LT(amplitude(with("linear_damping", 5e-5, 0), 20, 30), A0 * 0.97);
+  EXPECT_LT(amplitude(with("coulomb_friction", 3e-5, 0), 20, 30), A0 * 0.97);
+  // Drag rising with Re (β > 0, Re above the reference at 6.7 m/s) and wind
+  // growing with height both push the ball further out.
+  EXPECT_GT(mean_theta(with("reynolds_cd", 0.1, 1), 20, 30), mean0 + 0.2 * kDeg);
+  EXPECT_GT(mean_theta(with("wind_shear", 0.5, 1), 20, 30), mean0 + 0.2 * kDeg);
+  // Wake asymmetry leaves the equilibrium alone (no motion, no asymmetry) but
+  // weakens the push while the ball swings downwind: a smaller first overshoot.
+  const RunTruth wake = with("wake_asymmetry", 0.2, 1);
+  EXPECT_NEAR(mean_theta(wake, 25, 30), mean_theta(wind0, 25, 30), 0.05 * kDeg);
+  EXPECT_LT(amplitude(wake, 3, 6), amplitude(wind0, 3, 6) - 0.1 * kDeg);
+  // Out-of-plane wind: the ball leaves the swing plane away from the camera
+  // (+y) and looks smaller.
+  const RunTruth oop = with("out_of_plane", 10, 1);
+  EXPECT_GT(oop.frames.back().p_m.y(), 0.03);
+  EXPECT_NEAR(oop.frames.back().phi_rad, 10 * kDeg, 0.5 * kDeg);
+  EXPECT_LT(oop.frames.back().radius_px, wind0.frames.back().radius_px);
+  // Camera roll: θ unchanged, the image of the hanging ball leans by the roll.
+  const RunTruth roll = with("angle_offset", 2.0, 1);
+  EXPECT_NEAR(roll.frames[10].theta_rad, 0, 1e-12);
+  const PinholeCamera rolled = make_campaign_camera(480, 270, 2.0);
+  const Eigen::Vector2d d = roll.frames[10].centre_px - rolled.project(Eigen::Vector3d::Zero());
+  EXPECT_NEAR(std::atan2(-d.x(), d.y()), 2.0 * kDeg, 1e-6);
+  // Turbulence: the ball never settles; the gust RMS is as asked.
+  const RunTruth gusty = with("turbulence", 0.05, 1);
+  auto theta_std = [](const RunTruth& t, double t0) {
+    double s = 0, s2 = 0;
+    int n = 0;
+    for (const auto& f : t.frames)
+      if (f.t_s >= t0) s += f.theta_xz_rad, s2 += f.theta_xz_rad * f.theta_xz_rad, ++n;
+    return std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n)));
+  };
+  EXPECT_LT(theta_std(wind0, 20), 0.02 * kDeg);
+  EXPECT_GT(theta_std(gusty, 20), 0.3 * kDeg);
+  EXPECT_NEAR(gusty.turbulence_rms_m_s, 0.05 * 6.7, 0.4 * 0.05 * 6.7);
+  EXPECT_EQ(wind0.turbulence_rms_m_s, 0);
+}
+
+// A simple, separate reader of the log format the README documents.
+struct ParsedLog {
+  std::string time_column, speed_column;
+  std::vector<double> t_s, value;
+};
+ParsedLog parse_log(const std::string& path, double clock_start_s) {
+  std::ifstream in(path);
+  ParsedLog log;
+  std::string line;
+  std::getline(in, line);
+  log.time_column = line.substr(0, line.find(','));
+  log.speed_column = line.substr(line.find(',') + 1);
+  while (std::getline(in, line)) {
+    const std::string t = line.substr(0, line.find(','));
+    log.value.push_back(std::stod(line.substr(line.find(',') + 1)));
+    log.t_s.push_back(log.time_column == "clock" ? iso_clock_to_s(t) - clock_start_s : std::stod(t));
+  }
+  return log;
+}
+
+TEST(SynthAnemometer, LogsParseBackToTheTrueMeanWithinTheNoise) {
+  CampaignSpec spec = small_spec(40);
+  struct Unit {
+    const char* name;
+    const char* column;
+    double per_m_s;
+  };
+  const Unit units[] = {{"m/s", "speed_m_s", 1},         {"km/h", "speed_km_h", 3.6},
+                        {"mph", "speed_mph", 2.2369363}, {"ft/min", "speed_ft_min", 196.850394},
+                        {"knots", "speed_knots", 1.9438445}};
+  const fs::path dir = temp_dir("anemometer");
+  int i = 0;
+  for (const Unit& u : units) {
+    for (bool clock : {false, true}) {
+      RunSpec run = wind_run("w", 2.0 + i);
+      run.anemometer_unit = u.name;
+      run.anemometer_clock = clock;
+      spec.runs = {run};
+      spec.seed = 10 + i++;
+      const RunTruth t = simulate_run(spec, 0);
+      const std::string path = (dir / "log.csv").string();
+      write_anemometer_log(path, {u.name, clock, t.video_start_clock}, t.anemometer);
+      const ParsedLog log = parse_log(path, iso_clock_to_s(t.video_start_clock));
+      EXPECT_EQ(log.time_column, clock ? "clock" : "time_s");
+      EXPECT_EQ(log.speed_column, u.column);
+      ASSERT_GE(log.t_s.size(), 38u);
+      // One reading per second, within the video.
+      for (size_t k = 1; k < log.t_s.size(); ++k) EXPECT_NEAR(log.t_s[k] - log.t_s[k - 1], 1, 0.011);
+      EXPECT_GT(log.t_s.front(), 0);
+      EXPECT_LE(log.t_s.back(), t.frames.back().t_s + 0.011);
+      // Mean of the readings inside the last 10 s against the true mean speed.
+      double sum = 0;
+      int n = 0;
+      for (size_t k = 0; k < log.t_s.size(); ++k)
+        if (log.t_s[k] >= t.frames.back().t_s - 10 + 1) sum += log.value[k] / u.per_m_s, ++n;
+      const double W = t.last_10s.speed_mean_m_s;
+      const double noise = std::hypot(0.02 * W, t.last_10s.speed_std_m_s) / std::sqrt(n);
+      EXPECT_NEAR(sum / n, W, 4 * noise + 0.6 / u.per_m_s) << u.name << (clock ? " clock" : "");
+      // Still air before the blower: zero readings.
+      EXPECT_NEAR(log.value.front(), 0, 1e-9);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(SynthCampaign, SmallCampaignHasAReadableManifestTruthAndVideos) {
+  const fs::path dir = temp_dir("campaign");
+  CampaignSpec spec = small_spec(3);
+  spec.runs = {free_run(), wind_run("t40", 3.3)};
+  spec.runs[1].occlusion = true;
+  spec.runs[1].distractor = true;
+  spec.effects["added_mass"] = 0.5;
+  GenerateOptions options;
+  options.jobs = 2;
+  const auto out = generate_campaign(spec, dir.string(), options);
+  const campaign::Manifest m = campaign::read_manifest(out.manifest);
+  ASSERT_EQ(m.runs.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.apparatus.string_length_m, 0.58);
+  EXPECT_EQ(m.runs[1].kind, campaign::RunKind::kWind);
+  EXPECT_DOUBLE_EQ(*m.runs[1].throttle_pct, 50);
+  EXPECT_TRUE(fs::exists(m.runs[1].anemometer_log));
+  EXPECT_TRUE(m.runs[0].anemometer_log.empty());
+  ASSERT_TRUE(m.camera.pivot_px.has_value());
+  const nlohmann::json truth = JsonReader::parse_file(out.truth);
+  EXPECT_EQ(truth["seed"], 1);
+  EXPECT_DOUBLE_EQ(truth["params"]["drag_coefficient"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(truth["params"]["terms"]["added_mass_coeff"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(truth["effects"]["added_mass"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(truth["camera"]["pivot_px"][0].get<double>(), (*m.camera.pivot_px)[0]);
+  const auto& frames = truth["runs"][1]["frames"];
+  EXPECT_EQ(frames["t_s"].size(), 90u);
+  EXPECT_EQ(frames["cx_px"].size(), 90u);
+  // Occlusion events lie in the middle of the run; with 3 s the hand is in the
+  // frame over ~1.6 s of each and covers the ball in some frames.
+  int occluded = 0;
+  for (const auto& o : frames["occluded"]) occluded += o.get<bool>();
+  EXPECT_GT(occluded, 0);
+  EXPECT_LT(occluded, 45);
+  for (const std::string& v : out.videos) {
+    cv::VideoCapture cap(v);
+    ASSERT_TRUE(cap.isOpened()) << v;
+    EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), 480);
+    int n = 0;
+    for (cv::Mat f; cap.read(f);) ++n;
+    EXPECT_EQ(n, 90);
+  }
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
+
+TEST(SynthSpec, ReadsAFileAndNamesTheBadKey) {
+  const nlohmann::json good = nlohmann::json::parse(
+      R"({"seed": 7, "scale": 0.5, "effects": {"linear_damping": 1e-4},
+          "runs": [{"id": "f", "kind": "free_swing", "theta0_deg": 60},
+                   {"id": "w", "wind_m_s": 3, "anemometer_unit": "knots"}]})");
+  const CampaignSpec s = spec_from_json(JsonReader(good, "spec.json"));
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.width_px(), 960);
+  EXPECT_EQ(s.effects.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.runs[0].theta0_deg, 60);
+  EXPECT_EQ(s.runs[1].anemometer_unit, "knots");
+  EXPECT_EQ(true_params(s).terms.linear_damping_kg_s, 1e-4);
+  nlohmann::json bad = good;
+  bad["effects"]["added_mas"] = 0.5;
+  try {
+    spec_from_json(JsonReader(bad, "spec.json"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "spec.json");
+    EXPECT_EQ(e.where(), "/effects/added_mas");
+  }
+  bad = good;
+  bad["runs"][1]["anemometer_unit"] = "furlongs";
+  EXPECT_THROW(spec_from_json(JsonReader(bad, "spec.json")), InputError);
+}
+
+}  // namespace
+}  // namespace windbob::synth
