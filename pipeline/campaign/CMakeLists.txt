@@ -10,7 +10,8 @@ gtest_discover_tests(windbob_campaign_test DISCOVERY_TIMEOUT 60)
 add_library(windbob_campaign_driver driver.cc driver_progress.cc driver_stages.cc)
 target_include_directories(windbob_campaign_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_campaign_driver PUBLIC windbob_campaign windbob_store spdlog::spdlog
-  PRIVATE windbob_video windbob_kinematics windbob_fit windbob_estimate_stages Threads::Threads)
+  PRIVATE windbob_video windbob_kinematics windbob_fit windbob_estimate_stages windbob_reports
+  Threads::Threads)
 
 add_executable(windbob_campaign_driver_test driver_test.cc)
 target_link_libraries(windbob_campaign_driver_test PRIVATE windbob_campaign_driver

@@ -7,6 +7,7 @@
 #include "pipeline/fit/fit_stage.h"
 #include "pipeline/kinematics/kinematics_stage.h"
 #include "pipeline/video/decode_stage.h"
+#include "reports/report.h"
 
 namespace windbob::campaign {
 
@@ -58,6 +59,15 @@ StageReport summarize(const StageContext& c) {
   return {out.skipped, 0, 0, out.message};
 }
 
+// The report is rebuilt every time (it has no freshness of its own; it is cheap
+// beside the video stages and replaces the previous one atomically).
+StageReport report(const StageContext& c) {
+  const auto out = reports::run_report(c.db, {});
+  return {false, 0, 0,
+          std::to_string(out.figures_drawn) + " figures, " + std::to_string(out.tables_exported) +
+              " tables in " + out.index_html.string()};
+}
+
 bool wind_runs(const store::RunRecord& r) { return r.kind == "wind"; }
 }  // namespace
 
@@ -69,6 +79,7 @@ const std::vector<StageEntry>& driver_stages() {
       {"fit",        Scope::kCampaign, false, nullptr,   fit},
       {"estimate",   Scope::kPerRun,   false, wind_runs, estimate},
       {"summarize",  Scope::kCampaign, false, nullptr,   summarize},
+      {"report",     Scope::kCampaign, false, nullptr,   report},
   };
   return table;
 }
