@@ -131,6 +131,17 @@ EkfPass run_ekf(const model::ParamsD& params, const AngleHistory& h, const EkfOp
   return pass;
 }
 
+double mean_nis(const EkfPass& pass) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = pass.steps.size() / 2; k < pass.steps.size(); ++k)
+    if (const EkfStep& s = pass.steps[k]; s.measured) {
+      sum += std::pow(s.innovation_rad / s.innovation_sigma_rad, 2);
+      ++n;
+    }
+  return n > 0 ? sum / n : std::nan("");
+}
+
 WindSeries ekf_wind(const AngleHistory& h, const EkfPass& pass) {
   WindSeries out = WindSeries::empty_like(h, "ekf");
   for (std::size_t k = 0; k < pass.steps.size(); ++k) {

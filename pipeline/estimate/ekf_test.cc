@@ -114,6 +114,17 @@ TEST(Ekf, InnovationsAreConsistentWithTheirPredictedVariance) {
     }
   }
   EXPECT_NEAR(nis / n, 1.0, 0.1);  // 6600 frames: 1σ of the mean ≈ 0.02
+  // mean_nis agrees on one pass (its second half).
+  SimulationSpec spec;
+  spec.wind = model::constant_wind({3.0, 0});
+  spec.duration_s = 60;
+  spec.theta_noise_rad = kNoise;
+  const SimulatedRun run = simulate_history(spec);
+  EkfOptions o;
+  o.measurement_noise_rad = kNoise;
+  o.accel_noise_rad2_s3 = 1e-7;
+  o.wind_walk_m2_s3 = 1e-6;
+  EXPECT_NEAR(mean_nis(run_ekf(spec.params, run.history, o)), 1.0, 0.15);
 }
 
 TEST(Ekf, StillStartNoiseEstimateMatchesTheTruth) {

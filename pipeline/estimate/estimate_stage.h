@@ -36,6 +36,7 @@ struct EstimateStageOptions {
 struct RunEstimates {
   WindSeries equilibrium, dynamic, ekf, ekf_smoothed;
   double measurement_noise_rad = 0;  // what the EKF used
+  double ekf_mean_nis = 0;           // mean_nis of its pass
 };
 
 // Pure: the history from kinematics rows (NULL θ becomes NaN).
