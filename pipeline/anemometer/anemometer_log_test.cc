@@ -63,6 +63,19 @@ TEST(AnemometerLog, ClockTimesBecomeSecondsFromTheFirstFrame) {
   EXPECT_DOUBLE_EQ(midnight.t_s[1], 6.0);
 }
 
+TEST(AnemometerLog, ReadsTheSyntheticGeneratorsFormats) {
+  // datasets/anemometer_log.cc: "time_s" with 2 decimals, or "clock" as ISO
+  // local time in whole seconds; speed columns speed_m_s … speed_knots.
+  const AnemometerLog a = parse_anemometer_csv("time_s,speed_mph\n0.00,0.0\n0.50,9.8\n", "a.csv", {});
+  EXPECT_NEAR(a.speed_m_s[1], 9.8 * 0.44704, 1e-12);
+  const AnemometerLog b = parse_anemometer_csv(
+      "clock,speed_ft_min\n2026-03-14T10:00:05,984\n2026-03-14T10:00:05,990\n", "b.csv",
+      std::string("2026-03-14T10:00:00"));
+  EXPECT_DOUBLE_EQ(b.t_s[0], 5.0);
+  EXPECT_DOUBLE_EQ(b.t_s[1], 5.0);  // repeated whole seconds are fine
+  EXPECT_NEAR(b.speed_m_s[0], 984 * 0.00508, 1e-12);
+}
+
 TEST(AnemometerLog, SemicolonsDecimalCommasCrlfCommentsAndExtraColumns) {
   const std::string text =
       "\xEF\xBB\xBF# exported by a handheld meter\r\n"
