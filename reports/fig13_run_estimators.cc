@@ -1,17 +1,141 @@
-// Fig. 13 of the paper: the three wind estimators over time for one run.
+// Fig. 13 of the paper: the wind estimators over time for one run, with the
+// anemometer and the last-window the per-throttle numbers average over.
 
+#include <cmath>
+#include <cstdio>
+
+#include "pipeline/store/estimates.h"
 #include "reports/figures.h"
 
 namespace windbob::reports {
+
+namespace {
+
+struct MethodStyle {
+  const char* method;
+  const char* label;
+  std::size_t colour;
+  const char* style;
+};
+// Drawn in this order: the noisy per-sample methods first, the filters on top.
+const MethodStyle kMethods[] = {
+    {"equilibrium", "equilibrium", 1, "lw 1"},
+    {"dynamic", "dynamic", 0, "lw 1"},
+    {"ekf", "EKF", 2, "lw 2"},
+    {"ekf_smoothed", "EKF + RTS smoother", 3, "lw 1.5 dt 4"},
+};
+
+}  // namespace
 
 PageFigure fig13_run_estimators(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
   PageFigure fig;
   fig.id = "fig13";
   fig.title = "Fig. 13 — Wind estimators over time for one run";
-  if (!store::has_table(*ctx.db, "estimate"))
-    return missing(fig, "This store has no estimate table yet (windbob-estimate has not run).");
-  return missing(fig, "No wind estimates are in the store yet (windbob-estimate has not run).");
+  std::string run_id;
+  if (ctx.featured_run_id && ctx.run(*ctx.featured_run_id)->kind == "wind")
+    run_id = *ctx.featured_run_id;
+  else
+    for (const auto* r : ctx.wind_runs())
+      if (!store::estimate_methods(*ctx.db, r->run_id).empty()) {
+        run_id = r->run_id;
+        break;
+      }
+  if (run_id.empty() || store::estimate_methods(*ctx.db, run_id).empty())
+    return missing(fig, "No wind estimates are in the store yet (windbob-estimate has not run).");
+  const store::RunRecord& run = *ctx.run(run_id);
+
+  FigureSpec spec;
+  spec.stem = "fig13_run_estimators";
+  spec.width_px = 1300;
+  std::string plots, present;
+  double t_end = 0;
+  std::size_t outliers = 0;
+  for (const MethodStyle& m : kMethods) {
+    const auto rows = store::get_estimates(*ctx.db, run_id, m.method);
+    if (rows.empty()) continue;
+    std::vector<double> t, w, lo, hi, flagged;
+    for (const auto& r : rows) {
+      t.push_back(r.t_s);
+      const double v = r.wind_m_s.value_or(NAN), s = r.sigma_m_s.value_or(NAN);
+      w.push_back(r.outlier ? NAN : v);
+      flagged.push_back(r.outlier ? v : NAN);
+      lo.push_back(v - s);
+      hi.push_back(v + s);
+      outliers += r.outlier ? 1 : 0;
+    }
+    t_end = std::max(t_end, t.back());
+    const std::size_t index = spec.blocks.size();
+    spec.blocks.push_back(make_block(std::string(m.method) + " estimate, run " + run_id,
+                                     {"t_s", "wind_m_s", "minus_sigma_m_s", "plus_sigma_m_s",
+                                      "outlier_wind_m_s"},
+                                     {&t, &w, &lo, &hi, &flagged}));
+    char b[512];
+    const std::string colour = series_colour(m.colour);
+    if (std::string(m.method) == "ekf")
+      std::snprintf(b, sizeof b,
+                    "%sDATA index %zu using 1:3:4 with filledcurves fs transparent solid 0.2 "
+                    "noborder lc rgb \"%s\" title \"EKF ± 1σ\"",
+                    plots.empty() ? "plot " : ", \\\n     ", index, colour.c_str());
+    else
+      b[0] = 0;
+    plots += b;
+    std::snprintf(b, sizeof b, "%sDATA index %zu using 1:2 with lines %s lc rgb \"%s\" title \"%s\"",
+                  plots.empty() ? "plot " : ", \\\n     ", index, m.style, colour.c_str(), m.label);
+    plots += b;
+    if (std::string(m.method) == "dynamic")
+      plots += ", \\\n     DATA index " + std::to_string(index) +
+               " using 1:5 with points pt 2 ps 0.8 lc rgb \"" + colour +
+               "\" title \"dynamic, flagged outlier\"";
+    present += (present.empty() ? "" : ", ") + std::string(m.label);
+  }
+  // The anemometer: its log over time, or its single reading as a line.
+  const auto readings = store::get_anemometer(*ctx.db, run_id);
+  std::vector<double> at, aw;
+  std::optional<double> single = run.anemometer_m_s;
+  for (const auto& r : readings) {
+    if (r.t_s) {
+      at.push_back(*r.t_s);
+      aw.push_back(r.speed_m_s);
+    } else {
+      single = r.speed_m_s;
+    }
+  }
+  char b[512];
+  if (!at.empty()) {
+    spec.blocks.push_back(make_block("anemometer log", {"t_s", "wind_m_s"}, {&at, &aw}));
+    plots += ", \\\n     DATA index " + std::to_string(spec.blocks.size() - 1) +
+             " using 1:2 with linespoints pt 7 ps 0.5 lw 1 lc rgb \"black\" title \"anemometer\"";
+  } else if (single) {
+    std::snprintf(b, sizeof b,
+                  ", \\\n     %.6g with lines lw 1.5 dt 2 lc rgb \"black\" title \"anemometer %.2f m/s\"",
+                  *single, *single);
+    plots += b;
+  }
+  const double window_start = t_end - ctx.options.summary_window_s;
+  std::snprintf(b, sizeof b,
+                "set title %s\nset xlabel \"time t (s)\"\nset ylabel \"wind speed W (m/s)\"\n"
+                "set grid\nset key outside right top box\nset yrange [0:*]\n"
+                "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dt 3 lc rgb \"#777777\"\n"
+                "set label \"last %.0f s\" at %.6g, graph 0.97 offset 0.5,0 tc rgb \"#555555\"\n",
+                gnuplot_string("Wind estimates over time, run " + run_id +
+                               (run.throttle_pct ? " (throttle " +
+                                                       std::to_string(static_cast<int>(
+                                                           std::lround(*run.throttle_pct))) +
+                                                       " %)"
+                                                 : ""))
+                    .c_str(),
+                window_start, window_start, ctx.options.summary_window_s, window_start);
+  spec.body = std::string(b) + plots + "\n";
+
+  std::snprintf(b, sizeof b,
+                "Run %s: %s estimates of the wind at every frame (windbob-estimate with %s), "
+                "%zu dynamic-estimate frames flagged as outliers by their equation residual; "
+                "the dotted line marks the start of the last %.0f s, the window of Fig. 14.",
+                run_id.c_str(), present.c_str(), ctx.params_source.c_str(), outliers,
+                ctx.options.summary_window_s);
+  fig.caption = b;
+  return draw(fig, spec, target);
 }
 
 }  // namespace windbob::reports

@@ -1,18 +1,125 @@
 // Fig. 14 of the paper: per throttle, each method's mean ± std over the last
-// 10 s against the anemometer, with the throttle → wind calibration line.
+// window against the anemometer, with the throttle → wind calibration line.
 
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "pipeline/store/estimates.h"
 #include "reports/figures.h"
 
 namespace windbob::reports {
+
+namespace {
+
+struct MethodStyle {
+  const char* method;
+  const char* label;
+  std::size_t colour;
+  int point_type;
+  double offset_pct;  // side by side at each throttle
+};
+const MethodStyle kMethods[] = {
+    {"equilibrium", "equilibrium", 1, 5, -1.2},
+    {"dynamic", "dynamic", 0, 9, -0.4},
+    {"ekf", "EKF", 2, 7, 0.4},
+    {"ekf_smoothed", "EKF + RTS smoother", 3, 11, 1.2},
+};
+// The calibration line drawn: the EKF's, the estimate the paper recommends.
+constexpr const char* kCalibrationMethod = "ekf";
+
+}  // namespace
 
 PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
   PageFigure fig;
   fig.id = "fig14";
   fig.title = "Fig. 14 — Wind estimates per throttle against the anemometer";
-  if (!store::has_table(*ctx.db, "summary"))
-    return missing(fig, "This store has no summary table yet (windbob-summarize has not run).");
-  return missing(fig, "No per-run summaries are in the store yet (windbob-summarize has not run).");
+  const auto summaries = store::list_summaries(*ctx.db);
+  if (summaries.empty())
+    return missing(fig, "No per-run summaries are in the store yet (windbob-summarize has not run).");
+
+  FigureSpec spec;
+  spec.stem = "fig14_estimates_vs_anemometer";
+  std::string plots;
+  double window_s = 0, thr_min = 1e9, thr_max = -1e9;
+  // Anemometer mean ± std per run (the same in every method's row).
+  std::map<std::string, std::pair<double, const store::SummaryRecord*>> anemometer;
+  for (const MethodStyle& m : kMethods) {
+    std::vector<double> thr, mean, sd;
+    for (const auto& s : summaries) {
+      if (s.method != m.method || !s.mean_m_s) continue;
+      const store::RunRecord* run = ctx.run(s.run_id);
+      if (!run || !run->throttle_pct) continue;
+      thr.push_back(*run->throttle_pct + m.offset_pct);
+      mean.push_back(*s.mean_m_s);
+      sd.push_back(s.std_m_s.value_or(0));
+      window_s = s.window_s;
+      thr_min = std::min(thr_min, *run->throttle_pct);
+      thr_max = std::max(thr_max, *run->throttle_pct);
+      if (s.anemometer_mean_m_s) anemometer[s.run_id] = {*run->throttle_pct, &s};
+    }
+    if (thr.empty()) continue;
+    spec.blocks.push_back(make_block(std::string(m.method) + ": mean and std per run",
+                                     {"throttle_pct_offset", "mean_m_s", "std_m_s"},
+                                     {&thr, &mean, &sd}));
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "%sDATA index %zu using 1:2:3 with yerrorbars pt %d ps 1.3 lw 1.5 lc rgb \"%s\" "
+                  "title \"%s\"",
+                  plots.empty() ? "plot " : ", \\\n     ", spec.blocks.size() - 1, m.point_type,
+                  series_colour(m.colour), m.label);
+    plots += b;
+  }
+  if (plots.empty())
+    return missing(fig, "The summaries have no run with a throttle setting to plot against.");
+  std::vector<double> at, am, as;
+  for (const auto& [run_id, v] : anemometer) {
+    at.push_back(v.first);
+    am.push_back(*v.second->anemometer_mean_m_s);
+    as.push_back(v.second->anemometer_std_m_s.value_or(0));
+  }
+  if (!at.empty()) {
+    spec.blocks.push_back(make_block("anemometer: mean and std over the same window",
+                                     {"throttle_pct", "mean_m_s", "std_m_s"}, {&at, &am, &as}));
+    plots += ", \\\n     DATA index " + std::to_string(spec.blocks.size() - 1) +
+             " using 1:2:3 with yerrorbars pt 4 ps 1.8 lw 1.5 lc rgb \"black\" title "
+             "\"anemometer\"";
+  }
+  std::string calibration_text = "No calibration line is stored.";
+  for (const auto& c : store::list_calibrations(*ctx.db)) {
+    if (c.method != kCalibrationMethod) continue;
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  ", \\\n     %.8g + %.8g * x with lines lw 1.5 dt 2 lc rgb \"%s\" title "
+                  "\"EKF calibration: W = %.3f + %.4f · throttle\"",
+                  c.intercept_m_s, c.slope_m_s_per_pct, series_colour(2), c.intercept_m_s,
+                  c.slope_m_s_per_pct);
+    plots += b;
+    std::snprintf(b, sizeof b,
+                  "Dashed: the EKF's throttle → wind calibration line, W = (%.3f ± %.3f) m/s + "
+                  "(%.4f ± %.4f) m/s per %% × throttle, fitted to %lld runs (residual RMS %.3f "
+                  "m/s).",
+                  c.intercept_m_s, c.intercept_sigma_m_s.value_or(NAN), c.slope_m_s_per_pct,
+                  c.slope_sigma_m_s_per_pct.value_or(NAN), static_cast<long long>(c.n_runs),
+                  c.residual_rms_m_s);
+    calibration_text = b;
+  }
+  char b[640];
+  std::snprintf(b, sizeof b,
+                "set title \"Wind per throttle: estimates (mean ± std of the last %.0f s) and "
+                "the anemometer\"\nset xlabel \"blower throttle (%%)\"\n"
+                "set ylabel \"wind speed W (m/s)\"\nset grid\nset key top left box opaque\n"
+                "set xrange [%g:%g]\nset yrange [0:*]\n",
+                window_s, thr_min - 5, thr_max + 5);
+  spec.body = std::string(b) + plots + "\n";
+  std::snprintf(b, sizeof b,
+                "Each wind run's estimates averaged over its last %.0f s, per method (bars: ± "
+                "one standard deviation over the window; methods set side by side around each "
+                "throttle), and the anemometer's mean ± std over the same window. ",
+                window_s);
+  fig.caption = b + calibration_text;
+  return draw(fig, spec, target);
 }
 
 }  // namespace windbob::reports

@@ -13,6 +13,7 @@
 
 #include "pipeline/core/version.h"
 #include "pipeline/model/derived.h"
+#include "pipeline/store/estimates.h"
 #include "pipeline/store/report_queries.h"
 #include "pipeline/store/stage_runs.h"
 #include "reports/csv_export.h"
@@ -79,6 +80,72 @@ HtmlTable runs_table(const ReportContext& ctx) {
          late.n ? fmt("%.3f", late.std * 180 / M_PI) : "",
          wind ? fmt("%.3f", model::wind_from_equilibrium_m_s(ctx.params, late.mean)) : ""});
   }
+  return t;
+}
+
+HtmlTable summary_table(const ReportContext& ctx) {
+  HtmlTable t;
+  t.caption = "Per-throttle summary (table summary): each method's wind over the run's last "
+              "window beside the anemometer's";
+  t.header = {"run",           "throttle (%)",  "method",          "window (s)",
+              "mean (m/s)",    "std (m/s)",     "n",               "anemometer mean (m/s)",
+              "anemometer std (m/s)", "mean − anemometer (m/s)"};
+  for (const auto& s : store::list_summaries(*ctx.db)) {
+    const store::RunRecord* run = ctx.run(s.run_id);
+    const bool both = s.mean_m_s && s.anemometer_mean_m_s;
+    t.rows.push_back({s.run_id, run && run->throttle_pct ? fmt("%.0f", *run->throttle_pct) : "",
+                      s.method, fmt("%.1f", s.window_s),
+                      s.mean_m_s ? fmt("%.3f", *s.mean_m_s) : "",
+                      s.std_m_s ? fmt("%.3f", *s.std_m_s) : "", std::to_string(s.n),
+                      s.anemometer_mean_m_s ? fmt("%.3f", *s.anemometer_mean_m_s) : "",
+                      s.anemometer_std_m_s ? fmt("%.3f", *s.anemometer_std_m_s) : "",
+                      both ? fmt("%+.3f", *s.mean_m_s - *s.anemometer_mean_m_s) : ""});
+  }
+  if (t.rows.empty())
+    t.rows.push_back({"(no summaries yet: windbob-summarize has not run)", "", "", "", "", "", "",
+                      "", "", ""});
+  return t;
+}
+
+HtmlTable calibration_table(const store::Database& db) {
+  HtmlTable t;
+  t.caption = "Throttle → wind calibration lines (table calibration): W = intercept + slope · "
+              "throttle";
+  t.header = {"method", "runs", "intercept (m/s)", "± (m/s)", "slope (m/s per %)", "±",
+              "residual RMS (m/s)"};
+  for (const auto& c : store::list_calibrations(db))
+    t.rows.push_back({c.method, std::to_string(c.n_runs), fmt("%.4f", c.intercept_m_s),
+                      c.intercept_sigma_m_s ? fmt("%.4f", *c.intercept_sigma_m_s) : "",
+                      fmt("%.5f", c.slope_m_s_per_pct),
+                      c.slope_sigma_m_s_per_pct ? fmt("%.5f", *c.slope_sigma_m_s_per_pct) : "",
+                      fmt("%.4f", c.residual_rms_m_s)});
+  return t;
+}
+
+HtmlTable fit_table(const ReportContext& ctx) {
+  HtmlTable t;
+  t.caption = "Model fit (tables fit, fit_info, fit_run): the newest fit of the base model";
+  t.header = {"fit", "model", "parameter", "value", "σ", "cost (rad²)", "residual RMS (deg)"};
+  if (!ctx.fit) {
+    t.rows.push_back({"(no fit yet: windbob-fit has not run)", "", "", "", "", "", ""});
+    return t;
+  }
+  const store::FitRecord& f = *ctx.fit;
+  for (const auto& p : f.params)
+    t.rows.push_back({std::to_string(f.fit_id), f.model, p.param, fmt("%.6g", p.value),
+                      p.sigma ? fmt("%.3g", *p.sigma) : "", fmt("%.4g", f.cost),
+                      fmt("%.4f", f.residual_rms_rad * 180 / M_PI)});
+  if (f.cd_theory)
+    t.rows.push_back({std::to_string(f.fit_id), "theory", "cd (sphere correlation)",
+                      fmt("%.4f", *f.cd_theory), "",
+                      f.reynolds ? "at Re = " + fmt("%.4g", *f.reynolds) : "", ""});
+  for (const auto& r : f.runs)
+    for (const auto& p : r.params)
+      t.rows.push_back({std::to_string(f.fit_id), "run " + r.run_id, p.param, fmt("%.6g", p.value),
+                        p.sigma ? fmt("%.3g", *p.sigma) : "", "",
+                        fmt("%.4f", r.rms_rad * 180 / M_PI)});
+  t.rows.push_back({std::to_string(f.fit_id), "solver", f.converged ? "converged" : "NOT converged",
+                    std::to_string(f.n_samples) + " samples", "", "", ""});
   return t;
 }
 
@@ -160,6 +227,9 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
       page.figures.push_back(std::move(fig));
     }
 
+    page.tables.push_back(summary_table(ctx));
+    page.tables.push_back(calibration_table(db));
+    page.tables.push_back(fit_table(ctx));
     page.tables.push_back(runs_table(ctx));
     page.tables.push_back(stage_table(db));
 

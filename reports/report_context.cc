@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "pipeline/campaign/manifest.h"
+#include "pipeline/core/json_reader.h"
+#include "pipeline/model/params_json.h"
 #include "pipeline/store/report_queries.h"
 
 namespace windbob::reports {
@@ -55,8 +57,34 @@ ReportContext load_context(const store::Database& db, const ReportOptions& optio
   } else {
     ctx.params_source = "model defaults (no campaign in the store)";
   }
-  std::snprintf(buf, sizeof buf, "; C_d = %.4f (not fitted)", ctx.params.drag_coefficient);
-  ctx.params_source += buf;
+  if (store::has_table(db, "fit_info")) ctx.fit = store::latest_fit(db, "base");
+  if (ctx.fit) {
+    // The fit's full parameter set (fitted values written in, the rest fixed).
+    try {
+      const nlohmann::json doc = nlohmann::json::parse(ctx.fit->params_json);
+      ctx.params = model::params_from_json(
+          JsonReader(doc, "fit " + std::to_string(ctx.fit->fit_id)), ctx.params);
+    } catch (const std::exception& e) {
+      ctx.params_source += std::string(" (fit parameters unreadable: ") + e.what() + ")";
+    }
+    const store::FitParam* cd = ctx.fit->find("cd");
+    std::snprintf(buf, sizeof buf, "; C_d = %.4f", ctx.params.drag_coefficient);
+    ctx.params_source += buf;
+    if (cd && cd->sigma) {
+      std::snprintf(buf, sizeof buf, " ± %.4f", *cd->sigma);
+      ctx.params_source += buf;
+    }
+    ctx.params_source += " fitted (fit " + std::to_string(ctx.fit->fit_id) + ", model " +
+                         ctx.fit->model + ")";
+    if (ctx.fit->cd_theory && ctx.fit->reynolds) {
+      std::snprintf(buf, sizeof buf, "; sphere correlation C_d(Re = %.3g) = %.3f",
+                    *ctx.fit->reynolds, *ctx.fit->cd_theory);
+      ctx.params_source += buf;
+    }
+  } else {
+    std::snprintf(buf, sizeof buf, "; C_d = %.4f (not fitted)", ctx.params.drag_coefficient);
+    ctx.params_source += buf;
+  }
 
   for (const auto& r : ctx.runs)
     if (r.kind == "free_swing") {

@@ -10,6 +10,7 @@
 
 #include "pipeline/model/parameters.h"
 #include "pipeline/store/database.h"
+#include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
 #include "reports/gnuplot_figure.h"
 
@@ -32,6 +33,7 @@ struct ReportContext {
   std::vector<store::RunRecord> runs;  // by kind, throttle, id
   model::ParamsD params;               // what the figures simulate with
   std::string params_source;           // e.g. "manifest apparatus; C_d = 0.45 (model default)"
+  std::optional<store::FitRecord> fit;  // the newest 'base' fit, whose C_d the figures use
   std::optional<std::string> featured_run_id;
   std::optional<std::string> free_swing_run_id;
 

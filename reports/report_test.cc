@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "pipeline/model/derived.h"
+#include "pipeline/store/fits.h"
 #include "pipeline/store/report_queries.h"
 #include "reports/csv_export.h"
 #include "reports/test_store.h"
@@ -72,11 +73,14 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
   options.out_dir = dir_ / "report";
   const ReportResult r = run_report(db, options);
   EXPECT_EQ(r.figures_failed, 0);
-  EXPECT_GE(r.figures_drawn, 5);
+  EXPECT_EQ(r.figures_drawn, 8);
+  EXPECT_EQ(r.figures_missing, 1);  // the discrepancy workflow has not run
   EXPECT_TRUE(fs::exists(r.index_html));
   const fs::path figs = r.dir / "figures";
-  for (const char* stem : {"fig07_simulated_estimators", "fig10_pixel_track", "fig11_angles",
-                           "fig12a_throttle_histories", "fig12b_equilibrium_angle"}) {
+  for (const char* stem : {"fig07_simulated_estimators", "fig09_free_swing_fit",
+                           "fig10_pixel_track", "fig11_angles", "fig12a_throttle_histories",
+                           "fig12b_equilibrium_angle", "fig13_run_estimators",
+                           "fig14_estimates_vs_anemometer"}) {
     for (const char* ext : {".png", ".svg", ".dat", ".gp"}) {
       const fs::path p = figs / (std::string(stem) + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
@@ -112,7 +116,15 @@ class SyntheticReportTest : public ReportTest {
 TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
   const ReportResult r = report();
   const fs::path figs = r.dir / "figures";
-  const model::ParamsD P = spec_.truth;
+  // The report simulates with the fitted C_d (the store's newest fit).
+  model::ParamsD P = spec_.truth;
+  {
+    const store::Database db = store::Database::open_existing(store_path_);
+    const auto fit = store::latest_fit(db);
+    ASSERT_TRUE(fit);
+    P.drag_coefficient = fit->find("cd")->value;
+    EXPECT_NEAR(P.drag_coefficient, spec_.truth.drag_coefficient, 1e-3);
+  }
 
   // Fig. 12b: the curve is tan θ_eq = c W² / (m g).
   const auto curve = data_block(figs / "fig12b_equilibrium_angle.dat", 0);
@@ -222,6 +234,7 @@ TEST_F(ReportTest, MissingDataGivesNotesNotACrash) {
   const ReportResult e = run_report(empty, options);
   EXPECT_EQ(e.figures_failed, 0);
   EXPECT_EQ(e.figures_drawn, 2);  // Figs. 7 and 12b, from the model
+  EXPECT_EQ(e.figures_missing, 7);
   EXPECT_NE(read_text(e.index_html).find("No run with tracked frames"), std::string::npos);
 }
 

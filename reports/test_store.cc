@@ -6,6 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/estimate/estimate_stage.h"
+#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/fit/fit_stage.h"
 #include "pipeline/model/pendulum.h"
 #include "pipeline/model/simulator.h"
 #include "pipeline/store/report_queries.h"
@@ -125,6 +128,14 @@ void build_test_store(const std::string& path, const TestCampaign& spec) {
   if (spec.free_swing) add_run(db, spec, "free", 0, rng);
   for (double thr : spec.throttles_pct) add_run(db, spec, run_id_of(thr), thr, rng);
   tx.commit();
+  if (!spec.run_model_stages || !spec.kinematics) return;
+  if (spec.free_swing) fit::run_fit_stage(db, {});
+  estimate::EstimateStageOptions eo;
+  if (!spec.free_swing) eo.drag_coefficient = spec.truth.drag_coefficient;
+  for (const auto& o : estimate::run_estimate_stage(db, eo))
+    if (o.status == estimate::RunOutcome::Status::kFailed)
+      throw std::runtime_error("test store: estimating " + o.run_id + ": " + o.message);
+  estimate::run_summarize_stage(db, {});
 }
 
 }  // namespace windbob::reports::testing

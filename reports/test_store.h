@@ -23,6 +23,9 @@ struct TestCampaign {
   double theta_noise_rad = 5e-4;
   int lost_every_n_frames = 97;  // a frame without a ball every n (0: none)
   std::uint32_t seed = 7;
+  // Run windbob-fit, windbob-estimate and windbob-summarize (their pipeline
+  // functions) over the store, as `windbob run` would after the video stages.
+  bool run_model_stages = true;
   model::ParamsD truth;          // L = 0.60 m: string 0.58 m + radius
 };
 
@@ -34,7 +37,9 @@ double true_wind_m_s(double throttle_pct);
 inline constexpr double kPivotX_px = 960, kPivotY_px = 92, kPixelsPerM = 1000;
 
 // Creates `path` (which must not exist) and fills campaign, run, frame,
-// detection, reference, kinematics, kinematics_filter and stage_run.
+// detection, reference, kinematics, kinematics_filter and stage_run; then,
+// when asked, fit, estimate, anemometer, summary and calibration through the
+// stages themselves.
 void build_test_store(const std::string& path, const TestCampaign& spec = {});
 
 }  // namespace windbob::reports::testing
