@@ -97,15 +97,16 @@ PageFigure fig12b_equilibrium_angle(const FigureTarget& target) {
   std::vector<double> pw, pt, ps, pthr;
   double w_max = 7.0;
   for (const store::RunRecord* run : ctx.wind_runs()) {
-    if (!run->anemometer_m_s) continue;
+    const auto anemometer = anemometer_wind(ctx, *run);
+    if (!anemometer) continue;
     const store::AngleTrack track = store::read_angle_track(*ctx.db, run->run_id);
     const WindowStats late = last_window_theta(track, ctx.options.summary_window_s);
     if (late.n == 0) continue;
-    pw.push_back(*run->anemometer_m_s);
+    pw.push_back(anemometer->mean_m_s);
     pt.push_back(late.mean * kRad2Deg);
     ps.push_back(late.std * kRad2Deg);
     pthr.push_back(run->throttle_pct.value_or(NAN));
-    w_max = std::max(w_max, 1.15 * *run->anemometer_m_s);
+    w_max = std::max(w_max, 1.15 * anemometer->mean_m_s);
   }
   std::vector<double> w, eq, eq_theory;
   model::ParamsD theory = ctx.params;
@@ -144,8 +145,8 @@ PageFigure fig12b_equilibrium_angle(const FigureTarget& target) {
                 "C_d taken from a sphere drag correlation at each wind's Reynolds number, "
                 "dashed.%s",
                 ctx.params_source.c_str(),
-                pw.empty() ? " No run has an anemometer reading in the store, so no measured "
-                             "points are shown."
+                pw.empty() ? " No run has an anemometer reading or log in the store, so no "
+                             "measured points are shown."
                            : " Points: each wind run's mean angle over its last window (bars ± "
                              "one std) at the anemometer's reading.");
   fig.caption = buf;

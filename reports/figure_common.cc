@@ -1,4 +1,7 @@
+#include <cmath>
 #include <cstdio>
+
+#include "pipeline/store/estimates.h"
 
 #include "pipeline/model/derived.h"
 #include "reports/figures.h"
@@ -34,12 +37,31 @@ const char* series_colour(std::size_t i) {
   return kColours[i % (sizeof kColours / sizeof kColours[0])];
 }
 
+std::optional<AnemometerWind> anemometer_wind(const ReportContext& ctx,
+                                              const store::RunRecord& run) {
+  if (run.anemometer_m_s) return AnemometerWind{*run.anemometer_m_s, 0, "anemometer reading"};
+  for (const auto& s : store::list_summaries(*ctx.db))
+    if (s.run_id == run.run_id && s.anemometer_mean_m_s) {
+      char b[96];
+      std::snprintf(b, sizeof b, "anemometer log, last %.0f s", s.window_s);
+      return AnemometerWind{*s.anemometer_mean_m_s, s.anemometer_std_m_s.value_or(0), b};
+    }
+  const auto readings = store::get_anemometer(*ctx.db, run.run_id);
+  if (readings.empty()) return std::nullopt;
+  double sum = 0, sum2 = 0;
+  for (const auto& r : readings) sum += r.speed_m_s;
+  const double mean = sum / readings.size();
+  for (const auto& r : readings) sum2 += (r.speed_m_s - mean) * (r.speed_m_s - mean);
+  return AnemometerWind{mean, readings.size() > 1 ? std::sqrt(sum2 / (readings.size() - 1)) : 0,
+                        "anemometer log, whole run"};
+}
+
 RunWind overlay_wind(const ReportContext& ctx, const store::RunRecord& run,
                      const store::AngleTrack& track) {
   char buf[160];
-  if (run.anemometer_m_s) {
-    std::snprintf(buf, sizeof buf, "anemometer %.2f m/s", *run.anemometer_m_s);
-    return {*run.anemometer_m_s, buf};
+  if (const auto a = anemometer_wind(ctx, run)) {
+    std::snprintf(buf, sizeof buf, "%.2f m/s (%s)", a->mean_m_s, a->source.c_str());
+    return {a->mean_m_s, buf};
   }
   const WindowStats late = last_window_theta(track, ctx.options.summary_window_s);
   const double w = late.n ? model::wind_from_equilibrium_m_s(ctx.params, late.mean) : 0.0;

@@ -4,6 +4,7 @@
 // drawn files, or a note saying what data is missing.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "pipeline/store/report_queries.h"
@@ -35,6 +36,16 @@ struct RunWind {
   double wind_m_s = 0;
   std::string source;  // e.g. "anemometer 4.15 m/s"
 };
+// The anemometer's wind for a run: the manifest's single reading, else the
+// summary's mean over the last window, else the mean of its whole log.
+struct AnemometerWind {
+  double mean_m_s = 0;
+  double std_m_s = 0;  // 0 for a single reading
+  std::string source;  // e.g. "anemometer log, last 10 s"
+};
+std::optional<AnemometerWind> anemometer_wind(const ReportContext& ctx,
+                                              const store::RunRecord& run);
+
 RunWind overlay_wind(const ReportContext& ctx, const store::RunRecord& run,
                      const store::AngleTrack& track);
 

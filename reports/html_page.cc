@@ -18,7 +18,8 @@ figcaption { margin-top: 0.4em; font-size: 0.95em; }
 .note.failed { border-color: #c00; background: #fdecec; }
 table { border-collapse: collapse; margin: 0.5em 0 1.5em 0; font-size: 0.9em; }
 caption { text-align: left; font-weight: bold; padding-bottom: 0.3em; }
-th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; white-space: nowrap; }
+td:last-child { white-space: normal; }
 th { background: #f2f2f2; }
 td:first-child, th:first-child { text-align: left; }
 footer { margin-top: 3em; font-size: 0.8em; color: #666; }

@@ -70,9 +70,10 @@ HtmlTable runs_table(const ReportContext& ctx) {
     for (double x : px.cx_px) found += std::isfinite(x) ? 1 : 0;
     const WindowStats late = last_window_theta(ang, ctx.options.summary_window_s);
     const bool wind = r.kind == "wind" && late.n > 0;
+    const auto anemometer = anemometer_wind(ctx, r);
     t.rows.push_back(
         {r.run_id, r.kind, r.throttle_pct ? fmt("%.0f", *r.throttle_pct) : "",
-         r.anemometer_m_s ? fmt("%.2f", *r.anemometer_m_s) : "",
+         anemometer ? fmt("%.2f", anemometer->mean_m_s) : "",
          r.video ? std::to_string(r.video->n_frames) : std::to_string(px.size()),
          r.video ? fmt("%.3f", r.video->fps) : "",
          px.size() ? fmt("%.1f", 100.0 * found / px.size()) : "",
@@ -83,27 +84,50 @@ HtmlTable runs_table(const ReportContext& ctx) {
   return t;
 }
 
+// One row per wind run (by throttle), one column per method: mean ± std over the
+// last window, as the paper's Fig. 14 reads; the long form is in summary.csv.
 HtmlTable summary_table(const ReportContext& ctx) {
+  static const char* const kMethods[] = {"equilibrium", "dynamic", "ekf", "ekf_smoothed"};
+  const auto summaries = store::list_summaries(*ctx.db);
   HtmlTable t;
-  t.caption = "Per-throttle summary (table summary): each method's wind over the run's last "
-              "window beside the anemometer's";
-  t.header = {"run",           "throttle (%)",  "method",          "window (s)",
-              "mean (m/s)",    "std (m/s)",     "n",               "anemometer mean (m/s)",
-              "anemometer std (m/s)", "mean − anemometer (m/s)"};
-  for (const auto& s : store::list_summaries(*ctx.db)) {
-    const store::RunRecord* run = ctx.run(s.run_id);
-    const bool both = s.mean_m_s && s.anemometer_mean_m_s;
-    t.rows.push_back({s.run_id, run && run->throttle_pct ? fmt("%.0f", *run->throttle_pct) : "",
-                      s.method, fmt("%.1f", s.window_s),
-                      s.mean_m_s ? fmt("%.3f", *s.mean_m_s) : "",
-                      s.std_m_s ? fmt("%.3f", *s.std_m_s) : "", std::to_string(s.n),
-                      s.anemometer_mean_m_s ? fmt("%.3f", *s.anemometer_mean_m_s) : "",
-                      s.anemometer_std_m_s ? fmt("%.3f", *s.anemometer_std_m_s) : "",
-                      both ? fmt("%+.3f", *s.mean_m_s - *s.anemometer_mean_m_s) : ""});
+  double window_s = ctx.options.summary_window_s;
+  for (const auto& s : summaries) window_s = s.window_s;
+  t.caption = "Per-throttle summary (table summary): wind over each run's last " +
+              fmt("%.0f", window_s) + " s, mean ± std (m/s), per method and the anemometer";
+  t.header = {"run", "throttle (%)", "anemometer", "equilibrium", "dynamic", "EKF",
+              "EKF smoothed", "EKF − anemometer"};
+  const auto pm = [](const std::optional<double>& m, const std::optional<double>& sd) {
+    return m ? fmt("%.3f", *m) + (sd ? " ± " + fmt("%.3f", *sd) : "") : std::string();
+  };
+  for (const store::RunRecord* run : ctx.wind_runs()) {
+    std::vector<std::string> row = {run->run_id,
+                                    run->throttle_pct ? fmt("%.0f", *run->throttle_pct) : ""};
+    std::optional<double> an_mean, an_std, ekf;
+    std::vector<std::string> cells;
+    bool any = false;
+    for (const char* m : kMethods) {
+      std::string cell;
+      for (const auto& s : summaries)
+        if (s.run_id == run->run_id && s.method == m) {
+          cell = pm(s.mean_m_s, s.std_m_s);
+          any = true;
+          if (s.anemometer_mean_m_s) {
+            an_mean = s.anemometer_mean_m_s;
+            an_std = s.anemometer_std_m_s;
+          }
+          if (std::string(m) == "ekf") ekf = s.mean_m_s;
+        }
+      cells.push_back(cell);
+    }
+    if (!any) continue;
+    row.push_back(pm(an_mean, an_std));
+    row.insert(row.end(), cells.begin(), cells.end());
+    row.push_back(ekf && an_mean ? fmt("%+.3f", *ekf - *an_mean) : "");
+    t.rows.push_back(std::move(row));
   }
   if (t.rows.empty())
     t.rows.push_back({"(no summaries yet: windbob-summarize has not run)", "", "", "", "", "", "",
-                      "", "", ""});
+                      ""});
   return t;
 }
 

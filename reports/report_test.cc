@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "pipeline/model/derived.h"
+#include "pipeline/store/estimates.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/report_queries.h"
 #include "reports/csv_export.h"
@@ -166,6 +167,32 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
     ++n;
   }
   EXPECT_LT(std::sqrt(sum2 / n), 0.15) << "RMS of measured − simulated θ, degrees";
+
+  // Fig. 14: the EKF's means per throttle are the summary table's, and the
+  // estimates agree with the (perfect) anemometer of the test store.
+  {
+    const store::Database db = store::Database::open_existing(store_path_);
+    const auto ekf = data_block(figs / "fig14_estimates_vs_anemometer.dat", 2);  // equilibrium, dynamic, ekf
+    std::vector<store::SummaryRecord> want;
+    for (const auto& s : store::list_summaries(db))
+      if (s.method == "ekf") want.push_back(s);
+    ASSERT_EQ(ekf.size(), want.size());
+    for (std::size_t i = 0; i < ekf.size(); ++i) {
+      EXPECT_NEAR(ekf[i][1], *want[i].mean_m_s, 1e-8);
+      EXPECT_NEAR(ekf[i][1], testing::true_wind_m_s(spec_.throttles_pct[i]), 0.02);
+      EXPECT_NEAR(ekf[i][0], spec_.throttles_pct[i] + 0.4, 1e-9);  // side-by-side offset
+    }
+    // Fig. 13: the EKF series of the featured run (t40) as stored.
+    const auto rows = store::get_estimates(db, "t40", "ekf");
+    const auto f13 = data_block(figs / "fig13_run_estimators.dat", 2);
+    ASSERT_EQ(f13.size(), rows.size());
+    for (std::size_t k = 0; k < rows.size(); k += 41)
+      if (rows[k].wind_m_s && !rows[k].outlier) EXPECT_NEAR(f13[k][1], *rows[k].wind_m_s, 1e-8);
+    // The page's summary table shows the same numbers.
+    char cell[64];
+    std::snprintf(cell, sizeof cell, "<td>%.3f ± %.3f</td>", *want[1].mean_m_s, *want[1].std_m_s);
+    EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
+  }
 
   // Fig. 10: pixel centres as the store holds them.
   const auto px = data_block(figs / "fig10_pixel_track.dat", 0);
