@@ -14,8 +14,10 @@ add_executable(windbob_reports_test ${report_tests} test_store.cc)
 target_link_libraries(windbob_reports_test PRIVATE windbob_reports windbob_fit
                       windbob_estimate_stages GTest::gtest_main)
 target_compile_definitions(windbob_reports_test PRIVATE
-  WINDBOB_REPORT_BIN="$<TARGET_FILE:windbob-report>")
-add_dependencies(windbob_reports_test windbob-report)
+  WINDBOB_REPORT_BIN="$<TARGET_FILE:windbob-report>"
+  WINDBOB_SYNTH_BIN="$<TARGET_FILE:windbob-synth>"
+  WINDBOB_BIN="$<TARGET_FILE:windbob>")
+add_dependencies(windbob_reports_test windbob-report windbob-synth windbob)
 gtest_discover_tests(windbob_reports_test DISCOVERY_TIMEOUT 60)
 
 add_executable(windbob_reports_test_store test_store_main.cc test_store.cc)

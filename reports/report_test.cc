@@ -5,6 +5,7 @@
 #include "reports/report.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -296,6 +297,49 @@ TEST_F(SyntheticReportTest, BrokenGnuplotBecomesFailedNotesOnACompletePage) {
   EXPECT_EQ(r.figures_drawn, 0);
   EXPECT_GE(r.figures_failed, 5);
   EXPECT_NE(read_text(r.index_html).find("cannot run"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace windbob::reports
+
+namespace windbob::reports {
+namespace {
+
+std::string run_command(const std::string& command, int* status) {
+  std::string out;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  char buf[4096];
+  for (size_t n; p && (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int rc = p ? ::pclose(p) : -1;
+  *status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return out;
+}
+
+TEST_F(ReportTest, CommandLinePrintsTheIndexPathAndNamesAMissingStore) {
+  int status = 0;
+  const std::string help = run_command(std::string(WINDBOB_REPORT_BIN) + " --help", &status);
+  EXPECT_EQ(status, 0);
+  EXPECT_NE(help.find("--store"), std::string::npos);
+  EXPECT_NE(help.find("--out"), std::string::npos);
+
+  const std::string missing = (dir_ / "nope.sqlite").string();
+  const std::string err =
+      run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" + missing + "'", &status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(err.find(missing), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(missing)) << "a missing store is not created";
+
+  const std::string store_path = (dir_ / "c.sqlite").string();
+  testing::TestCampaign spec;
+  spec.throttles_pct = {40};
+  testing::build_test_store(store_path, spec);
+  const std::string out = run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" +
+                                          store_path + "' --out '" + (dir_ / "r").string() + "'",
+                                      &status);
+  EXPECT_EQ(status, 0) << out;
+  const std::string index = (dir_ / "r" / "index.html").string();
+  EXPECT_NE(out.find(index + "\n"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(index));
 }
 
 }  // namespace
