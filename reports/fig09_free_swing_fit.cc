@@ -99,6 +99,7 @@ set lmargin 12
 set rmargin 3
 set bmargin 0
 set format x ""
+set xrange [%.6g:%.6g]
 set grid
 set key top right box opaque
 set ylabel "angle θ (deg)"
@@ -119,8 +120,8 @@ set key off
 plot DATA index 1 using 1:4 with lines lw 1 lc rgb "#555555" title "measured − model", \
      0 with lines lc rgb "black" notitle
 unset multiplot)gp",
-                run_id.c_str(), ctx.params.drag_coefficient, series_colour(0), series_colour(3),
-                res_range, res_range, res_tic);
+                run_id.c_str(), ctx.params.drag_coefficient, track.t_s.front(), track.t_s.back(),
+                series_colour(0), series_colour(3), res_range, res_range, res_tic);
   spec.body = buf;
 
   const store::FitParam* cd = ctx.fit->find("cd");
