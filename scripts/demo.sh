@@ -28,3 +28,9 @@ if [[ ! -x "$bin/windbob" ]]; then
 fi
 echo "== windbob run"
 "$bin/windbob" run "$out/campaign/manifest.json" --jobs "$(nproc)"
+
+# windbob run ends with the report beside the store (<campaign>_report/).
+echo "== report (figures, tables and CSV exports; open in a browser)"
+for index in "$out"/campaign/*_report/index.html; do
+  if [[ -f "$index" ]]; then realpath "$index"; fi
+done
