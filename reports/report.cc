@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <cstring>
 #include <random>
 #include <fcntl.h>
@@ -173,6 +175,51 @@ HtmlTable fit_table(const ReportContext& ctx) {
   return t;
 }
 
+// Totals per stage over its newest real execution per run (skips of fresh work
+// counted apart): what the results in the store cost to compute.
+HtmlTable stage_totals_table(const store::Database& db) {
+  HtmlTable t;
+  t.caption = "Stage timings per stage (newest execution of each stage per run; skips of "
+              "fresh work counted apart)";
+  t.header = {"stage", "runs", "ok", "failed", "skipped (fresh)", "total duration (s)",
+              "mean frames/s"};
+  struct Totals {
+    int runs = 0, ok = 0, failed = 0, skipped = 0, fps_n = 0;
+    double seconds = 0, fps_sum = 0;
+  };
+  std::vector<std::pair<std::string, Totals>> order;  // stages in first-seen order
+  std::map<std::pair<std::string, std::string>, store::StageRun> newest;
+  const auto all = store::list_stage_runs(db);
+  for (const auto& s : all)
+    if (s.status != "skipped") newest[{s.stage, s.run_id.value_or("")}] = s;  // last one wins
+  for (const auto& s : all) {
+    auto it = std::find_if(order.begin(), order.end(), [&](auto& p) { return p.first == s.stage; });
+    if (it == order.end()) it = order.insert(order.end(), {s.stage, Totals{}});
+    Totals& x = it->second;
+    if (s.status == "skipped") {
+      ++x.skipped;
+      continue;
+    }
+    if (newest[{s.stage, s.run_id.value_or("")}].stage_run_id != s.stage_run_id) continue;
+    ++x.runs;
+    x.ok += s.status == "ok";
+    x.failed += s.status == "failed";
+    if (s.finished_at) {
+      const double d = iso_seconds(*s.finished_at) - iso_seconds(s.started_at);
+      if (std::isfinite(d)) x.seconds += d;
+    }
+    if (s.frames_per_s) {
+      x.fps_sum += *s.frames_per_s;
+      ++x.fps_n;
+    }
+  }
+  for (const auto& [stage, x] : order)
+    t.rows.push_back({stage, std::to_string(x.runs), std::to_string(x.ok), std::to_string(x.failed),
+                      std::to_string(x.skipped), fmt("%.2f", x.seconds),
+                      x.fps_n ? fmt("%.1f", x.fps_sum / x.fps_n) : ""});
+  return t;
+}
+
 HtmlTable stage_table(const store::Database& db) {
   HtmlTable t;
   t.caption = "Stage timings (table stage_run)";
@@ -255,6 +302,7 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
     page.tables.push_back(calibration_table(db));
     page.tables.push_back(fit_table(ctx));
     page.tables.push_back(runs_table(ctx));
+    page.tables.push_back(stage_totals_table(db));
     page.tables.push_back(stage_table(db));
 
     const std::vector<CsvExport> exports = export_tables(db, tmp / "csv");

@@ -93,6 +93,9 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
   for (const char* id : {"fig07", "fig09", "fig10", "fig11", "fig12a", "fig12b", "fig13",
                          "fig14", "discrepancy"})
     EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
+  // Stage totals: the test store ran decode, track and kinematics once per run.
+  EXPECT_NE(html.find("<tr><td>track</td><td>4</td><td>4</td><td>0</td><td>0</td>"),
+            std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos) << "the page must work offline";
   EXPECT_EQ(html.find("https://"), std::string::npos) << "the page must work offline";
 }
