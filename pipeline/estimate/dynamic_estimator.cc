@@ -42,8 +42,10 @@ WindSeries estimate_dynamic(const model::ParamsD& P, const AngleHistory& h,
   h.validate(true);
   double noise = o.acceleration_noise_rad_s2;
   if (!(noise > 0)) noise = still_theta_ddot_noise_rad_s2(h, o.still_duration_s);
-  if (!std::isfinite(noise)) noise = 0;
-  noise = std::max(noise, o.min_acceleration_noise_rad_s2);
+  // Without a still start, the run's typical residual stands in (below).
+  const bool noise_known = std::isfinite(noise);
+  noise = std::max(noise_known ? noise : 0.0, o.min_acceleration_noise_rad_s2);
+  std::vector<double> sum_j2_of(h.size(), 0.0);
 
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;
@@ -95,6 +97,7 @@ WindSeries estimate_dynamic(const model::ParamsD& P, const AngleHistory& h,
     const bool ok = summary.IsSolutionUsable() && std::isfinite(wind);
     out.wind_m_s[k] = ok ? wind : std::nan("");
     out.sigma_m_s[k] = ok && sum_j2 > 0 ? noise / std::sqrt(sum_j2) : std::nan("");
+    sum_j2_of[k] = sum_j2;
     out.residual[k] = rms;
     out.outlier[k] = !ok;
   }
@@ -109,6 +112,14 @@ WindSeries estimate_dynamic(const model::ParamsD& P, const AngleHistory& h,
     auto mid = residuals.begin() + static_cast<long>(residuals.size() / 2);
     std::nth_element(residuals.begin(), mid, residuals.end());
     typical = *mid;
+  }
+  if (!noise_known && typical > noise) {
+    // The window RMS of white noise is ≈ σ·sqrt((n − 1)/n): undo that.
+    const double m = 2.0 * static_cast<double>(half) + 1;
+    noise = m > 1 ? typical * std::sqrt(m / (m - 1)) : typical;
+    for (std::size_t k = 0; k < n; ++k)
+      if (std::isfinite(out.wind_m_s[k]) && sum_j2_of[k] > 0)
+        out.sigma_m_s[k] = noise / std::sqrt(sum_j2_of[k]);
   }
   const double threshold = o.outlier_factor * std::max(noise, typical);
   for (std::size_t k = 0; k < n; ++k)

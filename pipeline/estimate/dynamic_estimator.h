@@ -13,7 +13,8 @@ struct DynamicOptions {
   // Frames k−h … k+h (those with data, clipped at the ends) share one W.
   // h = 0 solves each frame's equation alone (its residual is then ~0).
   int window_half_width = 2;
-  // σ of θ̈; 0 measures it on the still start (still_theta_ddot_noise_rad_s2).
+  // σ of θ̈; 0 measures it on the still start (still_theta_ddot_noise_rad_s2),
+  // or, without one, takes the run's median window residual.
   double acceleration_noise_rad_s2 = 0;
   double still_duration_s = 1.5;
   double min_acceleration_noise_rad_s2 = 1e-6;  // floor for noise-free input

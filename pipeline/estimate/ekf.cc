@@ -69,11 +69,11 @@ EkfPass run_ekf(const model::ParamsD& params, const AngleHistory& h, const EkfOp
 
   EkfPass pass;
   pass.options = o;
-  double r = o.measurement_noise_rad;
-  if (!(r > 0)) r = still_theta_noise_rad(h, o.still_duration_s);
-  if (!std::isfinite(r)) r = 0;
-  r = std::max(r, o.min_measurement_noise_rad);
+  const NoiseEstimate noise = theta_noise(h, o.measurement_noise_rad, o.still_duration_s,
+                                          o.min_measurement_noise_rad);
+  const double r = noise.sigma_rad;
   pass.measurement_noise_rad = r;
+  pass.measurement_noise_source = noise.source;
   const double R = r * r;
 
   Matrix3 Q = Matrix3::Zero();

@@ -8,6 +8,7 @@
 // without a ball is predicted through, never measured.
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "pipeline/estimate/angle_history.h"
@@ -18,7 +19,8 @@ namespace windbob::estimate {
 // Defaults suit 30 fps video of the standard ball; see each line for what it
 // means physically. All are settable from windbob-estimate.
 struct EkfOptions {
-  // σ of v_k; 0 measures it on the still start (still_theta_noise_rad).
+  // σ of v_k; 0 measures it on the still start, or on the whole run when the
+  // still start has no angles (theta_noise in still_noise.h).
   double measurement_noise_rad = 0;
   double still_duration_s = 1.5;
   double min_measurement_noise_rad = 1e-5;  // floor for noise-free input
@@ -57,6 +59,7 @@ struct EkfStep {
 struct EkfPass {
   std::vector<EkfStep> steps;  // one per history frame
   double measurement_noise_rad = 0;
+  std::string measurement_noise_source;  // given | still start | whole run | floor
   EkfOptions options;
 };
 

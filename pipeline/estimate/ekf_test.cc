@@ -79,6 +79,8 @@ TEST_P(EkfSteady, LastTenSecondsWithinOnePercentAndQuiet) {
   const SimulatedRun run = simulate_history(spec);
   const EkfPass pass = run_ekf(spec.params, run.history);  // R from the still start
   EXPECT_NEAR(pass.measurement_noise_rad / kNoise, 1.0, 0.35);
+  std::printf("W = %.2f: angle noise %.3g rad from %s (truth %.3g)\n", W, pass.measurement_noise_rad,
+              pass.measurement_noise_source.c_str(), kNoise);
   const Stats f = last_seconds(ekf_wind(run.history, pass), 10);
   const Stats sm = last_seconds(smoothed_wind(run.history, rts_smooth(pass)), 10);
   std::printf("W = %.2f: ekf mean %.4f std %.4f; smoothed mean %.4f std %.4f (m/s)\n", W, f.mean,
@@ -139,6 +141,27 @@ TEST(Ekf, StillStartNoiseEstimateMatchesTheTruth) {
     worst = std::max(worst, std::abs(still_theta_noise_rad(run.history, 1.5) / kNoise - 1));
   }
   EXPECT_LT(worst, 0.3);  // 45 frames: 1σ ≈ 11 %
+}
+
+TEST(Ekf, WithoutAStillStartTheNoiseComesFromTheWholeRun) {
+  // The Fig. 7 run: the wind blows from t = 0, so nothing is still; and a run
+  // whose first seconds have no angles (the tracker saw no ball there).
+  SimulationSpec spec;
+  spec.wind = model::constant_wind({4.35, 0});
+  spec.duration_s = 60;
+  spec.theta_noise_rad = kNoise;
+  SimulatedRun run = simulate_history(spec);
+  for (std::size_t k = 0; k < 60; ++k) run.history.theta_rad[k] = std::nan("");
+  const NoiseEstimate e = theta_noise(run.history, 0, 1.5, 1e-5);
+  EXPECT_EQ(e.source, "whole run");
+  EXPECT_NEAR(e.sigma_rad / kNoise, 1.0, 0.3);  // an upper bound: the swing adds a little
+  const EkfPass pass = run_ekf(spec.params, run.history);
+  EXPECT_EQ(pass.measurement_noise_source, "whole run");
+  EXPECT_NEAR(last_seconds(ekf_wind(run.history, pass), 10).mean, 4.35, 0.01 * 4.35);
+  // Given wins; noise-free data falls to the floor.
+  EXPECT_EQ(theta_noise(run.history, 1e-3, 1.5, 1e-5).source, "given");
+  spec.theta_noise_rad = 0;
+  EXPECT_EQ(theta_noise(simulate_history(spec).history, 0, 1.5, 1e-5).source, "floor");
 }
 
 TEST(Ekf, TracksASlowGustAndTheSmootherDoesBetter) {

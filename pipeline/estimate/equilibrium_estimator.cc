@@ -41,10 +41,9 @@ double wind_from_equilibrium(const model::ParamsD& P, double theta_rad) {
 WindSeries estimate_equilibrium(const model::ParamsD& P, const AngleHistory& h,
                                 const EquilibriumOptions& o) {
   h.validate(false);
-  double sigma = o.measurement_noise_rad;
-  if (!(sigma > 0)) sigma = still_theta_noise_rad(h, o.still_duration_s);
-  if (!std::isfinite(sigma)) sigma = 0;
-  sigma = std::max(sigma, o.min_measurement_noise_rad);
+  const double sigma =
+      theta_noise(h, o.measurement_noise_rad, o.still_duration_s, o.min_measurement_noise_rad)
+          .sigma_rad;
 
   WindSeries out = WindSeries::empty_like(h, "equilibrium");
   for (std::size_t k = 0; k < h.size(); ++k) {

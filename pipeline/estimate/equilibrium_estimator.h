@@ -10,7 +10,7 @@
 namespace windbob::estimate {
 
 struct EquilibriumOptions {
-  // σ of θ; 0 measures it on the still start (still_theta_noise_rad).
+  // σ of θ; 0 measures it (theta_noise in still_noise.h).
   double measurement_noise_rad = 0;
   double still_duration_s = 1.5;
   double min_measurement_noise_rad = 1e-5;  // floor for noise-free input

@@ -87,6 +87,7 @@ RunEstimates estimate_run(const model::ParamsD& P, const AngleHistory& h,
   r.dynamic = estimate_dynamic(P, h, o.dynamic);
   const EkfPass pass = run_ekf(P, h, o.ekf);
   r.measurement_noise_rad = pass.measurement_noise_rad;
+  r.measurement_noise_source = pass.measurement_noise_source;
   r.ekf_mean_nis = mean_nis(pass);
   r.ekf = ekf_wind(h, pass);
   r.ekf_smoothed = smoothed_wind(h, rts_smooth(pass));
@@ -172,6 +173,7 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
         if (s->method == "ekf" || s->method == "ekf_smoothed")
         {
           opts["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
+          opts["ekf"]["measurement_noise_source"] = est.measurement_noise_source;
           opts["ekf"]["mean_nis"] = std::isfinite(est.ekf_mean_nis) ? nlohmann::json(est.ekf_mean_nis)
                                                                     : nlohmann::json();
         }
@@ -184,10 +186,11 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
       // The last EKF value as a one-line sign of life for the log.
       char msg[256];
       std::snprintf(msg, sizeof msg,
-                    "%zu frames, EKF ends at %.3f ± %.3f m/s (angle noise %.4f°, mean NIS %.2f), "
-                    "%lld dynamic outliers",
+                    "%zu frames, EKF ends at %.3f ± %.3f m/s (angle noise %.4f° from %s, mean NIS "
+                    "%.2f), %lld dynamic outliers",
                     h.size(), est.ekf.wind_m_s.back(), est.ekf.sigma_m_s.back(),
-                    est.measurement_noise_rad * 180 / std::numbers::pi, est.ekf_mean_nis,
+                    est.measurement_noise_rad * 180 / std::numbers::pi,
+                    est.measurement_noise_source.c_str(), est.ekf_mean_nis,
                     static_cast<long long>(n_outliers_dynamic));
       store::finish_stage_run(db, stage_run, "ok", msg,
                               seconds > 0 ? std::optional<double>(h.size() / seconds)

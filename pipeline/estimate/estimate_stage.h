@@ -36,6 +36,7 @@ struct EstimateStageOptions {
 struct RunEstimates {
   WindSeries equilibrium, dynamic, ekf, ekf_smoothed;
   double measurement_noise_rad = 0;  // what the EKF used
+  std::string measurement_noise_source;
   double ekf_mean_nis = 0;           // mean_nis of its pass
 };
 

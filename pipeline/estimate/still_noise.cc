@@ -71,6 +71,32 @@ double still_theta_noise_rad(const AngleHistory& h, double still_duration_s) {
   return sigma;
 }
 
+double run_theta_noise_rad(const AngleHistory& h) {
+  std::vector<double> d2;
+  for (std::size_t k = 1; k + 1 < h.size(); ++k)
+    if (h.has_theta(k - 1) && h.has_theta(k) && h.has_theta(k + 1))
+      d2.push_back(h.theta_rad[k + 1] - 2 * h.theta_rad[k] + h.theta_rad[k - 1]);
+  if (d2.size() < 5) return kNaN;
+  return robust_sigma(std::move(d2)) / std::sqrt(6.0);
+}
+
+NoiseEstimate theta_noise(const AngleHistory& h, double given_rad, double still_duration_s,
+                          double floor_rad) {
+  NoiseEstimate e{given_rad, "given"};
+  if (!(given_rad > 0)) {
+    // Both over-estimate when the ball moves (a still start that is not still,
+    // a swinging run) and neither otherwise: the smaller is the better guess.
+    const double still = still_theta_noise_rad(h, still_duration_s);
+    const double run = run_theta_noise_rad(h);
+    if (std::isfinite(still) && !(run < still))
+      e = {still, "still start"};
+    else
+      e = {run, "whole run"};
+  }
+  if (!std::isfinite(e.sigma_rad) || e.sigma_rad < floor_rad) e = {floor_rad, "floor"};
+  return e;
+}
+
 double still_theta_ddot_noise_rad_s2(const AngleHistory& h, double still_duration_s) {
   if (h.size() == 0 || h.theta_ddot_rad_s2.size() != h.size()) return kNaN;
   const double end_s = h.t_s.front() + still_duration_s;

@@ -3,6 +3,8 @@
 // the first seconds before the blower ramps up), so that the filters are told
 // how noisy this video's angles are instead of guessing.
 
+#include <string>
+
 #include "pipeline/estimate/angle_history.h"
 
 namespace windbob::estimate {
@@ -15,6 +17,22 @@ double robust_sigma(std::vector<double> values);
 // fitted straight line (a slow drift is not noise), after dropping glitches
 // beyond 4σ of a robust first guess. NaN when fewer than 5 frames have a ball.
 double still_theta_noise_rad(const AngleHistory& h, double still_duration_s);
+
+// σ of θ over the whole run from the robust scale of second differences of
+// consecutive frames: an upper bound (swinging adds to it) for runs whose
+// still start has no angles. NaN when fewer than 5 such triples exist.
+double run_theta_noise_rad(const AngleHistory& h);
+
+// The angle noise the estimators use and where it came from.
+struct NoiseEstimate {
+  double sigma_rad = 0;
+  std::string source;  // "given" | "still start" | "whole run" | "floor"
+};
+// `given` > 0 wins; else the smaller of the still-start and whole-run
+// estimates (both only over-estimate, when the ball moves); never below
+// `floor_rad`.
+NoiseEstimate theta_noise(const AngleHistory& h, double given_rad, double still_duration_s,
+                          double floor_rad);
 
 // σ of θ̈ over the same still start (robust scale about its median). NaN when
 // fewer than 5 frames have finite θ̈.
