@@ -158,10 +158,12 @@ TEST(Ekf, WithoutAStillStartTheNoiseComesFromTheWholeRun) {
   const EkfPass pass = run_ekf(spec.params, run.history);
   EXPECT_EQ(pass.measurement_noise_source, "whole run");
   EXPECT_NEAR(last_seconds(ekf_wind(run.history, pass), 10).mean, 4.35, 0.01 * 4.35);
-  // Given wins; noise-free data falls to the floor.
+  // Given wins; noise-free data gives a small upper bound (the swing alone).
   EXPECT_EQ(theta_noise(run.history, 1e-3, 1.5, 1e-5).source, "given");
   spec.theta_noise_rad = 0;
-  EXPECT_EQ(theta_noise(simulate_history(spec).history, 0, 1.5, 1e-5).source, "floor");
+  const NoiseEstimate clean = theta_noise(simulate_history(spec).history, 0, 1.5, 1e-5);
+  std::printf("noise-free: %.3g rad from %s\n", clean.sigma_rad, clean.source.c_str());
+  EXPECT_LT(clean.sigma_rad, 0.1 * kNoise);
 }
 
 TEST(Ekf, TracksASlowGustAndTheSmootherDoesBetter) {

@@ -16,6 +16,20 @@ double median(std::vector<double>& v) {
   if (v.size() % 2 == 1) return hi;
   return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<long>(mid)));
 }
+// σ of white noise from its second differences (var = 6σ²): the RMS of the
+// smallest 95 % in magnitude (the rest is swing or glitches), corrected for
+// that trimming of a Gaussian (its RMS is 0.871σ). Unlike the MAD it is not
+// fooled into 0 by trackers that repeat the same centre on most frames.
+double second_difference_sigma(std::vector<double> d2) {
+  if (d2.size() < 5) return kNaN;
+  for (double& x : d2) x = std::abs(x);
+  std::sort(d2.begin(), d2.end());
+  const std::size_t keep = std::max<std::size_t>(4, static_cast<std::size_t>(0.95 * d2.size()));
+  double ss = 0;
+  for (std::size_t i = 0; i < keep; ++i) ss += d2[i] * d2[i];
+  return std::sqrt(ss / static_cast<double>(keep)) / 0.871 / std::sqrt(6.0);
+}
+
 }  // namespace
 
 double robust_sigma(std::vector<double> values) {
@@ -41,7 +55,7 @@ double still_theta_noise_rad(const AngleHistory& h, double still_duration_s) {
   std::vector<double> d2;
   for (std::size_t k = 1; k + 1 < theta.size(); ++k)
     d2.push_back(theta[k + 1] - 2 * theta[k] + theta[k - 1]);
-  const double guess = robust_sigma(std::move(d2)) / std::sqrt(6.0);
+  const double guess = second_difference_sigma(std::move(d2));
   // ... then the efficient estimate: scatter about a straight line (a slow
   // drift of the rest angle is not noise), fitted to the frames that are left.
   std::vector<char> keep(theta.size(), 1);
@@ -76,8 +90,7 @@ double run_theta_noise_rad(const AngleHistory& h) {
   for (std::size_t k = 1; k + 1 < h.size(); ++k)
     if (h.has_theta(k - 1) && h.has_theta(k) && h.has_theta(k + 1))
       d2.push_back(h.theta_rad[k + 1] - 2 * h.theta_rad[k] + h.theta_rad[k - 1]);
-  if (d2.size() < 5) return kNaN;
-  return robust_sigma(std::move(d2)) / std::sqrt(6.0);
+  return second_difference_sigma(std::move(d2));
 }
 
 NoiseEstimate theta_noise(const AngleHistory& h, double given_rad, double still_duration_s,

@@ -15,11 +15,11 @@ double robust_sigma(std::vector<double> values);
 
 // σ of θ over the first `still_duration_s` of the history: the scatter about a
 // fitted straight line (a slow drift is not noise), after dropping glitches
-// beyond 4σ of a robust first guess. NaN when fewer than 5 frames have a ball.
+// beyond 4σ of a first guess from second differences. NaN when fewer than 5 frames have a ball.
 double still_theta_noise_rad(const AngleHistory& h, double still_duration_s);
 
-// σ of θ over the whole run from the robust scale of second differences of
-// consecutive frames: an upper bound (swinging adds to it) for runs whose
+// σ of θ over the whole run from second differences of consecutive frames
+// (RMS of the smallest 95 %, corrected for the trimming): an upper bound (swinging adds to it) for runs whose
 // still start has no angles. NaN when fewer than 5 such triples exist.
 double run_theta_noise_rad(const AngleHistory& h);
 
