@@ -15,7 +15,8 @@ double robust_sigma(std::vector<double> values);
 
 // σ of θ over the first `still_duration_s` of the history: the scatter about a
 // fitted straight line (a slow drift is not noise), after dropping glitches
-// beyond 4σ of a first guess from second differences. NaN when fewer than 5 frames have a ball.
+// beyond 4σ of a first guess from second differences. NaN when fewer than 5
+// frames have a ball.
 double still_theta_noise_rad(const AngleHistory& h, double still_duration_s);
 
 // σ of θ over the whole run from second differences of consecutive frames
