@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 
 #include "pipeline/core/error.h"
@@ -21,7 +22,7 @@ namespace windbob::estimate {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kNoise = 0.02 * 3.14159265358979 / 180;
+constexpr double kNoise = 0.02 * std::numbers::pi / 180;
 
 // The synthetic campaign's blower: wind = 0.5 + 0.075 · throttle (m/s).
 double wind_at(double throttle_pct) { return 0.5 + 0.075 * throttle_pct; }
