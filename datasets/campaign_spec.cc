@@ -36,8 +36,9 @@ std::vector<RunSpec> CampaignSpec::default_runs() {
   const double wind[] = {1.35, 2.30, 3.30, 4.35, 5.50, 6.70};
   for (int i = 0; i < 6; ++i) {
     RunSpec r;
-    r.id = "t";
-    r.id += std::to_string(static_cast<int>(throttle[i]));
+    std::string id = std::to_string(static_cast<int>(throttle[i]));
+    id.insert(id.begin(), 't');  // (not "t" + …: GCC 12 warns falsely, PR 105651)
+    r.id = std::move(id);
     r.kind = campaign::RunKind::kWind;
     r.throttle_pct = throttle[i];
     r.wind_m_s = wind[i];
@@ -57,6 +58,9 @@ void validate(const CampaignSpec& s) {
   if (!(s.exposure_frames >= 0 && s.exposure_frames <= 1)) bad("exposure_frames must be in [0, 1]");
   if (!(s.still_s >= 0 && s.ramp_s >= 0 && s.release_s >= 0)) bad("still_s, ramp_s, release_s must be >= 0");
   if (!(s.drag_coefficient >= 0)) bad("drag_coefficient must be >= 0");
+  if (!(s.sensor_noise >= 0 && s.sensor_noise <= 20)) bad("sensor_noise must be in [0, 20]");
+  if (!(s.flicker >= 0 && s.flicker < 0.5)) bad("flicker must be in [0, 0.5)");
+  if (!(s.encoder.crf >= 0 && s.encoder.crf <= 51)) bad("encoder crf must be in [0, 51]");
   if (s.runs.empty()) bad("no runs");
   for (const auto& [id, v] : s.effects) {
     require_known_effect(id);
@@ -82,7 +86,7 @@ void validate(const CampaignSpec& s) {
 CampaignSpec spec_from_json(const JsonReader& in) {
   only_keys(in, {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
                  "ramp_s", "release_s", "camera_roll_deg", "write_pivot_px",
-                 "video_start_clock", "apparatus", "effects", "encoder", "runs"});
+                 "sensor_noise", "flicker", "video_start_clock", "apparatus", "effects", "encoder", "runs"});
   CampaignSpec s;
   s.name = in.string_or("name", s.name);
   if (in.has("seed")) {
@@ -99,6 +103,8 @@ CampaignSpec spec_from_json(const JsonReader& in) {
   s.release_s = in.number_or("release_s", s.release_s);
   s.camera_roll_deg = in.number_or("camera_roll_deg", s.camera_roll_deg);
   s.write_pivot_px = in.boolean_or("write_pivot_px", s.write_pivot_px);
+  s.sensor_noise = in.number_or("sensor_noise", s.sensor_noise);
+  s.flicker = in.number_or("flicker", s.flicker);
   s.video_start_clock = in.string_or("video_start_clock", s.video_start_clock);
   if (in.has("apparatus")) {
     const JsonReader a = in.child("apparatus");
@@ -201,6 +207,8 @@ nlohmann::json spec_to_json(const CampaignSpec& s) {
           {"release_s", s.release_s},
           {"camera_roll_deg", s.camera_roll_deg},
           {"write_pivot_px", s.write_pivot_px},
+          {"sensor_noise", s.sensor_noise},
+          {"flicker", s.flicker},
           {"video_start_clock", s.video_start_clock},
           {"apparatus",
            {{"ball_mass_kg", a.ball_mass_kg},

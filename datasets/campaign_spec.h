@@ -9,7 +9,7 @@
 // A spec file (windbob-synth SPEC.json) holds the same fields; every key is
 // optional and keeps the default when absent:
 //   {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
-//    "ramp_s", "release_s", "camera_roll_deg", "write_pivot_px",
+//    "ramp_s", "release_s", "camera_roll_deg", "write_pivot_px", "sensor_noise", "flicker",
 //    "video_start_clock", "apparatus": {"ball_mass_kg", "ball_diameter_m",
 //    "string_length_m", "drag_coefficient", "air_density_kg_m3",
 //    "air_viscosity_pa_s", "gravity_m_s2"}, "effects": {"ID": value, ...},
@@ -55,6 +55,8 @@ struct CampaignSpec {
   double release_s = 0.5;      // free swing: held still at θ0 until released
   double camera_roll_deg = 0;  // visible option; angle_offset adds to it
   bool write_pivot_px = true;  // put the true pivot pixel in the manifest
+  double sensor_noise = 2.0;   // σ of the sensor noise in Y, 8-bit levels (U, V: 0.6×)
+  double flicker = 0.01;       // relative amplitude of the lighting flicker
   std::string video_start_clock = "2026-03-14T10:00:00";  // first run's start
 
   // The true apparatus: the manifest says string_length_m, the physics uses

@@ -226,6 +226,9 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
   scene.seed = spec.seed;  // one room for the whole campaign
   SensorOptions sensor;
   sensor.seed = run_seed(spec, run_index) ^ 0x5e;
+  sensor.noise_y = spec.sensor_noise;
+  sensor.noise_uv = 0.6 * spec.sensor_noise;
+  sensor.flicker = spec.flicker;
   FrameRenderer renderer(paint_background(camera, scene), sensor);
   const auto [num, den] = fps_rational(spec.fps);
   H264Writer video((fs::path(out_dir) / truth.video).string(), camera.width_px, camera.height_px,

@@ -87,7 +87,7 @@ double mean_theta(const RunTruth& t, double t0, double t1) {
 }
 
 TEST(SynthRender, BallMaskCentroidMatchesTruthCentre) {
-  CampaignSpec spec = small_spec(3);
+  CampaignSpec spec = small_spec(6);  // the wind run's ball moves from 3 s on
   spec.runs = {free_run(), wind_run("t70", 6.7)};
   const PinholeCamera camera = campaign_camera(spec);
   for (size_t r = 0; r < spec.runs.size(); ++r) {

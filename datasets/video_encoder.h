@@ -15,7 +15,10 @@ namespace windbob::synth {
 
 struct EncoderOptions {
   int crf = 23;                     // x264 constant rate factor (lower = better)
-  std::string preset = "veryfast";  // x264 speed/size trade-off
+  // x264 speed/size trade-off. "ultrafast" (no B-frames, CAVLC, no deblocking)
+  // is what a webcam's own encoder makes — about 3 Mbit/s at 1080p here — and
+  // encodes ~3× faster than "veryfast".
+  std::string preset = "ultrafast";
   int threads = 0;                  // 0: x264 chooses
 };
 

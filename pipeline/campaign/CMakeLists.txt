@@ -19,3 +19,4 @@ target_link_libraries(windbob_campaign_driver_test PRIVATE windbob_campaign_driv
 target_compile_definitions(windbob_campaign_driver_test PRIVATE WINDBOB_BIN="$<TARGET_FILE:windbob>")
 add_dependencies(windbob_campaign_driver_test windbob)
 gtest_discover_tests(windbob_campaign_driver_test DISCOVERY_TIMEOUT 60)
+target_compile_definitions(windbob_campaign_test PRIVATE WINDBOB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

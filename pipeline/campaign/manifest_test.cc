@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/json_reader.h"
@@ -162,6 +163,51 @@ TEST_F(ManifestTest, FilesNeedNotExistWhenTheCallerSaysSo) {
   EXPECT_THROW(read_manifest(write(doc)), InputError);
   const Manifest m = read_manifest(write(doc), {.require_files = false});
   EXPECT_EQ(fs::path(m.runs[1].video), (dir_ / "later.mp4").lexically_normal());
+}
+
+}  // namespace
+}  // namespace windbob::campaign
+
+namespace windbob::campaign {
+namespace {
+
+// The JSON Schema documents exactly the keys the reader and writer use: every
+// key the schema lists is accepted, and a fully populated manifest writes only
+// keys the schema lists.
+TEST_F(ManifestTest, SchemaListsEveryKey) {
+  const nlohmann::json schema =
+      JsonReader::parse_file(std::string(WINDBOB_SOURCE_DIR) + "/schema/manifest.schema.json");
+  const auto& top = schema["properties"];
+  auto keys = [](const nlohmann::json& props) {
+    std::set<std::string> k;
+    for (const auto& [key, v] : props.items()) k.insert(key);
+    return k;
+  };
+  std::ofstream(dir_ / "cal.yml") << "x";
+  json doc = good();
+  doc["$schema"] = "manifest.schema.json";
+  doc["camera"]["calibration_file"] = "cal.yml";
+  doc["apparatus"]["air_viscosity_pa_s"] = 1.8e-5;
+  doc["apparatus"]["gravity_m_s2"] = 9.8;
+  const Manifest m = read_manifest(write(doc));
+  const json written = manifest_to_json(m, dir_.string());
+  auto expect_subset = [](const json& obj, const std::set<std::string>& allowed, const std::string& where) {
+    for (const auto& [key, v] : obj.items())
+      EXPECT_TRUE(allowed.count(key)) << where << "/" << key << " is written but not in the schema";
+  };
+  expect_subset(written, keys(top), "");
+  expect_subset(written["apparatus"], keys(top["apparatus"]["properties"]), "/apparatus");
+  expect_subset(written["camera"], keys(top["camera"]["properties"]), "/camera");
+  expect_subset(written["tracking"], keys(top["tracking"]["properties"]), "/tracking");
+  for (const auto& r : written["runs"])
+    expect_subset(r, keys(top["runs"]["items"]["properties"]), "/runs/i");
+  // And every schema key is used by this fully populated document.
+  for (const auto& k : keys(top["apparatus"]["properties"])) EXPECT_TRUE(written["apparatus"].contains(k)) << k;
+  for (const auto& k : keys(top["camera"]["properties"])) EXPECT_TRUE(written["camera"].contains(k)) << k;
+  std::set<std::string> run_keys;
+  for (const auto& r : written["runs"])
+    for (const auto& [key, v] : r.items()) run_keys.insert(key);
+  EXPECT_EQ(run_keys, keys(top["runs"]["items"]["properties"]));
 }
 
 }  // namespace
