@@ -62,9 +62,9 @@ FrameRenderer::FrameRenderer(cv::Mat3b background_bgr, const SensorOptions& sens
   const int W = background_bgr_.cols, H = background_bgr_.rows;
   for (int i = 0; i < kNoiseBank; ++i) {
     cv::Mat y(H + kNoiseSlack, W + kNoiseSlack, CV_32F), uv(H / 2 + kNoiseSlack, W + kNoiseSlack, CV_32F);
-    cv::theRNG().state = sensor.seed * 977 + static_cast<uint64_t>(i) + 1;
-    cv::randn(y, 0, sensor.noise_y);
-    cv::randn(uv, 0, sensor.noise_uv);
+    cv::RNG noise(sensor.seed * 977 + static_cast<uint64_t>(i) + 1);  // seeded, not the global RNG
+    noise.fill(y, cv::RNG::NORMAL, 0, sensor.noise_y);
+    noise.fill(uv, cv::RNG::NORMAL, 0, sensor.noise_uv);
     cv::Mat yi, uvi;
     y.convertTo(yi, CV_8S);
     uv.convertTo(uvi, CV_8S);

@@ -156,7 +156,8 @@ cv::Mat3b paint_background(const PinholeCamera& camera, const SceneOptions& opti
   }
   // Wall texture: low-frequency blotches, then vignetting.
   cv::Mat1f blot(H, W);
-  cv::randn(blot, 0, 1);
+  cv::RNG texture(options.seed * 131 + 7);  // seeded, not the global RNG
+  texture.fill(blot, cv::RNG::NORMAL, 0, 1);
   cv::GaussianBlur(blot, blot, cv::Size(0, 0), 6 * s + 1);
   cv::Mat3f f;
   img.convertTo(f, CV_32F);

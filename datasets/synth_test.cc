@@ -383,6 +383,29 @@ TEST(SynthCampaign, SmallCampaignHasAReadableManifestTruthAndVideos) {
   fs::remove_all(dir);
 }
 
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(SynthCampaign, SameSeedSameCampaignOtherSeedOtherGusts) {
+  CampaignSpec spec = small_spec(6);
+  spec.runs = {wind_run("t40", 3.3)};
+  const fs::path a = temp_dir("seed_a"), b = temp_dir("seed_b"), c = temp_dir("seed_c");
+  const auto ga = generate_campaign(spec, a.string());
+  const auto gb = generate_campaign(spec, b.string());
+  spec.seed = 2;
+  const auto gc = generate_campaign(spec, c.string());
+  EXPECT_EQ(file_bytes(ga.truth), file_bytes(gb.truth));
+  EXPECT_EQ(file_bytes(ga.videos[0]), file_bytes(gb.videos[0]));
+  EXPECT_EQ(file_bytes(ga.anemometer_logs[0]), file_bytes(gb.anemometer_logs[0]));
+  EXPECT_NE(file_bytes(ga.truth), file_bytes(gc.truth));
+  EXPECT_NE(ga.runs[0].frames.back().theta_rad, gc.runs[0].frames.back().theta_rad);
+  for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
 TEST(SynthSpec, ReadsAFileAndNamesTheBadKey) {
   const nlohmann::json good = nlohmann::json::parse(
       R"({"seed": 7, "scale": 0.5, "effects": {"linear_damping": 1e-4},
