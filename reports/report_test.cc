@@ -191,7 +191,9 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
     const auto f13 = data_block(figs / "fig13_run_estimators.dat", 2);
     ASSERT_EQ(f13.size(), rows.size());
     for (std::size_t k = 0; k < rows.size(); k += 41)
-      if (rows[k].wind_m_s && !rows[k].outlier) EXPECT_NEAR(f13[k][1], *rows[k].wind_m_s, 1e-8);
+      if (rows[k].wind_m_s && !rows[k].outlier) {
+        EXPECT_NEAR(f13[k][1], *rows[k].wind_m_s, 1e-8);
+      }
     // The page's summary table shows the same numbers.
     char cell[64];
     std::snprintf(cell, sizeof cell, "<td>%.3f ± %.3f</td>", *want[1].mean_m_s, *want[1].std_m_s);
@@ -204,7 +206,9 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
   const store::PixelTrack track = store::read_pixel_track(db, "t40");
   ASSERT_EQ(px.size(), track.size());
   for (std::size_t k = 0; k < px.size(); k += 37)
-    if (std::isfinite(track.cx_px[k])) EXPECT_NEAR(px[k][1], track.cx_px[k], 1e-6);
+    if (std::isfinite(track.cx_px[k])) {
+      EXPECT_NEAR(px[k][1], track.cx_px[k], 1e-6);
+    }
 }
 
 TEST_F(SyntheticReportTest, CsvExportsRoundTripEveryTable) {
