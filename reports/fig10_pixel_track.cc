@@ -22,16 +22,19 @@ PageFigure fig10_pixel_track(const FigureTarget& target) {
   for (double x : track.cx_px) found += std::isfinite(x) ? 1 : 0;
   const auto ref = store::read_image_reference(*ctx.db, run_id);
   const store::RunRecord* run = ctx.run(run_id);
+  std::string throttle;
+  if (run && run->throttle_pct) {
+    char t[48];
+    std::snprintf(t, sizeof t, " (throttle %.0f %%)", *run->throttle_pct);
+    throttle = t;
+  }
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "Run %s%s: ball centre found by the tracker in %zu of %zu frames (gaps are frames "
                 "without a credible ball, never filled in). Image x grows to the right, y "
-                "downwards.%s",
-                run_id.c_str(),
-                run && run->throttle_pct ? (" (throttle " + std::to_string(static_cast<int>(
-                                                std::lround(*run->throttle_pct))) + " %)").c_str()
-                                         : "",
-                found, track.size(),
+                "downwards (the lower panel's axis is flipped so the plot moves as the ball "
+                "does).%s",
+                run_id.c_str(), throttle.c_str(), found, track.size(),
                 ref ? " Dashed: the rest position found from the still start." : "");
   fig.caption = buf;
 

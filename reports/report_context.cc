@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "pipeline/campaign/manifest.h"
 #include "pipeline/core/json_reader.h"
@@ -92,7 +93,14 @@ ReportContext load_context(const store::Database& db, const ReportOptions& optio
       break;
     }
   if (!options.featured_run_id.empty()) {
-    if (ctx.run(options.featured_run_id)) ctx.featured_run_id = options.featured_run_id;
+    if (!ctx.run(options.featured_run_id)) {
+      std::string known;
+      for (const auto& r : ctx.runs) known += (known.empty() ? "" : ", ") + r.run_id;
+      throw std::invalid_argument(db.path() + ": no run '" + options.featured_run_id +
+                                  "' in this store (runs: " + (known.empty() ? "none" : known) +
+                                  ")");
+    }
+    ctx.featured_run_id = options.featured_run_id;
   } else {
     // The wind run nearest the paper's 40 %, preferring runs with angles over
     // runs with detections only; else any run with data.

@@ -42,6 +42,7 @@ struct ReportContext {
   std::string campaign_name() const;
 };
 
+// Throws std::invalid_argument when options.featured_run_id names no run.
 ReportContext load_context(const store::Database& db, const ReportOptions& options);
 
 // The output folder ReportOptions::out_dir stands for.

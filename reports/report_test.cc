@@ -297,6 +297,22 @@ TEST_F(SyntheticReportTest, AFailedReportLeavesWhatWasThere) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
+TEST_F(SyntheticReportTest, AnUnknownFeaturedRunIsAnErrorNamingTheRuns) {
+  ReportOptions options;
+  options.featured_run_id = "t99";
+  try {
+    report(options);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no run 't99' in this store (runs: free, t20, t40, t60)"),
+              std::string::npos)
+        << e.what();
+  }
+  options.featured_run_id = "t60";
+  const ReportResult r = report(options);
+  EXPECT_NE(read_text(r.dir / "figures" / "fig11_angles.gp").find("run t60"), std::string::npos);
+}
+
 TEST_F(SyntheticReportTest, BrokenGnuplotBecomesFailedNotesOnACompletePage) {
   ReportOptions options;
   options.gnuplot.executable = "/nonexistent/gnuplot";
