@@ -44,7 +44,7 @@ struct RunSpec {
 };
 
 struct CampaignSpec {
-  std::string name = "windbob synthetic campaign";
+  std::string name = "windbob-synthetic";  // the store is named after it: no spaces
   uint64_t seed = 1;
   double scale = 1.0;          // 1 → 1920×1080; 0.25 → 480×270
   double duration_s = 60;      // per run unless the run says otherwise

@@ -26,7 +26,7 @@ namespace {
 
 constexpr int kExposureSamples = 9;      // odd: the middle one is the frame's timestamp
 constexpr double kOccludedFraction = 0.3;
-constexpr double kHandCrossing_s = 1.6;  // a hand sweeps across the frame in this time
+constexpr double kHandCrossing_s = 2.0;  // a hand sweeps in, pauses over the ball, leaves
 constexpr double kRunSpacing_s = 120;    // clock time between run starts
 
 uint64_t splitmix(uint64_t x) {
@@ -191,6 +191,7 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
       e.end_s = e.start_s + kHandCrossing_s;
       const size_t mid = std::min(truth.frames.size() - 1,
                                   static_cast<size_t>((e.start_s + e.end_s) / 2 * truth.true_fps));
+      e.x_px = truth.frames[mid].centre_px.x();
       e.y_px = truth.frames[mid].centre_px.y() + 20.0 * spec.scale;
       truth.occlusions.push_back(e);
     }
@@ -210,9 +211,16 @@ FrameContent frame_content(const CampaignSpec& spec, const PinholeCamera& camera
   const double W = camera.width_px;
   for (const OcclusionEvent& e : truth.occlusions) {
     if (f.t_s < e.start_s || f.t_s > e.end_s) continue;
+    // In from the right over the first 40 %, a pause over the ball's position
+    // (20 %), out to the left; smoothstep easing, as a hand moves.
     const double u = (f.t_s - e.start_s) / (e.end_s - e.start_s);
-    c.hand = true;  // sweeping right to left, palm at the ball's height
-    c.hand_px = {W + 150 * spec.scale - u * (W + 300 * spec.scale), e.y_px};
+    const auto ease = [](double a) { return a * a * (3 - 2 * a); };
+    const double right = W + 150 * spec.scale, left = -150 * spec.scale;
+    double x = e.x_px;
+    if (u < 0.4) x = right + (e.x_px - right) * ease(u / 0.4);
+    if (u > 0.6) x = e.x_px + (left - e.x_px) * ease((u - 0.6) / 0.4);
+    c.hand = true;
+    c.hand_px = {x, e.y_px};
   }
   return c;
 }

@@ -47,7 +47,7 @@ struct FrameTruth {
 
 struct OcclusionEvent {
   double start_s = 0, end_s = 0;  // the hand is in the frame
-  double y_px = 0;                // height of its palm
+  double x_px = 0, y_px = 0;      // where the palm pauses: over the ball
 };
 
 struct RunTruth {
