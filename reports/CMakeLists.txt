@@ -10,16 +10,26 @@ add_executable(windbob-report main.cc)
 target_link_libraries(windbob-report PRIVATE windbob_reports CLI11::CLI11 spdlog::spdlog)
 
 file(GLOB report_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+list(FILTER report_tests EXCLUDE REGEX "campaign_report_test\\.cc$")
 add_executable(windbob_reports_test ${report_tests} test_store.cc)
 target_link_libraries(windbob_reports_test PRIVATE windbob_reports windbob_fit
                       windbob_estimate_stages GTest::gtest_main)
 target_compile_definitions(windbob_reports_test PRIVATE
-  WINDBOB_REPORT_BIN="$<TARGET_FILE:windbob-report>"
-  WINDBOB_SYNTH_BIN="$<TARGET_FILE:windbob-synth>"
-  WINDBOB_BIN="$<TARGET_FILE:windbob>")
-add_dependencies(windbob_reports_test windbob-report windbob-synth windbob)
+  WINDBOB_REPORT_BIN="$<TARGET_FILE:windbob-report>")
+add_dependencies(windbob_reports_test windbob-report)
 gtest_discover_tests(windbob_reports_test DISCOVERY_TIMEOUT 60)
 
 add_executable(windbob_reports_test_store test_store_main.cc test_store.cc)
 target_link_libraries(windbob_reports_test_store PRIVATE windbob_reports windbob_fit
                       windbob_estimate_stages)
+
+# The whole pipeline on a small synthetic campaign, then the report: slow (it
+# renders, decodes and tracks seven videos), run by scripts/bench.sh.
+add_executable(windbob_reports_campaign_test campaign_report_test.cc)
+target_link_libraries(windbob_reports_campaign_test PRIVATE windbob_reports windbob_campaign_driver
+                      GTest::gtest_main)
+target_compile_definitions(windbob_reports_campaign_test PRIVATE
+  WINDBOB_SYNTH_BIN="$<TARGET_FILE:windbob-synth>"
+  WINDBOB_BIN="$<TARGET_FILE:windbob>")
+add_dependencies(windbob_reports_campaign_test windbob-synth windbob)
+gtest_discover_tests(windbob_reports_campaign_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
