@@ -12,6 +12,12 @@ target_include_directories(windbob_campaign_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_campaign_driver PUBLIC windbob_campaign windbob_store spdlog::spdlog
   PRIVATE windbob_video windbob_kinematics windbob_fit windbob_estimate_stages windbob_reports
   Threads::Threads)
+# The tracker joins the table as soon as its library exists (evaluated at
+# generate time, so the order in which folders are added does not matter).
+target_link_libraries(windbob_campaign_driver PRIVATE
+  $<$<TARGET_EXISTS:windbob_vision>:windbob_vision>)
+target_compile_definitions(windbob_campaign_driver PRIVATE
+  WINDBOB_HAVE_VISION=$<TARGET_EXISTS:windbob_vision>)
 
 add_executable(windbob_campaign_driver_test driver_test.cc)
 target_link_libraries(windbob_campaign_driver_test PRIVATE windbob_campaign_driver

@@ -8,6 +8,9 @@
 #include "pipeline/kinematics/kinematics_stage.h"
 #include "pipeline/video/decode_stage.h"
 #include "reports/report.h"
+#if WINDBOB_HAVE_VISION  // set by CMake once pipeline/vision exists
+#include "pipeline/vision/track_stage.h"
+#endif
 
 namespace windbob::campaign {
 
@@ -24,6 +27,15 @@ StageReport decode(const StageContext& c) {
   o.progress = c.progress;
   return from_video(video::run_decode(c.db, c.run_id, o));
 }
+
+#if WINDBOB_HAVE_VISION
+StageReport track(const StageContext& c) {
+  vision::TrackOptions o;
+  o.force = c.force;
+  o.progress = c.progress;
+  return from_video(vision::run_track(c.db, c.run_id, o));
+}
+#endif
 
 StageReport kinematics(const StageContext& c) {
   kinematics::KinematicsStageOptions o;
@@ -75,6 +87,9 @@ const std::vector<StageEntry>& driver_stages() {
   //  name          scope            after_all_runs  applies    run
   static const std::vector<StageEntry> table = {
       {"decode",     Scope::kPerRun,   false, nullptr,   decode},
+#if WINDBOB_HAVE_VISION
+      {"track",      Scope::kPerRun,   false, nullptr,   track},
+#endif
       {"kinematics", Scope::kPerRun,   true,  nullptr,   kinematics},
       {"fit",        Scope::kCampaign, false, nullptr,   fit},
       {"estimate",   Scope::kPerRun,   false, wind_runs, estimate},
