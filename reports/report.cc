@@ -13,6 +13,7 @@
 
 #include "pipeline/core/version.h"
 #include "pipeline/model/derived.h"
+#include "pipeline/store/estimates.h"
 #include "pipeline/store/report_queries.h"
 #include "pipeline/store/stage_runs.h"
 #include "reports/csv_export.h"
@@ -69,9 +70,10 @@ HtmlTable runs_table(const ReportContext& ctx) {
     for (double x : px.cx_px) found += std::isfinite(x) ? 1 : 0;
     const WindowStats late = last_window_theta(ang, ctx.options.summary_window_s);
     const bool wind = r.kind == "wind" && late.n > 0;
+    const auto anemometer = anemometer_wind(ctx, r);
     t.rows.push_back(
         {r.run_id, r.kind, r.throttle_pct ? fmt("%.0f", *r.throttle_pct) : "",
-         r.anemometer_m_s ? fmt("%.2f", *r.anemometer_m_s) : "",
+         anemometer ? fmt("%.2f", anemometer->mean_m_s) : "",
          r.video ? std::to_string(r.video->n_frames) : std::to_string(px.size()),
          r.video ? fmt("%.3f", r.video->fps) : "",
          px.size() ? fmt("%.1f", 100.0 * found / px.size()) : "",
@@ -79,6 +81,95 @@ HtmlTable runs_table(const ReportContext& ctx) {
          late.n ? fmt("%.3f", late.std * 180 / M_PI) : "",
          wind ? fmt("%.3f", model::wind_from_equilibrium_m_s(ctx.params, late.mean)) : ""});
   }
+  return t;
+}
+
+// One row per wind run (by throttle), one column per method: mean ± std over the
+// last window, as the paper's Fig. 14 reads; the long form is in summary.csv.
+HtmlTable summary_table(const ReportContext& ctx) {
+  static const char* const kMethods[] = {"equilibrium", "dynamic", "ekf", "ekf_smoothed"};
+  const auto summaries = store::list_summaries(*ctx.db);
+  HtmlTable t;
+  double window_s = ctx.options.summary_window_s;
+  for (const auto& s : summaries) window_s = s.window_s;
+  t.caption = "Per-throttle summary (table summary): wind over each run's last " +
+              fmt("%.0f", window_s) + " s, mean ± std (m/s), per method and the anemometer";
+  t.header = {"run", "throttle (%)", "anemometer", "equilibrium", "dynamic", "EKF",
+              "EKF smoothed", "EKF − anemometer"};
+  const auto pm = [](const std::optional<double>& m, const std::optional<double>& sd) {
+    return m ? fmt("%.3f", *m) + (sd ? " ± " + fmt("%.3f", *sd) : "") : std::string();
+  };
+  for (const store::RunRecord* run : ctx.wind_runs()) {
+    std::vector<std::string> row = {run->run_id,
+                                    run->throttle_pct ? fmt("%.0f", *run->throttle_pct) : ""};
+    std::optional<double> an_mean, an_std, ekf;
+    std::vector<std::string> cells;
+    bool any = false;
+    for (const char* m : kMethods) {
+      std::string cell;
+      for (const auto& s : summaries)
+        if (s.run_id == run->run_id && s.method == m) {
+          cell = pm(s.mean_m_s, s.std_m_s);
+          any = true;
+          if (s.anemometer_mean_m_s) {
+            an_mean = s.anemometer_mean_m_s;
+            an_std = s.anemometer_std_m_s;
+          }
+          if (std::string(m) == "ekf") ekf = s.mean_m_s;
+        }
+      cells.push_back(cell);
+    }
+    if (!any) continue;
+    row.push_back(pm(an_mean, an_std));
+    row.insert(row.end(), cells.begin(), cells.end());
+    row.push_back(ekf && an_mean ? fmt("%+.3f", *ekf - *an_mean) : "");
+    t.rows.push_back(std::move(row));
+  }
+  if (t.rows.empty())
+    t.rows.push_back({"(no summaries yet: windbob-summarize has not run)", "", "", "", "", "", "",
+                      ""});
+  return t;
+}
+
+HtmlTable calibration_table(const store::Database& db) {
+  HtmlTable t;
+  t.caption = "Throttle → wind calibration lines (table calibration): W = intercept + slope · "
+              "throttle";
+  t.header = {"method", "runs", "intercept (m/s)", "± (m/s)", "slope (m/s per %)", "±",
+              "residual RMS (m/s)"};
+  for (const auto& c : store::list_calibrations(db))
+    t.rows.push_back({c.method, std::to_string(c.n_runs), fmt("%.4f", c.intercept_m_s),
+                      c.intercept_sigma_m_s ? fmt("%.4f", *c.intercept_sigma_m_s) : "",
+                      fmt("%.5f", c.slope_m_s_per_pct),
+                      c.slope_sigma_m_s_per_pct ? fmt("%.5f", *c.slope_sigma_m_s_per_pct) : "",
+                      fmt("%.4f", c.residual_rms_m_s)});
+  return t;
+}
+
+HtmlTable fit_table(const ReportContext& ctx) {
+  HtmlTable t;
+  t.caption = "Model fit (tables fit, fit_info, fit_run): the newest fit of the base model";
+  t.header = {"fit", "model", "parameter", "value", "σ", "cost (rad²)", "residual RMS (deg)"};
+  if (!ctx.fit) {
+    t.rows.push_back({"(no fit yet: windbob-fit has not run)", "", "", "", "", "", ""});
+    return t;
+  }
+  const store::FitRecord& f = *ctx.fit;
+  for (const auto& p : f.params)
+    t.rows.push_back({std::to_string(f.fit_id), f.model, p.param, fmt("%.6g", p.value),
+                      p.sigma ? fmt("%.3g", *p.sigma) : "", fmt("%.4g", f.cost),
+                      fmt("%.4f", f.residual_rms_rad * 180 / M_PI)});
+  if (f.cd_theory)
+    t.rows.push_back({std::to_string(f.fit_id), "theory", "cd (sphere correlation)",
+                      fmt("%.4f", *f.cd_theory), "",
+                      f.reynolds ? "at Re = " + fmt("%.4g", *f.reynolds) : "", ""});
+  for (const auto& r : f.runs)
+    for (const auto& p : r.params)
+      t.rows.push_back({std::to_string(f.fit_id), "run " + r.run_id, p.param, fmt("%.6g", p.value),
+                        p.sigma ? fmt("%.3g", *p.sigma) : "", "",
+                        fmt("%.4f", r.rms_rad * 180 / M_PI)});
+  t.rows.push_back({std::to_string(f.fit_id), "solver", f.converged ? "converged" : "NOT converged",
+                    std::to_string(f.n_samples) + " samples", "", "", ""});
   return t;
 }
 
@@ -160,6 +251,9 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
       page.figures.push_back(std::move(fig));
     }
 
+    page.tables.push_back(summary_table(ctx));
+    page.tables.push_back(calibration_table(db));
+    page.tables.push_back(fit_table(ctx));
     page.tables.push_back(runs_table(ctx));
     page.tables.push_back(stage_table(db));
 
