@@ -1,5 +1,6 @@
 #include "reports/run_simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -81,13 +82,18 @@ SimulatedRun simulate_like_run(const model::ParamsD& params, const store::AngleT
   if (t.empty()) return run_at(params, t, wind_m_s, 0, ramp_s);
   const double t0 = t.front();
   // When does the measured angle rise through 30 % of its final level?
-  const WindowStats late = last_window_theta(track, 10.0);
+  // The steady level from the run's end (at most 10 s, less for a short run so
+  // that the ramp is left out).
+  const WindowStats late = last_window_theta(track, std::min(10.0, 0.4 * (t.back() - t0)));
   const double measured_cross = first_crossing(t, track.theta_rad, kOnsetFraction * late.mean);
   // And the simulation's, with the ramp starting at the first frame?
   const SimulatedRun probe = run_at(params, t, wind_m_s, t0, ramp_s);
   const double theta_eq = model::equilibrium_theta_rad(params, wind_m_s);
   const double sim_cross = first_crossing(t, probe.theta_rad, kOnsetFraction * theta_eq);
-  if (!std::isfinite(measured_cross) || !std::isfinite(sim_cross) || wind_m_s == 0) return probe;
+  // No visible deflection (0.2°): nothing to align to.
+  if (!std::isfinite(measured_cross) || !std::isfinite(sim_cross) || wind_m_s == 0 ||
+      std::abs(late.mean) < 0.2 * M_PI / 180)
+    return probe;
   const double start = std::max(t0, t0 + (measured_cross - sim_cross));
   return run_at(params, t, wind_m_s, start, ramp_s);
 }
