@@ -59,7 +59,7 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target) {
                   "     DATA index %zu using 1:2 with lines lw 1.5 dt 2 lc rgb \"%s\" notitle, \\\n"
                   "     %.6g with lines lw 1 dt 3 lc rgb \"%s\" notitle",
                   plots.empty() ? "plot " : ", \\\n     ", 2 * i, colour.c_str(),
-                  gnuplot_string(label + " measured").c_str(), 2 * i + 1, colour.c_str(), eq,
+                  gnuplot_string(label + " throttle").c_str(), 2 * i + 1, colour.c_str(), eq,
                   colour.c_str());
     plots += b;
     std::snprintf(b, sizeof b, "%s%s: %s", winds.empty() ? "" : "; ", label.c_str(),
@@ -83,6 +83,9 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target) {
                 "set grid\nset key outside right top box\nset xrange [0:%g]\n",
                 std::min(t_max, t_shown));
   spec.width_px = 1400;
+  // Key entries for the line styles, shared by every throttle's colour.
+  plots += ", \\\n     NaN with lines lw 1.5 dt 2 lc rgb \"black\" title \"simulated\", \\\n"
+           "     NaN with lines lw 1 dt 3 lc rgb \"black\" title \"predicted equilibrium\"";
   spec.body = std::string(buf) + plots + "\n";
   return draw(fig, spec, target);
 }
