@@ -208,13 +208,23 @@ void install_stop_signal_handlers() {
 void clear_stop_requests() { g_stop_requests.store(0); }
 
 DriverResult run_campaign(const std::string& manifest_path, const DriverOptions& options,
-                          const std::vector<StageEntry>& stages) {
+                          const std::vector<StageEntry>& all_stages) {
   std::string known;
-  for (const auto& s : stages) known += (known.empty() ? "" : ", ") + s.name;
+  for (const auto& s : all_stages) known += (known.empty() ? "" : ", ") + s.name;
+  auto is_stage = [&](const std::string& name) {
+    return std::any_of(all_stages.begin(), all_stages.end(),
+                       [&](const StageEntry& s) { return s.name == name; });
+  };
   for (const auto& f : options.force)
-    if (f != "all" && std::none_of(stages.begin(), stages.end(),
-                                   [&](const StageEntry& s) { return s.name == f; }))
+    if (f != "all" && !is_stage(f))
       throw InputError("--force", "", "unknown stage '" + f + "' (expected all, " + known + ")");
+  if (!options.until.empty() && !is_stage(options.until))
+    throw InputError("--until", "", "unknown stage '" + options.until + "' (expected " + known + ")");
+  std::vector<StageEntry> stages;
+  for (const auto& s : all_stages) {
+    stages.push_back(s);
+    if (s.name == options.until) break;
+  }
 
   const Manifest manifest = read_manifest(manifest_path, {.require_files = false});
   DriverResult result;

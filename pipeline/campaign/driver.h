@@ -20,6 +20,7 @@ struct DriverOptions {
   std::string store_path;        // empty: <manifest folder>/<campaign>.sqlite
   int jobs = 1;
   std::set<std::string> force;   // stage names, or "all"
+  std::string until;             // last stage to run (empty: all), e.g. kinematics
   ProgressStyle progress = ProgressStyle::kAuto;  // auto: terminal when stderr is a tty
 };
 

@@ -128,6 +128,14 @@ TEST(Driver, RunsEveryRunSkipsFreshStagesAndForces) {
   EXPECT_EQ(count(run_campaign(dir / "manifest.json", o, stages), Status::kOk), 3);
   o.force = {"decoder"};
   EXPECT_THROW(run_campaign(dir / "manifest.json", o, stages), InputError);
+  // --until cuts the table after the named stage.
+  o.force = {"all"};
+  o.until = "decode";
+  const DriverResult until = run_campaign(dir / "manifest.json", o);
+  EXPECT_EQ(until.outcomes.size(), 3u);
+  for (const auto& out : until.outcomes) EXPECT_EQ(out.stage, "decode");
+  o.until = "nonsense";
+  EXPECT_THROW(run_campaign(dir / "manifest.json", o), InputError);
 }
 
 TEST(Driver, ATruncatedVideoFailsOnlyItsRun) {

@@ -93,7 +93,7 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
       store::stage_is_fresh(db, kKinematicsStage, run_id, hash, code_version())) {
     out.skipped = true;
     out.frames = static_cast<std::int64_t>(store::get_kinematics(db, run_id).size());
-    out.message = "kinematics " + run_id + ": fresh, skipped";
+    out.message = "fresh, skipped";
     return out;
   }
 
@@ -153,9 +153,9 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     out.frames_per_s = out.seconds > 0 ? out.frames / out.seconds : 0;
     char line[256];
     std::snprintf(line, sizeof line,
-                  "kinematics %s: %lld frames, θ on %lld; pivot (%.2f, %.2f) px from %s, rest "
+                  "%lld frames, θ on %lld; pivot (%.2f, %.2f) px from %s, rest "
                   "from %s, downwind %+d (%s), %.1f px/m",
-                  run_id.c_str(), static_cast<long long>(out.frames),
+                  static_cast<long long>(out.frames),
                   static_cast<long long>(n_theta), ref.pivot_x_px, ref.pivot_y_px,
                   ref.pivot_source.c_str(), k.reference.rest_source.c_str(), ref.downwind_sign,
                   geometry.downwind_source.c_str(), *ref.pixels_per_m);

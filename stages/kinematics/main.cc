@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
       for (const auto& r : store::list_runs(db)) run_ids.push_back(r.run_id);
     for (const auto& id : run_ids) {
       try {
-        spdlog::info("{}", kinematics::run_kinematics_stage(db, id, o).message);
+        spdlog::info("kinematics {}: {}", id, kinematics::run_kinematics_stage(db, id, o).message);
       } catch (const std::exception& e) {
         spdlog::error("kinematics {}: {}", id, e.what());
         ++failures;

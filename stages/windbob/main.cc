@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   for (const auto& s : campaign::driver_stages()) names += " " + s.name;
   run->add_option("--force", force,
                   "redo a stage even when fresh (repeatable): all," + names);
+  run->add_option("--until", o.until, "stop after this stage (e.g. kinematics)");
   run->add_flag("--plain", plain, "plain log lines even on a terminal");
   CLI11_PARSE(app, argc, argv);
 
