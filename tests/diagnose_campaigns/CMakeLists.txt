@@ -1,0 +1,12 @@
+# The slow hidden-effect suite of issue 7: synthetic video campaigns, each with
+# one hidden effect in a steady wind, through the whole pipeline (windbob-synth →
+# windbob run → windbob-diagnose), checked against the generator's truth.
+# Labelled 'slow': scripts/bench.sh runs it, CI does not.
+add_executable(windbob_diagnose_campaign_test diagnose_campaign_test.cc)
+target_link_libraries(windbob_diagnose_campaign_test PRIVATE windbob_store nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+add_dependencies(windbob_diagnose_campaign_test windbob windbob-synth windbob-diagnose)
+target_compile_definitions(windbob_diagnose_campaign_test PRIVATE
+  WINDBOB_BIN_DIR="${WINDBOB_STAGE_BIN_DIR}")
+gtest_discover_tests(windbob_diagnose_campaign_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS slow TIMEOUT 3600)

@@ -1,0 +1,115 @@
+// Hidden-effect campaigns through the whole pipeline, from video: for each
+// effect the generator hides (steady wind, realistic magnitude), windbob-diagnose
+// must name it first — or report it 'ambiguous' with its look-alikes and a
+// separating experiment — within 25 % of the truth, and shrink the pooled
+// residual RMS by at least half; the null campaign must name nothing.
+// Environment: WINDBOB_SLOW_SCALE (default 0.5), WINDBOB_SLOW_DURATION_S (40),
+// WINDBOB_SLOW_KEEP=1 keeps the campaign folders.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "pipeline/store/database.h"
+#include "pipeline/store/discrepancy.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string env_or(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? v : fallback;
+}
+
+double run_timed(const std::string& cmd) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) throw std::runtime_error("command failed (" + std::to_string(rc) + "): " + cmd);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct HiddenCase {
+  std::string effect;  // "" for the null campaign
+  double value;
+};
+
+void PrintTo(const HiddenCase& c, std::ostream* os) { *os << (c.effect.empty() ? "none" : c.effect); }
+
+class HiddenEffect : public ::testing::TestWithParam<HiddenCase> {};
+
+TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
+  const HiddenCase& c = GetParam();
+  const std::string bin = WINDBOB_BIN_DIR;
+  // The driver needs the tracking stage to turn videos into angles.
+  if (!fs::exists(bin + "/windbob-track")) GTEST_SKIP() << bin << "/windbob-track is not built yet";
+  const fs::path dir = fs::temp_directory_path() / ("windbob_hidden_" + (c.effect.empty() ? "none" : c.effect));
+  fs::remove_all(dir);
+  std::string synth = bin + "/windbob-synth --out " + dir.string() + " --scale " +
+                      env_or("WINDBOB_SLOW_SCALE", "0.5") + " --duration-s " +
+                      env_or("WINDBOB_SLOW_DURATION_S", "40") + " --seed 7 --effect turbulence=0";
+  if (!c.effect.empty() && c.effect != "turbulence") {
+    char v[64];
+    std::snprintf(v, sizeof v, "%.10g", c.value);
+    synth += " --effect " + c.effect + "=" + v;
+  }
+  if (c.effect == "turbulence") synth = synth.replace(synth.find("turbulence=0"), 12, "turbulence=0.03");
+  const std::string store = (dir / "campaign.sqlite").string();
+  const double t_synth = run_timed(synth + " > " + (dir.string() + ".synth.log") + " 2>&1");
+  const double t_video = run_timed(bin + "/windbob run " + (dir / "manifest.json").string() + " --store " + store +
+                                   " --plain > " + dir.string() + ".run.log 2>&1");
+  const double t_diag = run_timed(bin + "/windbob-diagnose --store " + store + " > " + dir.string() +
+                                  ".diagnose.log 2>&1");
+  std::printf("[ timing   ] %s: synth %.0f s, windbob run %.0f s, diagnose %.0f s\n",
+              c.effect.empty() ? "none" : c.effect.c_str(), t_synth, t_video, t_diag);
+
+  const auto db = windbob::store::Database::open_existing(store);
+  const auto d = windbob::store::get_diagnosis(db);
+  ASSERT_TRUE(d.has_value());
+  std::printf("%s", d->summary.c_str());
+  std::vector<const windbob::store::DiscrepancyRow*> named;
+  for (const auto& r : d->rows)
+    if (r.verdict == "added" || r.verdict == "ambiguous") named.push_back(&r);
+  if (c.effect.empty()) {
+    EXPECT_TRUE(named.empty()) << "named " << named.front()->effect << ": " << named.front()->message;
+    EXPECT_EQ(d->rows.back().verdict, "none");
+  } else {
+    ASSERT_FALSE(named.empty()) << d->summary;
+    const int first_step = named.front()->step;
+    const windbob::store::DiscrepancyRow* hit = nullptr;
+    for (const auto* r : named)
+      if (r->step == first_step && r->effect == c.effect) hit = r;
+    ASSERT_NE(hit, nullptr) << "first named: " << named.front()->effect << "\n" << d->summary;
+    if (hit->verdict == "ambiguous") {
+      EXPECT_NE(hit->message.find("To separate"), std::string::npos);
+    }
+    ASSERT_TRUE(hit->value.has_value());
+    EXPECT_NEAR(*hit->value, c.value, 0.25 * std::abs(c.value)) << hit->message;
+    if (c.effect != "turbulence" && c.effect != "out_of_plane") {
+      EXPECT_LT(hit->rms_after_rad, 0.5 * hit->rms_before_rad) << hit->message;
+    }
+  }
+  if (env_or("WINDBOB_SLOW_KEEP", "0") != "1") fs::remove_all(dir);
+}
+
+// The generator's default magnitudes (datasets/effects.h); angle_offset is
+// removed by the kinematics stage, not diagnosed.
+INSTANTIATE_TEST_SUITE_P(
+    Campaigns, HiddenEffect,
+    ::testing::Values(HiddenCase{"", 0}, HiddenCase{"added_mass", 0.5},
+                      HiddenCase{"linear_damping", 5e-5}, HiddenCase{"coulomb_friction", 3e-5},
+                      HiddenCase{"pivot_stiffness", 3e-4}, HiddenCase{"length_offset", 0.01},
+                      HiddenCase{"reynolds_cd", 0.1}, HiddenCase{"wind_shear", 0.5},
+                      HiddenCase{"wake_asymmetry", 0.1}, HiddenCase{"frame_rate", -0.01},
+                      HiddenCase{"out_of_plane", 5.0}, HiddenCase{"turbulence", 0.03}),
+    [](const ::testing::TestParamInfo<HiddenCase>& i) {
+      return i.param.effect.empty() ? std::string("none") : i.param.effect;
+    });
+
+}  // namespace
