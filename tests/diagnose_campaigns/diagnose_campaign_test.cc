@@ -3,6 +3,7 @@
 // must name it first — or report it 'ambiguous' with its look-alikes and a
 // separating experiment — within 25 % of the truth, and shrink the pooled
 // residual RMS by at least half; the null campaign must name nothing.
+// A second pass feeds the generator's true angles (plus noise) instead of video.
 // Environment: WINDBOB_SLOW_SCALE (default 0.5), WINDBOB_SLOW_DURATION_S (40),
 // WINDBOB_SLOW_KEEP=1 keeps the campaign folders.
 
@@ -13,11 +14,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "pipeline/store/database.h"
 #include "pipeline/store/discrepancy.h"
+#include "pipeline/store/kinematics.h"
 
 namespace {
 
@@ -41,6 +44,35 @@ struct HiddenCase {
 };
 
 void PrintTo(const HiddenCase& c, std::ostream* os) { *os << (c.effect.empty() ? "none" : c.effect); }
+
+void check_diagnosis(const HiddenCase& c, const std::string& store) {
+  const auto db = windbob::store::Database::open_existing(store);
+  const auto d = windbob::store::get_diagnosis(db);
+  ASSERT_TRUE(d.has_value());
+  std::printf("%s", d->summary.c_str());
+  std::vector<const windbob::store::DiscrepancyRow*> named;
+  for (const auto& r : d->rows)
+    if (r.verdict == "added" || r.verdict == "ambiguous") named.push_back(&r);
+  if (c.effect.empty()) {
+    EXPECT_TRUE(named.empty()) << "named " << named.front()->effect << ": " << named.front()->message;
+    EXPECT_EQ(d->rows.back().verdict, "none");
+  } else {
+    ASSERT_FALSE(named.empty()) << d->summary;
+    const int first_step = named.front()->step;
+    const windbob::store::DiscrepancyRow* hit = nullptr;
+    for (const auto* r : named)
+      if (r->step == first_step && r->effect == c.effect) hit = r;
+    ASSERT_NE(hit, nullptr) << "first named: " << named.front()->effect << "\n" << d->summary;
+    if (hit->verdict == "ambiguous") {
+      EXPECT_NE(hit->message.find("To separate"), std::string::npos);
+    }
+    ASSERT_TRUE(hit->value.has_value());
+    EXPECT_NEAR(*hit->value, c.value, 0.25 * std::abs(c.value)) << hit->message;
+    if (c.effect != "turbulence" && c.effect != "out_of_plane") {
+      EXPECT_LT(hit->rms_after_rad, 0.5 * hit->rms_before_rad) << hit->message;
+    }
+  }
+}
 
 class HiddenEffect : public ::testing::TestWithParam<HiddenCase> {};
 
@@ -69,32 +101,55 @@ TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
   std::printf("[ timing   ] %s: synth %.0f s, windbob run %.0f s, diagnose %.0f s\n",
               c.effect.empty() ? "none" : c.effect.c_str(), t_synth, t_video, t_diag);
 
-  const auto db = windbob::store::Database::open_existing(store);
-  const auto d = windbob::store::get_diagnosis(db);
-  ASSERT_TRUE(d.has_value());
-  std::printf("%s", d->summary.c_str());
-  std::vector<const windbob::store::DiscrepancyRow*> named;
-  for (const auto& r : d->rows)
-    if (r.verdict == "added" || r.verdict == "ambiguous") named.push_back(&r);
-  if (c.effect.empty()) {
-    EXPECT_TRUE(named.empty()) << "named " << named.front()->effect << ": " << named.front()->message;
-    EXPECT_EQ(d->rows.back().verdict, "none");
-  } else {
-    ASSERT_FALSE(named.empty()) << d->summary;
-    const int first_step = named.front()->step;
-    const windbob::store::DiscrepancyRow* hit = nullptr;
-    for (const auto* r : named)
-      if (r->step == first_step && r->effect == c.effect) hit = r;
-    ASSERT_NE(hit, nullptr) << "first named: " << named.front()->effect << "\n" << d->summary;
-    if (hit->verdict == "ambiguous") {
-      EXPECT_NE(hit->message.find("To separate"), std::string::npos);
+  check_diagnosis(c, store);
+  if (env_or("WINDBOB_SLOW_KEEP", "0") != "1") fs::remove_all(dir);
+}
+
+// The same campaigns with the video stages replaced by the generator's true
+// in-plane angle and azimuth plus 0.02° of seeded noise, at the container's frame
+// times: the diagnosis alone, against physics written independently of the model's
+// extra terms (frame rate, length offset, out-of-plane wind, gusts live only in
+// the generator). Runs without windbob-track.
+TEST_P(HiddenEffect, IsNamedFromTrueAngles) {
+  const HiddenCase& c = GetParam();
+  const std::string bin = WINDBOB_BIN_DIR;
+  const fs::path dir = fs::temp_directory_path() / ("windbob_truth_" + (c.effect.empty() ? "none" : c.effect));
+  fs::remove_all(dir);
+  std::string synth = bin + "/windbob-synth --out " + dir.string() + " --scale 0.25 --duration-s " +
+                      env_or("WINDBOB_SLOW_DURATION_S", "40") + " --seed 7";
+  char v[64];
+  std::snprintf(v, sizeof v, "%.10g", c.value);
+  synth += c.effect == "turbulence" ? std::string(" --effect turbulence=") + v : std::string(" --effect turbulence=0");
+  if (!c.effect.empty() && c.effect != "turbulence") synth += " --effect " + c.effect + "=" + v;
+  const std::string store = (dir / "campaign.sqlite").string();
+  run_timed(synth + " > " + dir.string() + ".synth.log 2>&1");
+  run_timed(bin + "/windbob run " + (dir / "manifest.json").string() + " --store " + store +
+            " --plain --until decode > " + dir.string() + ".run.log 2>&1");
+  {
+    std::ifstream in(dir / "truth.json");
+    const nlohmann::json truth = nlohmann::json::parse(in);
+    const auto db = windbob::store::Database::open_existing(store);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0.0, 0.02 * std::acos(-1.0) / 180);
+    windbob::store::Transaction tx(db);
+    for (const auto& r : truth.at("runs")) {
+      const auto& f = r.at("frames");
+      const double fps = r.at("nominal_fps").get<double>();
+      std::vector<windbob::store::KinematicsRow> rows;
+      for (size_t i = 0; i < f.at("frame").size(); ++i) {
+        const std::int64_t frame = f.at("frame")[i].get<std::int64_t>();
+        rows.push_back({frame, static_cast<double>(frame) / fps,
+                        f.at("theta_xz_rad")[i].get<double>() + noise(rng), {}, {},
+                        f.at("phi_rad")[i].get<double>() + 10 * noise(rng)});
+      }
+      windbob::store::replace_kinematics(db, r.at("id").get<std::string>(), rows);
     }
-    ASSERT_TRUE(hit->value.has_value());
-    EXPECT_NEAR(*hit->value, c.value, 0.25 * std::abs(c.value)) << hit->message;
-    if (c.effect != "turbulence" && c.effect != "out_of_plane") {
-      EXPECT_LT(hit->rms_after_rad, 0.5 * hit->rms_before_rad) << hit->message;
-    }
+    tx.commit();
   }
+  const double t_diag = run_timed(bin + "/windbob-diagnose --store " + store + " > " + dir.string() +
+                                  ".diagnose.log 2>&1");
+  std::printf("[ timing   ] %s: diagnose %.0f s\n", c.effect.empty() ? "none" : c.effect.c_str(), t_diag);
+  check_diagnosis(c, store);
   if (env_or("WINDBOB_SLOW_KEEP", "0") != "1") fs::remove_all(dir);
 }
 
