@@ -1,5 +1,6 @@
 #include "pipeline/video/test_clip.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,10 +23,11 @@ cv::Mat make_background(const ClipSpec& s, cv::RNG& rng) {
   if (s.clutter) {
     // Off-pink objects: red, orange, purple, skin, brown, blue, green.
     const cv::Scalar colours[] = {{30, 30, 200}, {0, 140, 255}, {150, 40, 110}, {140, 170, 220},
-                                  {40, 70, 120}, {200, 120, 40}, {60, 160, 60}, {110, 60, 200}};
+                                  {40, 70, 120}, {200, 120, 40}, {60, 160, 60}, {200, 60, 110}};
+    const cv::Rect area = s.clutter_area.empty() ? cv::Rect(0, 0, s.width, s.height) : s.clutter_area;
     for (int i = 0; i < 14; ++i) {
       const cv::Scalar c = colours[i % 8];
-      const cv::Point p(rng.uniform(0, s.width), rng.uniform(0, s.height));
+      const cv::Point p(area.x + rng.uniform(0, area.width), area.y + rng.uniform(0, area.height));
       if (i % 2) {
         cv::circle(bg, p, rng.uniform(8, 30), c, cv::FILLED, cv::LINE_AA);
       } else {
@@ -107,13 +109,16 @@ ClipTruth render_clip(const ClipSpec& s, const std::function<void(int, const cv:
           px = px * static_cast<float>(1 - cover / n) + acc * static_cast<float>(1 / n);
         }
       }
-    const cv::Rect disc(static_cast<int>(std::floor(c.x - r)), static_cast<int>(std::floor(c.y - r)),
-                        static_cast<int>(2 * r + 2), static_cast<int>(2 * r + 2));
     const bool inside = c.x - r >= 0 && c.y - r >= 0 && c.x + r < s.width && c.y + r < s.height;
     bool behind = false;
     if (!s.occluder.empty()) {
       cv::rectangle(frame, s.occluder, cv::Scalar(70, 75, 80), cv::FILLED);
-      behind = (disc & s.occluder).area() > 0;
+      // Any part of the ball, at any moment of the exposure, behind the post.
+      const cv::Rect2d o(s.occluder.x - 0.5, s.occluder.y - 0.5, s.occluder.width, s.occluder.height);
+      for (const auto& p : pos) {
+        const double nx = std::clamp(p.x, o.x, o.x + o.width), ny = std::clamp(p.y, o.y, o.y + o.height);
+        behind = behind || std::hypot(p.x - nx, p.y - ny) < r;
+      }
     }
     truth.fully_visible.push_back(inside && !behind);
     truth.hidden.push_back(!inside || behind);

@@ -25,6 +25,7 @@ struct ClipSpec {
   cv::Scalar ball_bgr{180, 105, 255};  // hot pink
   double exposure_fraction = 0.5;      // shutter open for this part of the frame interval
   bool clutter = true;                 // off-pink rectangles and discs
+  cv::Rect clutter_area;               // where the clutter goes; empty = anywhere
   bool pink_distractor = false;        // a pink bar (not round) in a fixed place
   cv::Rect occluder;                   // grey post in front of the ball; empty = none
   double noise_sigma = 2;

@@ -1,0 +1,199 @@
+#include "pipeline/vision/track_stage.h"
+
+#include <chrono>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/core/error.h"
+#include "pipeline/core/params_hash.h"
+#include "pipeline/core/version.h"
+#include "pipeline/store/detections.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/store/stage_runs.h"
+#include "pipeline/video/decode_stage.h"
+#include "pipeline/video/timeline.h"
+#include "pipeline/vision/calibration.h"
+#include "pipeline/vision/tracker.h"
+
+namespace windbob::vision {
+
+namespace {
+
+video::YuvFrame clone(const video::YuvFrame& f) {
+  video::YuvFrame c = f;
+  c.y = f.y.clone();
+  c.u = f.u.clone();
+  c.v = f.v.clone();
+  return c;
+}
+
+nlohmann::json range_json(const HsvRange& r) {
+  return {{"low", {r.low[0], r.low[1], r.low[2]}}, {"high", {r.high[0], r.high[1], r.high[2]}}};
+}
+
+}  // namespace
+
+std::optional<HsvRange> manifest_hsv_range(const store::Database& db) {
+  const auto campaign = store::get_campaign(db);
+  if (!campaign) return std::nullopt;
+  const auto j = nlohmann::json::parse(campaign->manifest_json, nullptr, false);
+  if (j.is_discarded() || !j.contains("tracking")) return std::nullopt;
+  const auto& t = j["tracking"];
+  if (!t.contains("hsv_low") || !t.contains("hsv_high")) return std::nullopt;
+  HsvRange r;
+  for (int i = 0; i < 3; ++i) {
+    r.low[i] = t["hsv_low"].at(i).get<double>();
+    r.high[i] = t["hsv_high"].at(i).get<double>();
+  }
+  return r;
+}
+
+TrackResult track_video(const std::string& video_path, const std::vector<store::FrameTime>& timeline,
+                      const std::optional<HsvRange>& given, const TrackOptions& opt) {
+  const auto n = static_cast<std::int64_t>(timeline.size());
+  std::vector<store::Detection> dets(timeline.size());
+  for (std::int64_t i = 0; i < n; ++i) {
+    dets[i].frame = i;
+    dets[i].t_s = timeline[i].t_s;
+  }
+  auto source = video::open_frame_source(video_path, opt.source);
+
+  // The first frames are kept for colour calibration, then tracked like the rest.
+  std::vector<video::YuvFrame> first;
+  video::YuvFrame f;
+  while (static_cast<int>(first.size()) < std::max(1, opt.params.calibration_frames) && source->next(f))
+    first.push_back(clone(f));
+  if (first.empty()) throw InputError(video_path, "", "no frame could be decoded");
+
+  store::TrackingSettings settings;
+  settings.decoder = source->name();
+  HsvRange range;
+  ChromaModel chroma;
+  BallTracker* tracker_ptr = nullptr;
+  std::optional<BallTracker> tracker;
+  if (given) {
+    range = *given;
+    settings.colour_source = "manifest";
+    const auto acq = acquire_ball(first.front(), range, opt.params);
+    chroma = acq ? fit_chroma_model(first, acq->ball.centre_px, acq->ball.r_area_px(), opt.params.siting)
+                 : chroma_model_from_hsv(range);
+    chroma.alpha_threshold = opt.params.alpha_threshold;
+    tracker.emplace(range, chroma, opt.params);
+    if (acq) tracker->seed(first.front().index, acq->ball.centre_px, acq->ball.r_area_px(), acq->others_px);
+  } else {
+    const auto cal = calibrate_colour(first, opt.params);
+    if (!cal)
+      throw InputError(video_path, "first frames",
+                       "no round pink ball found to calibrate the colour range; give "
+                       "tracking.hsv_low and tracking.hsv_high in the manifest");
+    range = cal->range;
+    settings.colour_source = "auto";
+    chroma = fit_chroma_model(first, cal->centre_px, cal->radius_px, opt.params.siting);
+    chroma.alpha_threshold = opt.params.alpha_threshold;
+    tracker.emplace(range, chroma, opt.params);
+    tracker->seed(first.front().index, cal->centre_px, cal->radius_px, cal->distractors_px);
+  }
+  tracker_ptr = &*tracker;
+
+  std::int64_t done = 0, sequential = 0;
+  const auto handle = [&](video::YuvFrame& frame) {
+    std::int64_t idx = frame.pts ? video::frame_index_of_pts(timeline, *frame.pts) : -1;
+    if (idx < 0) idx = sequential;  // sources without timestamps: in order
+    sequential = idx + 1;
+    if (idx >= n) return;
+    frame.index = idx;
+    store::Detection d = tracker_ptr->process(frame);
+    d.frame = idx;
+    d.t_s = timeline[static_cast<size_t>(idx)].t_s;
+    dets[static_cast<size_t>(idx)] = d;
+    ++done;
+    if (opt.progress && done % 30 == 0) opt.progress(done, n);
+  };
+  for (auto& ff : first) handle(ff);
+  first.clear();
+  while (source->next(f)) handle(f);
+  if (done < n * 9 / 10)
+    throw InputError(video_path, "", fmt::format("decoded only {} of the {} frames of its timeline "
+                                                      "(changed since windbob-decode? run it again)", done, n));
+  if (opt.progress) opt.progress(done, n);
+
+  TrackResult res;
+  res.detections = std::move(dets);
+  res.settings = settings;
+  res.range = range;
+  res.chroma = chroma;
+  res.frames_decoded = done;
+  res.full_searches = tracker->full_searches();
+  return res;
+}
+
+video::StageSummary run_track(const store::Database& db, const std::string& run_id,
+                              const TrackOptions& opt) {
+  const auto run = store::get_run(db, run_id);
+  if (!run) throw InputError(db.path(), "run " + run_id, "no such run in the store");
+  const auto decoded = store::latest_ok_stage_run(db, video::kDecodeStage, run_id);
+  if (!run->video || !decoded)
+    throw InputError(db.path(), "run " + run_id, "not decoded yet (run windbob-decode first)");
+  const std::optional<HsvRange> given = opt.hsv_range ? opt.hsv_range : manifest_hsv_range(db);
+  const nlohmann::json params = {{"tracker", to_json(opt.params)},
+                                 {"hsv", given ? range_json(*given) : nlohmann::json("auto")},
+                                 {"decode_stage_run", decoded->stage_run_id},
+                                 {"checksum", run->video->checksum}};
+  const std::string hash = params_hash(params);
+  video::StageSummary sum;
+  sum.stage = kTrackStage;
+  sum.run_id = run_id;
+  if (!opt.force && store::stage_is_fresh(db, kTrackStage, run_id, hash, code_version())) {
+    sum.skipped = true;
+    sum.frames = run->video->n_frames;
+    sum.message = "fresh, skipped";
+    return sum;
+  }
+
+  const std::int64_t sr = store::begin_stage_run(db, kTrackStage, run_id, hash, code_version());
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const auto timeline = store::get_frames(db, run_id);
+    const auto n = static_cast<std::int64_t>(timeline.size());
+    TrackResult res = track_video(run->video_path, timeline, given, opt);
+    const auto& dets = res.detections;
+    const std::int64_t done = res.frames_decoded;
+    const HsvRange& range = res.range;
+    store::TrackingSettings& settings = res.settings;
+    std::int64_t n_ok = 0, n_occluded = 0, n_lost = 0, n_rejected = 0;
+    for (const auto& d : dets) {
+      n_ok += d.status == "ok";
+      n_occluded += d.status == "occluded";
+      n_lost += d.status == "lost";
+      n_rejected += d.status == "rejected";
+    }
+    sum.frames = done;
+    sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    sum.frames_per_s = sum.seconds > 0 ? done / sum.seconds : 0;
+    sum.message = fmt::format("{} frames: {} ok ({:.2f}%), {} occluded, {} lost, {} rejected; "
+                              "{} full-frame searches; {:.0f} frames/s; colour {} H {:.0f}-{:.0f}",
+                              n, n_ok, n ? 100.0 * n_ok / n : 0.0, n_occluded, n_lost, n_rejected,
+                              res.full_searches, sum.frames_per_s, settings.colour_source,
+                              range.low[0], range.high[0]);
+    settings.hsv_low = {range.low[0], range.low[1], range.low[2]};
+    settings.hsv_high = {range.high[0], range.high[1], range.high[2]};
+    nlohmann::json pj = to_json(opt.params);
+    pj["chroma_model"] = {{"du", res.chroma.du}, {"dv", res.chroma.dv},
+                          {"alpha_threshold", res.chroma.alpha_threshold},
+                          {"perp_tolerance", res.chroma.perp_tolerance}};
+    settings.params_json = pj.dump();
+
+    store::Transaction tx(db);
+    store::replace_detections(db, run_id, dets);
+    store::put_tracking_settings(db, run_id, settings);
+    store::finish_stage_run(db, sr, "ok", sum.message, sum.frames_per_s);
+    tx.commit();
+  } catch (const std::exception& e) {
+    store::finish_stage_run(db, sr, "failed", e.what());
+    throw;
+  }
+  return sum;
+}
+
+}  // namespace windbob::vision

@@ -1,0 +1,54 @@
+#pragma once
+// windbob-track for one run: decodes the run's video once (libav YUV planes, or
+// OpenCV for image sequences), takes the colour range from the options, else the
+// manifest (tracking.hsv_low / hsv_high), else calibrates it from the still
+// first frames, tracks the ball in every frame of the decode timeline and stores
+// one detection per frame plus the settings used — in one transaction with its
+// stage_run 'ok', so a failure leaves the previous complete detections.
+//
+// The driver calls run_track(db, run_id, options) per run after run_decode; it
+// is skipped (fresh) when decode's newest result, the options, the colour range
+// and the code version are unchanged, unless options.force.
+
+#include <optional>
+#include <string>
+
+#include "pipeline/store/database.h"
+#include "pipeline/store/detections.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/video/frame_source.h"
+#include "pipeline/video/stage_summary.h"
+#include "pipeline/vision/tracker_params.h"
+
+namespace windbob::vision {
+
+struct TrackOptions {
+  TrackerParams params;
+  std::optional<HsvRange> hsv_range;  // overrides the manifest's
+  video::SourceOptions source;
+  bool force = false;
+  video::ProgressFn progress;  // every few frames: (frames done, timeline frames)
+};
+
+constexpr const char* kTrackStage = "track";
+
+struct TrackResult {
+  std::vector<store::Detection> detections;  // one per timeline frame
+  store::TrackingSettings settings;          // colour_source, range, decoder (params_json empty)
+  HsvRange range;
+  ChromaModel chroma;
+  std::int64_t frames_decoded = 0, full_searches = 0;
+};
+
+// The work of run_track without the store: track the ball in a video whose
+// decode timeline is given. range: nullopt = calibrate automatically.
+TrackResult track_video(const std::string& video_path, const std::vector<store::FrameTime>& timeline,
+                        const std::optional<HsvRange>& range, const TrackOptions& options);
+
+video::StageSummary run_track(const store::Database& db, const std::string& run_id,
+                              const TrackOptions& options = {});
+
+// The range the stored manifest gives under /tracking, if any.
+std::optional<HsvRange> manifest_hsv_range(const store::Database& db);
+
+}  // namespace windbob::vision

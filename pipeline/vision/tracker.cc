@@ -1,0 +1,428 @@
+#include "pipeline/vision/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace windbob::vision {
+
+namespace {
+
+double distance(cv::Point2d a, cv::Point2d b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double max_radius(const TrackerParams& p, const video::YuvFrame& f) {
+  return p.max_radius_fraction * f.height();
+}
+
+// Mean hue of a blob's pixels, circular (0..180), from the half-res HSV image.
+double blob_hue(const cv::Mat& hsv_half, const Blob& b, cv::Point2d offset) {
+  double sx = 0, sy = 0;
+  const cv::Rect box(static_cast<int>((b.bbox.x - offset.x) / b.scale),
+                     static_cast<int>((b.bbox.y - offset.y) / b.scale), b.filled.cols, b.filled.rows);
+  for (int y = 0; y < b.filled.rows; ++y)
+    for (int x = 0; x < b.filled.cols; ++x) {
+      if (!b.filled.at<uchar>(y, x)) continue;
+      const int hy = box.y + y, hx = box.x + x;
+      if (hy < 0 || hx < 0 || hy >= hsv_half.rows || hx >= hsv_half.cols) continue;
+      const double h = hsv_half.at<cv::Vec3b>(hy, hx)[0] * CV_PI / 90;
+      sx += std::cos(h);
+      sy += std::sin(h);
+    }
+  double h = std::atan2(sy, sx) * 90 / CV_PI;
+  return h < 0 ? h + 180 : h;
+}
+
+// RMS deviation of the outline from a circle about the blob's centre (a chord
+// cut by an occluder shows up here long before it shows in the area).
+double radial_spread_px(const Blob& b) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(b.filled.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return 1e9;
+  const auto& c = *std::max_element(contours.begin(), contours.end(),
+                                    [](const auto& a, const auto& z) { return a.size() < z.size(); });
+  std::vector<double> d;
+  for (const auto& p : c)
+    d.push_back(std::hypot(b.bbox.x + p.x * b.scale - b.centre_px.x, b.bbox.y + p.y * b.scale - b.centre_px.y));
+  double mean = 0, sq = 0;
+  for (double v : d) mean += v;
+  mean /= d.size();
+  for (double v : d) sq += (v - mean) * (v - mean);
+  return std::sqrt(sq / d.size());
+}
+
+// How far a blob is from central symmetry: the fraction of its area that does
+// not overlap its own copy turned 180° about the centroid. A ball, blurred or
+// not, is symmetric (disc, stadium); one partly hidden is not, and then its
+// centroid is not its centre.
+double asymmetry(const Blob& b) {
+  const int pad = 3;
+  cv::Mat m;
+  cv::copyMakeBorder(b.filled, m, pad, pad, pad, pad, cv::BORDER_CONSTANT, cv::Scalar(0));
+  const double cx = (b.centre_px.x - b.bbox.x - (b.scale - 1) / 2) / b.scale + pad;
+  const double cy = (b.centre_px.y - b.bbox.y - (b.scale - 1) / 2) / b.scale + pad;
+  // p -> 2c - p.
+  const cv::Matx23d turn(-1, 0, 2 * cx, 0, -1, 2 * cy);
+  cv::Mat turned;
+  cv::warpAffine(m, turned, turn, m.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat a = m > 127, t = turned > 127;
+  const double area = cv::countNonZero(a);
+  return area > 0 ? cv::countNonZero(a ^ t) / (2 * area) : 1;
+}
+
+}  // namespace
+
+std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvRange& range,
+                                        const TrackerParams& p) {
+  cv::Mat bgr, hsv, mask;
+  yuv_frame_to_bgr_half(frame, bgr);
+  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  hsv_mask(hsv, range, mask);
+  const double r_min = p.min_radius_px, r_max = max_radius(p, frame);
+  const auto blobs = find_blobs(mask, 0.5 * CV_PI * (r_min / 2) * (r_min / 2), {0, 0}, 2);
+  std::optional<Acquisition> best;
+  double best_score = -1e9;
+  std::vector<cv::Point2d> round;
+  for (const Blob& b : blobs) {
+    if (b.r_minor_px < r_min || b.r_major_px > r_max || b.solidity < p.min_solidity ||
+        b.elongation() > 1.3 || b.touches_edge)
+      continue;
+    const auto c = hough_circle(b, 0.75 * b.r_minor_px, 1.25 * b.r_major_px + 1);
+    if (!c || distance({(*c)[0], (*c)[1]}, b.centre_px) > std::max(2.0, 0.2 * b.r_minor_px)) continue;
+    round.push_back(b.centre_px);
+    double dh = std::abs(blob_hue(hsv, b, {0, 0}) - p.prior_hue);
+    dh = std::min(dh, 180 - dh);
+    // Round (area of the circle through the major axis) and close to pink.
+    const double score = b.area_px / (CV_PI * b.r_major_px * b.r_major_px) - dh / 30;
+    if (score > best_score) {
+      best_score = score;
+      best = Acquisition{b, {}};
+    }
+  }
+  if (best)
+    for (const auto& c : round)
+      if (distance(c, best->ball.centre_px) > 1) best->others_px.push_back(c);
+  return best;
+}
+
+BallTracker::BallTracker(const HsvRange& range, const ChromaModel& chroma, const TrackerParams& params)
+    : range_(range), chroma_(chroma), params_(params) {}
+
+void BallTracker::seed(std::int64_t frame, cv::Point2d centre, double radius,
+                       std::vector<cv::Point2d> distractors) {
+  history_ = {{frame - 1, centre}};
+  radius_px_ = radius;
+  distractors_ = std::move(distractors);
+  missed_ = 0;
+}
+
+std::optional<cv::Point2d> BallTracker::predict(std::int64_t frame, double* speed) const {
+  *speed = 0;
+  if (history_.empty()) return std::nullopt;
+  const size_t n = history_.size();
+  const Seen& a = history_[n - 1];
+  if (n == 1 || frame - history_[n - 2].frame > 6) return a.centre;
+  const Seen& b = history_[n - 2];
+  *speed = distance(a.centre, b.centre) / static_cast<double>(a.frame - b.frame);
+  const double t = static_cast<double>(frame);
+  if (n >= 3 && b.frame - history_[n - 3].frame <= 6) {
+    // Quadratic through the last three (Lagrange): the pendulum accelerates.
+    const Seen& c = history_[n - 3];
+    const double ta = a.frame, tb = b.frame, tc = c.frame;
+    const double la = (t - tb) * (t - tc) / ((ta - tb) * (ta - tc));
+    const double lb = (t - ta) * (t - tc) / ((tb - ta) * (tb - tc));
+    const double lc = (t - ta) * (t - tb) / ((tc - ta) * (tc - tb));
+    return a.centre * la + b.centre * lb + c.centre * lc;
+  }
+  const double k = (t - a.frame) / static_cast<double>(a.frame - b.frame);
+  return a.centre + (a.centre - b.centre) * k;
+}
+
+bool BallTracker::near_distractor(cv::Point2d p) const {
+  for (const auto& d : distractors_)
+    if (distance(p, d) < std::max(3.0, 0.5 * radius_px_)) return true;
+  return false;
+}
+
+BallTracker::Found BallTracker::judge(const Blob& b, const video::YuvFrame& frame, double speed) const {
+  Found f;
+  f.blob = b;
+  const double r = radius_px_ > 0 ? radius_px_ : b.r_minor_px;
+  const cv::Rect image(0, 0, frame.width(), frame.height());
+  // Part of the ball outside the image: its centroid is not the centre.
+  if (b.bbox.x <= 0 || b.bbox.y <= 0 || b.bbox.br().x >= image.width || b.bbox.br().y >= image.height) {
+    f.kind = Found::kPartial;
+    return f;
+  }
+  if (b.solidity < params_.min_solidity) {
+    f.kind = Found::kRejected;
+    return f;
+  }
+  const double full_area = CV_PI * r * r;
+  // Blur stretches the ball by at most the distance travelled in a frame.
+  const double max_area = full_area + 2 * r * (1.5 * last_speed_ + 2 * r);
+  if (b.area_px > max_area || b.r_minor_px > r * (1 + 2 * params_.radius_tolerance)) {
+    f.kind = Found::kRejected;  // merged with something ball-coloured
+    return f;
+  }
+  // Motion blur spreads the ball thin: its strongly covered core shrinks.
+  const bool blurred = b.elongation() >= params_.blur_elongation || speed > 0.5 * r;
+  const double min_area = blurred ? 0.6 : params_.min_area_fraction;
+  const double min_r = blurred ? 0.7 : 1 - params_.radius_tolerance;
+  if (b.area_px < min_area * full_area || b.r_minor_px < min_r * r ||
+      b.r_minor_px > (1 + params_.radius_tolerance) * r) {
+    f.kind = Found::kPartial;
+    return f;
+  }
+  if (asymmetry(b) > params_.max_asymmetry) {
+    f.kind = Found::kPartial;
+    return f;
+  }
+  if (!blurred && radial_spread_px(b) > std::max(0.6, params_.max_radial_spread_radii * r)) {
+    f.kind = Found::kPartial;  // the outline is not a circle: partly hidden
+    return f;
+  }
+  f.kind = Found::kBall;
+  return f;
+}
+
+BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rect roi,
+                                           cv::Point2d predicted, bool may_grow) {
+  const cv::Rect image(0, 0, frame.width(), frame.height());
+  roi &= image;
+  Found none;
+  if (roi.width < 3 || roi.height < 3) return none;
+  chroma_alpha(frame, roi, chroma_, alpha_, mask_, params_.siting, &raw_alpha_);
+  const double r = radius_px_ > 0 ? radius_px_ : params_.min_radius_px;
+  auto blobs = find_blobs(mask_, 0.25 * CV_PI * r * r, {static_cast<double>(roi.x), static_cast<double>(roi.y)}, 1);
+  const Blob* best = nullptr;
+  for (const Blob& b : blobs) {
+    if (near_distractor(b.centre_px)) continue;
+    if (!best || distance(b.centre_px, predicted) < distance(best->centre_px, predicted)) best = &b;
+  }
+  if (!best) return none;
+  // Cut by the region's edge (not the image's): look again with room around it.
+  const bool at_roi_edge = best->touches_edge;
+  if (at_roi_edge && may_grow) {
+    const int m = static_cast<int>(std::ceil(2 * r)) + 4;
+    const cv::Rect grown(best->bbox.x - m, best->bbox.y - m, best->bbox.width + 2 * m, best->bbox.height + 2 * m);
+    return search_roi(frame, grown | roi, best->centre_px, false);
+  }
+  // How fast the ball moves: from the track, or from this blob's jump (a
+  // release from rest has no track speed yet).
+  double speed = last_speed_;
+  if (!history_.empty())
+    speed = std::max(speed, distance(best->centre_px, history_.back().centre) /
+                                std::max<std::int64_t>(1, frame.index - history_.back().frame));
+  Found f = judge(*best, frame, speed);
+  if (f.kind == Found::kBall && params_.coverage_weighted_centre) {
+    f.blob = refine(*best, roi, frame, speed);
+    // Motion blur spreads the ball's coverage but keeps its total: less than
+    // π r² means part of it is hidden, more that something else joined it.
+    if (f.blob.coverage_area && radius_px_ > 0) {
+      const double full = CV_PI * radius_px_ * radius_px_;
+      if (f.blob.area_px < params_.min_area_fraction * full) f.kind = Found::kPartial;
+      if (f.blob.area_px > (2 - params_.min_area_fraction) * full) f.kind = Found::kRejected;
+    }
+  }
+  return f;
+}
+
+Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFrame& frame,
+                         double speed) const {
+  // Subpixel: moments of each pixel's estimated coverage by the ball over the
+  // blob and a band around it (glare holes count as covered). The coverage
+  // model (below) uses luma and chroma together, so neither the ball's shading
+  // nor motion blur biases it, as they bias any threshold. A blurred ball's
+  // faint tails reach further: the band grows with the speed.
+  static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
+  const int band_px = 2 + static_cast<int>(std::min(40.0, 0.6 * speed));
+  const cv::Mat k_band = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * band_px + 1, 2 * band_px + 1});
+  const cv::Mat k_outer = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * band_px + 7, 2 * band_px + 7});
+  cv::Mat filled = cv::Mat::zeros(roi.size(), CV_8UC1);
+  const cv::Rect at(b.bbox.x - roi.x, b.bbox.y - roi.y, b.filled.cols, b.filled.rows);
+  b.filled.copyTo(filled(at));
+  cv::Mat interior, band, outer;
+  cv::erode(filled, interior, k5);  // for the fallback's reference alpha
+  cv::dilate(filled, band, k_band);
+  cv::dilate(filled, outer, k_outer);
+  cv::Mat luma;
+  frame.y(roi).convertTo(luma, CV_32F, 1, -black_luma(frame));
+  // The background under the ball — its luma B and its own alpha a_B (a
+  // coloured background object projects onto the ball's chroma too) — as planes
+  // fitted to a ring around the band (a gradient left as a constant would pull
+  // the centre towards one side). With alpha = c s + (1 - c) a_B and
+  // luma = k c s + (1 - c) B: c = 1 - (luma - k alpha) / (B - k a_B).
+  const cv::Mat ring = outer & ~band;
+  cv::Matx33d ata = cv::Matx33d::zeros();
+  cv::Vec3d atb_luma(0, 0, 0), atb_alpha(0, 0, 0);
+  int n_ring = 0;
+  for (int y = 0; y < ring.rows; ++y) {
+    const uchar* rp = ring.ptr<uchar>(y);
+    const float* lp = luma.ptr<float>(y);
+    const float* ap = raw_alpha_.ptr<float>(y);
+    for (int x = 0; x < ring.cols; ++x) {
+      if (!rp[x]) continue;
+      const cv::Vec3d row(1, x, y);
+      ata += row * row.t();
+      atb_luma += row * static_cast<double>(lp[x]);
+      atb_alpha += row * static_cast<double>(ap[x]);
+      ++n_ring;
+    }
+  }
+  cv::Vec3d pl(0, 0, 0), pa(0, 0, 0);
+  const double k = chroma_.luma_per_alpha;
+  bool model_ok = k > 0 && n_ring > 20 && cv::solve(ata, atb_luma, pl, cv::DECOMP_CHOLESKY) &&
+                  cv::solve(ata, atb_alpha, pa, cv::DECOMP_CHOLESKY);
+  if (model_ok) {
+    // A cluttered ring (other objects next to the ball) breaks the planes: then
+    // the filled mask's own centroid is the safer estimate.
+    double sq_l = 0, sq_a = 0;
+    for (int y = 0; y < ring.rows; ++y) {
+      const uchar* rp = ring.ptr<uchar>(y);
+      const float* lp = luma.ptr<float>(y);
+      const float* ap = raw_alpha_.ptr<float>(y);
+      for (int x = 0; x < ring.cols; ++x) {
+        if (!rp[x]) continue;
+        const double dl = lp[x] - (pl[0] + pl[1] * x + pl[2] * y);
+        const double da = ap[x] - (pa[0] + pa[1] * x + pa[2] * y);
+        sq_l += dl * dl;
+        sq_a += da * da;
+      }
+    }
+    if (std::sqrt(sq_l / n_ring) > params_.max_background_luma_rms ||
+        std::sqrt(sq_a / n_ring) > params_.max_background_alpha_rms)
+      return b;
+  }
+  cv::Mat w;
+  if (model_ok) {
+    cv::Mat den(roi.size(), CV_32F);
+    double den_min = 1e9;
+    for (int y = 0; y < den.rows; ++y) {
+      float* dp = den.ptr<float>(y);
+      for (int x = 0; x < den.cols; ++x) {
+        dp[x] = static_cast<float>(pl[0] + pl[1] * x + pl[2] * y - k * (pa[0] + pa[1] * x + pa[2] * y));
+        den_min = std::min(den_min, static_cast<double>(dp[x]));
+      }
+    }
+    // A background the ball barely stands out from: fall back to alpha alone.
+    model_ok = den_min > 15;
+    if (model_ok) w = 1.0 - (luma - raw_alpha_ * k) / den;
+  }
+  if (!model_ok) {
+    const double a_ref = std::max(chroma_.alpha_threshold, cv::mean(alpha_, interior & mask_)[0]);
+    w = alpha_ * (1.0 / a_ref);
+  }
+  // No clamping to [0, 1]: noise and a background gradient then cancel across
+  // the band instead of piling up on one side.
+  cv::min(w, 1.5, w);
+  cv::max(w, -0.5, w);
+  w.setTo(0, ~band);
+  w.setTo(1, filled & ~mask_);  // glare holes: covered by the ball
+  const cv::Moments m = cv::moments(w, false);
+  Blob out = b;
+  if (m.m00 > 0) {
+    const cv::Point2d c(roi.x + m.m10 / m.m00, roi.y + m.m01 / m.m00);
+    // The refinement moves the centre by a fraction of a pixel (more when the
+    // blur has biased the mask), never by much.
+    if (distance(c, b.centre_px) <= std::max(1.5, 0.1 * b.r_minor_px) + 0.06 * speed) {
+      out.centre_px = c;
+      if (model_ok) {
+        out.area_px = m.m00;
+        out.coverage_area = true;
+      }
+    }
+  }
+  return out;
+}
+
+store::Detection BallTracker::accept(std::int64_t frame, const Blob& b) {
+  store::Detection d;
+  d.status = "ok";
+  d.cx_px = b.centre_px.x;
+  d.cy_px = b.centre_px.y;
+  const bool blurred = b.elongation() >= params_.blur_elongation;
+  d.radius_px = b.coverage_area || !blurred ? b.r_area_px() : b.r_minor_px;
+  if (radius_px_ <= 0) {
+    radius_px_ = *d.radius_px;
+  } else if (!blurred || b.coverage_area) {
+    radius_px_ += 0.1 * (*d.radius_px - radius_px_);  // slow: the ball's size barely changes
+  }
+  const double fill = b.area_px / (CV_PI * radius_px_ * radius_px_);
+  d.score = std::clamp((1 - std::abs(1 - fill)) * b.solidity, 0.0, 1.0);
+  if (!history_.empty()) last_speed_ = distance(b.centre_px, history_.back().centre) /
+                                       std::max<std::int64_t>(1, frame - history_.back().frame);
+  history_.push_back({frame, b.centre_px});
+  if (history_.size() > 3) history_.erase(history_.begin());
+  missed_ = 0;
+  return d;
+}
+
+store::Detection BallTracker::process(const video::YuvFrame& frame) {
+  const cv::Rect image(0, 0, frame.width(), frame.height());
+  double speed = 0;
+  const auto predicted = predict(frame.index, &speed);
+  if (predicted) {
+    last_speed_ = std::max(last_speed_, 0.0);
+  const double half = params_.roi_radii * radius_px_ * (1 + 0.25 * missed_) +
+                        params_.roi_speed_factor * std::max(speed, last_speed_) * (1 + missed_) +
+                        params_.roi_extra_px * (1 + missed_);
+    const cv::Rect roi(static_cast<int>(std::floor(predicted->x - half)),
+                       static_cast<int>(std::floor(predicted->y - half)),
+                       static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
+    const Found f = search_roi(frame, roi, *predicted, true);
+    if (f.kind == Found::kBall) return accept(frame.index, f.blob);
+    if (f.kind != Found::kNothing) {
+      ++missed_;
+      store::Detection d;
+      d.status = f.kind == Found::kRejected ? "rejected" : "occluded";
+      if (f.kind == Found::kPartial && (f.blob.bbox & image) != f.blob.bbox) d.status = "lost";
+      return d;
+    }
+  }
+  // Nothing near the prediction: search the whole frame, nearest credible first.
+  ++full_searches_;
+  cv::Mat bgr, hsv, mask;
+  yuv_frame_to_bgr_half(frame, bgr);
+  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  hsv_mask(hsv, range_, mask);
+  const double r = radius_px_ > 0 ? radius_px_ : params_.min_radius_px;
+  auto blobs = find_blobs(mask, 0.3 * CV_PI * (r / 2) * (r / 2), {0, 0}, 2);
+  const bool tracking = predicted && missed_ < params_.max_missed_frames;
+  std::vector<const Blob*> order;
+  for (const Blob& b : blobs) {
+    if (near_distractor(b.centre_px)) continue;
+    if (radius_px_ > 0 && (b.r_minor_px < 0.6 * radius_px_ || b.r_minor_px > 1.5 * radius_px_)) continue;
+    if (radius_px_ <= 0 && (b.r_minor_px < params_.min_radius_px || b.r_major_px > max_radius(params_, frame))) continue;
+    if (tracking) {
+      const double gate = 4 * radius_px_ + 2 * std::max(speed, last_speed_) * (missed_ + 1) + 20;
+      if (distance(b.centre_px, *predicted) > gate) continue;
+    }
+    order.push_back(&b);
+  }
+  const cv::Point2d ref = predicted ? *predicted : cv::Point2d(frame.width() / 2.0, frame.height() / 2.0);
+  std::sort(order.begin(), order.end(), [&](const Blob* a, const Blob* b) {
+    return distance(a->centre_px, ref) < distance(b->centre_px, ref);
+  });
+  for (const Blob* b : order) {
+    const double m = 1.5 * std::max(r, b->r_minor_px) + 6;
+    const cv::Rect roi(static_cast<int>(b->bbox.x - m), static_cast<int>(b->bbox.y - m),
+                       static_cast<int>(b->bbox.width + 2 * m), static_cast<int>(b->bbox.height + 2 * m));
+    const Found f = search_roi(frame, roi, b->centre_px, true);
+    if (f.kind == Found::kBall) {
+      if (!tracking) history_.clear();  // a new track: old motion says nothing
+      return accept(frame.index, f.blob);
+    }
+  }
+  ++missed_;
+  if (missed_ > params_.max_missed_frames) history_.clear();
+  store::Detection d;
+  const bool expected_inside = predicted && missed_ <= params_.max_missed_frames &&
+                               predicted->x - radius_px_ >= 0 && predicted->y - radius_px_ >= 0 &&
+                               predicted->x + radius_px_ < frame.width() &&
+                               predicted->y + radius_px_ < frame.height();
+  d.status = expected_inside ? "occluded" : "lost";
+  return d;
+}
+
+}  // namespace windbob::vision

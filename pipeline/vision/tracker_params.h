@@ -1,0 +1,73 @@
+#pragma once
+// Every tracking parameter in one place, with units and defaults (stored with
+// each run's results as JSON, and part of the track stage's parameter hash).
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/vision/colour.h"
+
+namespace windbob::vision {
+
+struct TrackerParams {
+  double min_radius_px = 4;        // smaller blobs are never the ball
+  double max_radius_fraction = 0.25;  // of the frame height
+  // A complete ball: filled area at least this fraction of π r² (less = partly
+  // hidden), minor-axis radius within this relative tolerance of the track's
+  // radius, convex (solidity), and — when not motion-blurred — an outline close
+  // to a circle.
+  double min_area_fraction = 0.9;
+  double radius_tolerance = 0.12;
+  double min_solidity = 0.9;
+  double max_radial_spread_radii = 0.05;
+  double max_asymmetry = 0.065;  // area fraction unlike its 180° turn (blurred or not)  // outline's RMS deviation from a circle (at least 0.6 px)
+  double blur_elongation = 1.15;        // above: blurred, Hough check skipped
+  // Region of interest around the predicted centre: half-size =
+  // roi_radii * r + roi_speed_factor * speed + roi_extra_px (grows while missing).
+  double roi_radii = 1.8;
+  double roi_speed_factor = 0.8;
+  double roi_extra_px = 8;
+  int max_missed_frames = 15;
+  // Centre from coverage-weighted moments (edge pixels by their chroma) instead
+  // of the filled mask's; the mask's threshold is alpha_threshold of the ball's
+  // chroma.
+  bool coverage_weighted_centre = true;
+  double alpha_threshold = 0.35;
+  // The background around the ball must be smooth for the coverage model
+  // (RMS of the ring's luma and alpha about their fitted planes).
+  double max_background_luma_rms = 8;
+  double max_background_alpha_rms = 0.08;  // then the track is dropped and the whole frame searched
+  // Auto colour calibration: candidates in this broad pink box, the range then
+  // fitted to the chosen ball's own pixels in the first frames.
+  HsvRange prior{{140, 50, 50}, {179, 255, 255}};
+  double prior_hue = 165;  // hot pink; breaks ties between round candidates
+  int calibration_frames = 5;
+  // ffmpeg's RGB to 4:2:0 conversion (what the synthetic videos use) sites
+  // chroma at the centre of each 2x2 block.
+  ChromaSiting siting{0.5, 0.5};
+};
+
+inline nlohmann::json to_json(const TrackerParams& p) {
+  return {{"min_radius_px", p.min_radius_px},
+          {"max_radius_fraction", p.max_radius_fraction},
+          {"min_area_fraction", p.min_area_fraction},
+          {"radius_tolerance", p.radius_tolerance},
+          {"min_solidity", p.min_solidity},
+          {"max_radial_spread_radii", p.max_radial_spread_radii},
+          {"max_asymmetry", p.max_asymmetry},
+          {"blur_elongation", p.blur_elongation},
+          {"roi_radii", p.roi_radii},
+          {"roi_speed_factor", p.roi_speed_factor},
+          {"roi_extra_px", p.roi_extra_px},
+          {"max_missed_frames", p.max_missed_frames},
+          {"coverage_weighted_centre", p.coverage_weighted_centre},
+          {"alpha_threshold", p.alpha_threshold},
+          {"max_background_luma_rms", p.max_background_luma_rms},
+          {"max_background_alpha_rms", p.max_background_alpha_rms},
+          {"prior_low", {p.prior.low[0], p.prior.low[1], p.prior.low[2]}},
+          {"prior_high", {p.prior.high[0], p.prior.high[1], p.prior.high[2]}},
+          {"prior_hue", p.prior_hue},
+          {"calibration_frames", p.calibration_frames},
+          {"chroma_siting_px", {p.siting.x_px, p.siting.y_px}}};
+}
+
+}  // namespace windbob::vision

@@ -1,0 +1,183 @@
+#include "pipeline/vision/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pipeline/video/test_clip.h"
+#include "pipeline/video/test_files.h"
+#include "pipeline/video/timeline.h"
+#include "pipeline/vision/track_stage.h"
+
+namespace windbob::vision {
+namespace {
+
+using video::testing::ClipSpec;
+using video::testing::ClipTruth;
+using video::testing::ScratchDir;
+
+// A 640x360 swing (radius 14 px, up to ~36 px per frame at the bottom, shutter
+// open half the frame: blurred) after 0.25 s at rest, clutter above the path.
+ClipSpec swing(double amplitude_rad = 0.7, int n_frames = 75) {
+  ClipSpec s;
+  s.width = 640;
+  s.height = 360;
+  s.n_frames = n_frames;
+  s.radius_px = 14;
+  s.centre_px = video::testing::pendulum_path({320.3, -80.6}, 390.2, amplitude_rad, 1.6, 0.25);
+  s.clutter_area = cv::Rect(0, 0, 640, 150);
+  s.seed = 11;
+  return s;
+}
+
+struct Errors {
+  int visible = 0, detected_visible = 0, hidden = 0, ok_on_hidden = 0;
+  double rms_px = 0, max_px = 0;
+};
+
+Errors compare(const TrackResult& r, const ClipTruth& truth) {
+  Errors e;
+  double sq = 0;
+  int n = 0;
+  for (size_t i = 0; i < truth.centre_px.size(); ++i) {
+    const auto& d = r.detections[i];
+    if (truth.hidden[i]) {
+      ++e.hidden;
+      e.ok_on_hidden += d.status == "ok";
+      continue;
+    }
+    if (!truth.fully_visible[i]) continue;
+    ++e.visible;
+    if (d.status != "ok") continue;
+    ++e.detected_visible;
+    const double err = std::hypot(*d.cx_px - truth.centre_px[i].x, *d.cy_px - truth.centre_px[i].y);
+    sq += err * err;
+    ++n;
+    e.max_px = std::max(e.max_px, err);
+  }
+  e.rms_px = n ? std::sqrt(sq / n) : 1e9;
+  return e;
+}
+
+TrackResult track(const std::string& path, const std::optional<HsvRange>& range = {},
+                  const TrackOptions& opt = {}) {
+  const auto tl = video::read_timeline(path);
+  return track_video(path, tl.frames, range, opt);
+}
+
+void report(const char* what, const Errors& e, const TrackResult& r) {
+  std::printf("[%s] visible %d, detected %d, hidden %d, ok on hidden %d, centre error rms %.3f px, "
+              "max %.3f px, full-frame searches %lld, range H %.0f-%.0f S>=%.0f V>=%.0f\n",
+              what, e.visible, e.detected_visible, e.hidden, e.ok_on_hidden, e.rms_px, e.max_px,
+              static_cast<long long>(r.full_searches), r.range.low[0], r.range.high[0],
+              r.range.low[1], r.range.low[2]);
+}
+
+TEST(TrackerTest, CentreAccuracyAgainstTruthWithMotionBlurAndCompression) {
+  ScratchDir dir;
+  const ClipTruth truth = video::testing::write_mp4(swing(), dir / "swing.mp4");
+  const TrackResult r = track(dir / "swing.mp4");
+  const Errors e = compare(r, truth);
+  report("h264", e, r);
+  EXPECT_EQ(e.detected_visible, e.visible);
+  EXPECT_LT(e.rms_px, 0.35);
+  EXPECT_LT(e.max_px, 1.0);
+  EXPECT_EQ(r.full_searches, 0);  // the region of interest never lost it
+  for (const auto& d : r.detections) EXPECT_NEAR(*d.radius_px, 14, 1.5) << d.frame;
+}
+
+TEST(TrackerTest, SubpixelCentreOnLosslessFramesIsUnbiasedByShadingAndBlur) {
+  ScratchDir dir;
+  ClipSpec s = swing();
+  s.n_frames = 40;
+  const ClipTruth truth = video::testing::write_png_sequence(s, dir / "seq");
+  const TrackResult r = track(dir / "seq");
+  const Errors e = compare(r, truth);
+  report("png", e, r);
+  EXPECT_EQ(r.settings.decoder, "opencv:image_sequence");
+  EXPECT_EQ(e.detected_visible, e.visible);
+  EXPECT_LT(e.rms_px, 0.25);
+  // The mask centroid alone (no coverage model) is biased by shading x blur.
+  TrackOptions mask_only;
+  mask_only.params.coverage_weighted_centre = false;
+  const Errors e_mask = compare(track(dir / "seq", {}, mask_only), truth);
+  report("png, mask centroid", e_mask, r);
+  EXPECT_LT(e.rms_px, 0.5 * e_mask.rms_px);
+}
+
+TEST(TrackerTest, OccludedFramesAreFlaggedNeverInvented) {
+  ScratchDir dir;
+  ClipSpec s = swing();
+  const cv::Rect post(395, 150, 40, 210);  // a post the ball swings behind
+  s.occluder = post;
+  const ClipTruth truth = video::testing::write_mp4(s, dir / "occ.mp4");
+  const TrackResult r = track(dir / "occ.mp4");
+  const Errors e = compare(r, truth);
+  report("occluder", e, r);
+  EXPECT_GE(e.detected_visible, e.visible - 1);
+  EXPECT_LT(e.rms_px, 0.4);
+  int mostly_hidden = 0, partly_ok = 0;
+  double partly_max_px = 0;
+  for (size_t i = 0; i < truth.hidden.size(); ++i) {
+    if (!truth.hidden[i]) continue;
+    const auto& d = r.detections[i];
+    // More than half the ball behind the post at the frame time.
+    const double inside_px = std::min(truth.centre_px[i].x - (post.x - 0.5), (post.br().x - 0.5) - truth.centre_px[i].x);
+    if (inside_px > 0) {
+      ++mostly_hidden;
+      EXPECT_NE(d.status, "ok") << "frame " << i;
+      EXPECT_FALSE(d.cx_px.has_value()) << "frame " << i;
+    } else if (d.status == "ok") {
+      // Known limit: a blurred ball with a sliver behind the post can pass.
+      ++partly_ok;
+      partly_max_px = std::max(partly_max_px, std::hypot(*d.cx_px - truth.centre_px[i].x, *d.cy_px - truth.centre_px[i].y));
+    }
+  }
+  std::printf("[occluder] mostly hidden %d, partly hidden but ok %d (max error %.2f px)\n", mostly_hidden,
+              partly_ok, partly_max_px);
+  EXPECT_GE(mostly_hidden, 3);
+  EXPECT_LT(partly_max_px, 2.0);
+}
+
+TEST(TrackerTest, PinkDistractorAndOffPinkObjectsAreIgnored) {
+  ScratchDir dir;
+  ClipSpec s = swing();
+  s.pink_distractor = true;  // a pink bar, same colour as the ball
+  s.clutter_area = cv::Rect(0, 0, 640, 200);  // red, orange, violet, skin objects nearer
+  s.seed = 5;
+  const ClipTruth truth = video::testing::write_mp4(s, dir / "distract.mp4");
+  const TrackResult r = track(dir / "distract.mp4");
+  const Errors e = compare(r, truth);
+  report("distractor", e, r);
+  EXPECT_GE(e.detected_visible, e.visible - 1);
+  EXPECT_LT(e.max_px, 1.5);  // never on the bar or any object
+}
+
+TEST(TrackerTest, AutomaticColourRangeFitsTheBallAndMatchesAGivenRange) {
+  ScratchDir dir;
+  ClipSpec s = swing();
+  s.n_frames = 30;
+  s.clutter_area = cv::Rect(0, 0, 640, 200);
+  const ClipTruth truth = video::testing::write_mp4(s, dir / "a.mp4");
+  const TrackResult automatic = track(dir / "a.mp4");
+  EXPECT_EQ(automatic.settings.colour_source, "auto");
+  // The ball's hue (hot pink, H about 165) is inside; red (0), orange (15) and
+  // violet (130) objects of the clutter are outside.
+  const HsvRange& h = automatic.range;
+  EXPECT_TRUE(h.contains(cv::Vec3b(165, 150, 230)));
+  EXPECT_FALSE(h.contains(cv::Vec3b(0, 200, 200)));
+  EXPECT_FALSE(h.contains(cv::Vec3b(15, 255, 255)));
+  EXPECT_FALSE(h.contains(cv::Vec3b(130, 180, 200)));
+  // A hand-given range (as a manifest would) finds the same centres.
+  const TrackResult given = track(dir / "a.mp4", HsvRange{{150, 70, 60}, {179, 255, 255}});
+  EXPECT_EQ(given.settings.colour_source, "manifest");
+  const Errors ea = compare(automatic, truth), eg = compare(given, truth);
+  EXPECT_EQ(ea.detected_visible, ea.visible);
+  EXPECT_EQ(eg.detected_visible, eg.visible);
+  EXPECT_LT(eg.rms_px, 0.35);
+  for (size_t i = 0; i < truth.centre_px.size(); ++i)
+    EXPECT_NEAR(*automatic.detections[i].cx_px, *given.detections[i].cx_px, 0.15) << i;
+}
+
+}  // namespace
+}  // namespace windbob::vision
