@@ -5,3 +5,6 @@ target_link_libraries(windbob_vision PUBLIC windbob_video windbob_store windbob_
 add_executable(windbob_vision_test tracker_test.cc track_stage_test.cc)
 target_link_libraries(windbob_vision_test PRIVATE windbob_vision windbob_video_testing GTest::gtest_main)
 gtest_discover_tests(windbob_vision_test DISCOVERY_TIMEOUT 60)
+
+add_executable(windbob_video_bench video_bench.cc)
+target_link_libraries(windbob_video_bench PRIVATE windbob_vision windbob_video_testing)

@@ -34,6 +34,16 @@ nlohmann::json range_json(const HsvRange& r) {
 
 }  // namespace
 
+std::optional<cv::Point2d> manifest_pivot_px(const store::Database& db) {
+  const auto campaign = store::get_campaign(db);
+  if (!campaign) return std::nullopt;
+  const auto j = nlohmann::json::parse(campaign->manifest_json, nullptr, false);
+  if (j.is_discarded() || !j.contains("camera") || !j["camera"].contains("pivot_px")) return std::nullopt;
+  const auto& p = j["camera"]["pivot_px"];
+  if (!p.is_array() || p.size() != 2) return std::nullopt;
+  return cv::Point2d(p[0].get<double>(), p[1].get<double>());
+}
+
 std::optional<HsvRange> manifest_hsv_range(const store::Database& db) {
   const auto campaign = store::get_campaign(db);
   if (!campaign) return std::nullopt;
@@ -136,7 +146,9 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
   if (!run->video || !decoded)
     throw InputError(db.path(), "run " + run_id, "not decoded yet (run windbob-decode first)");
   const std::optional<HsvRange> given = opt.hsv_range ? opt.hsv_range : manifest_hsv_range(db);
-  const nlohmann::json params = {{"tracker", to_json(opt.params)},
+  TrackOptions options = opt;
+  if (!options.params.pivot_px) options.params.pivot_px = manifest_pivot_px(db);
+  const nlohmann::json params = {{"tracker", to_json(options.params)},
                                  {"hsv", given ? range_json(*given) : nlohmann::json("auto")},
                                  {"decode_stage_run", decoded->stage_run_id},
                                  {"checksum", run->video->checksum}};
@@ -156,7 +168,7 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
   try {
     const auto timeline = store::get_frames(db, run_id);
     const auto n = static_cast<std::int64_t>(timeline.size());
-    TrackResult res = track_video(run->video_path, timeline, given, opt);
+    TrackResult res = track_video(run->video_path, timeline, given, options);
     const auto& dets = res.detections;
     const std::int64_t done = res.frames_decoded;
     const HsvRange& range = res.range;
@@ -178,7 +190,7 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
                               range.low[0], range.high[0]);
     settings.hsv_low = {range.low[0], range.low[1], range.low[2]};
     settings.hsv_high = {range.high[0], range.high[1], range.high[2]};
-    nlohmann::json pj = to_json(opt.params);
+    nlohmann::json pj = to_json(options.params);
     pj["chroma_model"] = {{"du", res.chroma.du}, {"dv", res.chroma.dv},
                           {"alpha_threshold", res.chroma.alpha_threshold},
                           {"perp_tolerance", res.chroma.perp_tolerance}};

@@ -50,5 +50,8 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
 
 // The range the stored manifest gives under /tracking, if any.
 std::optional<HsvRange> manifest_hsv_range(const store::Database& db);
+// The pivot pixel the stored manifest gives under /camera/pivot_px, if any
+// (run_track uses it to pick the hanging ball among several pink balls).
+std::optional<cv::Point2d> manifest_pivot_px(const store::Database& db);
 
 }  // namespace windbob::vision

@@ -92,8 +92,13 @@ std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvR
     round.push_back(b.centre_px);
     double dh = std::abs(blob_hue(hsv, b, {0, 0}) - p.prior_hue);
     dh = std::min(dh, 180 - dh);
-    // Round (area of the circle through the major axis) and close to pink.
-    const double score = b.area_px / (CV_PI * b.r_major_px * b.r_major_px) - dh / 30;
+    // Round (area of the circle through the major axis), close to pink, and
+    // hanging below the pivot when that is known.
+    double score = b.area_px / (CV_PI * b.r_major_px * b.r_major_px) - dh / 30;
+    if (p.pivot_px) {
+      const cv::Point2d d = b.centre_px - *p.pivot_px;
+      score -= d.y > 0 ? 5 * std::abs(std::atan2(d.x, d.y)) : 10;
+    }
     if (score > best_score) {
       best_score = score;
       best = Acquisition{b, {}};

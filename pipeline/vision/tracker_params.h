@@ -2,6 +2,8 @@
 // Every tracking parameter in one place, with units and defaults (stored with
 // each run's results as JSON, and part of the track stage's parameter hash).
 
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "pipeline/vision/colour.h"
@@ -41,6 +43,9 @@ struct TrackerParams {
   HsvRange prior{{140, 50, 50}, {179, 255, 255}};
   double prior_hue = 165;  // hot pink; breaks ties between round candidates
   int calibration_frames = 5;
+  // Where the string hangs from (manifest camera.pivot_px), when known: the
+  // ball starts at rest below it, which tells it from a pink ball elsewhere.
+  std::optional<cv::Point2d> pivot_px;
   // ffmpeg's RGB to 4:2:0 conversion (what the synthetic videos use) sites
   // chroma at the centre of each 2x2 block.
   ChromaSiting siting{0.5, 0.5};
@@ -67,6 +72,7 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"prior_high", {p.prior.high[0], p.prior.high[1], p.prior.high[2]}},
           {"prior_hue", p.prior_hue},
           {"calibration_frames", p.calibration_frames},
+          {"pivot_px", p.pivot_px ? nlohmann::json{p.pivot_px->x, p.pivot_px->y} : nlohmann::json()},
           {"chroma_siting_px", {p.siting.x_px, p.siting.y_px}}};
 }
 
