@@ -5,6 +5,7 @@
 #include "reports/report.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -13,6 +14,8 @@
 #include <sstream>
 
 #include "pipeline/model/derived.h"
+#include "pipeline/store/estimates.h"
+#include "pipeline/store/fits.h"
 #include "pipeline/store/report_queries.h"
 #include "reports/csv_export.h"
 #include "reports/test_store.h"
@@ -72,11 +75,14 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
   options.out_dir = dir_ / "report";
   const ReportResult r = run_report(db, options);
   EXPECT_EQ(r.figures_failed, 0);
-  EXPECT_GE(r.figures_drawn, 5);
+  EXPECT_EQ(r.figures_drawn, 8);
+  EXPECT_EQ(r.figures_missing, 1);  // the discrepancy workflow has not run
   EXPECT_TRUE(fs::exists(r.index_html));
   const fs::path figs = r.dir / "figures";
-  for (const char* stem : {"fig07_simulated_estimators", "fig10_pixel_track", "fig11_angles",
-                           "fig12a_throttle_histories", "fig12b_equilibrium_angle"}) {
+  for (const char* stem : {"fig07_simulated_estimators", "fig09_free_swing_fit",
+                           "fig10_pixel_track", "fig11_angles", "fig12a_throttle_histories",
+                           "fig12b_equilibrium_angle", "fig13_run_estimators",
+                           "fig14_estimates_vs_anemometer"}) {
     for (const char* ext : {".png", ".svg", ".dat", ".gp"}) {
       const fs::path p = figs / (std::string(stem) + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
@@ -112,7 +118,15 @@ class SyntheticReportTest : public ReportTest {
 TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
   const ReportResult r = report();
   const fs::path figs = r.dir / "figures";
-  const model::ParamsD P = spec_.truth;
+  // The report simulates with the fitted C_d (the store's newest fit).
+  model::ParamsD P = spec_.truth;
+  {
+    const store::Database db = store::Database::open_existing(store_path_);
+    const auto fit = store::latest_fit(db);
+    ASSERT_TRUE(fit);
+    P.drag_coefficient = fit->find("cd")->value;
+    EXPECT_NEAR(P.drag_coefficient, spec_.truth.drag_coefficient, 1e-3);
+  }
 
   // Fig. 12b: the curve is tan θ_eq = c W² / (m g).
   const auto curve = data_block(figs / "fig12b_equilibrium_angle.dat", 0);
@@ -154,6 +168,32 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
     ++n;
   }
   EXPECT_LT(std::sqrt(sum2 / n), 0.15) << "RMS of measured − simulated θ, degrees";
+
+  // Fig. 14: the EKF's means per throttle are the summary table's, and the
+  // estimates agree with the (perfect) anemometer of the test store.
+  {
+    const store::Database db = store::Database::open_existing(store_path_);
+    const auto ekf = data_block(figs / "fig14_estimates_vs_anemometer.dat", 2);  // equilibrium, dynamic, ekf
+    std::vector<store::SummaryRecord> want;
+    for (const auto& s : store::list_summaries(db))
+      if (s.method == "ekf") want.push_back(s);
+    ASSERT_EQ(ekf.size(), want.size());
+    for (std::size_t i = 0; i < ekf.size(); ++i) {
+      EXPECT_NEAR(ekf[i][1], *want[i].mean_m_s, 1e-8);
+      EXPECT_NEAR(ekf[i][1], testing::true_wind_m_s(spec_.throttles_pct[i]), 0.02);
+      EXPECT_NEAR(ekf[i][0], spec_.throttles_pct[i] + 0.4, 1e-9);  // side-by-side offset
+    }
+    // Fig. 13: the EKF series of the featured run (t40) as stored.
+    const auto rows = store::get_estimates(db, "t40", "ekf");
+    const auto f13 = data_block(figs / "fig13_run_estimators.dat", 2);
+    ASSERT_EQ(f13.size(), rows.size());
+    for (std::size_t k = 0; k < rows.size(); k += 41)
+      if (rows[k].wind_m_s && !rows[k].outlier) EXPECT_NEAR(f13[k][1], *rows[k].wind_m_s, 1e-8);
+    // The page's summary table shows the same numbers.
+    char cell[64];
+    std::snprintf(cell, sizeof cell, "<td>%.3f ± %.3f</td>", *want[1].mean_m_s, *want[1].std_m_s);
+    EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
+  }
 
   // Fig. 10: pixel centres as the store holds them.
   const auto px = data_block(figs / "fig10_pixel_track.dat", 0);
@@ -222,6 +262,7 @@ TEST_F(ReportTest, MissingDataGivesNotesNotACrash) {
   const ReportResult e = run_report(empty, options);
   EXPECT_EQ(e.figures_failed, 0);
   EXPECT_EQ(e.figures_drawn, 2);  // Figs. 7 and 12b, from the model
+  EXPECT_EQ(e.figures_missing, 7);
   EXPECT_NE(read_text(e.index_html).find("No run with tracked frames"), std::string::npos);
 }
 
@@ -256,6 +297,49 @@ TEST_F(SyntheticReportTest, BrokenGnuplotBecomesFailedNotesOnACompletePage) {
   EXPECT_EQ(r.figures_drawn, 0);
   EXPECT_GE(r.figures_failed, 5);
   EXPECT_NE(read_text(r.index_html).find("cannot run"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace windbob::reports
+
+namespace windbob::reports {
+namespace {
+
+std::string run_command(const std::string& command, int* status) {
+  std::string out;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  char buf[4096];
+  for (size_t n; p && (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int rc = p ? ::pclose(p) : -1;
+  *status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return out;
+}
+
+TEST_F(ReportTest, CommandLinePrintsTheIndexPathAndNamesAMissingStore) {
+  int status = 0;
+  const std::string help = run_command(std::string(WINDBOB_REPORT_BIN) + " --help", &status);
+  EXPECT_EQ(status, 0);
+  EXPECT_NE(help.find("--store"), std::string::npos);
+  EXPECT_NE(help.find("--out"), std::string::npos);
+
+  const std::string missing = (dir_ / "nope.sqlite").string();
+  const std::string err =
+      run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" + missing + "'", &status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(err.find(missing), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(missing)) << "a missing store is not created";
+
+  const std::string store_path = (dir_ / "c.sqlite").string();
+  testing::TestCampaign spec;
+  spec.throttles_pct = {40};
+  testing::build_test_store(store_path, spec);
+  const std::string out = run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" +
+                                          store_path + "' --out '" + (dir_ / "r").string() + "'",
+                                      &status);
+  EXPECT_EQ(status, 0) << out;
+  const std::string index = (dir_ / "r" / "index.html").string();
+  EXPECT_NE(out.find(index + "\n"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(index));
 }
 
 }  // namespace
