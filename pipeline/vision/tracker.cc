@@ -159,7 +159,7 @@ BallTracker::Found BallTracker::judge(const Blob& b, const video::YuvFrame& fram
     f.kind = Found::kPartial;
     return f;
   }
-  if (b.solidity < params_.min_solidity) {
+  if (b.solidity < (speed > 0.5 * r ? 0.75 : params_.min_solidity)) {
     f.kind = Found::kRejected;
     return f;
   }
@@ -171,15 +171,16 @@ BallTracker::Found BallTracker::judge(const Blob& b, const video::YuvFrame& fram
     return f;
   }
   // Motion blur spreads the ball thin: its strongly covered core shrinks.
+  // (Then the total coverage, checked after refinement, decides.)
   const bool blurred = b.elongation() >= params_.blur_elongation || speed > 0.5 * r;
-  const double min_area = blurred ? 0.6 : params_.min_area_fraction;
-  const double min_r = blurred ? 0.7 : 1 - params_.radius_tolerance;
+  const double min_area = blurred ? 0.3 : params_.min_area_fraction;
+  const double min_r = blurred ? 0.5 : 1 - params_.radius_tolerance;
   if (b.area_px < min_area * full_area || b.r_minor_px < min_r * r ||
       b.r_minor_px > (1 + params_.radius_tolerance) * r) {
     f.kind = Found::kPartial;
     return f;
   }
-  if (asymmetry(b) > params_.max_asymmetry) {
+  if (!blurred && asymmetry(b) > params_.max_asymmetry) {
     f.kind = Found::kPartial;
     return f;
   }
@@ -228,6 +229,8 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
       const double full = CV_PI * radius_px_ * radius_px_;
       if (f.blob.area_px < params_.min_area_fraction * full) f.kind = Found::kPartial;
       if (f.blob.area_px > (2 - params_.min_area_fraction) * full) f.kind = Found::kRejected;
+    } else if (asymmetry(*best) > params_.max_asymmetry) {
+      f.kind = Found::kPartial;  // no coverage model here: the mask's shape must do
     }
   }
   return f;
@@ -241,16 +244,15 @@ Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFra
   // nor motion blur biases it, as they bias any threshold. A blurred ball's
   // faint tails reach further: the band grows with the speed.
   static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
-  const int band_px = 2 + static_cast<int>(std::min(40.0, 0.6 * speed));
-  const cv::Mat k_band = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * band_px + 1, 2 * band_px + 1});
-  const cv::Mat k_outer = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * band_px + 7, 2 * band_px + 7});
+  const double band_px = 2 + std::min(40.0, 0.6 * speed);
   cv::Mat filled = cv::Mat::zeros(roi.size(), CV_8UC1);
   const cv::Rect at(b.bbox.x - roi.x, b.bbox.y - roi.y, b.filled.cols, b.filled.rows);
   b.filled.copyTo(filled(at));
-  cv::Mat interior, band, outer;
+  // Distance from the blob (linear time, whatever the band's width).
+  cv::Mat dist;
+  cv::distanceTransform(~filled, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::Mat interior, band = dist <= band_px, outer = dist <= band_px + 3;
   cv::erode(filled, interior, k5);  // for the fallback's reference alpha
-  cv::dilate(filled, band, k_band);
-  cv::dilate(filled, outer, k_outer);
   cv::Mat luma;
   frame.y(roi).convertTo(luma, CV_32F, 1, -black_luma(frame));
   // The background under the ball — its luma B and its own alpha a_B (a
@@ -378,7 +380,7 @@ store::Detection BallTracker::process(const video::YuvFrame& frame) {
     const Found f = search_roi(frame, roi, *predicted, true);
     if (f.kind == Found::kBall) return accept(frame.index, f.blob);
     if (f.kind != Found::kNothing) {
-      ++missed_;
+      if (++missed_ > params_.max_missed_frames) history_.clear();
       store::Detection d;
       d.status = f.kind == Found::kRejected ? "rejected" : "occluded";
       if (f.kind == Found::kPartial && (f.blob.bbox & image) != f.blob.bbox) d.status = "lost";
