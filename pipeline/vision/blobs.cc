@@ -33,6 +33,7 @@ std::vector<Blob> find_blobs(const cv::Mat& mask, double min_area_px, cv::Point2
     if (m.m00 <= 0) continue;
     b.scale = scale;
     b.area_px = m.m00 * scale * scale;
+    b.mask_area_px = b.area_px;
     b.centre_px = to_image(box.x + m.m10 / m.m00, box.y + m.m01 / m.m00);
     const double a = m.mu20 / m.m00, c = m.mu02 / m.m00, bxy = m.mu11 / m.m00;
     const double mid = (a + c) / 2, dev = std::sqrt(std::max(0.0, (a - c) * (a - c) / 4 + bxy * bxy));

@@ -164,9 +164,11 @@ BallTracker::Found BallTracker::judge(const Blob& b, const video::YuvFrame& fram
     return f;
   }
   const double full_area = CV_PI * r * r;
+  // A small ball's measured radius is noisier (whole pixels at its edge).
+  const double tol = std::max(params_.radius_tolerance, 1.0 / r);
   // Blur stretches the ball by at most the distance travelled in a frame.
   const double max_area = full_area + 2 * r * (1.5 * last_speed_ + 2 * r);
-  if (b.area_px > max_area || b.r_minor_px > r * (1 + 2 * params_.radius_tolerance)) {
+  if (b.area_px > max_area || b.r_minor_px > r * (1 + 2 * tol)) {
     f.kind = Found::kRejected;  // merged with something ball-coloured
     return f;
   }
@@ -174,9 +176,9 @@ BallTracker::Found BallTracker::judge(const Blob& b, const video::YuvFrame& fram
   // (Then the total coverage, checked after refinement, decides.)
   const bool blurred = b.elongation() >= params_.blur_elongation || speed > 0.5 * r;
   const double min_area = blurred ? 0.3 : params_.min_area_fraction;
-  const double min_r = blurred ? 0.5 : 1 - params_.radius_tolerance;
+  const double min_r = blurred ? 0.5 : 1 - tol;
   if (b.area_px < min_area * full_area || b.r_minor_px < min_r * r ||
-      b.r_minor_px > (1 + params_.radius_tolerance) * r) {
+      b.r_minor_px > (1 + (blurred ? 2 : 1) * tol) * r) {
     f.kind = Found::kPartial;
     return f;
   }
@@ -227,8 +229,8 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     // π r² means part of it is hidden, more that something else joined it.
     if (f.blob.coverage_area && radius_px_ > 0) {
       const double full = CV_PI * radius_px_ * radius_px_;
-      if (f.blob.area_px < params_.min_area_fraction * full) f.kind = Found::kPartial;
-      if (f.blob.area_px > (2 - params_.min_area_fraction) * full) f.kind = Found::kRejected;
+      if (f.blob.area_px < params_.min_coverage_fraction * full) f.kind = Found::kPartial;
+      if (f.blob.area_px > (2 - params_.min_coverage_fraction) * full) f.kind = Found::kRejected;
     } else if (asymmetry(*best) > params_.max_asymmetry) {
       f.kind = Found::kPartial;  // no coverage model here: the mask's shape must do
     }
@@ -349,13 +351,13 @@ store::Detection BallTracker::accept(std::int64_t frame, const Blob& b) {
   d.cx_px = b.centre_px.x;
   d.cy_px = b.centre_px.y;
   const bool blurred = b.elongation() >= params_.blur_elongation;
-  d.radius_px = b.coverage_area || !blurred ? b.r_area_px() : b.r_minor_px;
+  d.radius_px = blurred ? b.r_minor_px : std::sqrt(b.mask_area_px / CV_PI);
   if (radius_px_ <= 0) {
     radius_px_ = *d.radius_px;
-  } else if (!blurred || b.coverage_area) {
+  } else if (!blurred) {
     radius_px_ += 0.1 * (*d.radius_px - radius_px_);  // slow: the ball's size barely changes
   }
-  const double fill = b.area_px / (CV_PI * radius_px_ * radius_px_);
+  const double fill = b.mask_area_px / (CV_PI * radius_px_ * radius_px_);
   d.score = std::clamp((1 - std::abs(1 - fill)) * b.solidity, 0.0, 1.0);
   if (!history_.empty()) last_speed_ = distance(b.centre_px, history_.back().centre) /
                                        std::max<std::int64_t>(1, frame - history_.back().frame);
@@ -379,7 +381,9 @@ store::Detection BallTracker::process(const video::YuvFrame& frame) {
                        static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
     const Found f = search_roi(frame, roi, *predicted, true);
     if (f.kind == Found::kBall) return accept(frame.index, f.blob);
-    if (f.kind != Found::kNothing) {
+    // Not a credible ball near the prediction: say why, unless this has gone on
+    // for a few frames (then it may be something else there: search everywhere).
+    if (f.kind != Found::kNothing && missed_ < 2) {
       if (++missed_ > params_.max_missed_frames) history_.clear();
       store::Detection d;
       d.status = f.kind == Found::kRejected ? "rejected" : "occluded";

@@ -37,6 +37,9 @@ struct TrackerParams {
   // The background around the ball must be smooth for the coverage model
   // (RMS of the ring's luma and alpha about their fitted planes).
   double max_background_luma_rms = 8;
+  // Total coverage below this fraction of π r²: partly hidden (loose: the
+  // coverage model is only approximate on small or compressed balls).
+  double min_coverage_fraction = 0.6;
   double max_background_alpha_rms = 0.08;  // then the track is dropped and the whole frame searched
   // Auto colour calibration: candidates in this broad pink box, the range then
   // fitted to the chosen ball's own pixels in the first frames.
@@ -67,6 +70,7 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"coverage_weighted_centre", p.coverage_weighted_centre},
           {"alpha_threshold", p.alpha_threshold},
           {"max_background_luma_rms", p.max_background_luma_rms},
+          {"min_coverage_fraction", p.min_coverage_fraction},
           {"max_background_alpha_rms", p.max_background_alpha_rms},
           {"prior_low", {p.prior.low[0], p.prior.low[1], p.prior.low[2]}},
           {"prior_high", {p.prior.high[0], p.prior.high[1], p.prior.high[2]}},
