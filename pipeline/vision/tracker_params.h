@@ -29,10 +29,12 @@ struct TrackerParams {
   double roi_speed_factor = 0.8;
   double roi_extra_px = 8;
   int max_missed_frames = 15;
-  // Centre from coverage-weighted moments (edge pixels by their chroma) instead
-  // of the filled mask's; the mask's threshold is alpha_threshold of the ball's
-  // chroma.
-  bool coverage_weighted_centre = true;
+  // Centre from coverage-weighted moments (a luma+chroma coverage model over a
+  // band around the mask) instead of the filled mask's centroid. Better on
+  // clean, ffmpeg-encoded clips (tests: 0.26 vs 0.7 px); worse so far on
+  // windbob-synth videos, hence off by default. The mask's threshold is
+  // alpha_threshold of the ball's chroma.
+  bool coverage_weighted_centre = false;
   double alpha_threshold = 0.35;
   // The background around the ball must be smooth for the coverage model
   // (RMS of the ring's luma and alpha about their fitted planes).

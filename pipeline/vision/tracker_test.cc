@@ -59,8 +59,15 @@ Errors compare(const TrackResult& r, const ClipTruth& truth) {
   return e;
 }
 
+// The coverage-weighted centre, which these clips' subpixel bounds are for.
+TrackOptions coverage_options() {
+  TrackOptions o;
+  o.params.coverage_weighted_centre = true;
+  return o;
+}
+
 TrackResult track(const std::string& path, const std::optional<HsvRange>& range = {},
-                  const TrackOptions& opt = {}) {
+                  const TrackOptions& opt = coverage_options()) {
   const auto tl = video::read_timeline(path);
   return track_video(path, tl.frames, range, opt);
 }
@@ -84,6 +91,11 @@ TEST(TrackerTest, CentreAccuracyAgainstTruthWithMotionBlurAndCompression) {
   EXPECT_LT(e.max_px, 1.0);
   EXPECT_EQ(r.full_searches, 0);  // the region of interest never lost it
   for (const auto& d : r.detections) EXPECT_NEAR(*d.radius_px, 14, 1.5) << d.frame;
+  // The default (filled-mask centroid) finds every frame too, less exactly.
+  const Errors e_mask = compare(track(dir / "swing.mp4", {}, TrackOptions{}), truth);
+  report("h264, mask centroid", e_mask, r);
+  EXPECT_EQ(e_mask.detected_visible, e_mask.visible);
+  EXPECT_LT(e_mask.rms_px, 1.0);
 }
 
 TEST(TrackerTest, SubpixelCentreOnLosslessFramesIsUnbiasedByShadingAndBlur) {
@@ -98,9 +110,7 @@ TEST(TrackerTest, SubpixelCentreOnLosslessFramesIsUnbiasedByShadingAndBlur) {
   EXPECT_EQ(e.detected_visible, e.visible);
   EXPECT_LT(e.rms_px, 0.25);
   // The mask centroid alone (no coverage model) is biased by shading x blur.
-  TrackOptions mask_only;
-  mask_only.params.coverage_weighted_centre = false;
-  const Errors e_mask = compare(track(dir / "seq", {}, mask_only), truth);
+  const Errors e_mask = compare(track(dir / "seq", {}, TrackOptions{}), truth);
   report("png, mask centroid", e_mask, r);
   EXPECT_LT(e.rms_px, 0.5 * e_mask.rms_px);
 }
