@@ -11,6 +11,7 @@
 #include "pipeline/model/derived.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/model/simulator.h"
+#include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
 
@@ -28,23 +29,36 @@ bool wanted(const std::vector<std::string>& ids, const std::string& id) {
 }  // namespace
 
 std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_free,
-                                      bool include_wind, const std::vector<std::string>& run_ids) {
+                                      bool include_wind, const std::vector<std::string>& run_ids,
+                                      std::vector<std::string>* warnings,
+                                      std::vector<std::vector<double>>* phi_rad) {
   std::vector<RunSamples> out;
   for (const store::RunRecord& run : store::list_runs(db)) {
     const bool wind = run.kind == "wind";
     if ((wind && !include_wind) || (!wind && !include_free) || !wanted(run_ids, run.run_id)) continue;
-    const auto angles = store::measured_angles(db, run.run_id);
+    std::vector<store::KinematicsRow> angles;
+    for (const auto& k : store::get_kinematics(db, run.run_id))
+      if (k.theta_rad) angles.push_back(k);  // frames without a ball are left out
     if (angles.size() < 10)
       throw std::runtime_error(db.path() + ": run " + run.run_id + " has " +
                                std::to_string(angles.size()) +
                                " measured angles; run windbob-kinematics first");
-    std::vector<double> t, th;
+    std::vector<double> t, th, ph;
     for (const auto& a : angles) {
       if (!t.empty() && !(a.t_s > t.back())) continue;  // duplicate timestamps
       t.push_back(a.t_s);
-      th.push_back(a.theta_rad);
+      th.push_back(*a.theta_rad);
+      ph.push_back(a.phi_rad ? *a.phi_rad : NAN);
     }
-    const size_t start = wind ? wind_window_start_index(t, th) : motion_start_index(t, th);
+    size_t start = 0;
+    try {
+      start = wind ? wind_window_start_index(t, th) : motion_start_index(t, th);
+    } catch (const std::invalid_argument& e) {
+      if (!warnings) throw std::runtime_error("run " + run.run_id + ": " + e.what());
+      warnings->push_back("run " + run.run_id + " left out: " + e.what());
+      continue;
+    }
+    if (phi_rad) phi_rad->emplace_back(ph.begin() + static_cast<long>(start), ph.end());
     RunSamples r;
     r.run_id = run.run_id;
     r.wind_run = wind;
