@@ -7,7 +7,8 @@ target_link_libraries(windbob_campaign_test PRIVATE windbob_campaign GTest::gtes
 gtest_discover_tests(windbob_campaign_test DISCOVERY_TIMEOUT 60)
 
 # The campaign driver (`windbob run`): its own library, as it links every stage.
-add_library(windbob_campaign_driver driver.cc driver_progress.cc driver_stages.cc)
+add_library(windbob_campaign_driver driver.cc driver_progress.cc driver_stages.cc
+  results_table.cc)
 target_include_directories(windbob_campaign_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_campaign_driver PUBLIC windbob_campaign windbob_store spdlog::spdlog
   PRIVATE windbob_video windbob_kinematics windbob_fit windbob_estimate_stages windbob_reports

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "pipeline/campaign/driver.h"
+#include "pipeline/campaign/results_table.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -49,6 +50,10 @@ int main(int argc, char** argv) {
     for (const auto& s : r.outcomes) ++counts[static_cast<int>(s.status)];
     spdlog::info("store {}: {} done, {} fresh, {} failed, {} not run{}", r.store_path, counts[0],
                  counts[1], counts[2], counts[3], r.interrupted ? " (interrupted)" : "");
+    // The answer the user came for, on standard output (logs go to stderr), also
+    // after a partial failure: the other runs' results stand.
+    if (const std::string table = campaign::results_table(r.store_path); !table.empty())
+      std::cout << '\n' << table << std::flush;
     if (!r.ok()) {
       std::cerr << "windbob run: " << (r.interrupted ? "interrupted; rerun to continue\n" : "")
                 << (r.failed() ? "failed stages:\n" : "");

@@ -1,0 +1,92 @@
+// The whole pipeline as a user runs it: a small steady synthetic campaign
+// (windbob-synth at quarter scale, turbulence off) through `windbob run`, then
+// the fitted C_d, each wind run's EKF mean over the last 10 s and the printed
+// per-throttle table against the generator's truth. Quarter scale has 4× fewer
+// pixels per radian than 1080p, so the bounds are looser than the full-scale
+// targets (C_d within 1 %, EKF mean within 1 %) that scripts/bench.sh measures.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "datasets/generate.h"
+#include "pipeline/store/database.h"
+#include "pipeline/store/estimates.h"
+#include "pipeline/store/fits.h"
+
+namespace windbob {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(EndToEnd, SteadyQuarterScaleCampaignGivesTrueWindsAndPrintsThem) {
+  const fs::path dir = fs::temp_directory_path() / ("windbob_e2e_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  synth::CampaignSpec spec;
+  spec.scale = 0.25;
+  spec.duration_s = 15;  // 3 s still, 1 s ramp, settling, a 10 s window
+  spec.effects = {};     // steady wind: no turbulence
+  spec.seed = 11;
+  const auto generated = synth::generate_campaign(spec, dir.string());
+
+  const fs::path store_path = dir / "e2e.sqlite";
+  const std::string cmd = std::string(WINDBOB_BIN) + " run " + generated.manifest + " --store " +
+                          store_path.string() + " --plain 2>" + (dir / "log").string();
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string table;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) table.append(buf, n);
+  const int status = pclose(pipe);
+  ASSERT_EQ(WEXITSTATUS(status), 0) << read_text(dir / "log");
+  std::printf("%s", table.c_str());
+
+  const auto db = store::Database::open_existing(store_path);
+  const auto fit = store::latest_fit(db);
+  ASSERT_TRUE(fit.has_value());
+  double cd = NAN;
+  for (const auto& p : fit->params)
+    if (p.param == "cd") cd = p.value;
+  std::printf("C_d fitted %.4f, true %.4f\n", cd, spec.drag_coefficient);
+  EXPECT_NEAR(cd, spec.drag_coefficient, 0.02 * spec.drag_coefficient);
+
+  std::map<std::string, store::SummaryRecord> ekf;
+  for (const auto& s : store::list_summaries(db))
+    if (s.method == "ekf") ekf[s.run_id] = s;
+  int wind_runs = 0;
+  for (const auto& run : generated.runs) {
+    if (run.spec.kind != campaign::RunKind::kWind) continue;
+    ++wind_runs;
+    const auto it = ekf.find(run.spec.id);
+    ASSERT_NE(it, ekf.end()) << run.spec.id;
+    const store::SummaryRecord& s = it->second;
+    ASSERT_TRUE(s.mean_m_s && s.std_m_s) << run.spec.id;
+    const double truth = run.last_10s.speed_mean_m_s;
+    std::printf("%s: EKF %.3f ± %.3f m/s, truth %.3f m/s\n", run.spec.id.c_str(), *s.mean_m_s,
+                *s.std_m_s, truth);
+    EXPECT_NEAR(*s.mean_m_s, truth, std::max(0.03, 0.02 * truth)) << run.spec.id;
+    // The printed table shows what is stored, one row per wind run.
+    char cell[64];
+    std::snprintf(cell, sizeof cell, "%.2f ± %.2f", *s.mean_m_s, *s.std_m_s);
+    const size_t line = table.find("\n" + run.spec.id + " ");
+    ASSERT_NE(line, std::string::npos) << run.spec.id << " missing in:\n" << table;
+    const std::string row = table.substr(line + 1, table.find('\n', line + 1) - line - 1);
+    EXPECT_NE(row.find(cell), std::string::npos) << row << " lacks " << cell;
+  }
+  EXPECT_EQ(wind_runs, 6);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace windbob
