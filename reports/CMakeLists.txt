@@ -23,8 +23,8 @@ add_executable(windbob_reports_test_store test_store_main.cc test_store.cc)
 target_link_libraries(windbob_reports_test_store PRIVATE windbob_reports windbob_fit
                       windbob_estimate_stages)
 
-# The whole pipeline on a small synthetic campaign, then the report: slow (it
-# renders, decodes and tracks seven videos), run by scripts/bench.sh.
+# The whole pipeline on a small synthetic campaign (seven quarter-scale videos
+# rendered, decoded and tracked), then the report.
 add_executable(windbob_reports_campaign_test campaign_report_test.cc)
 target_link_libraries(windbob_reports_campaign_test PRIVATE windbob_reports windbob_campaign_driver
                       GTest::gtest_main)
@@ -32,4 +32,4 @@ target_compile_definitions(windbob_reports_campaign_test PRIVATE
   WINDBOB_SYNTH_BIN="$<TARGET_FILE:windbob-synth>"
   WINDBOB_BIN="$<TARGET_FILE:windbob>")
 add_dependencies(windbob_reports_campaign_test windbob-synth windbob)
-gtest_discover_tests(windbob_reports_campaign_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+gtest_discover_tests(windbob_reports_campaign_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
