@@ -19,8 +19,15 @@ if [[ ! -x "$bin/windbob-synth" ]]; then
   echo "next: the synthetic campaign generator (windbob-synth) is not built yet"
   exit 0
 fi
-echo "== synthetic campaign"
-"$bin/windbob-synth" --out "$out/campaign" ${WINDBOB_DEMO_SYNTH_ARGS:-}
+# A campaign already made is kept (rendering it costs minutes); set
+# WINDBOB_DEMO_REGENERATE=1 to make it anew.
+if [[ -f "$out/campaign/manifest.json" && -z "${WINDBOB_DEMO_REGENERATE:-}" ]]; then
+  echo "== synthetic campaign: reusing $out/campaign (WINDBOB_DEMO_REGENERATE=1 to remake it)"
+else
+  echo "== synthetic campaign"
+  rm -rf "$out/campaign"
+  "$bin/windbob-synth" --out "$out/campaign" ${WINDBOB_DEMO_SYNTH_ARGS:-}
+fi
 
 if [[ ! -x "$bin/windbob" ]]; then
   echo "next: the campaign driver (windbob run) is not built yet"
