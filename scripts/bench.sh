@@ -19,7 +19,7 @@ if [[ -x "$build/bin/windbob-synth" && -x "$build/bin/windbob-track" ]]; then
   work=$(mktemp -d)
   trap 'rm -rf "$work"' EXIT
   "$build/bin/windbob-synth" --out "$work/c" --duration-s "${WINDBOB_BENCH_DURATION_S:-20}" >/dev/null 2>&1
-  python3 -c 'import json,sys; p=sys.argv[1]; m=json.load(open(p)); m.get("camera",{}).pop("pivot_px",None); json.dump(m,open(p,"w"),indent=2)' "$work/c/manifest.json"
+  jq 'del(.camera.pivot_px)' "$work/c/manifest.json" >"$work/m.json" && mv "$work/m.json" "$work/c/manifest.json"
   t0=$(date +%s.%N)
   for v in "$work"/c/*.mp4; do ffmpeg -v error -i "$v" -f null -; done
   t1=$(date +%s.%N)

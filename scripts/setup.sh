@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  jq                       # scripts/bench.sh edits a generated manifest
 )
 # The report test opens index.html in a real browser.
 if [[ "${WINDBOB_NO_BROWSER:-0}" != 1 ]]; then
