@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "pipeline/model/derived.h"
+#include "pipeline/store/discrepancy.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/report_queries.h"
@@ -100,6 +101,57 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
   EXPECT_EQ(html.find("https://"), std::string::npos) << "the page must work offline";
 }
 
+
+// With a diagnosis in the store the before/after figure is drawn: one bar series
+// for the base model and one per added effect, per run, in degrees, from the
+// stored per-run residuals.
+TEST_F(ReportTest, DiscrepancyFigureDrawsTheStoredGapPerRunBeforeAndAfter) {
+  const std::string store_path = (dir_ / "c.sqlite").string();
+  testing::build_test_store(store_path);
+  const store::Database db = store::Database::open_existing(store_path);
+  const auto runs = store::list_runs(db);
+  ASSERT_GE(runs.size(), 2u);
+  store::DiagnosisRecord d;
+  d.final_model = "base + linear_damping";
+  d.summary = "linear damping named.";
+  auto row = [&](int step, const std::string& effect, const std::string& verdict, double before,
+                 double after) {
+    store::DiscrepancyRow r;
+    r.step = step, r.effect = effect, r.verdict = verdict;
+    r.rms_before_rad = before, r.rms_after_rad = after;
+    r.message = "test";
+    for (size_t i = 0; i < runs.size(); ++i)
+      r.runs.push_back({runs[i].run_id, before * (1 + 0.1 * i), after * (1 + 0.2 * i)});
+    return r;
+  };
+  d.rows = {row(1, "linear_damping", "added", 0.004, 0.001),
+            row(1, "added_mass", "rejected", 0.004, 0.0035),
+            row(2, "none", "none", 0.001, 0.001)};
+  {
+    store::Transaction tx(db);
+    store::replace_diagnosis(db, d);
+    tx.commit();
+  }
+  ReportOptions options;
+  options.out_dir = dir_ / "report";
+  const ReportResult r = run_report(db, options);
+  EXPECT_EQ(r.figures_failed, 0);
+  EXPECT_EQ(r.figures_missing, 0);
+  const fs::path dat = r.dir / "figures" / "discrepancy_before_after.dat";
+  ASSERT_TRUE(fs::exists(dat));
+  const auto base = data_block(dat, 0), after = data_block(dat, 1);
+  ASSERT_EQ(base.size(), runs.size());
+  ASSERT_EQ(after.size(), runs.size());
+  EXPECT_TRUE(data_block(dat, 2).empty()) << "a rejected candidate is not a step of the model";
+  for (size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_NEAR(base[i][1], 0.004 * (1 + 0.1 * i) * 180 / M_PI, 1e-8);
+    EXPECT_NEAR(after[i][1], 0.001 * (1 + 0.2 * i) * 180 / M_PI, 1e-8);
+    EXPECT_LT(base[i][0], after[i][0]) << "bars side by side, base first";
+  }
+  const std::string html = read_text(r.index_html);
+  EXPECT_NE(html.find("discrepancy_before_after.png"), std::string::npos);
+  EXPECT_NE(html.find("base + linear_damping"), std::string::npos);
+}
 
 // Builds the default test store once per test and reports it into dir_/report.
 class SyntheticReportTest : public ReportTest {
