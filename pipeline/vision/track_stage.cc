@@ -44,6 +44,20 @@ std::optional<cv::Point2d> manifest_pivot_px(const store::Database& db) {
   return cv::Point2d(p[0].get<double>(), p[1].get<double>());
 }
 
+std::optional<double> manifest_length_in_ball_radii(const store::Database& db) {
+  const auto campaign = store::get_campaign(db);
+  if (!campaign) return std::nullopt;
+  const auto j = nlohmann::json::parse(campaign->manifest_json, nullptr, false);
+  if (j.is_discarded() || !j.contains("apparatus")) return std::nullopt;
+  const auto& a = j["apparatus"];
+  if (!a.contains("string_length_m") || !a["string_length_m"].is_number()) return std::nullopt;
+  // The store keeps the manifest as read (pipeline/campaign), every key written.
+  if (!a.contains("ball_diameter_m") || !a["ball_diameter_m"].is_number()) return std::nullopt;
+  const double d_m = a["ball_diameter_m"].get<double>();
+  if (!(d_m > 0)) return std::nullopt;
+  return (a["string_length_m"].get<double>() + 0.5 * d_m) / (0.5 * d_m);
+}
+
 std::optional<HsvRange> manifest_hsv_range(const store::Database& db) {
   const auto campaign = store::get_campaign(db);
   if (!campaign) return std::nullopt;
@@ -148,6 +162,8 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
   const std::optional<HsvRange> given = opt.hsv_range ? opt.hsv_range : manifest_hsv_range(db);
   TrackOptions options = opt;
   if (!options.params.pivot_px) options.params.pivot_px = manifest_pivot_px(db);
+  if (!options.params.length_in_ball_radii)
+    options.params.length_in_ball_radii = manifest_length_in_ball_radii(db);
   const nlohmann::json params = {{"tracker", to_json(options.params)},
                                  {"hsv", given ? range_json(*given) : nlohmann::json("auto")},
                                  {"decode_stage_run", decoded->stage_run_id},

@@ -53,5 +53,7 @@ std::optional<HsvRange> manifest_hsv_range(const store::Database& db);
 // The pivot pixel the stored manifest gives under /camera/pivot_px, if any
 // (run_track uses it to pick the hanging ball among several pink balls).
 std::optional<cv::Point2d> manifest_pivot_px(const store::Database& db);
+// (L = string + D/2) / (D/2) from the manifest apparatus, when it gives both.
+std::optional<double> manifest_length_in_ball_radii(const store::Database& db);
 
 }  // namespace windbob::vision

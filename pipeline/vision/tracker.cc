@@ -93,11 +93,18 @@ std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvR
     double dh = std::abs(blob_hue(hsv, b, {0, 0}) - p.prior_hue);
     dh = std::min(dh, 180 - dh);
     // Round (area of the circle through the major axis), close to pink, and
-    // hanging below the pivot when that is known.
+    // where a ball on this string can be when the pivot is known: below it, at
+    // the string's length (in the blob's own radii, so no scale is needed), or
+    // else near the vertical.
     double score = b.area_px / (CV_PI * b.r_major_px * b.r_major_px) - dh / 30;
     if (p.pivot_px) {
       const cv::Point2d d = b.centre_px - *p.pivot_px;
-      score -= d.y > 0 ? 5 * std::abs(std::atan2(d.x, d.y)) : 10;
+      if (d.y <= 0)
+        score -= 10;
+      else if (p.length_in_ball_radii)
+        score -= 10 * std::abs(std::hypot(d.x, d.y) / (*p.length_in_ball_radii * b.r_area_px()) - 1);
+      else
+        score -= 5 * std::abs(std::atan2(d.x, d.y));
     }
     if (score > best_score) {
       best_score = score;

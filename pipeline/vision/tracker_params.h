@@ -51,6 +51,10 @@ struct TrackerParams {
   // Where the string hangs from (manifest camera.pivot_px), when known: the
   // ball starts at rest below it, which tells it from a pink ball elsewhere.
   std::optional<cv::Point2d> pivot_px;
+  // Pendulum length over the ball's radius (manifest apparatus), when known: the
+  // ball is that many of its own radii from the pivot at any angle — which holds
+  // for the free swing held at 84° as well as for a ball hanging at rest.
+  std::optional<double> length_in_ball_radii;
   // ffmpeg's RGB to 4:2:0 conversion (what the synthetic videos use) sites
   // chroma at the centre of each 2x2 block.
   ChromaSiting siting{0.5, 0.5};
@@ -79,6 +83,8 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"prior_hue", p.prior_hue},
           {"calibration_frames", p.calibration_frames},
           {"pivot_px", p.pivot_px ? nlohmann::json{p.pivot_px->x, p.pivot_px->y} : nlohmann::json()},
+          {"length_in_ball_radii",
+           p.length_in_ball_radii ? nlohmann::json(*p.length_in_ball_radii) : nlohmann::json()},
           {"chroma_siting_px", {p.siting.x_px, p.siting.y_px}}};
 }
 

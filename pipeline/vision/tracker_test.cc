@@ -4,6 +4,10 @@
 
 #include <cmath>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "pipeline/video/frame_source.h"
 #include "pipeline/video/test_clip.h"
 #include "pipeline/video/test_files.h"
 #include "pipeline/video/timeline.h"
@@ -187,6 +191,39 @@ TEST(TrackerTest, AutomaticColourRangeFitsTheBallAndMatchesAGivenRange) {
   EXPECT_LT(eg.rms_px, 0.35);
   for (size_t i = 0; i < truth.centre_px.size(); ++i)
     EXPECT_NEAR(*automatic.detections[i].cx_px, *given.detections[i].cx_px, 0.15) << i;
+}
+
+// A free swing starts held high (84°): a rounder pink disc hanging straight
+// below the pivot must not win over the ball. With the string's length in ball
+// radii, the ball is the candidate at the right distance from the pivot; the
+// older "near the vertical" rule alone would take the disc.
+TEST(TrackerTest, AcquisitionPicksTheBallAtTheStringsLengthNotTheDiscBelowThePivot) {
+  ScratchDir dir;
+  const cv::Point2d pivot(320, 40);
+  const double r_ball = 12, length_radii = 30, angle = 84 * CV_PI / 180;
+  const cv::Point2d ball = pivot + length_radii * r_ball * cv::Point2d(std::sin(angle), std::cos(angle));
+  const cv::Point2d disc = pivot + cv::Point2d(0, 250);
+  cv::Mat bgr(480, 720, CV_8UC3, cv::Scalar(170, 175, 180));
+  cv::circle(bgr, cv::Point(cvRound(disc.x * 16), cvRound(disc.y * 16)), 20 * 16,
+             cv::Scalar(170, 90, 240), cv::FILLED, cv::LINE_AA, 4);
+  cv::circle(bgr, cv::Point(cvRound(ball.x * 16), cvRound(ball.y * 16)), cvRound(r_ball * 16),
+             cv::Scalar(180, 105, 255), cv::FILLED, cv::LINE_AA, 4);
+  const std::string png = dir / "held.png";
+  ASSERT_TRUE(cv::imwrite(png, bgr));
+  auto source = video::open_frame_source(png);
+  video::YuvFrame frame;
+  ASSERT_TRUE(source->next(frame));
+  TrackerParams p;
+  p.pivot_px = pivot;
+  const auto vertical_rule = acquire_ball(frame, p.prior, p);
+  ASSERT_TRUE(vertical_rule.has_value());
+  EXPECT_LT(cv::norm(vertical_rule->ball.centre_px - disc), 3.0) << "the old rule's choice";
+  p.length_in_ball_radii = length_radii;
+  const auto length_rule = acquire_ball(frame, p.prior, p);
+  ASSERT_TRUE(length_rule.has_value());
+  EXPECT_LT(cv::norm(length_rule->ball.centre_px - ball), 3.0);
+  ASSERT_EQ(length_rule->others_px.size(), 1u);
+  EXPECT_LT(cv::norm(length_rule->others_px.front() - disc), 3.0);
 }
 
 }  // namespace
