@@ -62,6 +62,37 @@ std::optional<double> oscillation_centre(const RunTrack& run, const Eigen::Vecto
   if (mids.size() < 2) return std::nullopt;
   return median(mids);
 }
+
+// The free swing's centres for the pivot's circle fit: those of the slowest
+// third of the swinging frames (a ball held before release adds nothing to the
+// arc). A ball moving fast is a blur streak whose centre the tracker places
+// slightly inside the arc (tens of px per frame at the bottom); near the
+// turning points it is sharp, and those points span the widest arc anyway.
+// Falls back to every centre when too few slow ones remain.
+std::vector<Eigen::Vector2d> arc_points(const RunTrack& run) {
+  std::vector<Eigen::Vector2d> all, slow;
+  std::vector<double> speed;
+  const auto& s = run.samples;
+  for (size_t k = 0; k < s.size(); ++k) {
+    if (!s[k].seen) continue;
+    all.emplace_back(s[k].x_px, s[k].y_px);
+    if (k == 0 || k + 1 == s.size() || !s[k - 1].seen || !s[k + 1].seen) {
+      speed.push_back(NAN);
+      continue;
+    }
+    speed.push_back(0.5 * std::hypot(s[k + 1].x_px - s[k - 1].x_px, s[k + 1].y_px - s[k - 1].y_px));
+  }
+  std::vector<double> moving;
+  for (double v : speed)
+    if (std::isfinite(v) && v > 0.5) moving.push_back(v);
+  if (moving.size() < 60) return all;
+  const auto third = moving.begin() + static_cast<long>(moving.size() / 3);
+  std::nth_element(moving.begin(), third, moving.end());
+  const double threshold = *third;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (std::isfinite(speed[i]) && speed[i] > 0.5 && speed[i] <= threshold) slow.push_back(all[i]);
+  return slow.size() >= 20 ? slow : all;
+}
 }  // namespace
 
 double image_angle_rad(const Eigen::Vector2d& pivot, const Eigen::Vector2d& down,
@@ -81,8 +112,7 @@ CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSe
     std::vector<Eigen::Vector2d> pts;
     for (const auto& r : runs)
       if (r.kind == "free_swing")
-        for (const auto& s : r.samples)
-          if (s.seen) pts.emplace_back(s.x_px, s.y_px);
+        for (const auto& p : arc_points(r)) pts.push_back(p);
     if (pts.empty())
       throw std::invalid_argument(
           "no pivot: the manifest gives no camera pivot and no free swing run has been tracked "

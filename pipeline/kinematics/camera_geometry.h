@@ -2,6 +2,7 @@
 // What every run of a campaign's camera shares: the pivot's image position, the
 // true vertical (pivot → rest), and which image direction is downwind.
 //   pivot     from the manifest, or the circle fit of the free swing's arc
+//             (its slowest third: fast centres are blur streaks, biased inward)
 //   vertical  median direction of the wind runs' still starts; without wind
 //             runs, the centre of the free swing's oscillation (midpoints of
 //             successive turning points)

@@ -109,6 +109,34 @@ TEST(CameraGeometry, PivotVerticalAndDownwindFromTheRuns) {
   }
 }
 
+// A tracked blur streak sits slightly inside the arc, more the faster the ball
+// moves (measured on windbob-synth 1080p: ~1–2 px at 60–120 px/frame). The
+// pivot comes from the slowest third of the swing, so a bias growing linearly
+// with speed moves it less than a third as far as a fit to every centre.
+TEST(CameraGeometry, PivotFitIgnoresTheBlurBiasOfFastCentres) {
+  Campaign c = make_campaign(0, 1, true);
+  RunTrack& free = c.runs.front().track;
+  const Eigen::Vector2d pivot(c.cam.pivot_x_px, c.cam.pivot_y_px);
+  std::vector<Eigen::Vector2d> biased(free.samples.size());
+  for (size_t k = 1; k + 1 < free.samples.size(); ++k) {
+    const auto& a = free.samples[k - 1];
+    const auto& b = free.samples[k + 1];
+    const double speed_px = 0.5 * std::hypot(b.x_px - a.x_px, b.y_px - a.y_px);
+    const Eigen::Vector2d p(free.samples[k].x_px, free.samples[k].y_px);
+    biased[k] = p - (p - pivot).normalized() * 0.015 * speed_px;  // inward
+  }
+  for (size_t k = 1; k + 1 < free.samples.size(); ++k) {
+    free.samples[k].x_px = biased[k].x();
+    free.samples[k].y_px = biased[k].y();
+  }
+  std::vector<Eigen::Vector2d> all;
+  for (const auto& s : free.samples) all.emplace_back(s.x_px, s.y_px);
+  const double all_error_px = (fit_circle(all).centre_px - pivot).norm();
+  EXPECT_GT(all_error_px, 0.8) << "the bias must matter here";
+  const CameraGeometry g = camera_geometry(c.tracks(), CameraSettings{});
+  EXPECT_LT((g.pivot_px - pivot).norm(), 0.3 * all_error_px);
+}
+
 TEST(CameraGeometry, ManifestValuesWin) {
   const Campaign c = make_campaign(0, 1, true);
   CameraSettings settings;
