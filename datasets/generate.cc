@@ -264,10 +264,17 @@ campaign::Manifest campaign_manifest(const CampaignSpec& spec, const std::vector
   campaign::Manifest m;
   m.campaign = spec.name;
   m.apparatus = spec.apparatus;
+  const PinholeCamera cam = campaign_camera(spec);
   if (spec.write_pivot_px) {
-    const Eigen::Vector2d p = campaign_camera(spec).project(Eigen::Vector3d::Zero());
+    const Eigen::Vector2d p = cam.project(Eigen::Vector3d::Zero());
     m.camera.pivot_px = std::array<double, 2>{p.x(), p.y()};
   }
+  // The true intrinsics, as a lab would give them from a calibration: the
+  // generator's pinhole has no distortion, so these are all kinematics needs to
+  // undo perspective (a ball nearer the camera is magnified about the principal
+  // point, not the pivot).
+  m.camera.focal_px = cam.focal_px;
+  m.camera.principal_px = std::array<double, 2>{cam.principal_px.x(), cam.principal_px.y()};
   for (const RunTruth& t : runs) {
     campaign::Run r;
     r.id = t.spec.id;

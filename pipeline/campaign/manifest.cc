@@ -120,9 +120,16 @@ Apparatus read_apparatus(const JsonReader& in) {
 }
 
 Camera read_camera(const JsonReader& in, const fs::path& dir, const ManifestReadOptions& opt) {
-  only_keys(in, {"pivot_px", "calibration_file"});
+  only_keys(in, {"pivot_px", "calibration_file", "focal_px", "principal_px"});
   Camera c;
   if (in.has("pivot_px")) c.pivot_px = number_array<2>(in, "pivot_px", "[x, y] in pixels");
+  if (in.has("focal_px")) c.focal_px = positive(in, "focal_px", 0);
+  if (in.has("principal_px")) {
+    if (!c.focal_px)
+      in.fail("principal_px", "given without focal_px (the principal point is used only with a "
+                              "focal length in pixels)");
+    c.principal_px = number_array<2>(in, "principal_px", "[x, y] in pixels");
+  }
   if (in.has("calibration_file"))
     c.calibration_file = file_path(in, "calibration_file", dir, opt.require_files);
   return c;
@@ -259,6 +266,8 @@ nlohmann::json manifest_to_json(const Manifest& m, const std::string& base_dir) 
   if (m.camera.pivot_px) camera["pivot_px"] = *m.camera.pivot_px;
   if (!m.camera.calibration_file.empty())
     camera["calibration_file"] = relative_to(m.camera.calibration_file, base);
+  if (m.camera.focal_px) camera["focal_px"] = *m.camera.focal_px;
+  if (m.camera.principal_px) camera["principal_px"] = *m.camera.principal_px;
   json doc = {{"campaign", m.campaign}, {"apparatus", apparatus}, {"camera", camera}};
   if (m.tracking.hsv_low && m.tracking.hsv_high)
     doc["tracking"] = {{"hsv_low", *m.tracking.hsv_low}, {"hsv_high", *m.tracking.hsv_high}};

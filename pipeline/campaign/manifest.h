@@ -44,7 +44,14 @@ struct Apparatus {
 struct Camera {
   // Pivot pixel (x right, y down) shared by all runs; absent means find it.
   std::optional<std::array<double, 2>> pivot_px;
-  std::string calibration_file;  // optional, resolved; empty when absent
+  std::string calibration_file;  // optional, resolved; empty when absent (recorded, not parsed)
+  // Pinhole intrinsics of an undistorted image (pixel centres at integers):
+  // focal length in pixels (square pixels) and the principal point; absent
+  // principal point = the image centre ((width − 1)/2, (height − 1)/2). With a
+  // focal length, kinematics corrects perspective and measures φ (README,
+  // "## Manifest"); principal_px without focal_px is an error.
+  std::optional<double> focal_px;
+  std::optional<std::array<double, 2>> principal_px;
 };
 
 struct Tracking {

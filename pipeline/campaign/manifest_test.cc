@@ -115,6 +115,9 @@ TEST_F(ManifestTest, ErrorsNameTheJsonPathAndWhatWasExpected) {
       {"/apparatus/string_length_m", nullptr, "/apparatus/string_length_m", "missing"},
       {"/apparatus/string_lenght_m", 0.5, "/apparatus/string_lenght_m", "unknown key"},
       {"/camera/pivot_px", json::array({1.0}), "/camera/pivot_px", "[x, y]"},
+      {"/camera/focal_px", 0, "/camera/focal_px", "> 0"},
+      {"/camera/principal_px", json::array({960.0, 540.0}), "/camera/principal_px",
+       "without focal_px"},
       {"/runs/1/kind", "breeze", "/runs/1/kind", "\"free_swing\" or \"wind\""},
       {"/runs/1/throttle_pct", 140, "/runs/1/throttle_pct", "[0, 100]"},
       {"/runs/1/video", "missing.mp4", "/runs/1/video", "file not found"},
@@ -138,6 +141,28 @@ TEST_F(ManifestTest, ErrorsNameTheJsonPathAndWhatWasExpected) {
     EXPECT_EQ(e.where(), c.where) << c.pointer << ": " << e.what();
     EXPECT_NE(e.problem().find(c.says), std::string::npos) << c.pointer << ": " << e.what();
   }
+}
+
+// Camera intrinsics are optional; the principal point defaults (in kinematics)
+// to the image centre, so it stays absent when not given, and both survive a
+// write/read round trip.
+TEST_F(ManifestTest, CameraIntrinsicsAreOptionalAndRoundTrip) {
+  EXPECT_FALSE(read_manifest(write(good())).camera.focal_px.has_value());
+  json doc = good();
+  doc["camera"]["focal_px"] = 1664.0;
+  const Manifest a = read_manifest(write(doc));
+  ASSERT_TRUE(a.camera.focal_px.has_value());
+  EXPECT_DOUBLE_EQ(*a.camera.focal_px, 1664.0);
+  EXPECT_FALSE(a.camera.principal_px.has_value());
+  doc["camera"]["principal_px"] = {955.5, 541.25};
+  const Manifest b = read_manifest(write(doc));
+  ASSERT_TRUE(b.camera.principal_px.has_value());
+  EXPECT_DOUBLE_EQ((*b.camera.principal_px)[1], 541.25);
+  const std::string out = (dir_ / "copy.json").string();
+  write_manifest(b, out);
+  const Manifest c = read_manifest(out);
+  EXPECT_DOUBLE_EQ(*c.camera.focal_px, 1664.0);
+  EXPECT_DOUBLE_EQ((*c.camera.principal_px)[0], 955.5);
 }
 
 TEST_F(ManifestTest, BadSyntaxAndMissingFileNameTheFile) {
@@ -187,6 +212,8 @@ TEST_F(ManifestTest, SchemaListsEveryKey) {
   json doc = good();
   doc["$schema"] = "manifest.schema.json";
   doc["camera"]["calibration_file"] = "cal.yml";
+  doc["camera"]["focal_px"] = 1664.0;
+  doc["camera"]["principal_px"] = {960.0, 540.0};
   doc["apparatus"]["air_viscosity_pa_s"] = 1.8e-5;
   doc["apparatus"]["gravity_m_s2"] = 9.8;
   const Manifest m = read_manifest(write(doc));

@@ -15,6 +15,7 @@
 
 #include "pipeline/kinematics/ball_track.h"
 #include "pipeline/kinematics/circle_fit.h"
+#include "pipeline/kinematics/perspective.h"
 #include "pipeline/kinematics/still_start.h"
 
 namespace windbob::kinematics {
@@ -23,6 +24,10 @@ struct CameraSettings {
   std::optional<Eigen::Vector2d> pivot_px;  // manifest camera.pivot_px
   std::optional<int> downwind_sign;         // +1: downwind is image +x (after roll)
   double length_m = 0.62;                   // L, pivot to ball centre
+  // Pinhole intrinsics (manifest camera.focal_px / principal_px): with them θ
+  // and φ come from the ball's 3-D position (perspective.h); without, θ is the
+  // image angle about the pivot and φ is not measured.
+  std::optional<Intrinsics> intrinsics;
   StillOptions still;
   double rest_max_angle_deg = 3;  // a still start further from the vertical is no rest (a held release)
 };

@@ -74,12 +74,34 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     camera.pivot_px = Eigen::Vector2d((*manifest.camera.pivot_px)[0], (*manifest.camera.pivot_px)[1]);
   camera.length_m = manifest.apparatus.length_m();
   camera.still = options.still;
+  std::string principal_source;
+  if (manifest.camera.focal_px) {
+    Intrinsics k;
+    k.focal_px = *manifest.camera.focal_px;
+    if (manifest.camera.principal_px) {
+      k.principal_px = {(*manifest.camera.principal_px)[0], (*manifest.camera.principal_px)[1]};
+      principal_source = "manifest";
+    } else {
+      if (this_run->video && this_run->video->width > 0 && this_run->video->height > 0) {
+        // Pixel centres at integers: the centre of a W-pixel row is (W − 1)/2.
+        k.principal_px = {(this_run->video->width - 1) / 2.0, (this_run->video->height - 1) / 2.0};
+        principal_source = "image_centre";
+      }
+    }
+    if (!principal_source.empty()) camera.intrinsics = k;
+  }
 
   // Inputs: options, camera and length, and every run's newest track.
   nlohmann::json inputs = options_json(options);
   inputs["length_m"] = camera.length_m;
   inputs["pivot_px"] = manifest.camera.pivot_px ? nlohmann::json(*manifest.camera.pivot_px)
                                                 : nlohmann::json(nullptr);
+  inputs["intrinsics"] =
+      camera.intrinsics
+          ? nlohmann::json{{"focal_px", camera.intrinsics->focal_px},
+                           {"principal_px",
+                            {camera.intrinsics->principal_px.x(), camera.intrinsics->principal_px.y()}}}
+          : nlohmann::json(nullptr);
   std::optional<std::int64_t> own_track;
   for (const auto& r : runs) {
     const auto t = store::latest_ok_stage_run(db, kTrackStage, r.run_id);
@@ -103,6 +125,10 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   try {
     if (!own_track)
       throw std::runtime_error("run '" + run_id + "' has no successful track (run windbob-track)");
+    if (manifest.camera.focal_px && !camera.intrinsics)
+      throw std::runtime_error("run '" + run_id +
+                               "': the manifest gives camera.focal_px but no principal_px, and "
+                               "the image size is unknown (run windbob-decode first)");
     std::vector<RunTrack> tracks;
     const RunTrack* own = nullptr;
     for (const auto& r : runs)
@@ -138,6 +164,16 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     params["rest_source"] = k.reference.rest_source;
     params["vertical_source"] = geometry.vertical_source;
     params["downwind_source"] = geometry.downwind_source;
+    if (camera.intrinsics) {
+      params["perspective"] = {{"focal_px", camera.intrinsics->focal_px},
+                               {"principal_px", {camera.intrinsics->principal_px.x(),
+                                                 camera.intrinsics->principal_px.y()}},
+                               {"principal_source", principal_source},
+                               {"pivot_depth_m", *k.reference.pivot_depth_m},
+                               {"n_grazing", k.n_grazing}};
+    } else {
+      params["perspective"] = nullptr;
+    }
     if (geometry.pivot_fit) {
       params["pivot_fit"] = {{"rms_px", geometry.pivot_fit->rms_px},
                              {"arc_deg", geometry.pivot_fit->arc_deg},
@@ -151,7 +187,7 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     out.frames = static_cast<std::int64_t>(rows.size());
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.frames_per_s = out.seconds > 0 ? out.frames / out.seconds : 0;
-    char line[256];
+    char line[512];
     std::snprintf(line, sizeof line,
                   "%lld frames, θ on %lld; pivot (%.2f, %.2f) px from %s, rest "
                   "from %s, downwind %+d (%s), %.1f px/m",
@@ -160,6 +196,21 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                   ref.pivot_source.c_str(), k.reference.rest_source.c_str(), ref.downwind_sign,
                   geometry.downwind_source.c_str(), *ref.pixels_per_m);
     out.message = line;
+    if (camera.intrinsics) {
+      std::snprintf(line, sizeof line,
+                    "; perspective: f %.1f px, principal (%.1f, %.1f) px from %s, pivot depth "
+                    "%.3f m, θ = θ_xz and φ from the ray–sphere solve",
+                    camera.intrinsics->focal_px, camera.intrinsics->principal_px.x(),
+                    camera.intrinsics->principal_px.y(), principal_source.c_str(),
+                    *k.reference.pivot_depth_m);
+      out.message += line;
+      if (k.n_grazing > 0)
+        out.message += ", " + std::to_string(k.n_grazing) + " ray(s) missed the sphere";
+    } else {
+      out.message +=
+          "; no camera intrinsics (camera.focal_px): θ is the image angle about the pivot, "
+          "not corrected for perspective, and φ is not measured";
+    }
 
     store::Transaction tx(db);
     store::put_reference(db, run_id, ref);

@@ -30,14 +30,31 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& camera,
   ref.pixels_per_m = ref.length_px / settings.length_m;
 
   const Eigen::Vector2d down = (ref.rest_px - camera.pivot_px).normalized();
-  std::vector<double> t, theta;
+  std::optional<PerspectiveSolver> solver;
+  if (settings.intrinsics) {
+    solver.emplace(*settings.intrinsics, camera.pivot_px, down, camera.downwind_sign,
+                   settings.length_m, ref.length_px);
+    ref.pivot_depth_m = solver->pivot_depth_m();
+  }
+  std::vector<double> t, theta, phi;
   t.reserve(run.samples.size());
   theta.reserve(run.samples.size());
+  phi.reserve(run.samples.size());
   for (const auto& s : run.samples) {
     t.push_back(s.t_s);
-    theta.push_back(s.seen ? camera.downwind_sign *
-                                 image_angle_rad(camera.pivot_px, down, {s.x_px, s.y_px})
-                           : kNaN);
+    if (!s.seen) {
+      theta.push_back(kNaN);
+      phi.push_back(kNaN);
+    } else if (solver) {
+      const BallPosition b = solver->solve({s.x_px, s.y_px});
+      theta.push_back(b.theta_xz_rad);
+      phi.push_back(b.phi_rad);
+      out.n_grazing += b.grazing;
+    } else {
+      theta.push_back(camera.downwind_sign *
+                      image_angle_rad(camera.pivot_px, down, {s.x_px, s.y_px}));
+      phi.push_back(kNaN);
+    }
   }
   const signal::Derivatives d = signal::differentiate(t, theta, filter);
   out.sample_rate_hz = d.sample_rate_hz;
@@ -49,7 +66,7 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& camera,
     a.theta_rad = theta[k];
     a.theta_dot_rad_s = d.first[k];
     a.theta_ddot_rad_s2 = d.second[k];
-    a.phi_rad = kNaN;
+    a.phi_rad = phi[k];
   }
   return out;
 }

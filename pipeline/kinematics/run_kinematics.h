@@ -2,9 +2,12 @@
 // A run's angle history from its ball track and the camera geometry: the run's
 // rest position (its own still start when that hangs on the vertical, else the
 // campaign's), θ from the pivot → rest direction with θ > 0 downwind, and θ̇, θ̈
-// by pipeline/signal. φ is left empty (NaN): a single side-on camera sees the
-// out-of-plane angle only through the apparent radius, which needs the camera
-// distance the manifest does not give.
+// by pipeline/signal.
+//   With camera intrinsics (settings.intrinsics): each centre's viewing ray meets
+//   the sphere |p − pivot| = L (perspective.h); θ is the in-plane angle θ_xz
+//   and φ the azimuth out of the camera's plane.
+//   Without: θ is the image angle about the pivot (a ball off the swing plane is
+//   then seen at a perspective-magnified angle) and φ is left empty (NaN).
 
 #include <Eigen/Core>
 #include <optional>
@@ -22,6 +25,7 @@ struct RunReference {
   std::string rest_source;  // still_start | campaign
   double length_px = 0;     // pivot to rest
   double pixels_per_m = 0;  // length_px / L
+  std::optional<double> pivot_depth_m;  // camera → swing plane, with intrinsics
 };
 
 struct AngleSample {
@@ -35,6 +39,7 @@ struct RunKinematics {
   std::vector<AngleSample> samples;  // one per frame of the track
   signal::DerivativeOptions filter;
   double sample_rate_hz = 0;
+  std::int64_t n_grazing = 0;  // rays that missed the sphere (closest point taken)
 };
 
 RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& camera,
