@@ -11,7 +11,7 @@ add_library(windbob_campaign_driver driver.cc driver_progress.cc driver_stages.c
   results_table.cc)
 target_include_directories(windbob_campaign_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_campaign_driver PUBLIC windbob_campaign windbob_store spdlog::spdlog
-  PRIVATE windbob_video windbob_kinematics windbob_fit windbob_estimate_stages windbob_reports
+  PRIVATE windbob_video windbob_kinematics windbob_fit windbob_diagnose windbob_estimate_stages windbob_reports
   Threads::Threads)
 # The tracker joins the table as soon as its library exists (evaluated at
 # generate time, so the order in which folders are added does not matter).

@@ -1,7 +1,9 @@
 #include "pipeline/campaign/driver_stages.h"
 
+#include <algorithm>
 #include <stdexcept>
 
+#include "pipeline/diagnose/diagnose_stage.h"
 #include "pipeline/estimate/estimate_stage.h"
 #include "pipeline/estimate/summarize_stage.h"
 #include "pipeline/fit/fit_stage.h"
@@ -71,6 +73,18 @@ StageReport summarize(const StageContext& c) {
   return {out.skipped, 0, 0, out.message};
 }
 
+// The discrepancy workflow (windbob-diagnose): minutes of refits, so only on request.
+StageReport diagnose(const StageContext& c) {
+  diagnose::DiagnoseStageOptions o;
+  o.force = c.force;
+  const auto out = diagnose::run_diagnose_stage(c.db, o);
+  std::string named;
+  for (const auto& r : out.record.rows)
+    if (r.verdict == "added" || r.verdict == "ambiguous") named += (named.empty() ? "" : ", ") + r.effect + " (" + r.verdict + ")";
+  return {out.skipped, 0, 0,
+          "final model " + out.record.final_model + (named.empty() ? ", nothing named" : ": " + named)};
+}
+
 // The report is rebuilt every time (it has no freshness of its own; it is cheap
 // beside the video stages and replaces the previous one atomically).
 StageReport report(const StageContext& c) {
@@ -96,6 +110,16 @@ const std::vector<StageEntry>& driver_stages() {
       {"summarize",  Scope::kCampaign, false, nullptr,   summarize},
       {"report",     Scope::kCampaign, false, nullptr,   report},
   };
+  return table;
+}
+
+const std::vector<StageEntry>& driver_stages_with_diagnose() {
+  static const std::vector<StageEntry> table = [] {
+    std::vector<StageEntry> t = driver_stages();
+    auto at = std::find_if(t.begin(), t.end(), [](const StageEntry& s) { return s.name == "report"; });
+    t.insert(at, {"diagnose", Scope::kCampaign, false, nullptr, diagnose});
+    return t;
+  }();
   return table;
 }
 

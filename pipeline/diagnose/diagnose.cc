@@ -317,8 +317,10 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
                         std::to_string(runs_with_phi) + " wind run(s)";
         }
       } else {  // turbulence
-        double var = 0, noise = 0, corr = 0, i2 = 0;
-        std::vector<double> intensities;
+        double var = 0, noise = 0, corr = 0;
+        std::vector<GustEstimate> gusts;
+        std::vector<double> stat_rel;  // relative sampling error of each run's intensity
+        std::string per_run;
         for (size_t k = 0; k < st.before.runs.size(); ++k) {
           const RunMetrics& m = st.before.runs[k];
           if (!m.wind_run) continue;
@@ -331,28 +333,44 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           var += v;
           noise += m.noise_rad * m.noise_rad * static_cast<double>(r.size());
           corr += correlation_length(r);
-          const GustEstimate g = estimate_gusts(current.params, m.wind_m_s, t, r, m.noise_rad);
-          intensities.push_back(g.intensity);
-          i2 += g.intensity * g.intensity;
+          gusts.push_back(estimate_gusts(current.params, m.wind_m_s, t, r, m.noise_rad));
+          // Sampling error of a variance from n / correlation independent samples.
+          stat_rel.push_back(std::sqrt(0.5 * correlation_length(r) / static_cast<double>(std::max<size_t>(r.size(), 1))));
+          per_run += (per_run.empty() ? "" : ", ") + m.run_id + " " + fmt("%.3f", gusts.back().intensity);
         }
-        if (intensities.empty()) {
+        if (gusts.empty()) {
           row.message = "no wind run to look for gusts in";
         } else {
           const double ratio = noise > 0 ? var / noise : 0;
-          corr /= static_cast<double>(intensities.size());
-          row.value = std::sqrt(i2 / static_cast<double>(intensities.size()));
+          corr /= static_cast<double>(gusts.size());
+          // The campaign's intensity: the runs weighted by how strongly they feel
+          // gusts (residual power ∝ (gain·I)², so weight gain⁴). A tracking error
+          // of fixed size reads as a large intensity in gentle wind, where the ball
+          // hardly answers a gust, and as a small one in strong wind.
+          double sw = 0, sw2 = 0, swi2 = 0;
+          for (const GustEstimate& g : gusts) {
+            const double w = std::pow(g.gain_rad, 4);
+            sw += w, sw2 += w * w, swi2 += w * g.intensity * g.intensity;
+          }
+          row.value = sw > 0 ? std::sqrt(swi2 / sw) : 0;
           double sd = 0;
-          for (double x : intensities) sd += (x - row.value) * (x - row.value);
-          row.sigma = intensities.size() > 1
-                          ? std::sqrt(sd / static_cast<double>(intensities.size() - 1) /
-                                      static_cast<double>(intensities.size()))
-                          : NAN;
+          for (const GustEstimate& g : gusts) sd += std::pow(g.gain_rad, 4) * std::pow(g.intensity - row.value, 2);
+          const double n_runs = sw > 0 ? sw * sw / sw2 : 0;  // effective number of runs
+          double stat = 0;
+          for (size_t k = 0; k < gusts.size(); ++k)
+            stat += std::pow(std::pow(gusts[k].gain_rad, 4) * stat_rel[k] * gusts[k].intensity, 2);
+          stat = sw > 0 ? std::sqrt(stat) / sw : NAN;
+          // The larger of the runs' scatter and their sampling error (runs of one
+          // campaign may share a gust history and agree better than chance).
+          row.sigma = std::max(n_runs > 1.05 ? std::sqrt(sd / sw / (n_runs - 1)) : 0.0, stat);
           row.score = -ratio;
-          significant = ratio >= o.turbulence_variance_ratio && corr > 3;
+          significant = ratio >= o.turbulence_variance_ratio && corr > 3 &&
+                        row.value >= o.min_gust_intensity;
           row.message = "settled wind runs keep moving: residual variance " + fmt("%.1f", ratio) +
                         "× the measurement noise, correlated over " + fmt("%.0f", corr) +
                         " samples; gust intensity from the residual spectrum over the pendulum's "
-                        "response: " + fmt("%.3f", row.value) + " ± " + fmt("%.3f", row.sigma) +
+                        "response (per run " + per_run + "; weighted by the runs' response to gusts): " +
+                        fmt("%.3f", row.value) + " ± " + fmt("%.3f", row.sigma) +
                         " (a stochastic forcing: it does not shrink a deterministic residual)";
         }
       }

@@ -38,6 +38,9 @@ struct DiagnoseOptions {
   double min_azimuth_rad = 0.5 * 3.14159265358979 / 180;
   // Turbulence: settled residual variance over noise² at least this ratio.
   double turbulence_variance_ratio = 4;
+  // … and a campaign intensity of at least this (below, gusts and the tracker's
+  // slowly varying error look alike; 1 % is a very steady blower).
+  double min_gust_intensity = 0.01;
   double max_step_s = 1.0 / 150;
   int num_threads = 1;
 };

@@ -14,6 +14,10 @@ namespace windbob::diagnose {
 struct GustEstimate {
   double wind_std_m_s = 0;
   double intensity = 0;  // wind_std / W
+  // Static response of θ to a 100 % change of the wind, |G / a|·W: how strongly
+  // this run feels gusts of a given intensity (against measurement errors, which
+  // do not grow with the wind), the weight of its estimate in a campaign's.
+  double gain_rad = 0;
 };
 
 // `t_s`, `residual_rad`: the settled part of a wind run; `noise_rad` the white

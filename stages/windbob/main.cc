@@ -33,11 +33,14 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   std::string names;
-  for (const auto& s : campaign::driver_stages()) names += " " + s.name;
+  for (const auto& s : campaign::driver_stages_with_diagnose()) names += " " + s.name;
   run->add_option("--force", force,
                   "redo a stage even when fresh (repeatable): all," + names);
   run->add_option("--until", o.until, "stop after this stage (e.g. kinematics)");
   run->add_flag("--plain", plain, "plain log lines even on a terminal");
+  bool diagnose = false;
+  run->add_flag("--diagnose", diagnose,
+                "also run the discrepancy workflow (windbob-diagnose) before the report");
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_default_logger(spdlog::stderr_color_mt("windbob"));
@@ -45,7 +48,9 @@ int main(int argc, char** argv) {
   o.force.insert(force.begin(), force.end());
   if (plain) o.progress = campaign::ProgressStyle::kLog;
   try {
-    const campaign::DriverResult r = campaign::run_campaign(manifest, o);
+    diagnose = diagnose || o.until == "diagnose" || o.force.count("diagnose");
+    const campaign::DriverResult r = campaign::run_campaign(
+        manifest, o, diagnose ? campaign::driver_stages_with_diagnose() : campaign::driver_stages());
     int counts[4] = {0, 0, 0, 0};
     for (const auto& s : r.outcomes) ++counts[static_cast<int>(s.status)];
     spdlog::info("store {}: {} done, {} fresh, {} failed, {} not run{}", r.store_path, counts[0],
