@@ -193,11 +193,15 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       row.parameter = c->parameter;
       const fit::Estimate* e = r.fit.find(fit::name(c->global));
       row.value = effect_magnitude(*c, e->value, o.manifest);
-      row.sigma = std::abs(effect_magnitude_slope(*c, e->value)) * e->sigma;
+      const double ne = n_eff(r.fit);
+      // The solver's σ treats every sample as independent; the residual of
+      // video angles is correlated over many frames (tracking error, unmodelled
+      // motion): scale by √(N / N_eff).
+      row.sigma = std::abs(effect_magnitude_slope(*c, e->value)) * e->sigma *
+                  std::sqrt(n_total / std::max(ne, 1.0));
       row.rms_before_rad = current.residual_rms_rad;
       row.rms_after_rad = r.fit.residual_rms_rad;
       const double rss1 = rss(r.fit);
-      const double ne = n_eff(r.fit);
       row.score = ne * std::log(rss1 / rss0) + std::log(ne);
       row.explained = excess0 > 0 ? (rss0 - rss1) / excess0 : 0.0;
       r.excess_after = rss1 - n_total * noise2;

@@ -1,7 +1,7 @@
 # The slow hidden-effect suite of issue 7: synthetic video campaigns, each with
 # one hidden effect in a steady wind, through the whole pipeline (windbob-synth →
 # windbob run → windbob-diagnose), checked against the generator's truth.
-# Labelled 'slow': scripts/bench.sh runs it, CI does not.
+# Labelled 'slow': scripts/bench.sh runs it; CI runs the small share below.
 add_executable(windbob_diagnose_campaign_test diagnose_campaign_test.cc)
 target_link_libraries(windbob_diagnose_campaign_test PRIVATE windbob_store nlohmann_json::nlohmann_json
                       GTest::gtest_main)
@@ -10,3 +10,14 @@ target_compile_definitions(windbob_diagnose_campaign_test PRIVATE
   WINDBOB_BIN_DIR="${WINDBOB_STAGE_BIN_DIR}")
 gtest_discover_tests(windbob_diagnose_campaign_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS slow TIMEOUT 3600)
+
+# CI's share (issue 7: "CI runs at least the null case and two effects at small
+# scale"): the same test from quarter-scale video, 30 s runs, three campaigns.
+add_executable(windbob_diagnose_campaign_ci_test diagnose_campaign_test.cc)
+target_link_libraries(windbob_diagnose_campaign_ci_test PRIVATE windbob_store nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+add_dependencies(windbob_diagnose_campaign_ci_test windbob windbob-synth windbob-diagnose)
+target_compile_definitions(windbob_diagnose_campaign_ci_test PRIVATE
+  WINDBOB_BIN_DIR="${WINDBOB_STAGE_BIN_DIR}" WINDBOB_DIAGNOSE_CI=1)
+gtest_discover_tests(windbob_diagnose_campaign_ci_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600)

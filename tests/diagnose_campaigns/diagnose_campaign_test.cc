@@ -6,6 +6,9 @@
 // A second pass feeds the generator's true angles (plus noise) instead of video.
 // Environment: WINDBOB_SLOW_SCALE (default 0.5), WINDBOB_SLOW_DURATION_S (40),
 // WINDBOB_SLOW_KEEP=1 keeps the campaign folders.
+// Built a second time with WINDBOB_DIAGNOSE_CI for CI: from quarter-scale video,
+// 30 s runs, the null campaign and two effects (one named alone, one that is
+// correctly ambiguous with its look-alikes), about a minute each on this machine.
 
 #include <gtest/gtest.h>
 
@@ -76,16 +79,26 @@ void check_diagnosis(const HiddenCase& c, const std::string& store) {
 
 class HiddenEffect : public ::testing::TestWithParam<HiddenCase> {};
 
+#ifdef WINDBOB_DIAGNOSE_CI
+constexpr const char* kDefaultScale = "0.25";
+constexpr const char* kDefaultDuration = "30";
+constexpr const char* kPrefix = "windbob_ci_hidden_";
+#else
+constexpr const char* kDefaultScale = "0.5";
+constexpr const char* kDefaultDuration = "40";
+constexpr const char* kPrefix = "windbob_hidden_";
+#endif
+
 TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
   const HiddenCase& c = GetParam();
   const std::string bin = WINDBOB_BIN_DIR;
   // The driver needs the tracking stage to turn videos into angles.
   if (!fs::exists(bin + "/windbob-track")) GTEST_SKIP() << bin << "/windbob-track is not built yet";
-  const fs::path dir = fs::temp_directory_path() / ("windbob_hidden_" + (c.effect.empty() ? "none" : c.effect));
+  const fs::path dir = fs::temp_directory_path() / (kPrefix + (c.effect.empty() ? "none" : c.effect));
   fs::remove_all(dir);
   std::string synth = bin + "/windbob-synth --out " + dir.string() + " --scale " +
-                      env_or("WINDBOB_SLOW_SCALE", "0.5") + " --duration-s " +
-                      env_or("WINDBOB_SLOW_DURATION_S", "40") + " --seed 7 --effect turbulence=0";
+                      env_or("WINDBOB_SLOW_SCALE", kDefaultScale) + " --duration-s " +
+                      env_or("WINDBOB_SLOW_DURATION_S", kDefaultDuration) + " --seed 7 --effect turbulence=0";
   if (!c.effect.empty() && c.effect != "turbulence") {
     char v[64];
     std::snprintf(v, sizeof v, "%.10g", c.value);
@@ -105,6 +118,7 @@ TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
   if (env_or("WINDBOB_SLOW_KEEP", "0") != "1") fs::remove_all(dir);
 }
 
+#ifndef WINDBOB_DIAGNOSE_CI
 // The same campaigns with the video stages replaced by the generator's true
 // in-plane angle and azimuth plus 0.02° of seeded noise, at the container's frame
 // times: the diagnosis alone, against physics written independently of the model's
@@ -153,6 +167,16 @@ TEST_P(HiddenEffect, IsNamedFromTrueAngles) {
   if (env_or("WINDBOB_SLOW_KEEP", "0") != "1") fs::remove_all(dir);
 }
 
+#endif  // WINDBOB_DIAGNOSE_CI
+
+#ifdef WINDBOB_DIAGNOSE_CI
+INSTANTIATE_TEST_SUITE_P(Ci, HiddenEffect,
+                         ::testing::Values(HiddenCase{"", 0}, HiddenCase{"coulomb_friction", 3e-5},
+                                           HiddenCase{"frame_rate", -0.01}),
+                         [](const ::testing::TestParamInfo<HiddenCase>& i) {
+                           return i.param.effect.empty() ? std::string("none") : i.param.effect;
+                         });
+#else
 // The generator's default magnitudes (datasets/effects.h); angle_offset is
 // removed by the kinematics stage, not diagnosed.
 INSTANTIATE_TEST_SUITE_P(
@@ -166,5 +190,6 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<HiddenCase>& i) {
       return i.param.effect.empty() ? std::string("none") : i.param.effect;
     });
+#endif
 
 }  // namespace
