@@ -2,12 +2,18 @@ add_library(windbob_kinematics
   still_start.cc
   circle_fit.cc
   camera_geometry.cc
+  perspective.cc
   run_kinematics.cc
   kinematics_stage.cc)
 target_include_directories(windbob_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_kinematics PUBLIC windbob_signal windbob_store windbob_campaign
                       Eigen3::Eigen Ceres::ceres)
 
-add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.cc)
-target_link_libraries(windbob_kinematics_test PRIVATE windbob_kinematics windbob_model GTest::gtest_main)
+add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.cc perspective_test.cc
+               perspective_stage_test.cc)
+# windbob_datasets: its pinhole camera is the independent projection the solve is
+# checked against, its physics and manifest the out-of-plane campaign.
+target_link_libraries(windbob_kinematics_test PRIVATE windbob_kinematics windbob_model windbob_datasets
+                      GTest::gtest_main)
 gtest_discover_tests(windbob_kinematics_test DISCOVERY_TIMEOUT 60)
+
