@@ -105,6 +105,7 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
     tracker->seed(first.front().index, cal->centre_px, cal->radius_px, cal->distractors_px);
   }
   tracker_ptr = &*tracker;
+  tracker->calibrate_centre(first);
 
   std::int64_t done = 0, sequential = 0;
   const auto handle = [&](video::YuvFrame& frame) {
@@ -135,6 +136,9 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   res.chroma = chroma;
   res.frames_decoded = done;
   res.full_searches = tracker->full_searches();
+  res.centre_bias_px = tracker->centre_bias_px();
+  res.alpha_bias_px = tracker->alpha_bias_px();
+  res.weighted_frames = tracker->weighted_frames();
   return res;
 }
 
@@ -193,7 +197,12 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
     nlohmann::json pj = to_json(options.params);
     pj["chroma_model"] = {{"du", res.chroma.du}, {"dv", res.chroma.dv},
                           {"alpha_threshold", res.chroma.alpha_threshold},
-                          {"perp_tolerance", res.chroma.perp_tolerance}};
+                          {"perp_tolerance", res.chroma.perp_tolerance},
+                          {"luma_per_alpha", res.chroma.luma_per_alpha}};
+    pj["centre_bias_px"] = res.centre_bias_px ? nlohmann::json{res.centre_bias_px->x, res.centre_bias_px->y}
+                                              : nlohmann::json();
+    pj["alpha_bias_px"] = res.alpha_bias_px ? nlohmann::json{res.alpha_bias_px->x, res.alpha_bias_px->y}
+                                            : nlohmann::json();
     settings.params_json = pj.dump();
 
     store::Transaction tx(db);

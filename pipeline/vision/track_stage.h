@@ -38,6 +38,9 @@ struct TrackResult {
   HsvRange range;
   ChromaModel chroma;
   std::int64_t frames_decoded = 0, full_searches = 0;
+  // The weighted centres' calibrated offsets (coverage, chroma alone) (TrackerParams::calibrated_centre), if any.
+  std::optional<cv::Point2d> centre_bias_px, alpha_bias_px;
+  std::int64_t weighted_frames = 0;  // frames centred by them
 };
 
 // The work of run_track without the store: track the ball in a video whose

@@ -110,6 +110,81 @@ std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvR
   return best;
 }
 
+std::optional<cv::Point2d> luma_circle_centre(const video::YuvFrame& frame, cv::Point2d c0, double r,
+                                              double* radius_px) {
+  const cv::Mat& Y = frame.y;
+  const auto sample = [&](cv::Point2d p) {
+    const int x0 = static_cast<int>(std::floor(p.x)), y0 = static_cast<int>(std::floor(p.y));
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= Y.cols || y0 + 1 >= Y.rows) return std::nan("");
+    const double fx = p.x - x0, fy = p.y - y0;
+    const uchar* a = Y.ptr<uchar>(y0);
+    const uchar* b = Y.ptr<uchar>(y0 + 1);
+    return (1 - fy) * ((1 - fx) * a[x0] + fx * a[x0 + 1]) + fy * ((1 - fx) * b[x0] + fx * b[x0 + 1]);
+  };
+  // Levels a little inside and outside the edge; the edge is searched between.
+  const double a = std::clamp(0.15 * r, 1.0, 3.0), step = 0.25;
+  const int n = std::max(24, static_cast<int>(2 * CV_PI * r / 1.5));
+  std::vector<cv::Point2d> pts;
+  for (int k = 0; k < n; ++k) {
+    const double phi = 2 * CV_PI * k / n;
+    const cv::Point2d d(std::cos(phi), std::sin(phi));
+    double in = 0, out = 0;
+    for (int i = 0; i < 3; ++i) {
+      in += sample(c0 + d * (r - 2 * a + 0.5 * a * i)) / 3;
+      out += sample(c0 + d * (r + a + 0.5 * a * i)) / 3;
+    }
+    if (!(std::abs(out - in) >= 12)) continue;  // no edge (or NaN: outside the image)
+    const double level = (in + out) / 2;
+    double rho = r - a, prev = sample(c0 + d * rho) - level;
+    for (double q = rho + step; q <= r + a + 1e-9; q += step) {
+      const double v = sample(c0 + d * q) - level;
+      if ((prev < 0) != (v < 0)) {
+        pts.push_back(c0 + d * (q - step + step * prev / (prev - v)));
+        break;
+      }
+      prev = v;
+    }
+  }
+  if (static_cast<int>(pts.size()) < n / 2) return std::nullopt;
+  // Least-squares circle (Gauss-Newton on |p - c| - R), outliers out after a few steps.
+  cv::Point2d c = c0;
+  double R = r;
+  std::vector<char> use(pts.size(), 1);
+  for (int it = 0; it < 10; ++it) {
+    if (it == 4 || it == 7) {
+      double sq = 0;
+      int m = 0;
+      for (size_t i = 0; i < pts.size(); ++i)
+        if (use[i]) {
+          const double e = distance(pts[i], c) - R;
+          sq += e * e;
+          ++m;
+        }
+      const double lim = std::max(0.3, 3 * std::sqrt(sq / std::max(1, m)));
+      for (size_t i = 0; i < pts.size(); ++i) use[i] = std::abs(distance(pts[i], c) - R) <= lim;
+    }
+    cv::Matx33d jtj = cv::Matx33d::zeros();
+    cv::Vec3d jte(0, 0, 0);
+    int m = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (!use[i]) continue;
+      const double dist = std::max(1e-6, distance(pts[i], c));
+      const cv::Vec3d j(-(pts[i].x - c.x) / dist, -(pts[i].y - c.y) / dist, -1);
+      jtj += j * j.t();
+      jte += j * (dist - R);
+      ++m;
+    }
+    if (m < n / 2) return std::nullopt;
+    cv::Vec3d delta;
+    if (!cv::solve(jtj, -jte, delta, cv::DECOMP_CHOLESKY)) return std::nullopt;
+    c += cv::Point2d(delta[0], delta[1]);
+    R += delta[2];
+  }
+  if (distance(c, c0) > 0.3 * r + 2 || std::abs(R - r) > 0.3 * r + 2) return std::nullopt;
+  if (radius_px) *radius_px = R;
+  return c;
+}
+
 BallTracker::BallTracker(const HsvRange& range, const ChromaModel& chroma, const TrackerParams& params)
     : range_(range), chroma_(chroma), params_(params) {}
 
@@ -223,6 +298,26 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     speed = std::max(speed, distance(best->centre_px, history_.back().centre) /
                                 std::max<std::int64_t>(1, frame.index - history_.back().frame));
   Found f = judge(*best, frame, speed);
+  if (f.kind == Found::kBall && !params_.coverage_weighted_centre && (centre_bias_ || alpha_bias_)) {
+    // Coverage (luma and chroma) where the background is smooth, else chroma
+    // alone where its chroma is, else the mask's centroid.
+    std::optional<cv::Point2d> c;
+    if (centre_bias_)
+      if (const auto wc = weighted_centre(frame, *best, speed, false)) c = *wc - *centre_bias_;
+    if (!c && alpha_bias_)
+      if (const auto wc = weighted_centre(frame, *best, speed, true)) c = *wc - *alpha_bias_;
+    if (c) {
+      // It moves the mask's centroid by what shading x blur biased it, no more.
+      if (distance(*c, best->centre_px) <= std::max(1.0, 0.04 * r) + 0.03 * speed) {
+        f.blob.centre_px = *c;
+        ++weighted_frames_;
+      } else {
+        ++weighted_disagreed_;
+      }
+    } else {
+      ++weighted_failed_;
+    }
+  }
   if (f.kind == Found::kBall && params_.coverage_weighted_centre) {
     f.blob = refine(*best, roi, frame, speed);
     // Motion blur spreads the ball's coverage but keeps its total: less than
@@ -343,6 +438,148 @@ Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFra
     }
   }
   return out;
+}
+
+std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& frame, const Blob& b,
+                                                        double speed, bool chroma_only) {
+  const double r = radius_px_ > 0 ? radius_px_ : b.r_minor_px;
+  // A band around the mask: the mask's threshold cuts a blurred ball's faint
+  // ends, so the band reaches past them; a ring around it for the background.
+  const double band = 1.5 + 0.05 * r + std::min(1.5 * r, 0.6 * speed);
+  const double ring = std::max(2.0, 0.15 * r);
+  const int m = static_cast<int>(std::ceil(band + ring)) + 1;
+  const cv::Rect outer(b.bbox.x - m, b.bbox.y - m, b.bbox.width + 2 * m, b.bbox.height + 2 * m);
+  if ((outer & cv::Rect(0, 0, frame.width(), frame.height())) != outer) return std::nullopt;
+  chroma_alpha(frame, outer, chroma_, w_alpha_, w_mask_, params_.siting, &w_raw_);
+  frame.y(outer).convertTo(w_luma_, CV_32F, 1, -black_luma(frame));
+  cv::Mat filled = cv::Mat::zeros(outer.size(), CV_8UC1);
+  if (b.scale != 1) return std::nullopt;
+  b.filled.copyTo(filled(cv::Rect(b.bbox.x - outer.x, b.bbox.y - outer.y, b.filled.cols, b.filled.rows)));
+  cv::distanceTransform(~filled, w_dist_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  // Background luma and chroma coverage: planes fitted to the ring, twice (the
+  // second time without what the first fit leaves far off: an edge in the
+  // background, the string).
+  cv::Vec3d pl(0, 0, 0), pa(0, 0, 0);
+  double lim_l = 1e9, lim_a = 1e9;
+  int n = 0, n_ring = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    cv::Matx33d ata = cv::Matx33d::zeros();
+    cv::Vec3d bl(0, 0, 0), ba(0, 0, 0);
+    n = n_ring = 0;
+    for (int y = 0; y < outer.height; ++y) {
+      const float* lp = w_luma_.ptr<float>(y);
+      const float* ap = w_raw_.ptr<float>(y);
+      const float* dp = w_dist_.ptr<float>(y);
+      for (int x = 0; x < outer.width; ++x) {
+        if (dp[x] <= band || dp[x] > band + ring) continue;
+        ++n_ring;
+        if (std::abs(lp[x] - (pl[0] + pl[1] * x + pl[2] * y)) > lim_l ||
+            std::abs(ap[x] - (pa[0] + pa[1] * x + pa[2] * y)) > lim_a)
+          continue;
+        const cv::Vec3d v(1, x, y);
+        ata += v * v.t();
+        bl += v * static_cast<double>(lp[x]);
+        ba += v * static_cast<double>(ap[x]);
+        ++n;
+      }
+    }
+    if (n < 20 || !cv::solve(ata, bl, pl, cv::DECOMP_CHOLESKY) || !cv::solve(ata, ba, pa, cv::DECOMP_CHOLESKY))
+      return std::nullopt;
+    double sq_l = 0, sq_a = 0;
+    int k = 0;
+    for (int y = 0; y < outer.height; ++y) {
+      const float* lp = w_luma_.ptr<float>(y);
+      const float* ap = w_raw_.ptr<float>(y);
+      const float* dp = w_dist_.ptr<float>(y);
+      for (int x = 0; x < outer.width; ++x) {
+        if (dp[x] <= band || dp[x] > band + ring) continue;
+        const double dl = lp[x] - (pl[0] + pl[1] * x + pl[2] * y), da = ap[x] - (pa[0] + pa[1] * x + pa[2] * y);
+        if (std::abs(dl) > lim_l || std::abs(da) > lim_a) continue;
+        sq_l += dl * dl;
+        sq_a += da * da;
+        ++k;
+      }
+    }
+    const double rms_l = std::sqrt(sq_l / std::max(1, k)), rms_a = std::sqrt(sq_a / std::max(1, k));
+    if (pass == 1) {
+      // Cluttered: the planes say nothing about what is under the ball.
+      if (n < 0.8 * n_ring || (!chroma_only && rms_l > params_.max_background_luma_rms) ||
+          rms_a > params_.max_background_alpha_rms) {
+        return std::nullopt;
+      }
+    }
+    lim_l = chroma_only ? 1e9 : std::max(6.0, 3 * rms_l);
+    lim_a = std::max(0.05, 3 * rms_a);
+  }
+  // Coverage: luma contrast against the background plus, scaled by the ball's
+  // luma per unit chroma coverage, the chroma coverage (shading darkens the one
+  // and weakens the other alike), over the band; unclamped, so noise cancels.
+  const double k = chroma_.luma_per_alpha > 0 ? params_.chroma_weight * chroma_.luma_per_alpha : 0;
+  double m00 = 0, m10 = 0, m01 = 0;
+  const double cx = outer.width / 2.0, cy = outer.height / 2.0;
+  for (int y = 0; y < outer.height; ++y) {
+    const float* lp = w_luma_.ptr<float>(y);
+    const float* ap = w_raw_.ptr<float>(y);
+    const float* dp = w_dist_.ptr<float>(y);
+    const double bl_row = pl[0] + pl[2] * y, ba_row = pa[0] + pa[2] * y;
+    for (int x = 0; x < outer.width; ++x) {
+      if (dp[x] > band) continue;
+      const double B = bl_row + pl[1] * x, aB = ba_row + pa[1] * x;
+      double w = ap[x] - aB;  // chroma alone: luma's background is cluttered
+      if (!chroma_only) {
+        const double den = B - k * aB;
+        if (den < 10) return std::nullopt;  // the ball barely stands out from this background
+        w = (B - lp[x] + k * w) / den;
+      }
+      m00 += w;
+      m10 += w * (x - cx);
+      m01 += w * (y - cy);
+    }
+  }
+  if (m00 < (chroma_only ? 0.1 : 0.2) * CV_PI * r * r) return std::nullopt;
+  return cv::Point2d(outer.x + cx + m10 / m00, outer.y + cy + m01 / m00);
+}
+
+bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
+  centre_bias_.reset();
+  alpha_bias_.reset();
+  if (!params_.calibrated_centre || params_.coverage_weighted_centre || history_.empty() || radius_px_ <= 0)
+    return false;
+  const cv::Point2d c0 = history_.back().centre;
+  std::vector<double> dx, dy, ax, ay;
+  std::vector<cv::Point2d> outline;
+  int seen = 0;
+  for (const auto& f : frames) {
+    const double half = 2 * radius_px_ + 8;
+    const cv::Rect roi(static_cast<int>(std::floor(c0.x - half)), static_cast<int>(std::floor(c0.y - half)),
+                       static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
+    const Found found = search_roi(f, roi, c0, true);
+    if (found.kind != Found::kBall) continue;
+    const auto lc = luma_circle_centre(f, found.blob.centre_px, radius_px_);
+    if (!lc) continue;
+    ++seen;
+    outline.push_back(*lc);
+    if (const auto wc = weighted_centre(f, found.blob, 0, false)) {
+      dx.push_back(wc->x - lc->x);
+      dy.push_back(wc->y - lc->y);
+    }
+    if (const auto wc = weighted_centre(f, found.blob, 0, true)) {
+      ax.push_back(wc->x - lc->x);
+      ay.push_back(wc->y - lc->y);
+    }
+  }
+  if (seen == 0 || seen < static_cast<int>(frames.size()) / 2) return false;
+  // Still: the outline stays put (else the offsets mix motion in).
+  for (const auto& p : outline)
+    if (distance(p, outline.front()) > 0.3) return false;
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const size_t need = std::max<size_t>(1, static_cast<size_t>(seen / 2));
+  if (dx.size() >= need) centre_bias_ = cv::Point2d(median(dx), median(dy));
+  if (ax.size() >= need) alpha_bias_ = cv::Point2d(median(ax), median(ay));
+  return centre_bias_ || alpha_bias_;
 }
 
 store::Detection BallTracker::accept(std::int64_t frame, const Blob& b) {

@@ -28,6 +28,15 @@ struct Acquisition {
 std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvRange& range,
                                         const TrackerParams& params);
 
+// The centre of a still ball's outline in luma (full resolution, so no chroma
+// siting or subsampling in it): along rays from c0, the point where luma
+// crosses halfway between its levels just inside and just outside radius r
+// (local levels, so shading does not move it), then a least-squares circle
+// with outliers (the string, clutter) dropped. nullopt when too few rays see an
+// edge. radius_px (if given) gets the circle's radius.
+std::optional<cv::Point2d> luma_circle_centre(const video::YuvFrame& frame, cv::Point2d c0, double r,
+                                              double* radius_px = nullptr);
+
 class BallTracker {
  public:
   // range finds the ball in whole frames; chroma measures it in the region of interest.
@@ -38,10 +47,23 @@ class BallTracker {
   void seed(std::int64_t frame, cv::Point2d centre_px, double radius_px,
             std::vector<cv::Point2d> distractors_px);
 
+  // Calibrates the weighted centre (TrackerParams::calibrated_centre) on still
+  // frames of the ball at the seeded place: its offset from the outline's
+  // centre there (shading, glare, chroma siting) is the offset it keeps however
+  // the ball moves or blurs. Returns whether it could (else the mask centroid
+  // is used throughout).
+  bool calibrate_centre(const std::vector<video::YuvFrame>& still_frames);
+  std::optional<cv::Point2d> centre_bias_px() const { return centre_bias_; }
+  std::optional<cv::Point2d> alpha_bias_px() const { return alpha_bias_; }
+
   // The frame's detection (frame and t_s left for the caller to set).
   store::Detection process(const video::YuvFrame& frame);
 
   std::int64_t full_searches() const { return full_searches_; }
+  // Frames whose centre is the calibrated weighted centre; those where it could
+  // not be had (cluttered background) or disagreed with the mask's centroid.
+  std::int64_t weighted_frames() const { return weighted_frames_; }
+  std::int64_t weighted_failed() const { return weighted_failed_ + weighted_disagreed_; }
   double radius_px() const { return radius_px_; }
 
  private:
@@ -70,6 +92,14 @@ class BallTracker {
   double last_speed_ = 0;
   cv::Mat alpha_, raw_alpha_, mask_;  // scratch, reused
   Blob refine(const Blob& b, const cv::Rect& roi, const video::YuvFrame& frame, double speed) const;
+  // Coverage-weighted centre of the ball over a box around the blob (raw, before
+  // the calibrated offset); nullopt when the background there is not smooth.
+  // chroma_only: the chroma coverage alone (luma's background cluttered).
+  std::optional<cv::Point2d> weighted_centre(const video::YuvFrame& frame, const Blob& b, double speed,
+                                             bool chroma_only);
+  std::optional<cv::Point2d> centre_bias_, alpha_bias_;  // calibrated offsets of either
+  std::int64_t weighted_frames_ = 0, weighted_failed_ = 0, weighted_disagreed_ = 0;
+  cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_;  // scratch for weighted_centre
 };
 
 }  // namespace windbob::vision

@@ -35,6 +35,16 @@ struct TrackerParams {
   // windbob-synth videos, hence off by default. The mask's threshold is
   // alpha_threshold of the ball's chroma.
   bool coverage_weighted_centre = false;
+  // Centre from coverage-weighted moments over a box around the ball (luma
+  // contrast plus chroma_weight x the chroma coverage, each against a plane
+  // fitted to the box's border) minus the offset those moments show on the still
+  // ball of the first frames against its luma outline's centre. Shading, glare
+  // and chroma siting move the moments by a fixed offset that motion blur
+  // keeps, whereas they bias a thresholded mask by an amount that grows with
+  // the blur. Used unless coverage_weighted_centre; falls back to the mask
+  // centroid where the box's border is cluttered.
+  bool calibrated_centre = true;
+  double chroma_weight = 1.0;
   double alpha_threshold = 0.35;
   // The background around the ball must be smooth for the coverage model
   // (RMS of the ring's luma and alpha about their fitted planes).
@@ -70,6 +80,8 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"roi_extra_px", p.roi_extra_px},
           {"max_missed_frames", p.max_missed_frames},
           {"coverage_weighted_centre", p.coverage_weighted_centre},
+          {"calibrated_centre", p.calibrated_centre},
+          {"chroma_weight", p.chroma_weight},
           {"alpha_threshold", p.alpha_threshold},
           {"max_background_luma_rms", p.max_background_luma_rms},
           {"min_coverage_fraction", p.min_coverage_fraction},

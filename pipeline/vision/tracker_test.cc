@@ -91,11 +91,19 @@ TEST(TrackerTest, CentreAccuracyAgainstTruthWithMotionBlurAndCompression) {
   EXPECT_LT(e.max_px, 1.0);
   EXPECT_EQ(r.full_searches, 0);  // the region of interest never lost it
   for (const auto& d : r.detections) EXPECT_NEAR(*d.radius_px, 14, 1.5) << d.frame;
-  // The default (filled-mask centroid) finds every frame too, less exactly.
-  const Errors e_mask = compare(track(dir / "swing.mp4", {}, TrackOptions{}), truth);
+  // The default (weighted centre calibrated on the still first frames) finds
+  // every frame too, as exactly; the plain filled-mask centroid less so.
+  const Errors e_cal = compare(track(dir / "swing.mp4", {}, TrackOptions{}), truth);
+  report("h264, calibrated weighted centre", e_cal, r);
+  EXPECT_EQ(e_cal.detected_visible, e_cal.visible);
+  EXPECT_LT(e_cal.rms_px, 0.4);
+  TrackOptions mask;
+  mask.params.calibrated_centre = false;
+  const Errors e_mask = compare(track(dir / "swing.mp4", {}, mask), truth);
   report("h264, mask centroid", e_mask, r);
   EXPECT_EQ(e_mask.detected_visible, e_mask.visible);
   EXPECT_LT(e_mask.rms_px, 1.0);
+  EXPECT_LT(e_cal.rms_px, 0.8 * e_mask.rms_px);
 }
 
 TEST(TrackerTest, SubpixelCentreOnLosslessFramesIsUnbiasedByShadingAndBlur) {
@@ -109,10 +117,18 @@ TEST(TrackerTest, SubpixelCentreOnLosslessFramesIsUnbiasedByShadingAndBlur) {
   EXPECT_EQ(r.settings.decoder, "opencv:image_sequence");
   EXPECT_EQ(e.detected_visible, e.visible);
   EXPECT_LT(e.rms_px, 0.25);
-  // The mask centroid alone (no coverage model) is biased by shading x blur.
-  const Errors e_mask = compare(track(dir / "seq", {}, TrackOptions{}), truth);
+  // The mask centroid alone (no coverage model) is biased by shading x blur;
+  // the default calibrated weighted centre is not.
+  TrackOptions mask;
+  mask.params.calibrated_centre = false;
+  const Errors e_mask = compare(track(dir / "seq", {}, mask), truth);
   report("png, mask centroid", e_mask, r);
   EXPECT_LT(e.rms_px, 0.5 * e_mask.rms_px);
+  const Errors e_cal = compare(track(dir / "seq", {}, TrackOptions{}), truth);
+  report("png, calibrated weighted centre", e_cal, r);
+  EXPECT_EQ(e_cal.detected_visible, e_cal.visible);
+  EXPECT_LT(e_cal.rms_px, 0.35);
+  EXPECT_LT(e_cal.rms_px, 0.5 * e_mask.rms_px);
 }
 
 TEST(TrackerTest, OccludedFramesAreFlaggedNeverInvented) {

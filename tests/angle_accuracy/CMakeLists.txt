@@ -1,6 +1,6 @@
 # Video → angles accuracy against synthetic truth: a library for the end-to-end
 # test and a tool for scripts/bench.sh.
-add_library(windbob_angle_accuracy angle_accuracy.cc)
+add_library(windbob_angle_accuracy angle_accuracy.cc pixel_accuracy.cc)
 target_include_directories(windbob_angle_accuracy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_angle_accuracy PUBLIC windbob_store windbob_core)
 add_executable(windbob_angle_accuracy_tool main.cc)
@@ -13,6 +13,9 @@ if(TARGET windbob_datasets AND TARGET windbob_vision)
   add_executable(windbob_video_to_angles_test video_to_angles_test.cc)
   target_link_libraries(windbob_video_to_angles_test PRIVATE windbob_angle_accuracy
     windbob_campaign_driver windbob_datasets GTest::gtest_main)
+  # Tracker-only accuracy on a decoded synthetic campaign (for tuning).
+  add_executable(windbob_track_eval track_eval.cc)
+  target_link_libraries(windbob_track_eval PRIVATE windbob_angle_accuracy windbob_vision)
   # Labelled slow (scripts/bench.sh runs it, scripts/test.sh does not) while the
   # tracker still misses most quarter-scale frames (measured on branch video
   # 5e0803a: 2–5 % of wind-run frames detected); drop the label once it passes.
