@@ -543,7 +543,8 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
 bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
   centre_bias_.reset();
   alpha_bias_.reset();
-  if (!params_.calibrated_centre || params_.coverage_weighted_centre || history_.empty() || radius_px_ <= 0)
+  if (!params_.calibrated_centre || params_.coverage_weighted_centre || history_.empty() ||
+      radius_px_ < params_.calibrated_centre_min_radius_px)
     return false;
   const cv::Point2d c0 = history_.back().centre;
   std::vector<double> dx, dy, ax, ay;

@@ -43,8 +43,12 @@ struct TrackerParams {
   // keeps, whereas they bias a thresholded mask by an amount that grows with
   // the blur. Used unless coverage_weighted_centre; falls back to the mask
   // centroid where the box's border is cluttered.
+  // Only for balls of at least calibrated_centre_min_radius_px: on smaller ones
+  // (quarter scale) chroma is too coarse for it (measured: the free swing's
+  // amplitude decay, hence the drag fit, moved).
   bool calibrated_centre = true;
   double chroma_weight = 1.0;
+  double calibrated_centre_min_radius_px = 12;
   double alpha_threshold = 0.35;
   // The background around the ball must be smooth for the coverage model
   // (RMS of the ring's luma and alpha about their fitted planes).
@@ -82,6 +86,7 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"coverage_weighted_centre", p.coverage_weighted_centre},
           {"calibrated_centre", p.calibrated_centre},
           {"chroma_weight", p.chroma_weight},
+          {"calibrated_centre_min_radius_px", p.calibrated_centre_min_radius_px},
           {"alpha_threshold", p.alpha_threshold},
           {"max_background_luma_rms", p.max_background_luma_rms},
           {"min_coverage_fraction", p.min_coverage_fraction},
