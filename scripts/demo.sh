@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The demo: set up, build, and run windbob end to end on the default synthetic
-# campaign. Each step runs what exists so far and says what is next.
+# campaign: every stage, the discrepancy workflow and the report; the last line
+# is the path of the report's index.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -33,8 +34,8 @@ if [[ ! -x "$bin/windbob" ]]; then
   echo "next: the campaign driver (windbob run) is not built yet"
   exit 0
 fi
-echo "== windbob run"
-"$bin/windbob" run "$out/campaign/manifest.json" --jobs "$(nproc)"
+echo "== windbob run (every stage, the discrepancy workflow, the report)"
+"$bin/windbob" run "$out/campaign/manifest.json" --jobs "$(nproc)" --diagnose
 
 # windbob run ends with the report beside the store (<campaign>_report/).
 echo "== report (figures, tables and CSV exports; open in a browser)"
