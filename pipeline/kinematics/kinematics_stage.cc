@@ -96,11 +96,15 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   inputs["length_m"] = camera.length_m;
   inputs["pivot_px"] = manifest.camera.pivot_px ? nlohmann::json(*manifest.camera.pivot_px)
                                                 : nlohmann::json(nullptr);
+  // The focal length as given, the principal point as resolved (null until the
+  // image size is known): a manifest gaining focal_px is never "fresh".
   inputs["intrinsics"] =
-      camera.intrinsics
-          ? nlohmann::json{{"focal_px", camera.intrinsics->focal_px},
-                           {"principal_px",
-                            {camera.intrinsics->principal_px.x(), camera.intrinsics->principal_px.y()}}}
+      manifest.camera.focal_px
+          ? nlohmann::json{{"focal_px", *manifest.camera.focal_px},
+                           {"principal_px", camera.intrinsics
+                                                ? nlohmann::json{camera.intrinsics->principal_px.x(),
+                                                                 camera.intrinsics->principal_px.y()}
+                                                : nlohmann::json(nullptr)}}
           : nlohmann::json(nullptr);
   std::optional<std::int64_t> own_track;
   for (const auto& r : runs) {

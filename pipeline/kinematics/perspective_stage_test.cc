@@ -142,6 +142,22 @@ TEST(PerspectiveStage, OutOfPlaneBallGivesThetaXzAndPhi) {
     EXPECT_GT(e.theta_rms_deg, (t.spec.id == "t70" ? 10 : 1.5) * with[t.spec.id].theta_rms_deg)
         << t.spec.id;
   }
+
+  // A focal length alone: the principal point is the decoded image's centre
+  // ((W − 1)/2, (H − 1)/2, half a pixel from the generator's W/2: harmless).
+  doc["camera"]["focal_px"] = *manifest.camera.focal_px;
+  campaign_row.manifest_json = doc.dump();
+  store::put_campaign(db, campaign_row);
+  const auto& t70 = truths.back();
+  EXPECT_THROW(run_kinematics_stage(db, t70.spec.id), std::runtime_error);  // not decoded yet
+  store::VideoInfo video;
+  video.width = spec.width_px();
+  video.height = spec.height_px();
+  store::set_video_info(db, t70.spec.id, video);
+  const auto out = run_kinematics_stage(db, t70.spec.id);
+  EXPECT_NE(out.message.find("principal (239.5, 134.5) px from image_centre"), std::string::npos)
+      << out.message;
+  EXPECT_LT(errors(db, t70).theta_rms_deg, 1.1 * with[t70.spec.id].theta_rms_deg);
   fs::remove_all(dir);
 }
 
