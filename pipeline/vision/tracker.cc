@@ -452,13 +452,15 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
   const double r = radius_px_ > 0 ? radius_px_ : b.r_minor_px;
   // A band around the mask: the mask's threshold cuts a blurred ball's faint
   // ends, so the band reaches past them; a ring around it for the background.
-  const double band = 1.5 + 0.05 * r + std::min(1.5 * r, 0.6 * speed);
+  const double band = 1.5 + 0.05 * r + std::min(1.5 * r, 0.3 * speed);
   const double ring = std::max(2.0, 0.15 * r);
   const int m = static_cast<int>(std::ceil(band + ring)) + 1;
   const cv::Rect outer(b.bbox.x - m, b.bbox.y - m, b.bbox.width + 2 * m, b.bbox.height + 2 * m);
   if ((outer & cv::Rect(0, 0, frame.width(), frame.height())) != outer) return std::nullopt;
   chroma_alpha(frame, outer, chroma_, w_alpha_, w_mask_, params_.siting, &w_raw_);
   frame.y(outer).convertTo(w_luma_, CV_32F, 1, -black_luma(frame));
+  // Chroma alone: other hues (coral, purple) count as no ball.
+  const cv::Mat& A = chroma_only ? w_alpha_ : w_raw_;
   cv::Mat filled = cv::Mat::zeros(outer.size(), CV_8UC1);
   if (b.scale != 1) return std::nullopt;
   b.filled.copyTo(filled(cv::Rect(b.bbox.x - outer.x, b.bbox.y - outer.y, b.filled.cols, b.filled.rows)));
@@ -475,7 +477,7 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
     n = n_ring = 0;
     for (int y = 0; y < outer.height; ++y) {
       const float* lp = w_luma_.ptr<float>(y);
-      const float* ap = w_raw_.ptr<float>(y);
+      const float* ap = A.ptr<float>(y);
       const float* dp = w_dist_.ptr<float>(y);
       for (int x = 0; x < outer.width; ++x) {
         if (dp[x] <= band || dp[x] > band + ring) continue;
@@ -494,13 +496,19 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
       return std::nullopt;
     double sq_l = 0, sq_a = 0;
     int k = 0;
+    res_l_.clear();
+    res_a_.clear();
     for (int y = 0; y < outer.height; ++y) {
       const float* lp = w_luma_.ptr<float>(y);
-      const float* ap = w_raw_.ptr<float>(y);
+      const float* ap = A.ptr<float>(y);
       const float* dp = w_dist_.ptr<float>(y);
       for (int x = 0; x < outer.width; ++x) {
         if (dp[x] <= band || dp[x] > band + ring) continue;
         const double dl = lp[x] - (pl[0] + pl[1] * x + pl[2] * y), da = ap[x] - (pa[0] + pa[1] * x + pa[2] * y);
+        if (pass == 0) {
+          res_l_.push_back(static_cast<float>(std::abs(dl)));
+          res_a_.push_back(static_cast<float>(std::abs(da)));
+        }
         if (std::abs(dl) > lim_l || std::abs(da) > lim_a) continue;
         sq_l += dl * dl;
         sq_a += da * da;
@@ -511,12 +519,18 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
     if (pass == 1) {
       // Cluttered: the planes say nothing about what is under the ball.
       if (n < 0.8 * n_ring || (!chroma_only && rms_l > params_.max_background_luma_rms) ||
-          rms_a > params_.max_background_alpha_rms) {
+          rms_a > params_.max_background_alpha_rms)
         return std::nullopt;
-      }
+    } else {
+      // Outliers by the median absolute residual (an rms is dragged by them).
+      const auto mad = [](std::vector<float>& v) {
+        if (v.empty()) return 0.0;
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+        return 1.4826 * v[v.size() / 2];
+      };
+      lim_l = chroma_only ? 1e9 : std::max(6.0, 3 * mad(res_l_));
+      lim_a = std::max(0.05, 3 * mad(res_a_));
     }
-    lim_l = chroma_only ? 1e9 : std::max(6.0, 3 * rms_l);
-    lim_a = std::max(0.05, 3 * rms_a);
   }
   // Coverage: luma contrast against the background plus, scaled by the ball's
   // luma per unit chroma coverage, the chroma coverage (shading darkens the one
@@ -526,7 +540,7 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
   const double cx = outer.width / 2.0, cy = outer.height / 2.0;
   for (int y = 0; y < outer.height; ++y) {
     const float* lp = w_luma_.ptr<float>(y);
-    const float* ap = w_raw_.ptr<float>(y);
+    const float* ap = A.ptr<float>(y);
     const float* dp = w_dist_.ptr<float>(y);
     const double bl_row = pl[0] + pl[2] * y, ba_row = pa[0] + pa[2] * y;
     for (int x = 0; x < outer.width; ++x) {

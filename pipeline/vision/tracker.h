@@ -99,7 +99,8 @@ class BallTracker {
                                              bool chroma_only);
   std::optional<cv::Point2d> centre_bias_, alpha_bias_;  // calibrated offsets of either
   std::int64_t weighted_frames_ = 0, weighted_failed_ = 0, weighted_disagreed_ = 0;
-  cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_;  // scratch for weighted_centre
+  cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_;
+  std::vector<float> res_l_, res_a_;  // scratch for weighted_centre
 };
 
 }  // namespace windbob::vision
