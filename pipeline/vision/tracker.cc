@@ -70,31 +70,6 @@ double asymmetry(const Blob& b) {
   return area > 0 ? cv::countNonZero(a ^ t) / (2 * area) : 1;
 }
 
-// The part of a blob inside a disc of radius r + 1 around its own centre
-// (found by re-centring the disc on what it holds), as a blob; false when
-// nothing is cut off or too little is left.
-bool clip_to_disc(const Blob& b, double r, Blob* out) {
-  const double x0 = b.bbox.x, y0 = b.bbox.y;
-  cv::Point2d c = b.centre_px;
-  cv::Mat clipped;
-  for (int it = 0; it < 4; ++it) {
-    cv::Mat disc = cv::Mat::zeros(b.filled.size(), CV_8UC1);
-    cv::circle(disc, cv::Point(static_cast<int>(std::lround((c.x - x0) * 16)), static_cast<int>(std::lround((c.y - y0) * 16))),
-               static_cast<int>(std::lround((r + 1) * 16)), cv::Scalar(255), cv::FILLED, cv::LINE_8, 4);
-    clipped = b.filled & disc;
-    const cv::Moments m = cv::moments(clipped, true);
-    if (m.m00 < 0.5 * CV_PI * r * r) return false;
-    c = cv::Point2d(x0 + m.m10 / m.m00, y0 + m.m01 / m.m00);
-  }
-  if (cv::countNonZero(clipped) >= cv::countNonZero(b.filled)) return false;
-  auto blobs = find_blobs(clipped, 0.5 * CV_PI * r * r, {x0, y0}, 1);
-  if (blobs.empty()) return false;
-  *out = *std::max_element(blobs.begin(), blobs.end(),
-                           [](const Blob& a, const Blob& z) { return a.area_px < z.area_px; });
-  out->touches_edge = b.touches_edge;
-  return true;
-}
-
 }  // namespace
 
 std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvRange& range,
@@ -330,18 +305,6 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     speed = std::max(speed, distance(best->centre_px, history_.back().centre) /
                                 std::max<std::int64_t>(1, frame.index - history_.back().frame));
   Found f = judge(*best, frame, speed);
-  // Something ball-coloured touching a still ball (a coral mug, at low
-  // resolution, bleeds into it through the subsampled chroma): the ball is the
-  // disc of the track's radius in it; keep that and judge again.
-  Blob clipped;
-  if (f.kind != Found::kBall && radius_px_ > 0 && speed < 0.5 * radius_px_ && best->scale == 1 &&
-      clip_to_disc(*best, radius_px_, &clipped)) {
-    Found g = judge(clipped, frame, speed);
-    if (g.kind == Found::kBall) {
-      f = g;
-      best = &clipped;
-    }
-  }
   if (f.kind == Found::kBall && !params_.coverage_weighted_centre && (centre_bias_ || alpha_bias_)) {
     // Coverage (luma and chroma) where the background is smooth, else chroma
     // alone where its chroma is, else the mask's centroid.
