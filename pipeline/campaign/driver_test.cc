@@ -219,8 +219,11 @@ TEST(Driver, InterruptStopsCleanlyAndRerunCompletes) {
   const std::string manifest = dir / "manifest.json";
   const pid_t pid = spawn_windbob({"run", manifest, "--store", dir / "s.sqlite", "--jobs", "1"});
   // Once the store exists the driver is at work (and its handlers installed).
-  for (int i = 0; i < 500 && !std::filesystem::exists(dir / "s.sqlite"); ++i)
+  // Wait long: on a loaded machine start-up alone can take over a second, and a
+  // SIGINT before the handlers would kill it by default action (exit −2).
+  for (int i = 0; i < 15000 && !std::filesystem::exists(dir / "s.sqlite"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_TRUE(std::filesystem::exists(dir / "s.sqlite")) << "windbob run made no store in 30 s";
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, SIGINT);
   const int code = wait_exit(pid);
