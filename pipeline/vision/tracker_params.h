@@ -69,8 +69,11 @@ struct TrackerParams {
   // ball is that many of its own radii from the pivot at any angle — which holds
   // for the free swing held at 84° as well as for a ball hanging at rest.
   std::optional<double> length_in_ball_radii;
-  // ffmpeg's RGB to 4:2:0 conversion (what the synthetic videos use) sites
-  // chroma at the centre of each 2x2 block.
+  // ffmpeg's RGB to 4:2:0 conversion (the test clips') sites chroma at the
+  // centre of each 2x2 block. (windbob-synth's videos are converted by
+  // OpenCV's cvtColor BGR2YUV_I420, which takes each 2x2 block's top-left
+  // pixel: siting (0, 0), unfiltered — measured; the calibrated centre's
+  // offset absorbs the difference, the mask centroid does not.)
   ChromaSiting siting{0.5, 0.5};
 };
 

@@ -16,8 +16,6 @@ if(TARGET windbob_datasets AND TARGET windbob_vision)
   # Tracker-only accuracy on a decoded synthetic campaign (for tuning).
   add_executable(windbob_track_eval track_eval.cc)
   target_link_libraries(windbob_track_eval PRIVATE windbob_angle_accuracy windbob_vision)
-  # Labelled slow (scripts/bench.sh runs it, scripts/test.sh does not) while the
-  # tracker still misses most quarter-scale frames (measured on branch video
-  # 5e0803a: 2–5 % of wind-run frames detected); drop the label once it passes.
-  gtest_discover_tests(windbob_video_to_angles_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+  # Fast (about 2 s: 4 s quarter-scale runs), so it runs with the rest.
+  gtest_discover_tests(windbob_video_to_angles_test DISCOVERY_TIMEOUT 60)
 endif()

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   std::string runs_arg, csv_dir;
   int coverage = -1, calibrated = -1;
-  double chroma_weight = -1;
+  double chroma_weight = -1, alpha_rms = -1, luma_rms = -1;
   std::string siting;  // "x,y" in luma pixels
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
     else if (a == "--siting") siting = v;
     else if (a == "--calibrated") calibrated = std::stoi(v);
     else if (a == "--chroma-weight") chroma_weight = std::stod(v);
+    else if (a == "--alpha-rms") alpha_rms = std::stod(v);
+    else if (a == "--luma-rms") luma_rms = std::stod(v);
   }
   try {
     const nlohmann::json truth = JsonReader::parse_file(dir + "/truth.json");
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
     if (coverage >= 0) opt.params.coverage_weighted_centre = coverage;
     if (calibrated >= 0) opt.params.calibrated_centre = calibrated;
     if (chroma_weight >= 0) opt.params.chroma_weight = chroma_weight;
+    if (alpha_rms >= 0) opt.params.max_background_alpha_rms = alpha_rms;
+    if (luma_rms >= 0) opt.params.max_background_luma_rms = luma_rms;
     if (!siting.empty()) {
       const auto comma = siting.find(',');
       opt.params.siting = {std::stod(siting.substr(0, comma)), std::stod(siting.substr(comma + 1))};

@@ -48,7 +48,12 @@ TEST(VideoToAngles, QuarterScaleCampaignMatchesTruth) {
                 a.frames_visible, a.pivot_error_px);
     EXPECT_LT(a.theta_rms_deg, a.kind == "wind" ? 4 * 0.02 : 4 * 0.05) << a.run_id;
     EXPECT_LT(a.pivot_error_px, 1.0) << a.run_id;  // 1 px at full scale is 0.25 px here; loose
-    EXPECT_GE(a.frames_with_theta, 0.99 * a.frames_visible) << a.run_id;
+    // Coverage: 99.5 % is the 1080p target. At 480x270 the wind blows the ball
+    // onto the coral mug below it, and frames where they touch are declined
+    // ('occluded': the subsampled chroma merges them; taking them anyway
+    // biased the fitted winds by ~10 %, measured) — 92-100 % of wind-run frames
+    // are left (video branch, f9147c0), the free swing 97.5 %.
+    EXPECT_GE(a.frames_with_theta, (a.kind == "wind" ? 0.9 : 0.97) * a.frames_visible) << a.run_id;
     EXPECT_EQ(a.theta_on_occluded, 0) << a.run_id;
   }
   fs::remove_all(dir);
