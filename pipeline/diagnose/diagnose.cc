@@ -293,25 +293,31 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       row.runs = gaps(current, nullptr);
       bool significant = false;
       if (c->kind == CandidateKind::out_of_plane) {
-        double sw = 0, swx = 0;
+        // φ from video is biased run by run (a small deflection leaves the
+        // azimuth ill-conditioned), not just noisy sample by sample: each run
+        // counts with its per-sample scatter as its error (not divided by √n), and
+        // σ is the larger of that and the runs' weighted scatter.
+        double sw = 0, sw2 = 0, swx = 0;
         long runs_with_phi = 0;
         for (const RunMetrics& m : st.before.runs) {
           if (!m.wind_run || !m.phi_mean_rad || m.n_phi < 20) continue;
-          const double se = std::max(*m.phi_noise_rad, 1e-6) / std::sqrt(static_cast<double>(m.n_phi));
+          const double se = std::max(*m.phi_noise_rad, 1e-6);
           sw += 1 / (se * se);
+          sw2 += 1 / std::pow(se, 4);
           swx += *m.phi_mean_rad / (se * se);
           ++runs_with_phi;
         }
         if (runs_with_phi == 0) {
           row.message = "no out-of-plane angle measured in any wind run";
         } else {
-          const double mean = swx / sw, se = 1 / std::sqrt(sw);
-          // Run-to-run scatter can exceed the per-sample noise: use the larger.
+          const double mean = swx / sw;
           double scatter = 0;
           for (const RunMetrics& m : st.before.runs)
-            if (m.wind_run && m.phi_mean_rad) scatter += std::pow(*m.phi_mean_rad - mean, 2);
-          const double se_runs = runs_with_phi > 1 ? std::sqrt(scatter / (runs_with_phi - 1) / runs_with_phi) : 0;
-          const double sigma = std::max(se, se_runs);
+            if (m.wind_run && m.phi_mean_rad && m.n_phi >= 20)
+              scatter += std::pow(*m.phi_mean_rad - mean, 2) / std::pow(std::max(*m.phi_noise_rad, 1e-6), 2);
+          const double n_runs = sw * sw / sw2;  // effective number of runs
+          const double se_runs = n_runs > 1.05 ? std::sqrt(scatter / sw / (n_runs - 1)) : 0;
+          const double sigma = std::max(1 / std::sqrt(sw), se_runs);
           row.value = mean * kDeg;
           row.sigma = sigma * kDeg;
           row.score = -std::abs(mean) / sigma;
