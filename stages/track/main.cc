@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "pipeline/store/runs.h"
+#include "pipeline/store/each_run.h"
 #include "pipeline/vision/track_stage.h"
 
 int main(int argc, char** argv) {
@@ -24,24 +24,8 @@ int main(int argc, char** argv) {
 
   try {
     const store::Database db = store::Database::open_existing(store_path);
-    std::vector<std::string> ids;
-    if (!run_id.empty()) {
-      ids.push_back(run_id);
-    } else {
-      for (const auto& r : store::list_runs(db)) ids.push_back(r.run_id);
-    }
-    if (ids.empty()) spdlog::warn("{}: no runs in the store", store_path);
-    int failed = 0;
-    for (const auto& id : ids) {
-      try {
-        const auto s = vision::run_track(db, id, opt);
-        spdlog::info("track {}: {}", id, s.message);
-      } catch (const std::exception& e) {
-        ++failed;
-        spdlog::error("track {}: {}", id, e.what());
-      }
-    }
-    return failed ? 1 : 0;
+    return store::for_each_run(db, run_id, "track",
+                               [&](const std::string& id) { return vision::run_track(db, id, opt).message; });
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;
