@@ -1,4 +1,4 @@
-add_library(windbob_vision colour.cc blobs.cc tracker.cc calibration.cc track_stage.cc)
+add_library(windbob_vision colour.cc blobs.cc background.cc tracker.cc calibration.cc track_stage.cc)
 target_include_directories(windbob_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_vision PUBLIC windbob_video windbob_store windbob_core opencv_core opencv_imgproc spdlog::spdlog)
 

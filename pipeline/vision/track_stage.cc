@@ -120,6 +120,7 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   }
   tracker_ptr = &*tracker;
   tracker->calibrate_centre(first);
+  tracker->learn_background(first);
 
   std::int64_t done = 0, sequential = 0;
   const auto handle = [&](video::YuvFrame& frame) {
@@ -153,6 +154,7 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   res.centre_bias_px = tracker->centre_bias_px();
   res.alpha_bias_px = tracker->alpha_bias_px();
   res.weighted_frames = tracker->weighted_frames();
+  res.static_background_frames = tracker->static_background_frames();
   return res;
 }
 

@@ -41,6 +41,7 @@ struct TrackResult {
   // The weighted centres' calibrated offsets (coverage, chroma alone) (TrackerParams::calibrated_centre), if any.
   std::optional<cv::Point2d> centre_bias_px, alpha_bias_px;
   std::int64_t weighted_frames = 0;  // frames centred by them
+  std::int64_t static_background_frames = 0;  // of which against the learnt scene
 };
 
 // The work of run_track without the store: track the ball in a video whose

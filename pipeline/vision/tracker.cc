@@ -11,6 +11,13 @@ namespace {
 
 double distance(cv::Point2d a, cv::Point2d b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
+// Robust spread of residuals: 1.4826 × their median absolute value (reorders v).
+double mad(std::vector<float>& v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return 1.4826 * v[v.size() / 2];
+}
+
 double max_radius(const TrackerParams& p, const video::YuvFrame& f) {
   return p.max_radius_fraction * f.height();
 }
@@ -305,15 +312,19 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     speed = std::max(speed, distance(best->centre_px, history_.back().centre) /
                                 std::max<std::int64_t>(1, frame.index - history_.back().frame));
   Found f = judge(*best, frame, speed);
-  if (f.kind == Found::kBall && !params_.coverage_weighted_centre && (centre_bias_ || alpha_bias_)) {
+  if (f.kind == Found::kBall && !params_.coverage_weighted_centre && calibrated_) {
     // Coverage (luma and chroma) where the background is smooth, else chroma
     // alone where its chroma is, else the mask's centroid.
+    // An unblurred ball covers its mask's interior whole: only its rim needs
+    // the coverage model (which glare and shading strain, the more so on a dark
+    // background); each way has its own offset.
+    const int rim = speed <= params_.rim_only_max_speed_radii * r ? 1 : 0;
     std::optional<cv::Point2d> c;
-    if (centre_bias_)
-      if (const auto wc = weighted_centre(frame, *best, speed, false)) c = *wc - *centre_bias_;
-    if (!c && alpha_bias_)
-      if (const auto wc = weighted_centre(frame, *best, speed, true)) c = *wc - *alpha_bias_;
-    if (c) {
+    if (centre_bias_[rim])
+      if (const auto wc = weighted_centre(frame, *best, speed, false, rim)) c = *wc - *centre_bias_[rim];
+    if (!c && alpha_bias_[rim])
+      if (const auto wc = weighted_centre(frame, *best, speed, true, rim)) c = *wc - *alpha_bias_[rim];
+      if (c) {
       // It moves the mask's centroid by what shading x blur biased it, no more.
       if (distance(*c, best->centre_px) <= std::max(1.0, 0.04 * r) + 0.03 * speed) {
         f.blob.centre_px = *c;
@@ -447,24 +458,8 @@ Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFra
   return out;
 }
 
-std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& frame, const Blob& b,
-                                                        double speed, bool chroma_only) {
-  const double r = radius_px_ > 0 ? radius_px_ : b.r_minor_px;
-  // A band around the mask: the mask's threshold cuts a blurred ball's faint
-  // ends, so the band reaches past them; a ring around it for the background.
-  const double band = 1.5 + 0.05 * r + std::min(1.5 * r, 0.3 * speed);
-  const double ring = std::max(2.0, 0.15 * r);
-  const int m = static_cast<int>(std::ceil(band + ring)) + 1;
-  const cv::Rect outer(b.bbox.x - m, b.bbox.y - m, b.bbox.width + 2 * m, b.bbox.height + 2 * m);
-  if ((outer & cv::Rect(0, 0, frame.width(), frame.height())) != outer) return std::nullopt;
-  chroma_alpha(frame, outer, chroma_, w_alpha_, w_mask_, params_.siting, &w_raw_);
-  frame.y(outer).convertTo(w_luma_, CV_32F, 1, -black_luma(frame));
-  // Chroma alone: other hues (coral, purple) count as no ball.
-  const cv::Mat& A = chroma_only ? w_alpha_ : w_raw_;
-  cv::Mat filled = cv::Mat::zeros(outer.size(), CV_8UC1);
-  if (b.scale != 1) return std::nullopt;
-  b.filled.copyTo(filled(cv::Rect(b.bbox.x - outer.x, b.bbox.y - outer.y, b.filled.cols, b.filled.rows)));
-  cv::distanceTransform(~filled, w_dist_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+bool BallTracker::background_planes(const cv::Rect& outer, double band, double ring, const cv::Mat& A,
+                                    bool chroma_only) {
   // Background luma and chroma coverage: planes fitted to the ring, twice (the
   // second time without what the first fit leaves far off: an edge in the
   // background, the string).
@@ -493,7 +488,7 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
       }
     }
     if (n < 20 || !cv::solve(ata, bl, pl, cv::DECOMP_CHOLESKY) || !cv::solve(ata, ba, pa, cv::DECOMP_CHOLESKY))
-      return std::nullopt;
+      return false;
     double sq_l = 0, sq_a = 0;
     int k = 0;
     res_l_.clear();
@@ -520,34 +515,138 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
       // Cluttered: the planes say nothing about what is under the ball.
       if (n < 0.8 * n_ring || (!chroma_only && rms_l > params_.max_background_luma_rms) ||
           rms_a > params_.max_background_alpha_rms)
-        return std::nullopt;
+        return false;
     } else {
       // Outliers by the median absolute residual (an rms is dragged by them).
-      const auto mad = [](std::vector<float>& v) {
-        if (v.empty()) return 0.0;
-        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-        return 1.4826 * v[v.size() / 2];
-      };
       lim_l = chroma_only ? 1e9 : std::max(6.0, 3 * mad(res_l_));
       lim_a = std::max(0.05, 3 * mad(res_a_));
     }
   }
+  w_bl_.create(outer.size(), CV_32F);
+  w_ba_.create(outer.size(), CV_32F);
+  for (int y = 0; y < outer.height; ++y) {
+    float* lp = w_bl_.ptr<float>(y);
+    float* ap = w_ba_.ptr<float>(y);
+    for (int x = 0; x < outer.width; ++x) {
+      lp[x] = static_cast<float>(pl[0] + pl[1] * x + pl[2] * y);
+      ap[x] = static_cast<float>(pa[0] + pa[1] * x + pa[2] * y);
+    }
+  }
+  return true;
+}
+
+bool BallTracker::static_background_under(const cv::Rect& outer, double band, double ring, const cv::Mat& A) {
+  if (!params_.static_background || !background_.known(outer)) return false;
+  const cv::Mat bl = background_.luma(outer), ba = background_.alpha(outer);
+  // One gain for the frame's lighting (flicker scales luma above black and the
+  // chroma offsets alike), fitted to the ring twice like the planes; then the
+  // ring must match the still frames' scene (else something moved in: a
+  // shadow, an occluder).
+  double g = 1, lim_l = 1e9, lim_a = 1e9;
+  for (int pass = 0; pass < 2; ++pass) {
+    double s_lb = 0, s_bb = 0;
+    int n = 0, n_ring = 0;
+    for (int y = 0; y < outer.height; ++y) {
+      const float* lp = w_luma_.ptr<float>(y);
+      const float* ap = A.ptr<float>(y);
+      const float* dp = w_dist_.ptr<float>(y);
+      const float* blp = bl.ptr<float>(y);
+      const float* bap = ba.ptr<float>(y);
+      for (int x = 0; x < outer.width; ++x) {
+        if (dp[x] <= band || dp[x] > band + ring) continue;
+        ++n_ring;
+        if (std::abs(lp[x] - g * blp[x]) > lim_l || std::abs(ap[x] - g * bap[x]) > lim_a) continue;
+        s_lb += static_cast<double>(lp[x]) * blp[x];
+        s_bb += static_cast<double>(blp[x]) * blp[x];
+        ++n;
+      }
+    }
+    if (n < 20 || n < 0.8 * n_ring || !(s_bb > 0)) return false;
+    g = s_lb / s_bb;
+    double sq_l = 0, sq_a = 0;
+    int k = 0;
+    res_l_.clear();
+    res_a_.clear();
+    for (int y = 0; y < outer.height; ++y) {
+      const float* lp = w_luma_.ptr<float>(y);
+      const float* ap = A.ptr<float>(y);
+      const float* dp = w_dist_.ptr<float>(y);
+      const float* blp = bl.ptr<float>(y);
+      const float* bap = ba.ptr<float>(y);
+      for (int x = 0; x < outer.width; ++x) {
+        if (dp[x] <= band || dp[x] > band + ring) continue;
+        const double dl = lp[x] - g * blp[x], da = ap[x] - g * bap[x];
+        if (pass == 0) {
+          res_l_.push_back(static_cast<float>(std::abs(dl)));
+          res_a_.push_back(static_cast<float>(std::abs(da)));
+        }
+        if (std::abs(dl) > lim_l || std::abs(da) > lim_a) continue;
+        sq_l += dl * dl;
+        sq_a += da * da;
+        ++k;
+      }
+    }
+    if (pass == 1) {
+      if (std::sqrt(sq_l / std::max(1, k)) > params_.max_background_luma_rms ||
+          std::sqrt(sq_a / std::max(1, k)) > params_.max_background_alpha_rms)
+        return false;
+    } else {
+      lim_l = std::max(6.0, 3 * mad(res_l_));
+      lim_a = std::max(0.05, 3 * mad(res_a_));
+    }
+  }
+  w_bl_ = bl * g;
+  w_ba_ = ba * g;
+  ++static_background_frames_;
+  return true;
+}
+
+std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& frame, const Blob& b,
+                                                        double speed, bool chroma_only, bool rim_only) {
+  const double r = radius_px_ > 0 ? radius_px_ : b.r_minor_px;
+  // A band around the mask: the mask's threshold cuts a blurred ball's faint
+  // ends, so the band reaches past them; a ring around it for the background.
+  const double band = 1.5 + 0.05 * r + std::min(1.5 * r, 0.3 * speed);
+  const double ring = std::max(2.0, 0.15 * r);
+  const int m = static_cast<int>(std::ceil(band + ring)) + 1;
+  const cv::Rect outer(b.bbox.x - m, b.bbox.y - m, b.bbox.width + 2 * m, b.bbox.height + 2 * m);
+  if ((outer & cv::Rect(0, 0, frame.width(), frame.height())) != outer) return std::nullopt;
+  chroma_alpha(frame, outer, chroma_, w_alpha_, w_mask_, params_.siting, &w_raw_);
+  frame.y(outer).convertTo(w_luma_, CV_32F, 1, -black_luma(frame));
+  // Chroma alone: other hues (coral, purple) count as no ball.
+  const cv::Mat& A = chroma_only ? w_alpha_ : w_raw_;
+  cv::Mat filled = cv::Mat::zeros(outer.size(), CV_8UC1);
+  if (b.scale != 1) return std::nullopt;
+  b.filled.copyTo(filled(cv::Rect(b.bbox.x - outer.x, b.bbox.y - outer.y, b.filled.cols, b.filled.rows)));
+  cv::distanceTransform(~filled, w_dist_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  // The background under the ball, luma and chroma coverage (w_bl_, w_ba_): the
+  // static one where the still first frames saw all of it, else planes fitted
+  // to the ring.
+  const bool from_static = !chroma_only && static_background_under(outer, band, ring, A);
+  if (!from_static && !background_planes(outer, band, ring, A, chroma_only)) return std::nullopt;
   // Coverage: luma contrast against the background plus, scaled by the ball's
   // luma per unit chroma coverage, the chroma coverage (shading darkens the one
   // and weakens the other alike), over the band; unclamped, so noise cancels.
   const double k = chroma_.luma_per_alpha > 0 ? params_.chroma_weight * chroma_.luma_per_alpha : 0;
   double m00 = 0, m10 = 0, m01 = 0;
   const double cx = outer.width / 2.0, cy = outer.height / 2.0;
+  // Rim only: the mask's interior, 2 px in from its edge, counts as covered.
+  static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
+  if (rim_only) cv::erode(filled, w_inner_, k5);
+  else w_inner_ = cv::Mat::zeros(outer.size(), CV_8U);
   for (int y = 0; y < outer.height; ++y) {
     const float* lp = w_luma_.ptr<float>(y);
     const float* ap = A.ptr<float>(y);
     const float* dp = w_dist_.ptr<float>(y);
-    const double bl_row = pl[0] + pl[2] * y, ba_row = pa[0] + pa[2] * y;
+    const float* blp = w_bl_.ptr<float>(y);
+    const float* bap = w_ba_.ptr<float>(y);
+    const uchar* ip = w_inner_.ptr<uchar>(y);
     for (int x = 0; x < outer.width; ++x) {
       if (dp[x] > band) continue;
-      const double B = bl_row + pl[1] * x, aB = ba_row + pa[1] * x;
+      const double B = blp[x], aB = bap[x];
       double w = ap[x] - aB;  // chroma alone: luma's background is cluttered
-      if (!chroma_only) {
+      if (ip[x]) w = 1;
+      else if (!chroma_only) {
         const double den = B - k * aB;
         if (den < 10) return std::nullopt;  // the ball barely stands out from this background
         w = (B - lp[x] + k * w) / den;
@@ -562,13 +661,16 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
 }
 
 bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
-  centre_bias_.reset();
-  alpha_bias_.reset();
+  for (int rim = 0; rim < 2; ++rim) {
+    centre_bias_[rim].reset();
+    alpha_bias_[rim].reset();
+  }
+  calibrated_ = false;
   if (!params_.calibrated_centre || params_.coverage_weighted_centre || history_.empty() ||
       radius_px_ < params_.calibrated_centre_min_radius_px)
     return false;
   const cv::Point2d c0 = history_.back().centre;
-  std::vector<double> dx, dy, ax, ay;
+  std::vector<double> d[2][2][2];  // [chroma_only][rim][x, y]
   std::vector<cv::Point2d> outline;
   int seen = 0;
   for (const auto& f : frames) {
@@ -581,14 +683,12 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
     if (!lc) continue;
     ++seen;
     outline.push_back(*lc);
-    if (const auto wc = weighted_centre(f, found.blob, 0, false)) {
-      dx.push_back(wc->x - lc->x);
-      dy.push_back(wc->y - lc->y);
-    }
-    if (const auto wc = weighted_centre(f, found.blob, 0, true)) {
-      ax.push_back(wc->x - lc->x);
-      ay.push_back(wc->y - lc->y);
-    }
+    for (int chroma_only = 0; chroma_only < 2; ++chroma_only)
+      for (int rim = 0; rim < 2; ++rim)
+        if (const auto wc = weighted_centre(f, found.blob, 0, chroma_only, rim)) {
+          d[chroma_only][rim][0].push_back(wc->x - lc->x);
+          d[chroma_only][rim][1].push_back(wc->y - lc->y);
+        }
   }
   if (seen == 0 || seen < static_cast<int>(frames.size()) / 2) return false;
   // Still: the outline stays put (else the offsets mix motion in).
@@ -599,9 +699,21 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
     return v[v.size() / 2];
   };
   const size_t need = std::max<size_t>(1, static_cast<size_t>(seen / 2));
-  if (dx.size() >= need) centre_bias_ = cv::Point2d(median(dx), median(dy));
-  if (ax.size() >= need) alpha_bias_ = cv::Point2d(median(ax), median(ay));
-  return centre_bias_ || alpha_bias_;
+  for (int rim = 0; rim < 2; ++rim) {
+    if (d[0][rim][0].size() >= need) centre_bias_[rim] = cv::Point2d(median(d[0][rim][0]), median(d[0][rim][1]));
+    if (d[1][rim][0].size() >= need) alpha_bias_[rim] = cv::Point2d(median(d[1][rim][0]), median(d[1][rim][1]));
+    calibrated_ = calibrated_ || centre_bias_[rim] || alpha_bias_[rim];
+  }
+  return calibrated_;
+}
+
+bool BallTracker::learn_background(const std::vector<video::YuvFrame>& frames) {
+  if (!params_.static_background || history_.empty() || radius_px_ <= 0) return false;
+  // The still ball and a margin for compression's ringing around it are left
+  // out, and its string when the pivot is known.
+  background_.init(frames, chroma_, params_.siting, history_.back().centre, 1.2 * radius_px_ + 6,
+                   params_.pivot_px);
+  return !background_.empty();
 }
 
 store::Detection BallTracker::accept(std::int64_t frame, const Blob& b) {

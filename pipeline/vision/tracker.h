@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pipeline/store/detections.h"
+#include "pipeline/vision/background.h"
 #include "pipeline/vision/blobs.h"
 #include "pipeline/vision/tracker_params.h"
 
@@ -53,8 +54,13 @@ class BallTracker {
   // the ball moves or blurs. Returns whether it could (else the mask centroid
   // is used throughout).
   bool calibrate_centre(const std::vector<video::YuvFrame>& still_frames);
-  std::optional<cv::Point2d> centre_bias_px() const { return centre_bias_; }
-  std::optional<cv::Point2d> alpha_bias_px() const { return alpha_bias_; }
+  // The offsets (of the coverage model over the whole ball: blurred frames).
+  std::optional<cv::Point2d> centre_bias_px() const { return centre_bias_[0]; }
+  std::optional<cv::Point2d> alpha_bias_px() const { return alpha_bias_[0]; }
+
+  // Learns the scene behind the ball (TrackerParams::static_background) from
+  // still frames of the ball at the seeded place; returns whether it could.
+  bool learn_background(const std::vector<video::YuvFrame>& still_frames);
 
   // The frame's detection (frame and t_s left for the caller to set).
   store::Detection process(const video::YuvFrame& frame);
@@ -65,6 +71,8 @@ class BallTracker {
   std::int64_t weighted_frames() const { return weighted_frames_; }
   std::int64_t weighted_failed() const { return weighted_failed_ + weighted_disagreed_; }
   double radius_px() const { return radius_px_; }
+  // Frames whose weighted centre stood on the learnt background (not planes).
+  std::int64_t static_background_frames() const { return static_background_frames_; }
 
  private:
   struct Found {
@@ -95,11 +103,21 @@ class BallTracker {
   // Coverage-weighted centre of the ball over a box around the blob (raw, before
   // the calibrated offset); nullopt when the background there is not smooth.
   // chroma_only: the chroma coverage alone (luma's background cluttered).
+  // rim_only: the mask's interior counts as covered (an unblurred ball).
   std::optional<cv::Point2d> weighted_centre(const video::YuvFrame& frame, const Blob& b, double speed,
-                                             bool chroma_only);
-  std::optional<cv::Point2d> centre_bias_, alpha_bias_;  // calibrated offsets of either
+                                             bool chroma_only, bool rim_only);
+  // The background under the ball in w_bl_, w_ba_ (luma, alpha over outer):
+  // from the learnt scene, or planes fitted to the ring (w_dist_ in (band,
+  // band + ring]); false when neither holds there.
+  bool static_background_under(const cv::Rect& outer, double band, double ring, const cv::Mat& A);
+  bool background_planes(const cv::Rect& outer, double band, double ring, const cv::Mat& A, bool chroma_only);
+  StaticBackground background_;
+  std::int64_t static_background_frames_ = 0;
+  // Calibrated offsets of either, [1] with the rim only.
+  std::optional<cv::Point2d> centre_bias_[2], alpha_bias_[2];
+  bool calibrated_ = false;
   std::int64_t weighted_frames_ = 0, weighted_failed_ = 0, weighted_disagreed_ = 0;
-  cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_;
+  cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_, w_bl_, w_ba_, w_inner_;
   std::vector<float> res_l_, res_a_;  // scratch for weighted_centre
 };
 

@@ -49,6 +49,13 @@ struct TrackerParams {
   bool calibrated_centre = true;
   double chroma_weight = 1.0;
   double calibrated_centre_min_radius_px = 12;
+  // The weighted centre measures coverage against the scene learnt from the
+  // still first frames wherever they saw it (background.h), rather than planes
+  // fitted around the ball, which a cluttered scene breaks.
+  bool static_background = true;
+  // Slower than this (ball radii per frame) a ball is not blurred: its mask's
+  // interior is wholly covered, and only the rim is weighed by coverage.
+  double rim_only_max_speed_radii = 0.25;
   double alpha_threshold = 0.35;
   // The background around the ball must be smooth for the coverage model
   // (RMS of the ring's luma and alpha about their fitted planes).
@@ -94,6 +101,8 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"calibrated_centre", p.calibrated_centre},
           {"chroma_weight", p.chroma_weight},
           {"calibrated_centre_min_radius_px", p.calibrated_centre_min_radius_px},
+          {"static_background", p.static_background},
+          {"rim_only_max_speed_radii", p.rim_only_max_speed_radii},
           {"alpha_threshold", p.alpha_threshold},
           {"max_background_luma_rms", p.max_background_luma_rms},
           {"min_coverage_fraction", p.min_coverage_fraction},

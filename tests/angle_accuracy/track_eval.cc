@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[1];
   std::string runs_arg, csv_dir;
-  int coverage = -1, calibrated = -1;
+  int coverage = -1, calibrated = -1, static_bg = -1;
   double chroma_weight = -1, alpha_rms = -1, luma_rms = -1;
   std::string siting;  // "x,y" in luma pixels
   for (int i = 2; i + 1 < argc; i += 2) {
@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     else if (a == "--chroma-weight") chroma_weight = std::stod(v);
     else if (a == "--alpha-rms") alpha_rms = std::stod(v);
     else if (a == "--luma-rms") luma_rms = std::stod(v);
+    else if (a == "--static-background") static_bg = std::stoi(v);
   }
   try {
     const nlohmann::json truth = JsonReader::parse_file(dir + "/truth.json");
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     opt.params.pivot_px = cv::Point2d(cam["pivot_px"][0].get<double>(), cam["pivot_px"][1].get<double>());
     if (coverage >= 0) opt.params.coverage_weighted_centre = coverage;
     if (calibrated >= 0) opt.params.calibrated_centre = calibrated;
+    if (static_bg >= 0) opt.params.static_background = static_bg;
     if (chroma_weight >= 0) opt.params.chroma_weight = chroma_weight;
     if (alpha_rms >= 0) opt.params.max_background_alpha_rms = alpha_rms;
     if (luma_rms >= 0) opt.params.max_background_luma_rms = luma_rms;
@@ -66,7 +68,8 @@ int main(int argc, char** argv) {
                   id.c_str(), a.found, a.visible, 100.0 * a.found / std::max(1, a.visible),
                   a.found_on_occluded, a.occluded, a.centre_rms_px, a.centre_max_px, a.tangential_mean_px,
                   a.radial_mean_px, a.radius_mean_err_px, a.angle_rms_deg, a.angle_max_deg);
-      std::printf("      weighted centre on %lld frames\n", static_cast<long long>(res.weighted_frames));
+      std::printf("      weighted centre on %lld frames (%lld on the learnt background)\n",
+                  static_cast<long long>(res.weighted_frames), static_cast<long long>(res.static_background_frames));
       if (res.centre_bias_px) std::printf("      coverage centre bias %+.3f %+.3f px\n", res.centre_bias_px->x, res.centre_bias_px->y);
       if (res.alpha_bias_px) std::printf("      chroma centre bias %+.3f %+.3f px\n", res.alpha_bias_px->x, res.alpha_bias_px->y);
       if (!a.missed.empty()) {
