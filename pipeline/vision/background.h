@@ -30,9 +30,14 @@ class StaticBackground {
   bool known(const cv::Rect& r) const;
   cv::Mat luma(const cv::Rect& r) const { return luma_(r); }    // CV_32F, above black
   cv::Mat alpha(const cv::Rect& r) const { return alpha_(r); }  // CV_32F, raw (no hue gate)
+  cv::Mat perp(const cv::Rect& r) const { return perp_(r); }    // CV_32F, chroma units
+  // Over r (inside the frame): alpha of the ball alone, (alpha − aB) / (1 − aB),
+  // where the background is known and not itself nearly ball-coloured; then
+  // mask = alpha >= threshold.
+  void unmix(const cv::Rect& r, const cv::Mat& raw_alpha, cv::Mat& alpha, cv::Mat& mask, double threshold) const;
 
  private:
-  cv::Mat luma_, alpha_, known_;  // known_: CV_8U, 255 where seen
+  cv::Mat luma_, alpha_, perp_, known_;  // known_: CV_8U, 255 where seen
 };
 
 }  // namespace windbob::vision

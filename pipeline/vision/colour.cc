@@ -98,7 +98,7 @@ void yuv_frame_to_bgr_half(const video::YuvFrame& f, cv::Mat& bgr) {
 }
 
 void chroma_alpha(const video::YuvFrame& f, const cv::Rect& roi, const ChromaModel& m, cv::Mat& alpha,
-                  cv::Mat& mask, ChromaSiting siting, cv::Mat* raw_alpha) {
+                  cv::Mat& mask, ChromaSiting siting, cv::Mat* raw_alpha, cv::Mat* perp_out) {
   cv::Mat u8, v8, u, v;
   upsample_chroma(f, roi, siting, u8, v8);
   const double n2 = m.du * m.du + m.dv * m.dv;
@@ -109,6 +109,7 @@ void chroma_alpha(const video::YuvFrame& f, const cv::Rect& roi, const ChromaMod
   cv::Mat perp;
   cv::addWeighted(u, m.dv / std::sqrt(n2), v, -m.du / std::sqrt(n2), 0, perp);
   if (raw_alpha) alpha.copyTo(*raw_alpha);
+  if (perp_out) perp.copyTo(*perp_out);
   alpha.setTo(0, cv::abs(perp) > m.perp_tolerance);  // another hue: no coverage
   mask = alpha >= m.alpha_threshold;
 }

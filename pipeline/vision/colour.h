@@ -61,7 +61,8 @@ struct ChromaModel {
 // chroma upsampled bilinearly to full resolution with the given siting.
 void chroma_alpha(const video::YuvFrame& frame, const cv::Rect& roi, const ChromaModel& model,
                   cv::Mat& alpha, cv::Mat& mask, ChromaSiting siting = {},
-                  cv::Mat* raw_alpha = nullptr);  // alpha before zeroing other hues
+                  cv::Mat* raw_alpha = nullptr,  // alpha before zeroing other hues
+                  cv::Mat* perp = nullptr);      // signed distance from the ball's chroma line
 
 // Luma of black for the frame's range (16 limited, 0 full).
 double black_luma(const video::YuvFrame& frame);

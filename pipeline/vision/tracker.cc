@@ -290,6 +290,9 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
   Found none;
   if (roi.width < 3 || roi.height < 3) return none;
   chroma_alpha(frame, roi, chroma_, alpha_, mask_, params_.siting, &raw_alpha_);
+  // A background with some of the ball's chroma (brown, purple) would widen
+  // the mask on its side.
+  if (params_.static_background) background_.unmix(roi, raw_alpha_, alpha_, mask_, chroma_.alpha_threshold);
   const double r = radius_px_ > 0 ? radius_px_ : params_.min_radius_px;
   auto blobs = find_blobs(mask_, 0.25 * CV_PI * r * r, {static_cast<double>(roi.x), static_cast<double>(roi.y)}, 1);
   const Blob* best = nullptr;
@@ -324,7 +327,7 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
       if (const auto wc = weighted_centre(frame, *best, speed, false, rim)) c = *wc - *centre_bias_[rim];
     if (!c && alpha_bias_[rim])
       if (const auto wc = weighted_centre(frame, *best, speed, true, rim)) c = *wc - *alpha_bias_[rim];
-      if (c) {
+    if (c) {
       // It moves the mask's centroid by what shading x blur biased it, no more.
       if (distance(*c, best->centre_px) <= std::max(1.0, 0.04 * r) + 0.03 * speed) {
         f.blob.centre_px = *c;
@@ -597,6 +600,7 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
   }
   w_bl_ = bl * g;
   w_ba_ = ba * g;
+  w_bp_ = background_.perp(outer) * g;
   ++static_background_frames_;
   return true;
 }
@@ -611,7 +615,7 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
   const int m = static_cast<int>(std::ceil(band + ring)) + 1;
   const cv::Rect outer(b.bbox.x - m, b.bbox.y - m, b.bbox.width + 2 * m, b.bbox.height + 2 * m);
   if ((outer & cv::Rect(0, 0, frame.width(), frame.height())) != outer) return std::nullopt;
-  chroma_alpha(frame, outer, chroma_, w_alpha_, w_mask_, params_.siting, &w_raw_);
+  chroma_alpha(frame, outer, chroma_, w_alpha_, w_mask_, params_.siting, &w_raw_, &w_perp_);
   frame.y(outer).convertTo(w_luma_, CV_32F, 1, -black_luma(frame));
   // Chroma alone: other hues (coral, purple) count as no ball.
   const cv::Mat& A = chroma_only ? w_alpha_ : w_raw_;
@@ -641,6 +645,8 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
     const float* blp = w_bl_.ptr<float>(y);
     const float* bap = w_ba_.ptr<float>(y);
     const uchar* ip = w_inner_.ptr<uchar>(y);
+    const float* pp = w_perp_.ptr<float>(y);
+    const float* pBp = from_static ? w_bp_.ptr<float>(y) : pp;
     for (int x = 0; x < outer.width; ++x) {
       if (dp[x] > band) continue;
       const double B = blp[x], aB = bap[x];
@@ -648,8 +654,18 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
       if (ip[x]) w = 1;
       else if (!chroma_only) {
         const double den = B - k * aB;
-        if (den < 10) return std::nullopt;  // the ball barely stands out from this background
-        w = (B - lp[x] + k * w) / den;
+        if (den >= 10) {
+          w = (B - lp[x] + k * w) / den;
+        } else if (from_static && std::abs(pBp[x]) >= 8) {
+          // Luma cannot tell the ball from this background (nor its chroma
+          // along the ball's): off the ball's chroma line, where the ball has
+          // none, perp = (1 - c) pB, whatever the shading.
+          w = 1 - pp[x] / pBp[x];
+        } else if (from_static && 1 - aB >= 0.3) {
+          w /= 1 - aB;  // alpha = c + (1 - c) aB (the rim's shading aside)
+        } else {
+          return std::nullopt;  // the ball barely stands out from this background
+        }
       }
       m00 += w;
       m10 += w * (x - cx);

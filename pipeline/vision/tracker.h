@@ -117,7 +117,7 @@ class BallTracker {
   std::optional<cv::Point2d> centre_bias_[2], alpha_bias_[2];
   bool calibrated_ = false;
   std::int64_t weighted_frames_ = 0, weighted_failed_ = 0, weighted_disagreed_ = 0;
-  cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_, w_bl_, w_ba_, w_inner_;
+  cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_, w_bl_, w_ba_, w_bp_, w_perp_, w_inner_;
   std::vector<float> res_l_, res_a_;  // scratch for weighted_centre
 };
 
