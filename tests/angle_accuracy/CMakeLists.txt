@@ -12,7 +12,7 @@ target_link_libraries(windbob_angle_accuracy_tool PRIVATE windbob_angle_accuracy
 if(TARGET windbob_datasets AND TARGET windbob_vision)
   add_executable(windbob_video_to_angles_test video_to_angles_test.cc)
   target_link_libraries(windbob_video_to_angles_test PRIVATE windbob_angle_accuracy
-    windbob_campaign_driver windbob_datasets GTest::gtest_main)
+    windbob_campaign_driver windbob_datasets windbob_vision GTest::gtest_main)
   # Tracker-only accuracy on a decoded synthetic campaign (for tuning).
   add_executable(windbob_track_eval track_eval.cc)
   target_link_libraries(windbob_track_eval PRIVATE windbob_angle_accuracy windbob_vision)

@@ -14,7 +14,11 @@
 
 #include "datasets/generate.h"
 #include "pipeline/campaign/driver.h"
+#include "pipeline/core/json_reader.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/vision/track_stage.h"
 #include "tests/angle_accuracy/angle_accuracy.h"
+#include "tests/angle_accuracy/pixel_accuracy.h"
 
 namespace windbob {
 namespace {
@@ -55,6 +59,60 @@ TEST(VideoToAngles, QuarterScaleCampaignMatchesTruth) {
     // are left (video branch, f9147c0), the free swing 97.5 %.
     EXPECT_GE(a.frames_with_theta, (a.kind == "wind" ? 0.9 : 0.97) * a.frames_visible) << a.run_id;
     EXPECT_EQ(a.theta_on_occluded, 0) << a.run_id;
+  }
+  fs::remove_all(dir);
+}
+
+// The 60 and 70 % runs hang the ball over the bookshelf (its dark frame, books,
+// a brown back carrying 0.7 of the ball's chroma): clutter that planes fitted
+// around the ball cannot follow, and what the background learnt from the
+// still start is for. The tracker with it against the tracker without it on
+// the same videos, both against the generator's true centres. Half scale (the
+// weighted centre needs a ball of >= 12 px radius), 9 s runs: the ball swings
+// over the clutter while the blower comes up. Measured (seed 3), t60 / t70:
+// found 267 / 250 of 270 against 230 / 192, pixel-angle RMS 0.032 / 0.033 deg
+// against 0.53 / 1.09 deg.
+TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
+  const fs::path dir = fs::temp_directory_path() / ("windbob_v2a_half_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  synth::CampaignSpec spec;
+  spec.scale = 0.5;
+  spec.duration_s = 9;
+  spec.seed = 3;
+  std::vector<synth::RunSpec> runs;
+  for (const auto& r : spec.runs)
+    if (r.id == "t60" || r.id == "t70") runs.push_back(r);
+  ASSERT_EQ(runs.size(), 2u);
+  spec.runs = runs;
+  const auto generated = synth::generate_campaign(spec, dir.string());
+  std::vector<campaign::StageEntry> stages;
+  for (const auto& s : campaign::driver_stages())
+    if (s.name == "decode") stages.push_back(s);
+  campaign::DriverOptions o;
+  o.progress = campaign::ProgressStyle::kLog;
+  const auto result = campaign::run_campaign(generated.manifest, o, stages);
+  ASSERT_TRUE(result.ok());
+  const auto db = store::Database::open_existing(result.store_path);
+  const auto truth = JsonReader::parse_file(generated.truth);
+  const auto& cam = truth.at("camera");
+  for (const auto& run : truth.at("runs")) {
+    const std::string id = run.at("id");
+    const std::string video = (dir / run.at("video").get<std::string>()).string();
+    testing::PixelAccuracy acc[2];
+    for (int learnt = 0; learnt < 2; ++learnt) {
+      vision::TrackOptions opt;
+      opt.params.pivot_px = cv::Point2d(cam["pivot_px"][0].get<double>(), cam["pivot_px"][1].get<double>());
+      opt.params.static_background = learnt;
+      const auto res = vision::track_video(video, store::get_frames(db, id), std::nullopt, opt);
+      acc[learnt] = testing::pixel_accuracy(res.detections, run, cam);
+      std::printf("%s, %s: found %d of %d, pixel angle RMS %.4f deg, centre RMS %.3f px\n", id.c_str(),
+                  learnt ? "learnt background" : "planes only", acc[learnt].found, acc[learnt].visible,
+                  acc[learnt].angle_rms_deg, acc[learnt].centre_rms_px);
+    }
+    EXPECT_GE(acc[1].found, acc[0].found) << id;
+    EXPECT_GE(acc[1].found, 0.9 * acc[1].visible) << id;
+    EXPECT_LT(acc[1].angle_rms_deg, 0.05) << id;  // 1080p target 0.02, x 2 for half scale, + swing
+    EXPECT_LT(acc[1].angle_rms_deg, 0.75 * acc[0].angle_rms_deg) << id;
   }
   fs::remove_all(dir);
 }
