@@ -4,58 +4,93 @@
 
 namespace windbob::vision {
 
+namespace {
+
+// The mean of one plane over the frames, rounded to 8 bits (the frames' noise
+// averaged down well below a level; the rounding adds 0.3 of one).
+cv::Mat mean_plane(const std::vector<video::YuvFrame>& frames, cv::Mat video::YuvFrame::*plane) {
+  cv::Mat sum = cv::Mat::zeros((frames.front().*plane).size(), CV_16U);
+  for (const auto& f : frames) cv::add(sum, f.*plane, sum, cv::noArray(), CV_16U);
+  cv::Mat mean;
+  sum.convertTo(mean, CV_8U, 1.0 / static_cast<double>(frames.size()));
+  return mean;
+}
+
+}  // namespace
+
 void StaticBackground::init(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma,
                             ChromaSiting siting, cv::Point2d ball_px, double exclude_px,
                             const std::optional<cv::Point2d>& pivot_px) {
-  luma_.release();
-  alpha_.release();
-  perp_.release();
   known_.release();
-  if (frames.empty() || !(chroma.norm() > 0)) return;
-  const cv::Rect all(0, 0, frames.front().width(), frames.front().height());
-  cv::Mat luma_sum = cv::Mat::zeros(all.size(), CV_32F), alpha_sum = luma_sum.clone(), perp_sum = luma_sum.clone();
-  cv::Mat luma, alpha, perp, gated, mask;
-  for (const auto& f : frames) {
-    if (f.width() != all.width || f.height() != all.height) return;
-    f.y.convertTo(luma, CV_32F, 1, -black_luma(f));
-    chroma_alpha(f, all, chroma, gated, mask, siting, &alpha, &perp);
-    luma_sum += luma;
-    alpha_sum += alpha;
-    perp_sum += perp;
-  }
-  const double n = static_cast<double>(frames.size());
-  luma_ = luma_sum / n;
-  alpha_ = alpha_sum / n;
-  perp_ = perp_sum / n;
-  known_ = cv::Mat(all.size(), CV_8U, cv::Scalar(255));
+  tinted_.release();
+  if (frames.empty() || frames.size() > 255) return;
+  const video::YuvFrame& first = frames.front();
+  for (const auto& f : frames)
+    if (f.y.size() != first.y.size() || f.u.size() != first.u.size()) return;
+  mean_ = first;
+  mean_.y = mean_plane(frames, &video::YuvFrame::y);
+  mean_.u = mean_plane(frames, &video::YuvFrame::u);
+  mean_.v = mean_plane(frames, &video::YuvFrame::v);
+  known_ = cv::Mat(first.y.size(), CV_8U, cv::Scalar(255));
   const cv::Point ball(cvRound(ball_px.x), cvRound(ball_px.y));
   cv::circle(known_, ball, static_cast<int>(std::ceil(exclude_px)), cv::Scalar(0), cv::FILLED);
   if (pivot_px) cv::line(known_, cv::Point(cvRound(pivot_px->x), cvRound(pivot_px->y)), ball, cv::Scalar(0), 9);
-}
-
-void StaticBackground::unmix(const cv::Rect& r, const cv::Mat& raw_alpha, cv::Mat& alpha, cv::Mat& mask,
-                             double threshold) const {
-  if (known_.empty() || (r & cv::Rect(0, 0, known_.cols, known_.rows)) != r) return;
-  const cv::Mat kn = known_(r), ab = alpha_(r);
-  for (int y = 0; y < r.height; ++y) {
-    const uchar* kp = kn.ptr<uchar>(y);
-    const float* bp = ab.ptr<float>(y);
-    const float* rp = raw_alpha.ptr<float>(y);
-    float* ap = alpha.ptr<float>(y);
-    uchar* mp = mask.ptr<uchar>(y);
-    for (int x = 0; x < r.width; ++x) {
-      // alpha = c + (1 - c) aB for a pixel the ball covers by c; a pixel of
-      // another hue (gated to 0) stays so.
-      if (!kp[x] || ap[x] == 0 || 1 - bp[x] < 0.3f) continue;
-      ap[x] = (rp[x] - bp[x]) / (1 - bp[x]);
-      mp[x] = ap[x] >= threshold ? 255 : 0;
-    }
+  // Most of a scene (a wall) has next to none of the ball's chroma: there the
+  // mask needs no unmixing, and the search skips it.
+  // The mean's chroma coverage and perp at full resolution, once, in 16-bit
+  // fixed point (a tenth of the memory of float planes, whose page faults
+  // would cost more than the whole run's tracking), in strips for the same
+  // reason.
+  alpha_q_.create(known_.size(), CV_16S);
+  perp_q_.create(known_.size(), CV_16S);
+  tinted_.create(known_.size(), CV_8U);
+  cv::Mat alpha, perp;
+  for (int y0 = 0; y0 < known_.rows; y0 += 64) {
+    const cv::Rect strip(0, y0, known_.cols, std::min(64, known_.rows - y0));
+    chroma_alpha(mean_, strip, chroma, gated_, mask_, siting, &alpha, &perp);
+    alpha.convertTo(alpha_q_(strip), CV_16S, kAlphaScale);
+    perp.convertTo(perp_q_(strip), CV_16S, kPerpScale);
+    // Most of a scene (a wall) has next to none of the ball's chroma: there
+    // the mask needs no unmixing.
+    cv::Mat t = tinted_(strip);
+    cv::compare(cv::abs(alpha), 0.08, t, cv::CMP_GT);
+    t &= known_(strip);
   }
+  gated_.release();
+  mask_.release();
 }
 
 bool StaticBackground::known(const cv::Rect& r) const {
   if (known_.empty() || (r & cv::Rect(0, 0, known_.cols, known_.rows)) != r) return false;
   return cv::countNonZero(known_(r)) == r.area();
+}
+
+void StaticBackground::at(const cv::Rect& r, cv::Mat& luma, cv::Mat& alpha, cv::Mat& perp) const {
+  mean_.y(r).convertTo(luma, CV_32F, 1, -black_luma(mean_));
+  alpha_q_(r).convertTo(alpha, CV_32F, 1.0 / kAlphaScale);
+  perp_q_(r).convertTo(perp, CV_32F, 1.0 / kPerpScale);
+}
+
+void StaticBackground::unmix(const cv::Rect& r, double alpha_threshold, const cv::Mat& raw_alpha,
+                             cv::Mat& alpha, cv::Mat& mask) const {
+  if (known_.empty() || (r & cv::Rect(0, 0, known_.cols, known_.rows)) != r) return;
+  if (cv::countNonZero(tinted_(r)) == 0) return;
+  alpha_q_(r).convertTo(alpha_, CV_32F, 1.0 / kAlphaScale);
+  const cv::Mat kn = known_(r);
+  const float threshold = static_cast<float>(alpha_threshold);
+  for (int y = 0; y < r.height; ++y) {
+    const uchar* kp = kn.ptr<uchar>(y);
+    const float* bp = alpha_.ptr<float>(y);
+    const float* rp = raw_alpha.ptr<float>(y);
+    float* ap = alpha.ptr<float>(y);
+    uchar* mp = mask.ptr<uchar>(y);
+    for (int x = 0; x < r.width; ++x) {
+      // alpha = c + (1 - c) aB for a pixel the ball covers by c.
+      if (!kp[x] || ap[x] == 0 || 1 - bp[x] < 0.3f) continue;
+      ap[x] = (rp[x] - bp[x]) / (1 - bp[x]);
+      mp[x] = ap[x] >= threshold ? 255 : 0;
+    }
+  }
 }
 
 }  // namespace windbob::vision

@@ -292,7 +292,7 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
   chroma_alpha(frame, roi, chroma_, alpha_, mask_, params_.siting, &raw_alpha_);
   // A background with some of the ball's chroma (brown, purple) would widen
   // the mask on its side.
-  if (params_.static_background) background_.unmix(roi, raw_alpha_, alpha_, mask_, chroma_.alpha_threshold);
+  if (params_.static_background) background_.unmix(roi, chroma_.alpha_threshold, raw_alpha_, alpha_, mask_);
   const double r = radius_px_ > 0 ? radius_px_ : params_.min_radius_px;
   auto blobs = find_blobs(mask_, 0.25 * CV_PI * r * r, {static_cast<double>(roi.x), static_cast<double>(roi.y)}, 1);
   const Blob* best = nullptr;
@@ -540,7 +540,8 @@ bool BallTracker::background_planes(const cv::Rect& outer, double band, double r
 
 bool BallTracker::static_background_under(const cv::Rect& outer, double band, double ring, const cv::Mat& A) {
   if (!params_.static_background || !background_.known(outer)) return false;
-  const cv::Mat bl = background_.luma(outer), ba = background_.alpha(outer);
+  background_.at(outer, w_bl_, w_ba_, w_bp_);
+  const cv::Mat &bl = w_bl_, &ba = w_ba_;
   // One gain for the frame's lighting (flicker scales luma above black and the
   // chroma offsets alike), fitted to the ring twice like the planes; then the
   // ring must match the still frames' scene (else something moved in: a
@@ -598,9 +599,9 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
       lim_a = std::max(0.05, 3 * mad(res_a_));
     }
   }
-  w_bl_ = bl * g;
-  w_ba_ = ba * g;
-  w_bp_ = background_.perp(outer) * g;
+  w_bl_ *= g;
+  w_ba_ *= g;
+  w_bp_ *= g;
   ++static_background_frames_;
   return true;
 }
