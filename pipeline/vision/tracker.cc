@@ -315,6 +315,7 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     speed = std::max(speed, distance(best->centre_px, history_.back().centre) /
                                 std::max<std::int64_t>(1, frame.index - history_.back().frame));
   Found f = judge(*best, frame, speed);
+  if (f.kind == Found::kBall) calibrate_in_flight(frame, *best, speed);
   if (f.kind == Found::kBall && !params_.coverage_weighted_centre && calibrated_) {
     // Coverage (luma and chroma) where the background is smooth, else chroma
     // alone where its chroma is, else the mask's centroid.
@@ -686,6 +687,11 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
   if (!params_.calibrated_centre || params_.coverage_weighted_centre || history_.empty() ||
       radius_px_ < params_.calibrated_centre_min_radius_px)
     return false;
+  in_calibration_ = true;
+  struct Done {
+    bool& flag;
+    ~Done() { flag = false; }
+  } done{in_calibration_};
   const cv::Point2d c0 = history_.back().centre;
   std::vector<double> d[2][2][2];  // [chroma_only][rim][x, y]
   std::vector<cv::Point2d> outline;
@@ -722,6 +728,38 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
     calibrated_ = calibrated_ || centre_bias_[rim] || alpha_bias_[rim];
   }
   return calibrated_;
+}
+
+void BallTracker::calibrate_in_flight(const video::YuvFrame& frame, const Blob& b, double speed) {
+  // The still start could not calibrate the coverage centre (the ball held
+  // beside clutter, say) but the scene it swings through is learnt: calibrate
+  // it at the turning points, where the ball is momentarily sharp, against its
+  // luma outline, as on still frames.
+  if (in_calibration_ || centre_bias_[1] || !params_.calibrated_centre || params_.coverage_weighted_centre ||
+      background_.empty() || radius_px_ < params_.calibrated_centre_min_radius_px ||
+      !(speed <= params_.in_flight_calibration_max_speed_px))
+    return;
+  const auto lc = luma_circle_centre(frame, b.centre_px, radius_px_);
+  if (!lc) return;
+  const auto rim = weighted_centre(frame, b, speed, false, true);
+  const auto whole = weighted_centre(frame, b, speed, false, false);
+  if (!rim || !whole) return;
+  flight_offsets_[1].push_back(*rim - *lc);
+  flight_offsets_[0].push_back(*whole - *lc);
+  if (static_cast<int>(flight_offsets_[1].size()) < params_.in_flight_calibration_frames) return;
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double> x, y;
+    for (const auto& o : flight_offsets_[k]) {
+      x.push_back(o.x);
+      y.push_back(o.y);
+    }
+    const auto median = [](std::vector<double>& v) {
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
+    centre_bias_[k] = cv::Point2d(median(x), median(y));
+  }
+  calibrated_ = true;
 }
 
 bool BallTracker::learn_background(const std::vector<video::YuvFrame>& frames) {

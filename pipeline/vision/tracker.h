@@ -116,6 +116,9 @@ class BallTracker {
   // Calibrated offsets of either, [1] with the rim only.
   std::optional<cv::Point2d> centre_bias_[2], alpha_bias_[2];
   bool calibrated_ = false;
+  bool in_calibration_ = false;
+  void calibrate_in_flight(const video::YuvFrame& frame, const Blob& b, double speed);
+  std::vector<cv::Point2d> flight_offsets_[2];  // weighted centre − outline centre at turning points
   std::int64_t weighted_frames_ = 0, weighted_failed_ = 0, weighted_disagreed_ = 0;
   cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_, w_bl_, w_ba_, w_bp_, w_perp_, w_inner_;
   std::vector<float> res_l_, res_a_;  // scratch for weighted_centre

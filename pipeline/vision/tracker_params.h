@@ -56,6 +56,11 @@ struct TrackerParams {
   // Slower than this (ball radii per frame) a ball is not blurred: its mask's
   // interior is wholly covered, and only the rim is weighed by coverage.
   double rim_only_max_speed_radii = 0.25;
+  // When the still start cannot calibrate the coverage centre: calibrated at
+  // this many frames slower than this (px per frame: the turning points, where
+  // half a frame's exposure smears the ball by at most 1.5 px).
+  double in_flight_calibration_max_speed_px = 3.0;
+  int in_flight_calibration_frames = 8;
   double alpha_threshold = 0.35;
   // The background around the ball must be smooth for the coverage model
   // (RMS of the ring's luma and alpha about their fitted planes).
@@ -103,6 +108,8 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"calibrated_centre_min_radius_px", p.calibrated_centre_min_radius_px},
           {"static_background", p.static_background},
           {"rim_only_max_speed_radii", p.rim_only_max_speed_radii},
+          {"in_flight_calibration_max_speed_px", p.in_flight_calibration_max_speed_px},
+          {"in_flight_calibration_frames", p.in_flight_calibration_frames},
           {"alpha_threshold", p.alpha_threshold},
           {"max_background_luma_rms", p.max_background_luma_rms},
           {"min_coverage_fraction", p.min_coverage_fraction},

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   std::string runs_arg, csv_dir;
   int coverage = -1, calibrated = -1, static_bg = -1;
-  double chroma_weight = -1, alpha_rms = -1, luma_rms = -1;
+  double rim_speed = -1, chroma_weight = -1, alpha_rms = -1, luma_rms = -1;
   std::string siting;  // "x,y" in luma pixels
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     else if (a == "--alpha-rms") alpha_rms = std::stod(v);
     else if (a == "--luma-rms") luma_rms = std::stod(v);
     else if (a == "--static-background") static_bg = std::stoi(v);
+    else if (a == "--rim-speed") rim_speed = std::stod(v);
   }
   try {
     const nlohmann::json truth = JsonReader::parse_file(dir + "/truth.json");
@@ -46,9 +47,11 @@ int main(int argc, char** argv) {
     const auto db = store::Database::open_existing(dir + "/windbob-synthetic.sqlite");
     vision::TrackOptions opt;
     opt.params.pivot_px = cv::Point2d(cam["pivot_px"][0].get<double>(), cam["pivot_px"][1].get<double>());
+    opt.params.length_in_ball_radii = vision::manifest_length_in_ball_radii(db);
     if (coverage >= 0) opt.params.coverage_weighted_centre = coverage;
     if (calibrated >= 0) opt.params.calibrated_centre = calibrated;
     if (static_bg >= 0) opt.params.static_background = static_bg;
+    if (rim_speed >= 0) opt.params.rim_only_max_speed_radii = rim_speed;
     if (chroma_weight >= 0) opt.params.chroma_weight = chroma_weight;
     if (alpha_rms >= 0) opt.params.max_background_alpha_rms = alpha_rms;
     if (luma_rms >= 0) opt.params.max_background_luma_rms = luma_rms;

@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "datasets/generate.h"
 #include "pipeline/campaign/driver.h"
@@ -100,8 +101,9 @@ TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
     const std::string video = (dir / run.at("video").get<std::string>()).string();
     testing::PixelAccuracy acc[2];
     for (int learnt = 0; learnt < 2; ++learnt) {
-      vision::TrackOptions opt;
-      opt.params.pivot_px = cv::Point2d(cam["pivot_px"][0].get<double>(), cam["pivot_px"][1].get<double>());
+      vision::TrackOptions opt;  // as windbob-track sets them from the manifest
+      opt.params.pivot_px = vision::manifest_pivot_px(db);
+      opt.params.length_in_ball_radii = vision::manifest_length_in_ball_radii(db);
       opt.params.static_background = learnt;
       const auto res = vision::track_video(video, store::get_frames(db, id), std::nullopt, opt);
       acc[learnt] = testing::pixel_accuracy(res.detections, run, cam);
@@ -113,6 +115,48 @@ TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
     EXPECT_GE(acc[1].found, 0.9 * acc[1].visible) << id;
     EXPECT_LT(acc[1].angle_rms_deg, 0.05) << id;  // 1080p target 0.02, x 2 for half scale, + swing
     EXPECT_LT(acc[1].angle_rms_deg, 0.75 * acc[0].angle_rms_deg) << id;
+  }
+  fs::remove_all(dir);
+}
+
+// The free swing starts held at 84 deg beside the wall chart, where the
+// coverage centre cannot be calibrated (the ring around the ball is not
+// smooth); it is then calibrated at the swing's turning points against the
+// ball's luma outline. Without that the chroma-only centre kept the offset
+// measured beside the chart, every centre shared it, and the pivot fitted to
+// the arc moved by it, amplified (the slow points sit mostly at the bottom):
+// 1.35 px on the 60 s 1080p default free swing, 0.34 px with it. Here (1080p,
+// 45 s, pivot not in the manifest, fitted by windbob-kinematics) 1.56 px
+// without, 0.30 px with (measured).
+TEST(VideoToAngles, FreeSwingPivotFitWithoutAManifestPivot) {
+  const fs::path dir = fs::temp_directory_path() / ("windbob_v2a_pivot_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  synth::CampaignSpec spec;
+  spec.duration_s = 45;
+  std::vector<synth::RunSpec> runs;
+  for (const auto& r : spec.runs)
+    if (r.id == "free" || r.id == "t40") runs.push_back(r);
+  ASSERT_EQ(runs.size(), 2u);
+  runs[1].duration_s = 5;  // its still start gives the vertical
+  spec.runs = runs;
+  const auto generated = synth::generate_campaign(spec, dir.string());
+  auto manifest = JsonReader::parse_file(generated.manifest);
+  ASSERT_TRUE(manifest["camera"].contains("pivot_px"));
+  manifest["camera"].erase("pivot_px");
+  std::ofstream(generated.manifest) << manifest.dump(2);
+
+  std::vector<campaign::StageEntry> stages;
+  for (const auto& s : campaign::driver_stages())
+    if (s.name == "decode" || s.name == "track" || s.name == "kinematics") stages.push_back(s);
+  campaign::DriverOptions o;
+  o.jobs = 2;
+  o.progress = campaign::ProgressStyle::kLog;
+  const auto result = campaign::run_campaign(generated.manifest, o, stages);
+  ASSERT_TRUE(result.ok());
+  const auto db = store::Database::open_existing(result.store_path);
+  for (const auto& a : testing::angle_accuracy(db, generated.truth)) {
+    std::printf("%s: pivot %.3f px off, θ RMS %.4f°\n", a.run_id.c_str(), a.pivot_error_px, a.theta_rms_deg);
+    EXPECT_LT(a.pivot_error_px, 0.6) << a.run_id;  // target 1 px
   }
   fs::remove_all(dir);
 }
