@@ -41,8 +41,10 @@ struct TrackerParams {
   // ball of the first frames against its luma outline's centre. Shading, glare
   // and chroma siting move the moments by a fixed offset that motion blur
   // keeps, whereas they bias a thresholded mask by an amount that grows with
-  // the blur. Used unless coverage_weighted_centre; falls back to the mask
-  // centroid where the box's border is cluttered.
+  // the blur. Used unless coverage_weighted_centre; the background under the
+  // ball is the learnt one (static_background) where it is known, else planes
+  // fitted to the box's border, and where that border is cluttered the mask
+  // centroid is the fallback.
   // Only for balls of at least calibrated_centre_min_radius_px: on smaller ones
   // (quarter scale) chroma is too coarse for it (measured: the free swing's
   // amplitude decay, hence the drag fit, moved).
