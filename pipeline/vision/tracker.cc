@@ -324,6 +324,7 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     // background); each way has its own offset.
     const int rim = speed <= params_.rim_only_max_speed_radii * r ? 1 : 0;
     std::optional<cv::Point2d> c;
+    ring_disturbed_ = false;
     if (centre_bias_[rim])
       if (const auto wc = weighted_centre(frame, *best, speed, false, rim)) c = *wc - *centre_bias_[rim];
     if (!c && alpha_bias_[rim])
@@ -339,6 +340,7 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     } else {
       ++weighted_failed_;
     }
+    if (ring_disturbed_) f.kind = Found::kPartial;
   }
   if (f.kind == Found::kBall && params_.coverage_weighted_centre) {
     f.blob = refine(*best, roi, frame, speed);
@@ -566,7 +568,13 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
         ++n;
       }
     }
-    if (n < 20 || n < 0.8 * n_ring || !(s_bb > 0)) return false;
+    if (pass == 1 && n < 0.8 * n_ring) {
+      // A fifth of the ring unlike the still scene: something is beside the
+      // ball that was not there (a hand), and may hide part of it.
+      ring_disturbed_ = true;
+      return false;
+    }
+    if (n < 20 || !(s_bb > 0)) return false;
     g = s_lb / s_bb;
     double sq_l = 0, sq_a = 0;
     int k = 0;
@@ -593,8 +601,10 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
     }
     if (pass == 1) {
       if (std::sqrt(sq_l / std::max(1, k)) > params_.max_background_luma_rms ||
-          std::sqrt(sq_a / std::max(1, k)) > params_.max_background_alpha_rms)
+          std::sqrt(sq_a / std::max(1, k)) > params_.max_background_alpha_rms) {
+        ring_disturbed_ = true;  // (most of the ring, even, unlike the still scene)
         return false;
+      }
     } else {
       lim_l = std::max(6.0, 3 * mad(res_l_));
       lim_a = std::max(0.05, 3 * mad(res_a_));
@@ -628,7 +638,8 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
   // The background under the ball, luma and chroma coverage (w_bl_, w_ba_): the
   // static one where the still first frames saw all of it, else planes fitted
   // to the ring.
-  const bool from_static = !chroma_only && static_background_under(outer, band, ring, A);
+  const bool static_ok = static_background_under(outer, band, ring, w_raw_);
+  const bool from_static = !chroma_only && static_ok;
   if (!from_static && !background_planes(outer, band, ring, A, chroma_only)) return std::nullopt;
   // Coverage: luma contrast against the background plus, scaled by the ball's
   // luma per unit chroma coverage, the chroma coverage (shading darkens the one

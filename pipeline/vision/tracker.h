@@ -112,6 +112,7 @@ class BallTracker {
   bool static_background_under(const cv::Rect& outer, double band, double ring, const cv::Mat& A);
   bool background_planes(const cv::Rect& outer, double band, double ring, const cv::Mat& A, bool chroma_only);
   StaticBackground background_;
+  bool ring_disturbed_ = false;  // set by static_background_under
   std::int64_t static_background_frames_ = 0;
   // Calibrated offsets of either, [1] with the rim only.
   std::optional<cv::Point2d> centre_bias_[2], alpha_bias_[2];

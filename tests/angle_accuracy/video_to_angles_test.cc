@@ -119,6 +119,45 @@ TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
   fs::remove_all(dir);
 }
 
+// A hand passes in front of the ball (twice per run): frames where part of the
+// ball is hidden get no centre. Beside the learnt scene the ring around a ball
+// the hand half covers no longer matches it, which tells those frames apart
+// even when the visible part still looks round enough (before: 1 of 24 hidden
+// frames of the free swing and 1 of 43 of t60 got a centre, 8 and 13 px off).
+// 1080p, 20 s.
+TEST(VideoToAngles, HandInFrontOfTheBallGivesNoAngle) {
+  const fs::path dir = fs::temp_directory_path() / ("windbob_v2a_hand_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  synth::CampaignSpec spec;
+  spec.duration_s = 20;
+  spec.seed = 5;
+  std::vector<synth::RunSpec> runs;
+  for (const auto& r : spec.runs)
+    if (r.id == "free" || r.id == "t40" || r.id == "t60") runs.push_back(r);
+  ASSERT_EQ(runs.size(), 3u);
+  for (auto& r : runs) r.occlusion = true;
+  runs[1].distractor = true;  // and a second pink ball, a pink note
+  spec.runs = runs;
+  const auto generated = synth::generate_campaign(spec, dir.string());
+  std::vector<campaign::StageEntry> stages;
+  for (const auto& s : campaign::driver_stages())
+    if (s.name == "decode" || s.name == "track" || s.name == "kinematics") stages.push_back(s);
+  campaign::DriverOptions o;
+  o.jobs = 2;
+  o.progress = campaign::ProgressStyle::kLog;
+  const auto result = campaign::run_campaign(generated.manifest, o, stages);
+  ASSERT_TRUE(result.ok());
+  const auto db = store::Database::open_existing(result.store_path);
+  for (const auto& a : testing::angle_accuracy(db, generated.truth)) {
+    std::printf("%s: θ on %d of %d visible frames, on %d occluded; θ RMS %.4f°\n", a.run_id.c_str(),
+                a.frames_with_theta, a.frames_visible, a.theta_on_occluded, a.theta_rms_deg);
+    EXPECT_EQ(a.theta_on_occluded, 0) << a.run_id;
+    EXPECT_GE(a.frames_with_theta, 0.95 * a.frames_visible) << a.run_id;
+    EXPECT_LT(a.theta_rms_deg, a.kind == "wind" ? 0.02 : 0.05) << a.run_id;
+  }
+  fs::remove_all(dir);
+}
+
 // The free swing starts held at 84 deg beside the wall chart, where the
 // coverage centre cannot be calibrated (the ring around the ball is not
 // smooth); it is then calibrated at the swing's turning points against the
