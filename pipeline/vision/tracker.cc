@@ -11,6 +11,48 @@ namespace {
 
 double distance(cv::Point2d a, cv::Point2d b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
+// Calls f(x, y) for each pixel of the ring (band, band + ring] px from the mask.
+template <class F>
+void for_each_ring_pixel(const cv::Mat& dist, double band, double ring, F&& f) {
+  for (int y = 0; y < dist.rows; ++y) {
+    const float* dp = dist.ptr<float>(y);
+    for (int x = 0; x < dist.cols; ++x)
+      if (dp[x] > band && dp[x] <= band + ring) f(x, y);
+  }
+}
+
+// The ring's luma and alpha about a background model (predict(x, y) → their
+// values there): RMS of the residuals within the limits; with res_l and res_a,
+// every residual's size too (for the limits of a second pass).
+struct RingResiduals {
+  double rms_l = 0, rms_a = 0;
+};
+template <class Predict>
+RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, const cv::Mat& luma,
+                             const cv::Mat& alpha, Predict&& predict, double lim_l, double lim_a,
+                             std::vector<float>* res_l = nullptr, std::vector<float>* res_a = nullptr) {
+  double sq_l = 0, sq_a = 0;
+  int k = 0;
+  if (res_l) res_l->clear();
+  if (res_a) res_a->clear();
+  for_each_ring_pixel(dist, band, ring, [&](int x, int y) {
+    const cv::Vec2d p = predict(x, y);
+    const double dl = luma.at<float>(y, x) - p[0], da = alpha.at<float>(y, x) - p[1];
+    if (res_l) res_l->push_back(static_cast<float>(std::abs(dl)));
+    if (res_a) res_a->push_back(static_cast<float>(std::abs(da)));
+    if (std::abs(dl) > lim_l || std::abs(da) > lim_a) return;
+    sq_l += dl * dl;
+    sq_a += da * da;
+    ++k;
+  });
+  return {std::sqrt(sq_l / std::max(1, k)), std::sqrt(sq_a / std::max(1, k))};
+}
+
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 // Robust spread of residuals: 1.4826 × their median absolute value (reorders v).
 double mad(std::vector<float>& v) {
   if (v.empty()) return 0.0;
@@ -470,57 +512,33 @@ bool BallTracker::background_planes(const cv::Rect& outer, double band, double r
   // second time without what the first fit leaves far off: an edge in the
   // background, the string).
   cv::Vec3d pl(0, 0, 0), pa(0, 0, 0);
+  const auto planes = [&](int x, int y) {
+    return cv::Vec2d(pl[0] + pl[1] * x + pl[2] * y, pa[0] + pa[1] * x + pa[2] * y);
+  };
   double lim_l = 1e9, lim_a = 1e9;
-  int n = 0, n_ring = 0;
   for (int pass = 0; pass < 2; ++pass) {
     cv::Matx33d ata = cv::Matx33d::zeros();
     cv::Vec3d bl(0, 0, 0), ba(0, 0, 0);
-    n = n_ring = 0;
-    for (int y = 0; y < outer.height; ++y) {
-      const float* lp = w_luma_.ptr<float>(y);
-      const float* ap = A.ptr<float>(y);
-      const float* dp = w_dist_.ptr<float>(y);
-      for (int x = 0; x < outer.width; ++x) {
-        if (dp[x] <= band || dp[x] > band + ring) continue;
-        ++n_ring;
-        if (std::abs(lp[x] - (pl[0] + pl[1] * x + pl[2] * y)) > lim_l ||
-            std::abs(ap[x] - (pa[0] + pa[1] * x + pa[2] * y)) > lim_a)
-          continue;
-        const cv::Vec3d v(1, x, y);
-        ata += v * v.t();
-        bl += v * static_cast<double>(lp[x]);
-        ba += v * static_cast<double>(ap[x]);
-        ++n;
-      }
-    }
+    int n = 0, n_ring = 0;
+    for_each_ring_pixel(w_dist_, band, ring, [&](int x, int y) {
+      ++n_ring;
+      const float l = w_luma_.at<float>(y, x), a = A.at<float>(y, x);
+      const cv::Vec2d p = planes(x, y);
+      if (std::abs(l - p[0]) > lim_l || std::abs(a - p[1]) > lim_a) return;
+      const cv::Vec3d v(1, x, y);
+      ata += v * v.t();
+      bl += v * static_cast<double>(l);
+      ba += v * static_cast<double>(a);
+      ++n;
+    });
     if (n < 20 || !cv::solve(ata, bl, pl, cv::DECOMP_CHOLESKY) || !cv::solve(ata, ba, pa, cv::DECOMP_CHOLESKY))
       return false;
-    double sq_l = 0, sq_a = 0;
-    int k = 0;
-    res_l_.clear();
-    res_a_.clear();
-    for (int y = 0; y < outer.height; ++y) {
-      const float* lp = w_luma_.ptr<float>(y);
-      const float* ap = A.ptr<float>(y);
-      const float* dp = w_dist_.ptr<float>(y);
-      for (int x = 0; x < outer.width; ++x) {
-        if (dp[x] <= band || dp[x] > band + ring) continue;
-        const double dl = lp[x] - (pl[0] + pl[1] * x + pl[2] * y), da = ap[x] - (pa[0] + pa[1] * x + pa[2] * y);
-        if (pass == 0) {
-          res_l_.push_back(static_cast<float>(std::abs(dl)));
-          res_a_.push_back(static_cast<float>(std::abs(da)));
-        }
-        if (std::abs(dl) > lim_l || std::abs(da) > lim_a) continue;
-        sq_l += dl * dl;
-        sq_a += da * da;
-        ++k;
-      }
-    }
-    const double rms_l = std::sqrt(sq_l / std::max(1, k)), rms_a = std::sqrt(sq_a / std::max(1, k));
+    const RingResiduals res = ring_residuals(w_dist_, band, ring, w_luma_, A, planes, lim_l, lim_a,
+                                             pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr);
     if (pass == 1) {
       // Cluttered: the planes say nothing about what is under the ball.
-      if (n < 0.8 * n_ring || (!chroma_only && rms_l > params_.max_background_luma_rms) ||
-          rms_a > params_.max_background_alpha_rms)
+      if (n < 0.8 * n_ring || (!chroma_only && res.rms_l > params_.max_background_luma_rms) ||
+          res.rms_a > params_.max_background_alpha_rms)
         return false;
     } else {
       // Outliers by the median absolute residual (an rms is dragged by them).
@@ -534,8 +552,9 @@ bool BallTracker::background_planes(const cv::Rect& outer, double band, double r
     float* lp = w_bl_.ptr<float>(y);
     float* ap = w_ba_.ptr<float>(y);
     for (int x = 0; x < outer.width; ++x) {
-      lp[x] = static_cast<float>(pl[0] + pl[1] * x + pl[2] * y);
-      ap[x] = static_cast<float>(pa[0] + pa[1] * x + pa[2] * y);
+      const cv::Vec2d p = planes(x, y);
+      lp[x] = static_cast<float>(p[0]);
+      ap[x] = static_cast<float>(p[1]);
     }
   }
   return true;
@@ -544,30 +563,24 @@ bool BallTracker::background_planes(const cv::Rect& outer, double band, double r
 bool BallTracker::static_background_under(const cv::Rect& outer, double band, double ring, const cv::Mat& A) {
   if (!params_.static_background || !background_.known(outer)) return false;
   background_.at(outer, w_bl_, w_ba_, w_bp_);
-  const cv::Mat &bl = w_bl_, &ba = w_ba_;
   // One gain for the frame's lighting (flicker scales luma above black and the
   // chroma offsets alike), fitted to the ring twice like the planes; then the
   // ring must match the still frames' scene (else something moved in: a
   // shadow, an occluder).
   double g = 1, lim_l = 1e9, lim_a = 1e9;
+  const auto scene = [&](int x, int y) { return cv::Vec2d(g * w_bl_.at<float>(y, x), g * w_ba_.at<float>(y, x)); };
   for (int pass = 0; pass < 2; ++pass) {
     double s_lb = 0, s_bb = 0;
     int n = 0, n_ring = 0;
-    for (int y = 0; y < outer.height; ++y) {
-      const float* lp = w_luma_.ptr<float>(y);
-      const float* ap = A.ptr<float>(y);
-      const float* dp = w_dist_.ptr<float>(y);
-      const float* blp = bl.ptr<float>(y);
-      const float* bap = ba.ptr<float>(y);
-      for (int x = 0; x < outer.width; ++x) {
-        if (dp[x] <= band || dp[x] > band + ring) continue;
-        ++n_ring;
-        if (std::abs(lp[x] - g * blp[x]) > lim_l || std::abs(ap[x] - g * bap[x]) > lim_a) continue;
-        s_lb += static_cast<double>(lp[x]) * blp[x];
-        s_bb += static_cast<double>(blp[x]) * blp[x];
-        ++n;
-      }
-    }
+    for_each_ring_pixel(w_dist_, band, ring, [&](int x, int y) {
+      ++n_ring;
+      const double l = w_luma_.at<float>(y, x), b = w_bl_.at<float>(y, x);
+      const cv::Vec2d p = scene(x, y);
+      if (std::abs(l - p[0]) > lim_l || std::abs(A.at<float>(y, x) - p[1]) > lim_a) return;
+      s_lb += l * b;
+      s_bb += b * b;
+      ++n;
+    });
     if (pass == 1 && n < 0.8 * n_ring) {
       // A fifth of the ring unlike the still scene: something is beside the
       // ball that was not there (a hand), and may hide part of it.
@@ -576,32 +589,10 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
     }
     if (n < 20 || !(s_bb > 0)) return false;
     g = s_lb / s_bb;
-    double sq_l = 0, sq_a = 0;
-    int k = 0;
-    res_l_.clear();
-    res_a_.clear();
-    for (int y = 0; y < outer.height; ++y) {
-      const float* lp = w_luma_.ptr<float>(y);
-      const float* ap = A.ptr<float>(y);
-      const float* dp = w_dist_.ptr<float>(y);
-      const float* blp = bl.ptr<float>(y);
-      const float* bap = ba.ptr<float>(y);
-      for (int x = 0; x < outer.width; ++x) {
-        if (dp[x] <= band || dp[x] > band + ring) continue;
-        const double dl = lp[x] - g * blp[x], da = ap[x] - g * bap[x];
-        if (pass == 0) {
-          res_l_.push_back(static_cast<float>(std::abs(dl)));
-          res_a_.push_back(static_cast<float>(std::abs(da)));
-        }
-        if (std::abs(dl) > lim_l || std::abs(da) > lim_a) continue;
-        sq_l += dl * dl;
-        sq_a += da * da;
-        ++k;
-      }
-    }
+    const RingResiduals res = ring_residuals(w_dist_, band, ring, w_luma_, A, scene, lim_l, lim_a,
+                                             pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr);
     if (pass == 1) {
-      if (std::sqrt(sq_l / std::max(1, k)) > params_.max_background_luma_rms ||
-          std::sqrt(sq_a / std::max(1, k)) > params_.max_background_alpha_rms) {
+      if (res.rms_l > params_.max_background_luma_rms || res.rms_a > params_.max_background_alpha_rms) {
         ring_disturbed_ = true;  // (most of the ring, even, unlike the still scene)
         return false;
       }
@@ -728,14 +719,12 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
   // Still: the outline stays put (else the offsets mix motion in).
   for (const auto& p : outline)
     if (distance(p, outline.front()) > 0.3) return false;
-  const auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
   const size_t need = std::max<size_t>(1, static_cast<size_t>(seen / 2));
   for (int rim = 0; rim < 2; ++rim) {
-    if (d[0][rim][0].size() >= need) centre_bias_[rim] = cv::Point2d(median(d[0][rim][0]), median(d[0][rim][1]));
-    if (d[1][rim][0].size() >= need) alpha_bias_[rim] = cv::Point2d(median(d[1][rim][0]), median(d[1][rim][1]));
+    if (d[0][rim][0].size() >= need)
+      centre_bias_[rim] = cv::Point2d(median_of(d[0][rim][0]), median_of(d[0][rim][1]));
+    if (d[1][rim][0].size() >= need)
+      alpha_bias_[rim] = cv::Point2d(median_of(d[1][rim][0]), median_of(d[1][rim][1]));
     calibrated_ = calibrated_ || centre_bias_[rim] || alpha_bias_[rim];
   }
   return calibrated_;
@@ -764,11 +753,7 @@ void BallTracker::calibrate_in_flight(const video::YuvFrame& frame, const Blob& 
       x.push_back(o.x);
       y.push_back(o.y);
     }
-    const auto median = [](std::vector<double>& v) {
-      std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-      return v[v.size() / 2];
-    };
-    centre_bias_[k] = cv::Point2d(median(x), median(y));
+    centre_bias_[k] = cv::Point2d(median_of(x), median_of(y));
   }
   calibrated_ = true;
 }

@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The default campaign's runs with these ids, in its order.
+std::vector<synth::RunSpec> default_runs(const std::vector<std::string>& ids) {
+  std::vector<synth::RunSpec> runs;
+  for (const auto& r : synth::CampaignSpec::default_runs())
+    if (std::find(ids.begin(), ids.end(), r.id) != ids.end()) runs.push_back(r);
+  return runs;
+}
+
+// The named stages of `windbob run` (decode, track, kinematics, …) over a manifest.
+campaign::DriverResult run_stages(const std::string& manifest, const std::vector<std::string>& names) {
+  std::vector<campaign::StageEntry> stages;
+  for (const auto& s : campaign::driver_stages())
+    if (std::find(names.begin(), names.end(), s.name) != names.end()) stages.push_back(s);
+  EXPECT_EQ(stages.size(), names.size());
+  campaign::DriverOptions o;
+  o.jobs = 2;
+  o.progress = campaign::ProgressStyle::kLog;
+  return campaign::run_campaign(manifest, o, stages);
+}
+
 TEST(VideoToAngles, QuarterScaleCampaignMatchesTruth) {
   const fs::path dir = fs::temp_directory_path() / ("windbob_v2a_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -34,14 +55,7 @@ TEST(VideoToAngles, QuarterScaleCampaignMatchesTruth) {
   spec.duration_s = 4;
   const auto generated = synth::generate_campaign(spec, dir.string());
 
-  std::vector<campaign::StageEntry> stages;
-  for (const auto& s : campaign::driver_stages())
-    if (s.name == "decode" || s.name == "track" || s.name == "kinematics") stages.push_back(s);
-  ASSERT_EQ(stages.size(), 3u);
-  campaign::DriverOptions o;
-  o.jobs = 2;
-  o.progress = campaign::ProgressStyle::kLog;
-  const auto result = campaign::run_campaign(generated.manifest, o, stages);
+  const auto result = run_stages(generated.manifest, {"decode", "track", "kinematics"});
   for (const auto& out : result.outcomes)
     EXPECT_NE(out.status, campaign::StageOutcome::Status::kFailed)
         << out.stage << " " << out.run_id << ": " << out.message;
@@ -80,18 +94,9 @@ TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
   spec.scale = 0.5;
   spec.duration_s = 9;
   spec.seed = 3;
-  std::vector<synth::RunSpec> runs;
-  for (const auto& r : spec.runs)
-    if (r.id == "t60" || r.id == "t70") runs.push_back(r);
-  ASSERT_EQ(runs.size(), 2u);
-  spec.runs = runs;
+  spec.runs = default_runs({"t60", "t70"});
   const auto generated = synth::generate_campaign(spec, dir.string());
-  std::vector<campaign::StageEntry> stages;
-  for (const auto& s : campaign::driver_stages())
-    if (s.name == "decode") stages.push_back(s);
-  campaign::DriverOptions o;
-  o.progress = campaign::ProgressStyle::kLog;
-  const auto result = campaign::run_campaign(generated.manifest, o, stages);
+  const auto result = run_stages(generated.manifest, {"decode"});
   ASSERT_TRUE(result.ok());
   const auto db = store::Database::open_existing(result.store_path);
   const auto truth = JsonReader::parse_file(generated.truth);
@@ -131,21 +136,12 @@ TEST(VideoToAngles, HandInFrontOfTheBallGivesNoAngle) {
   synth::CampaignSpec spec;
   spec.duration_s = 20;
   spec.seed = 5;
-  std::vector<synth::RunSpec> runs;
-  for (const auto& r : spec.runs)
-    if (r.id == "free" || r.id == "t40" || r.id == "t60") runs.push_back(r);
-  ASSERT_EQ(runs.size(), 3u);
-  for (auto& r : runs) r.occlusion = true;
-  runs[1].distractor = true;  // and a second pink ball, a pink note
-  spec.runs = runs;
+  spec.runs = default_runs({"free", "t40", "t60"});
+  ASSERT_EQ(spec.runs.size(), 3u);
+  for (auto& r : spec.runs) r.occlusion = true;
+  spec.runs[1].distractor = true;  // and a second pink ball, a pink note
   const auto generated = synth::generate_campaign(spec, dir.string());
-  std::vector<campaign::StageEntry> stages;
-  for (const auto& s : campaign::driver_stages())
-    if (s.name == "decode" || s.name == "track" || s.name == "kinematics") stages.push_back(s);
-  campaign::DriverOptions o;
-  o.jobs = 2;
-  o.progress = campaign::ProgressStyle::kLog;
-  const auto result = campaign::run_campaign(generated.manifest, o, stages);
+  const auto result = run_stages(generated.manifest, {"decode", "track", "kinematics"});
   ASSERT_TRUE(result.ok());
   const auto db = store::Database::open_existing(result.store_path);
   for (const auto& a : testing::angle_accuracy(db, generated.truth)) {
@@ -172,25 +168,16 @@ TEST(VideoToAngles, FreeSwingPivotFitWithoutAManifestPivot) {
   fs::remove_all(dir);
   synth::CampaignSpec spec;
   spec.duration_s = 45;
-  std::vector<synth::RunSpec> runs;
-  for (const auto& r : spec.runs)
-    if (r.id == "free" || r.id == "t40") runs.push_back(r);
-  ASSERT_EQ(runs.size(), 2u);
-  runs[1].duration_s = 5;  // its still start gives the vertical
-  spec.runs = runs;
+  spec.runs = default_runs({"free", "t40"});
+  ASSERT_EQ(spec.runs.size(), 2u);
+  spec.runs[1].duration_s = 5;  // its still start gives the vertical
   const auto generated = synth::generate_campaign(spec, dir.string());
   auto manifest = JsonReader::parse_file(generated.manifest);
   ASSERT_TRUE(manifest["camera"].contains("pivot_px"));
   manifest["camera"].erase("pivot_px");
   std::ofstream(generated.manifest) << manifest.dump(2);
 
-  std::vector<campaign::StageEntry> stages;
-  for (const auto& s : campaign::driver_stages())
-    if (s.name == "decode" || s.name == "track" || s.name == "kinematics") stages.push_back(s);
-  campaign::DriverOptions o;
-  o.jobs = 2;
-  o.progress = campaign::ProgressStyle::kLog;
-  const auto result = campaign::run_campaign(generated.manifest, o, stages);
+  const auto result = run_stages(generated.manifest, {"decode", "track", "kinematics"});
   ASSERT_TRUE(result.ok());
   const auto db = store::Database::open_existing(result.store_path);
   for (const auto& a : testing::angle_accuracy(db, generated.truth)) {
