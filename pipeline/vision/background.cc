@@ -35,8 +35,6 @@ void StaticBackground::init(const std::vector<video::YuvFrame>& frames, const Ch
   const cv::Point ball(cvRound(ball_px.x), cvRound(ball_px.y));
   cv::circle(known_, ball, static_cast<int>(std::ceil(exclude_px)), cv::Scalar(0), cv::FILLED);
   if (pivot_px) cv::line(known_, cv::Point(cvRound(pivot_px->x), cvRound(pivot_px->y)), ball, cv::Scalar(0), 9);
-  // Most of a scene (a wall) has next to none of the ball's chroma: there the
-  // mask needs no unmixing, and the search skips it.
   // The mean's chroma coverage and perp at full resolution, once, in 16-bit
   // fixed point (a tenth of the memory of float planes, whose page faults
   // would cost more than the whole run's tracking), in strips for the same

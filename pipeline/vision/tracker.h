@@ -52,7 +52,8 @@ class BallTracker {
   // frames of the ball at the seeded place: its offset from the outline's
   // centre there (shading, glare, chroma siting) is the offset it keeps however
   // the ball moves or blurs. Returns whether it could (else the mask centroid
-  // is used throughout).
+  // is used, until the swing's turning points calibrate it: when the scene is
+  // learnt, see learn_background).
   bool calibrate_centre(const std::vector<video::YuvFrame>& still_frames);
   // The offsets (of the coverage model over the whole ball: blurred frames).
   std::optional<cv::Point2d> centre_bias_px() const { return centre_bias_[0]; }
