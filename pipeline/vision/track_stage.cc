@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "pipeline/campaign/manifest.h"
 #include "pipeline/core/error.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
@@ -32,38 +33,44 @@ nlohmann::json range_json(const HsvRange& r) {
   return {{"low", {r.low[0], r.low[1], r.low[2]}}, {"high", {r.high[0], r.high[1], r.high[2]}}};
 }
 
+// The manifest as the store keeps it (pipeline/campaign writes every key it
+// read); nullopt when the store has none or it does not parse. (Read leniently,
+// key by key: a store may hold a partial one.)
+std::optional<nlohmann::json> stored_manifest(const store::Database& db) {
+  const auto campaign = store::get_campaign(db);
+  if (!campaign) return std::nullopt;
+  auto j = nlohmann::json::parse(campaign->manifest_json, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return std::nullopt;
+  return j;
+}
+
 }  // namespace
 
 std::optional<cv::Point2d> manifest_pivot_px(const store::Database& db) {
-  const auto campaign = store::get_campaign(db);
-  if (!campaign) return std::nullopt;
-  const auto j = nlohmann::json::parse(campaign->manifest_json, nullptr, false);
-  if (j.is_discarded() || !j.contains("camera") || !j["camera"].contains("pivot_px")) return std::nullopt;
-  const auto& p = j["camera"]["pivot_px"];
+  const auto j = stored_manifest(db);
+  if (!j || !j->contains("camera") || !(*j)["camera"].contains("pivot_px")) return std::nullopt;
+  const auto& p = (*j)["camera"]["pivot_px"];
   if (!p.is_array() || p.size() != 2) return std::nullopt;
   return cv::Point2d(p[0].get<double>(), p[1].get<double>());
 }
 
 std::optional<double> manifest_length_in_ball_radii(const store::Database& db) {
-  const auto campaign = store::get_campaign(db);
-  if (!campaign) return std::nullopt;
-  const auto j = nlohmann::json::parse(campaign->manifest_json, nullptr, false);
-  if (j.is_discarded() || !j.contains("apparatus")) return std::nullopt;
-  const auto& a = j["apparatus"];
+  const auto j = stored_manifest(db);
+  if (!j || !j->contains("apparatus")) return std::nullopt;
+  const auto& a = (*j)["apparatus"];
   if (!a.contains("string_length_m") || !a["string_length_m"].is_number()) return std::nullopt;
-  // The store keeps the manifest as read (pipeline/campaign), every key written.
   if (!a.contains("ball_diameter_m") || !a["ball_diameter_m"].is_number()) return std::nullopt;
-  const double d_m = a["ball_diameter_m"].get<double>();
-  if (!(d_m > 0)) return std::nullopt;
-  return (a["string_length_m"].get<double>() + 0.5 * d_m) / (0.5 * d_m);
+  campaign::Apparatus app;
+  app.string_length_m = a["string_length_m"].get<double>();
+  app.ball_diameter_m = a["ball_diameter_m"].get<double>();
+  if (!(app.ball_diameter_m > 0)) return std::nullopt;
+  return app.length_m() / (0.5 * app.ball_diameter_m);
 }
 
 std::optional<HsvRange> manifest_hsv_range(const store::Database& db) {
-  const auto campaign = store::get_campaign(db);
-  if (!campaign) return std::nullopt;
-  const auto j = nlohmann::json::parse(campaign->manifest_json, nullptr, false);
-  if (j.is_discarded() || !j.contains("tracking")) return std::nullopt;
-  const auto& t = j["tracking"];
+  const auto j = stored_manifest(db);
+  if (!j || !j->contains("tracking")) return std::nullopt;
+  const auto& t = (*j)["tracking"];
   if (!t.contains("hsv_low") || !t.contains("hsv_high")) return std::nullopt;
   HsvRange r;
   for (int i = 0; i < 3; ++i) {

@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -18,6 +17,7 @@
 #include "pipeline/campaign/driver.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/video/test_files.h"
 #include "pipeline/vision/track_stage.h"
 #include "tests/angle_accuracy/angle_accuracy.h"
 #include "tests/angle_accuracy/pixel_accuracy.h"
@@ -48,8 +48,8 @@ campaign::DriverResult run_stages(const std::string& manifest, const std::vector
 }
 
 TEST(VideoToAngles, QuarterScaleCampaignMatchesTruth) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_v2a_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const video::testing::ScratchDir scratch;  // removed however the test ends
+  const fs::path dir = scratch / "campaign";
   synth::CampaignSpec spec;
   spec.scale = 0.25;
   spec.duration_s = 4;
@@ -75,7 +75,6 @@ TEST(VideoToAngles, QuarterScaleCampaignMatchesTruth) {
     EXPECT_GE(a.frames_with_theta, (a.kind == "wind" ? 0.9 : 0.97) * a.frames_visible) << a.run_id;
     EXPECT_EQ(a.theta_on_occluded, 0) << a.run_id;
   }
-  fs::remove_all(dir);
 }
 
 // The 60 and 70 % runs hang the ball over the bookshelf (its dark frame, books,
@@ -88,8 +87,8 @@ TEST(VideoToAngles, QuarterScaleCampaignMatchesTruth) {
 // found 267 / 250 of 270 against 230 / 192, pixel-angle RMS 0.032 / 0.033 deg
 // against 0.53 / 1.09 deg.
 TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_v2a_half_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const video::testing::ScratchDir scratch;  // removed however the test ends
+  const fs::path dir = scratch / "campaign";
   synth::CampaignSpec spec;
   spec.scale = 0.5;
   spec.duration_s = 9;
@@ -121,7 +120,6 @@ TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
     EXPECT_LT(acc[1].angle_rms_deg, 0.05) << id;  // 1080p target 0.02, x 2 for half scale, + swing
     EXPECT_LT(acc[1].angle_rms_deg, 0.75 * acc[0].angle_rms_deg) << id;
   }
-  fs::remove_all(dir);
 }
 
 // A hand passes in front of the ball (twice per run): frames where part of the
@@ -131,8 +129,8 @@ TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
 // frames of the free swing and 1 of 43 of t60 got a centre, 8 and 13 px off).
 // 1080p, 20 s.
 TEST(VideoToAngles, HandInFrontOfTheBallGivesNoAngle) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_v2a_hand_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const video::testing::ScratchDir scratch;  // removed however the test ends
+  const fs::path dir = scratch / "campaign";
   synth::CampaignSpec spec;
   spec.duration_s = 20;
   spec.seed = 5;
@@ -151,7 +149,6 @@ TEST(VideoToAngles, HandInFrontOfTheBallGivesNoAngle) {
     EXPECT_GE(a.frames_with_theta, 0.95 * a.frames_visible) << a.run_id;
     EXPECT_LT(a.theta_rms_deg, a.kind == "wind" ? 0.02 : 0.05) << a.run_id;
   }
-  fs::remove_all(dir);
 }
 
 // The free swing starts held at 84 deg beside the wall chart, where the
@@ -164,8 +161,8 @@ TEST(VideoToAngles, HandInFrontOfTheBallGivesNoAngle) {
 // 45 s, pivot not in the manifest, fitted by windbob-kinematics) 1.56 px
 // without, 0.30 px with (measured).
 TEST(VideoToAngles, FreeSwingPivotFitWithoutAManifestPivot) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_v2a_pivot_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const video::testing::ScratchDir scratch;  // removed however the test ends
+  const fs::path dir = scratch / "campaign";
   synth::CampaignSpec spec;
   spec.duration_s = 45;
   spec.runs = default_runs({"free", "t40"});
@@ -184,7 +181,6 @@ TEST(VideoToAngles, FreeSwingPivotFitWithoutAManifestPivot) {
     std::printf("%s: pivot %.3f px off, θ RMS %.4f°\n", a.run_id.c_str(), a.pivot_error_px, a.theta_rms_deg);
     EXPECT_LT(a.pivot_error_px, 0.6) << a.run_id;  // target 1 px
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace
