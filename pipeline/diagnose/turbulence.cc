@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "pipeline/core/median.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/model/pendulum.h"
 
@@ -32,8 +33,7 @@ GustEstimate estimate_gusts(const model::ParamsD& P, double W, const std::vector
   // pendulum's period), and take the spectrum of the whole grid.
   std::vector<double> steps;
   for (size_t i = 1; i < n; ++i) steps.push_back(t[i] - t[i - 1]);
-  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
-  const double dt = steps[steps.size() / 2];
+  const double dt = median(steps);
   const double span = t.back() - t.front();
   const size_t N = std::max<size_t>(n, static_cast<size_t>(std::lround(span / dt)) + 1);
   std::vector<double> tg(N), rg(N);

@@ -5,15 +5,12 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "pipeline/core/median.h"
+
 namespace windbob::kinematics {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180;
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 Eigen::Vector2d direction(double angle_from_image_down) {
   // Image down is (0, 1); positive angles turn towards +x.

@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace windbob::kinematics {
+#include "pipeline/core/median.h"
 
-namespace {
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
+namespace windbob::kinematics {
 
 std::optional<StillStart> find_still_start(const std::vector<BallSample>& samples,
                                            const StillOptions& options) {

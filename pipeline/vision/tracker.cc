@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/core/median.h"
+
 namespace windbob::vision {
 
 namespace {
@@ -46,11 +48,6 @@ RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, cons
     ++k;
   });
   return {std::sqrt(sq_l / std::max(1, k)), std::sqrt(sq_a / std::max(1, k))};
-}
-
-double median_of(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
 }
 
 // Robust spread of residuals: 1.4826 × their median absolute value (reorders v).
@@ -722,9 +719,9 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
   const size_t need = std::max<size_t>(1, static_cast<size_t>(seen / 2));
   for (int rim = 0; rim < 2; ++rim) {
     if (d[0][rim][0].size() >= need)
-      centre_bias_[rim] = cv::Point2d(median_of(d[0][rim][0]), median_of(d[0][rim][1]));
+      centre_bias_[rim] = cv::Point2d(median(d[0][rim][0]), median(d[0][rim][1]));
     if (d[1][rim][0].size() >= need)
-      alpha_bias_[rim] = cv::Point2d(median_of(d[1][rim][0]), median_of(d[1][rim][1]));
+      alpha_bias_[rim] = cv::Point2d(median(d[1][rim][0]), median(d[1][rim][1]));
     calibrated_ = calibrated_ || centre_bias_[rim] || alpha_bias_[rim];
   }
   return calibrated_;
@@ -753,7 +750,7 @@ void BallTracker::calibrate_in_flight(const video::YuvFrame& frame, const Blob& 
       x.push_back(o.x);
       y.push_back(o.y);
     }
-    centre_bias_[k] = cv::Point2d(median_of(x), median_of(y));
+    centre_bias_[k] = cv::Point2d(median(x), median(y));
   }
   calibrated_ = true;
 }
