@@ -35,6 +35,22 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavut
 enable_testing()
 include(GoogleTest)
 
+# A test that passes only when COMMAND exits non-zero AND its output matches
+# REGEX (tests/expect_failure/expect_failure.cmake): WILL_FAIL alone passes on
+# any failure, for any reason. A target name as the command's first word is
+# replaced by its file.
+function(windbob_add_failure_test)
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;REGEX" "COMMAND")
+  list(POP_FRONT arg_COMMAND program)
+  if(TARGET ${program})
+    set(program $<TARGET_FILE:${program}>)
+  endif()
+  add_test(NAME ${arg_NAME}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_REGEX=${arg_REGEX}
+                   -P ${PROJECT_SOURCE_DIR}/tests/expect_failure/expect_failure.cmake
+                   -- ${program} ${arg_COMMAND})
+endfunction()
+
 # Every folder with a CMakeLists.txt under these roots is one module; adding a
 # module never needs an edit here. Targets may refer to each other in any order.
 set(WINDBOB_STAGE_BIN_DIR ${CMAKE_BINARY_DIR}/bin)

@@ -1,5 +1,6 @@
 add_executable(windbob-estimate main.cc)
 target_link_libraries(windbob-estimate PRIVATE windbob_estimate_stages CLI11::CLI11 spdlog::spdlog)
 add_test(NAME windbob_estimate_help COMMAND windbob-estimate --help)
-add_test(NAME windbob_estimate_missing_store COMMAND windbob-estimate --store /nonexistent/windbob.sqlite)
-set_tests_properties(windbob_estimate_missing_store PROPERTIES WILL_FAIL TRUE)
+windbob_add_failure_test(NAME windbob_estimate_missing_store
+  REGEX "/nonexistent/windbob.sqlite: no such store"
+  COMMAND windbob-estimate --store /nonexistent/windbob.sqlite)
