@@ -1,41 +1,74 @@
 #!/usr/bin/env bash
-# Benchmarks: speed and memory targets, measured side by side in one run.
-set -euo pipefail
+# Benchmarks and the full-scale targets: speed beside `ffmpeg -f null`, and
+# every accuracy target on the 60 s 1080p default campaign, then the slow
+# suites. Every part runs; the exit status is non-zero when any part failed or
+# any target was missed, and the summary at the end says which.
+set -uo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh || exit 1
 build=${WINDBOB_BUILD_DIR:-build}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j "$(nproc)"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null || exit 1
+cmake --build "$build" -j "$(nproc)" || exit 1
+
+failed=()
+# part NAME COMMAND...: runs one part, remembers it when it fails.
+part() {
+  local name=$1
+  shift
+  echo "== $name"
+  if ! "$@"; then
+    echo "!! $name FAILED"
+    failed+=("$name")
+    return 1
+  fi
+}
+
 shopt -s nullglob
 for b in "$build"/bin/*_bench; do
-  echo "== $(basename "$b")"
-  "$b" --benchmark_min_time=0.2
+  part "$(basename "$b")" "$b" --benchmark_min_time=0.2
 done
-# Video → angles (issue 4), on the default 1080p campaign (60 s runs; shorter
-# ones with WINDBOB_BENCH_DURATION_S): `windbob run --until kinematics` beside
-# `ffmpeg -f null` over the same videos, then θ and detections against truth,
-# with the manifest's pivot and again with the pivot fitted to the free swing.
-if [[ -x "$build/bin/windbob-synth" && -x "$build/bin/windbob-track" ]]; then
-  echo "== video to angles"
-  work=$(mktemp -d)
-  trap 'rm -rf "$work"' EXIT
-  "$build/bin/windbob-synth" --out "$work/c" --duration-s "${WINDBOB_BENCH_DURATION_S:-60}" >/dev/null 2>&1
+
+# Video → angles on the default 1080p campaign (60 s runs; shorter ones with
+# WINDBOB_BENCH_DURATION_S): `windbob run --until kinematics` beside
+# `ffmpeg -f null` over the same videos, θ and detections against truth with the
+# manifest's pivot; then every stage with the pivot fitted to the free swing,
+# and every target (θ, detections, pivot, C_d, EKF) against truth.
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+speed() {
+  local t0 t1 t2
   t0=$(date +%s.%N)
-  for v in "$work"/c/*.mp4; do ffmpeg -v error -i "$v" -f null -; done
+  for v in "$work"/c/*.mp4; do ffmpeg -v error -i "$v" -f null - || return 1; done
   t1=$(date +%s.%N)
   "$build/bin/windbob" run "$work/c/manifest.json" --store "$work/s.sqlite" --until kinematics \
-    --plain --jobs "$(nproc)" 2>"$work/run.log" || { tail -20 "$work/run.log"; }
+    --plain --jobs "$(nproc)" 2>"$work/run.log" || { tail -20 "$work/run.log"; return 1; }
   t2=$(date +%s.%N)
-  awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN { printf "ffmpeg -f null %.2f s, windbob run (decode, track, kinematics) %.2f s: %.2fx (target <= 1.3x)\n", b - a, c - b, (c - b) / (b - a) }'
-  echo "-- pivot from the manifest"
-  "$build/bin/windbob_angle_accuracy" "$work/s.sqlite" "$work/c/truth.json"
-  echo "-- pivot fitted to the free swing (manifest without camera.pivot_px)"
-  jq 'del(.camera.pivot_px)' "$work/c/manifest.json" >"$work/c/manifest_fit.json"
-  "$build/bin/windbob" run "$work/c/manifest_fit.json" --store "$work/s_fit.sqlite" --until kinematics \
-    --plain --jobs "$(nproc)" 2>"$work/run_fit.log" || { tail -20 "$work/run_fit.log"; }
-  "$build/bin/windbob_angle_accuracy" "$work/s_fit.sqlite" "$work/c/truth.json"
-  echo "targets: rms_deg <= 0.02 (wind), <= 0.05 (free swing); pivot_px <= 1; theta% >= 99.5; on_occl = 0"
+  awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN {
+    r = (c - b) / (b - a)
+    printf "ffmpeg -f null %.2f s, windbob run (decode, track, kinematics) %.2f s: %.2fx (target <= 1.3x)\n", b - a, c - b, r
+    exit r > 1.3 }'
+}
+fitted_pivot_campaign() {
+  jq 'del(.camera.pivot_px)' "$work/c/manifest.json" >"$work/c/manifest_fit.json" || return 1
+  "$build/bin/windbob" run "$work/c/manifest_fit.json" --store "$work/s_fit.sqlite" --plain \
+    --jobs "$(nproc)" 2>"$work/run_fit.log" || { tail -20 "$work/run_fit.log"; return 1; }
+  "$build/bin/windbob_angle_accuracy" "$work/s_fit.sqlite" "$work/c/truth.json" --wind --check
+}
+if part "default campaign (windbob-synth)" "$build/bin/windbob-synth" --out "$work/c" \
+  --duration-s "${WINDBOB_BENCH_DURATION_S:-60}"; then
+  part "video to angles: speed" speed
+  part "video to angles: targets, pivot from the manifest" \
+    "$build/bin/windbob_angle_accuracy" "$work/s.sqlite" "$work/c/truth.json" --check
+  part "every target, pivot fitted to the free swing" fitted_pivot_campaign
 fi
 
 # The slow suites (hidden-effect diagnosis on full campaigns) are labelled 'slow'.
-ctest --test-dir "$build" --output-on-failure -L slow
+part "ctest -L slow" ctest --test-dir "$build" --output-on-failure -L slow
+
+echo
+if ((${#failed[@]})); then
+  echo "bench: ${#failed[@]} part(s) failed:"
+  printf '  %s\n' "${failed[@]}"
+  exit 1
+fi
+echo "bench: every part passed, every target met"
