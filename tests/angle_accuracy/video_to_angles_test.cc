@@ -2,8 +2,8 @@
 // runs): decode → track → kinematics through the driver, θ against the
 // generator's truth, pivot against the camera's. Quarter scale means 4× fewer
 // pixels per radian than the 1080p targets (≤ 0.02° wind, ≤ 0.05° free swing),
-// so the bounds here are the targets scaled by 4; scripts/bench.sh measures
-// full scale.
+// so the bounds here are the targets scaled by 4; windbob_accuracy_1080p
+// (tests/accuracy) asserts the targets themselves at full scale.
 
 #include <gtest/gtest.h>
 

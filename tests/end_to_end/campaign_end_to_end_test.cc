@@ -3,7 +3,8 @@
 // the fitted C_d, each wind run's EKF mean over the last 10 s and the printed
 // per-throttle table against the generator's truth. Quarter scale has 4× fewer
 // pixels per radian than 1080p, so the bounds are looser than the full-scale
-// targets (C_d within 1 %, EKF mean within 1 %) that scripts/bench.sh measures.
+// targets (C_d within 1 %, EKF mean within 1 %), which windbob_accuracy_1080p
+// (tests/accuracy) asserts at 1080p and scripts/bench.sh on the 60 s campaign.
 
 #include <gtest/gtest.h>
 
