@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "pipeline/campaign/manifest.h"
@@ -168,7 +169,9 @@ TEST(Driver, ATruncatedVideoFailsOnlyItsRun) {
   EXPECT_EQ(store::get_frames(db, "free").size(), 45u);  // other runs intact
 }
 
-pid_t spawn_windbob(const std::vector<std::string>& args) {
+// Runs WINDBOB_BIN with args in a child, its standard error to stderr_path.
+pid_t spawn_windbob(const std::vector<std::string>& args,
+                    const std::string& stderr_path = "/dev/null") {
   const pid_t pid = fork();
   if (pid == 0) {
     std::vector<char*> argv;
@@ -176,7 +179,7 @@ pid_t spawn_windbob(const std::vector<std::string>& args) {
     argv.push_back(const_cast<char*>(bin.c_str()));
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    freopen("/dev/null", "w", stderr);
+    freopen(stderr_path.c_str(), "w", stderr);
     execv(bin.c_str(), argv.data());
     _exit(127);
   }
@@ -211,26 +214,51 @@ TEST(Driver, KilledAndRerunGivesTheSameStoreAsAnUninterruptedRun) {
   }
 }
 
-// SIGINT: running stages finish, nothing new starts, the exit status says so,
-// and a rerun completes the campaign.
+// SIGINT (the README: Ctrl-C stops cleanly, a rerun picks up where it
+// stopped): the running stage finishes, nothing new starts, `windbob run`
+// exits 130 saying so, and a rerun ends as one uninterrupted run does, with
+// the same exit status and the same store.
 TEST(Driver, InterruptStopsCleanlyAndRerunCompletes) {
   ScratchDir dir;
   write_campaign(dir, 90);
   const std::string manifest = dir / "manifest.json";
-  const pid_t pid = spawn_windbob({"run", manifest, "--store", dir / "s.sqlite", "--jobs", "1"});
+  const int reference_exit =
+      wait_exit(spawn_windbob({"run", manifest, "--store", dir / "ref.sqlite", "--jobs", "1"}));
+  const std::string reference = store_content(dir / "ref.sqlite");
+  const size_t reference_stage_runs =
+      store::list_stage_runs(store::Database::open_existing(dir / "ref.sqlite")).size();
+
+  const std::string store_path = dir / "s.sqlite";
+  const pid_t pid = spawn_windbob({"run", manifest, "--store", store_path, "--jobs", "1"},
+                                  dir / "interrupted.log");
   // Once the store exists the driver is at work (and its handlers installed).
   // Wait long: on a loaded machine start-up alone can take over a second, and a
-  // SIGINT before the handlers would kill it by default action (exit −2).
-  for (int i = 0; i < 15000 && !std::filesystem::exists(dir / "s.sqlite"); ++i)
+  // SIGINT before the handlers would kill it by default action (exit −2). One
+  // job over three runs of seven stages: far from done 20 ms in.
+  for (int i = 0; i < 15000 && !std::filesystem::exists(store_path); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  ASSERT_TRUE(std::filesystem::exists(dir / "s.sqlite")) << "windbob run made no store in 30 s";
+  ASSERT_TRUE(std::filesystem::exists(store_path)) << "windbob run made no store in 30 s";
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, SIGINT);
   const int code = wait_exit(pid);
-  EXPECT_TRUE(code == 130 || code == 0 || code == 1) << code;  // 0/1 if it had already finished
-  wait_exit(spawn_windbob({"run", manifest, "--store", dir / "s.sqlite", "--jobs", "1"}));
-  const auto db = store::Database::open_existing(dir / "s.sqlite");
-  for (const auto& s : store::list_stage_runs(db)) EXPECT_NE(s.status, "running") << s.stage;
+  const std::string log = [&] {
+    std::ifstream in(dir / "interrupted.log");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  EXPECT_EQ(code, 130) << log;
+  EXPECT_NE(log.find("interrupted; rerun to continue"), std::string::npos) << log;
+  {
+    const auto runs = store::list_stage_runs(store::Database::open_existing(store_path));
+    for (const auto& s : runs)
+      EXPECT_NE(s.status, "running") << s.stage << ": the running stage was not finished";
+    EXPECT_LT(runs.size(), reference_stage_runs) << "every stage ran despite the interrupt";
+  }
+
+  EXPECT_EQ(wait_exit(spawn_windbob({"run", manifest, "--store", store_path, "--jobs", "1"})),
+            reference_exit);
+  EXPECT_EQ(store_content(store_path), reference);
+  for (const auto& s : store::list_stage_runs(store::Database::open_existing(store_path)))
+    EXPECT_NE(s.status, "running") << s.stage;
 }
 
 }  // namespace
