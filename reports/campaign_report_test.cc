@@ -26,11 +26,11 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
-  // The tracking stage joins `windbob run` with its own issue; until then the
-  // pipeline cannot produce angles from video and this test has nothing to check.
+  // Without the tracking stage the pipeline cannot turn video into angles, and
+  // this test would check nothing: that is a failure.
   bool has_track = false;
   for (const auto& s : campaign::driver_stages()) has_track = has_track || s.name == "track";
-  if (!has_track) GTEST_SKIP() << "windbob run has no track stage yet";
+  ASSERT_TRUE(has_track) << "windbob run has no track stage";
   const fs::path dir = fs::temp_directory_path() /
                        ("windbob_campaign_report_" + std::to_string(::getpid()));
   fs::remove_all(dir);

@@ -92,8 +92,6 @@ constexpr const char* kPrefix = "windbob_hidden_";
 TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
   const HiddenCase& c = GetParam();
   const std::string bin = WINDBOB_BIN_DIR;
-  // The driver needs the tracking stage to turn videos into angles.
-  if (!fs::exists(bin + "/windbob-track")) GTEST_SKIP() << bin << "/windbob-track is not built yet";
   const fs::path dir = fs::temp_directory_path() / (kPrefix + (c.effect.empty() ? "none" : c.effect));
   fs::remove_all(dir);
   std::string synth = bin + "/windbob-synth --out " + dir.string() + " --scale " +
