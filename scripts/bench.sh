@@ -46,7 +46,7 @@ speed() {
   awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN {
     r = (c - b) / (b - a)
     printf "ffmpeg -f null %.2f s, windbob run (decode, track, kinematics) %.2f s: %.2fx (target <= 1.3x)\n", b - a, c - b, r
-    exit r > 1.3 }'
+    exit (r > 1.3) }'
 }
 fitted_pivot_campaign() {
   jq 'del(.camera.pivot_px)' "$work/c/manifest.json" >"$work/c/manifest_fit.json" || return 1
