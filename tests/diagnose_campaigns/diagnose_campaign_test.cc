@@ -11,6 +11,7 @@
 // correctly ambiguous with its look-alikes), about a minute each on this machine.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -77,6 +78,12 @@ void check_diagnosis(const HiddenCase& c, const std::string& store) {
   }
 }
 
+// Per process: another build's suite may run the same case at the same time.
+fs::path scratch_dir(const std::string& prefix, const HiddenCase& c) {
+  return fs::temp_directory_path() /
+         (prefix + (c.effect.empty() ? "none" : c.effect) + "_" + std::to_string(::getpid()));
+}
+
 class HiddenEffect : public ::testing::TestWithParam<HiddenCase> {};
 
 #ifdef WINDBOB_DIAGNOSE_CI
@@ -92,7 +99,7 @@ constexpr const char* kPrefix = "windbob_hidden_";
 TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
   const HiddenCase& c = GetParam();
   const std::string bin = WINDBOB_BIN_DIR;
-  const fs::path dir = fs::temp_directory_path() / (kPrefix + (c.effect.empty() ? "none" : c.effect));
+  const fs::path dir = scratch_dir(kPrefix, c);
   fs::remove_all(dir);
   std::string synth = bin + "/windbob-synth --out " + dir.string() + " --scale " +
                       env_or("WINDBOB_SLOW_SCALE", kDefaultScale) + " --duration-s " +
@@ -125,7 +132,7 @@ TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
 TEST_P(HiddenEffect, IsNamedFromTrueAngles) {
   const HiddenCase& c = GetParam();
   const std::string bin = WINDBOB_BIN_DIR;
-  const fs::path dir = fs::temp_directory_path() / ("windbob_truth_" + (c.effect.empty() ? "none" : c.effect));
+  const fs::path dir = scratch_dir("windbob_truth_", c);
   fs::remove_all(dir);
   std::string synth = bin + "/windbob-synth --out " + dir.string() + " --scale 0.25 --duration-s " +
                       env_or("WINDBOB_SLOW_DURATION_S", "40") + " --seed 7";
