@@ -1,7 +1,9 @@
 # The project's accuracy targets at 1080p (label 'accuracy'): a campaign short
 # enough for CI — a 45 s free swing (with 25 s the fitted pivot was 1.45 px
-# off, with 45 s 0.38 px: measured) and three 20 s wind runs, low, middle with
-# a hand passing over the ball, and over the bookshelf — through `windbob run`
+# off, with 45 s 0.38 px: measured), two 20 s wind runs, low and middle with
+# a hand passing over the ball, and the default campaign's whole 60 s run over
+# the bookshelf (the θ target is an RMS over a run of that length; the ramp's
+# transient alone takes a 20 s run at 70 % to 0.021°) — through `windbob run`
 # with the pivot fitted, every target checked by windbob_angle_accuracy --check.
 # scripts/bench.sh checks the same targets on the full 60 s default campaign.
 add_test(NAME windbob_accuracy_1080p

@@ -45,7 +45,10 @@ struct Targets {
   double free_theta_rms_deg = 0.05;
   double min_detected_fraction = 0.995;  // of visible frames
   double max_pivot_error_px = 1.0;
-  double max_cd_rel_error = 0.01;
+  // C_d's promise is 1 %, and the fit's own error is below 0.1 %; the check
+  // sits at half the promise so that a 1 % error in either direction is caught
+  // whatever sign the fit's own small error has.
+  double max_cd_rel_error = 0.005;
   double max_ekf_rel_error = 0.01;  // last-10 s mean against the true last-10 s mean
 };
 
