@@ -105,6 +105,8 @@ class Simulator {
   Sample sample() const;
   double time_s() const;
   long slack_samples() const;  // samples whose tension was < 0
+  double first_slack_t_s() const;  // −1: never slack
+  double min_tension_n() const;    // over the samples (the state at each advance_to)
   const Physics& physics() const;
 
  private:
@@ -118,6 +120,10 @@ std::vector<Sample> simulate(const Physics& physics, const WindFn& wind, const S
 
 // C_d at Reynolds number `reynolds` under physics.drag_law.
 double drag_coefficient_at(const Physics& physics, double reynolds);
+// The standard sphere drag curve alone (Clift & Gauvin 1970), valid for Re < 3e5.
+double sphere_drag_curve(double reynolds);
+// Re of the ball at an air-relative speed.
+double reynolds_number(const Physics& physics, double speed_m_s);
 // The polar angle at which the ball hangs still in a steady wind W along x, solved
 // from this simulator's own forces (root of the tangential force).
 double equilibrium_theta_rad(const Physics& physics, double wind_m_s);
