@@ -14,7 +14,8 @@
 
 #include "pipeline/diagnose/diagnose.h"
 #include "pipeline/fit/fit_window.h"
-#include "pipeline/model/simulator.h"
+#include "datasets/reference/reference_pendulum.h"
+#include "pipeline/model/parameters.h"
 
 namespace windbob::diagnose::testing {
 
@@ -33,7 +34,7 @@ struct CampaignSpec {
 
 // Ornstein–Uhlenbeck gusts along the wind (RMS = intensity·W, 0.3 s correlation),
 // on a 5 ms grid, scaled by the blower's ramp.
-inline model::WindFunction gusty_wind(double W, double Wy, double start_s, double ramp_s,
+inline reference::WindFn gusty_wind(double W, double Wy, double start_s, double ramp_s,
                                       double intensity, double duration_s, unsigned seed) {
   const double dt = 0.005, tau = 0.3;
   std::vector<double> g(static_cast<size_t>(duration_s / dt) + 2, 0.0);
@@ -42,7 +43,7 @@ inline model::WindFunction gusty_wind(double W, double Wy, double start_s, doubl
   const double a = std::exp(-dt / tau), sd = intensity * W * std::sqrt(1 - a * a);
   g[0] = intensity * W * n01(rng);
   for (size_t i = 1; i < g.size(); ++i) g[i] = a * g[i - 1] + sd * n01(rng);
-  const model::WindFunction ramp = model::ramped_wind({W, Wy}, start_s, ramp_s);
+  const reference::WindFn ramp = reference::ramped_wind({W, Wy}, start_s, ramp_s);
   return [=](double t) -> Eigen::Vector2d {
     const Eigen::Vector2d base = ramp(t);
     const double f = W != 0 ? base.x() / W : 0;
@@ -56,18 +57,22 @@ inline model::WindFunction gusty_wind(double W, double Wy, double start_s, doubl
 inline std::vector<DiagnoseRun> simulated_campaign(const CampaignSpec& s, model::ParamsD* manifest_out = nullptr) {
   model::ParamsD manifest;  // what the pipeline is told
   manifest.drag_coefficient = 0.45;
-  model::ParamsD truth = manifest;
+  reference::Physics truth;  // the same standard ball as the manifest's defaults
   truth.drag_coefficient = s.drag_coefficient;
   double time_scale = 1, azimuth = 0, turbulence = 0;
   const std::string& e = s.effect;
-  if (e == "added_mass") truth.terms.added_mass_coeff = s.value, truth.terms.buoyancy = true;
-  else if (e == "linear_damping") truth.terms.linear_damping_kg_s = s.value;
-  else if (e == "coulomb_friction") truth.terms.coulomb_torque_n_m = s.value;
-  else if (e == "pivot_stiffness") truth.terms.pivot_stiffness_n_m_rad = s.value;
+  if (e == "added_mass") truth.added_mass_coeff = s.value, truth.buoyancy = true;
+  else if (e == "linear_damping") truth.linear_damping_kg_s = s.value;
+  else if (e == "coulomb_friction") truth.pivot_friction_torque_n_m = s.value;
+  else if (e == "pivot_stiffness") truth.pivot_stiffness_n_m_rad = s.value;
   else if (e == "length_offset") truth.length_m += s.value;
-  else if (e == "reynolds_cd") truth.terms.reynolds_cd_exponent = s.value;
-  else if (e == "wind_shear") truth.terms.wind_shear_per_m = s.value;
-  else if (e == "wake_asymmetry") truth.terms.wake_asymmetry = s.value;
+  else if (e == "reynolds_cd") {
+    truth.drag_law.kind = reference::DragLaw::Kind::kPowerLaw;
+    truth.drag_law.exponent = s.value;
+  } else if (e == "wind_shear") {
+    truth.wind_profile.kind = reference::WindProfile::Kind::kLinear;
+    truth.wind_profile.shear_per_m = s.value;
+  } else if (e == "wake_asymmetry") truth.wake_deficit = s.value;
   else if (e == "frame_rate") time_scale = 1 / (1 + s.value);
   else if (e == "out_of_plane") azimuth = s.value * std::numbers::pi / 180;
   else if (e == "turbulence") turbulence = s.value;
@@ -79,12 +84,12 @@ inline std::vector<DiagnoseRun> simulated_campaign(const CampaignSpec& s, model:
   std::vector<DiagnoseRun> out;
   auto add = [&](const std::string& id, double theta0, double W, double duration) {
     const double start = 2.0, ramp = 1.0;
-    const model::WindFunction wind =
-        W == 0 ? model::constant_wind({0, 0})
+    const reference::WindFn wind =
+        W == 0 ? reference::steady_wind({0, 0})
                : gusty_wind(W * std::cos(azimuth), W * std::sin(azimuth), start, ramp, turbulence,
                             duration * time_scale + 1, s.seed + static_cast<unsigned>(W * 100));
-    const auto states = model::simulate(truth, wind, model::state_from_spherical(truth.length_m, theta0, 0, 0, 0),
-                                        duration * time_scale, time_scale / s.fps);
+    const auto states = reference::simulate(truth, wind, reference::state_from_angles(truth.length_m, theta0, 0, 0, 0),
+                                            duration * time_scale, time_scale / s.fps);
     std::vector<double> t, th, ph;
     for (size_t k = 0; k < states.size(); ++k) {
       const Eigen::Vector3d& p = states[k].p_m;

@@ -1,6 +1,6 @@
 // Gust intensity from the residual of a ball in gusty wind about its steady
 // equilibrium: against the intensity the wind was generated with (Ornstein–
-// Uhlenbeck gusts, the model's Cartesian simulator), with every frame and with
+// Uhlenbeck gusts, the reference simulator), with every frame and with
 // two thirds of the frames missing in short gaps, as a quarter-scale tracker
 // leaves them.
 
@@ -24,11 +24,13 @@ struct Series {
 // The settled part (after 10 s) of a 70 s run at W in gusts of `intensity`,
 // minus the equilibrium angle; frames kept where keep(i).
 template <class Keep>
-Series gusty_run(const model::ParamsD& P, double W, double intensity, unsigned seed, Keep keep) {
+Series gusty_run(double W, double intensity, unsigned seed, Keep keep) {
   const double fps = 30, duration = 70;
+  const reference::Physics truth;
   const auto wind = testing::gusty_wind(W, 0, 0.0, 1.0, intensity, duration + 1, seed);
-  const auto states = model::simulate(P, wind, model::state_from_spherical(P.length_m, 0, 0, 0, 0), duration, 1 / fps);
-  const double eq = model::equilibrium_theta_rad(P, W);
+  const auto states =
+      reference::simulate(truth, wind, reference::state_from_angles(truth.length_m, 0, 0, 0, 0), duration, 1 / fps);
+  const double eq = reference::equilibrium_theta_rad(truth, W);
   Series s;
   for (size_t i = 0; i < states.size(); ++i) {
     const double t = static_cast<double>(i) / fps;
@@ -46,7 +48,7 @@ double mean_intensity(double W, bool gaps) {
   const int seeds = 3;
   for (int k = 0; k < seeds; ++k) {
     // Gaps: frames found in runs of 3 out of every 9 (gaps of 6 frames, 0.2 s).
-    const Series s = gusty_run(P, W, 0.03, 11 + static_cast<unsigned>(k),
+    const Series s = gusty_run(W, 0.03, 11 + static_cast<unsigned>(k),
                                [&](size_t i) { return !gaps || i % 9 < 3; });
     const GustEstimate g = estimate_gusts(P, W, s.t, s.r, 0.0);
     EXPECT_GT(g.gain_rad, 0);

@@ -18,7 +18,7 @@ target_link_libraries(windbob_estimate_stages PUBLIC windbob_estimate windbob_st
 
 # Simulated angle histories with known truth, for tests and the benchmark.
 add_library(windbob_estimate_testing simulated_history.cc)
-target_link_libraries(windbob_estimate_testing PUBLIC windbob_estimate windbob_model)
+target_link_libraries(windbob_estimate_testing PUBLIC windbob_estimate windbob_model windbob_reference)
 
 add_executable(windbob_estimate_test
   planar_partials_test.cc

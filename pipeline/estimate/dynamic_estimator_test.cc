@@ -16,7 +16,7 @@ namespace {
 
 TEST(DynamicEstimator, ExactOnNoiseFreeDataThroughTheRamp) {
   SimulationSpec spec;
-  spec.wind = model::ramped_wind({4.35, 0}, 1.0, 1.0);
+  spec.wind = reference::ramped_wind({4.35, 0}, 1.0, 1.0);
   spec.duration_s = 15;
   const SimulatedRun run = simulate_history(spec);
   DynamicOptions o;
@@ -35,7 +35,7 @@ TEST(DynamicEstimator, ExactOnNoiseFreeDataThroughTheRamp) {
 
 TEST(DynamicEstimator, WindowedSolveExactForSteadyWindAndSwingFromAnAngle) {
   SimulationSpec spec;
-  spec.wind = model::constant_wind({2.4, 0});
+  spec.wind = reference::steady_wind({2.4, 0});
   spec.theta0_rad = -0.4;  // a big swing through both sides
   spec.duration_s = 10;
   const SimulatedRun run = simulate_history(spec);
@@ -52,7 +52,7 @@ TEST(DynamicEstimator, WindowedSolveExactForSteadyWindAndSwingFromAnAngle) {
 
 TEST(DynamicEstimator, NoisyAccelerationSigmaIsHonestAndSpikesAreFlagged) {
   SimulationSpec spec;
-  spec.wind = model::ramped_wind({4.0, 0}, 2.0, 1.0);
+  spec.wind = reference::ramped_wind({4.0, 0}, 2.0, 1.0);
   spec.duration_s = 30;
   SimulatedRun run = simulate_history(spec);
   std::mt19937 rng(5);
@@ -85,7 +85,7 @@ TEST(DynamicEstimator, OnKinematicsFilteredRatesOfNoisyAngles) {
   // are left out, as windbob-summarize does.
   for (double W : {2.4, 4.35, 6.7}) {
     SimulationSpec spec;
-    spec.wind = model::ramped_wind({W, 0}, 3.0, 1.0);
+    spec.wind = reference::ramped_wind({W, 0}, 3.0, 1.0);
     spec.duration_s = 60;
     spec.theta_noise_rad = 3.5e-4;
     spec.seed = 3;
@@ -118,7 +118,7 @@ TEST(DynamicEstimator, OnKinematicsFilteredRatesOfNoisyAngles) {
 
 TEST(DynamicEstimator, MissingFramesHaveNoEstimate) {
   SimulationSpec spec;
-  spec.wind = model::constant_wind({3.0, 0});
+  spec.wind = reference::steady_wind({3.0, 0});
   spec.duration_s = 2;
   SimulatedRun run = simulate_history(spec);
   run.history.theta_rad[10] = std::nan("");

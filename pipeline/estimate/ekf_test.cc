@@ -51,7 +51,7 @@ TEST(Ekf, Fig7DemoConvergesWithinOneSecondAndStays) {
   // The paper's demo: ball at rest, W = 4.35 m/s from t = 0, filter told 2.5.
   for (double noise : {0.0, kNoise}) {
     SimulationSpec spec;
-    spec.wind = model::constant_wind({4.35, 0});
+    spec.wind = reference::steady_wind({4.35, 0});
     spec.duration_s = 30;
     spec.theta_noise_rad = noise;
     spec.seed = 7;
@@ -72,7 +72,7 @@ class EkfSteady : public ::testing::TestWithParam<double> {};
 TEST_P(EkfSteady, LastTenSecondsWithinOnePercentAndQuiet) {
   const double W = GetParam();
   SimulationSpec spec;
-  spec.wind = model::ramped_wind({W, 0}, 2.0, 1.0);  // still start, then the blower
+  spec.wind = reference::ramped_wind({W, 0}, 2.0, 1.0);  // still start, then the blower
   spec.duration_s = 60;
   spec.theta_noise_rad = kNoise;
   spec.seed = static_cast<std::uint32_t>(100 * W);
@@ -99,7 +99,7 @@ TEST(Ekf, InnovationsAreConsistentWithTheirPredictedVariance) {
   int n = 0;
   for (std::uint32_t seed = 1; seed <= 4; ++seed) {
     SimulationSpec spec;
-    spec.wind = model::constant_wind({3.0, 0});
+    spec.wind = reference::steady_wind({3.0, 0});
     spec.duration_s = 60;
     spec.theta_noise_rad = kNoise;
     spec.seed = seed;
@@ -118,7 +118,7 @@ TEST(Ekf, InnovationsAreConsistentWithTheirPredictedVariance) {
   EXPECT_NEAR(nis / n, 1.0, 0.1);  // 6600 frames: 1σ of the mean ≈ 0.02
   // mean_nis agrees on one pass (its second half).
   SimulationSpec spec;
-  spec.wind = model::constant_wind({3.0, 0});
+  spec.wind = reference::steady_wind({3.0, 0});
   spec.duration_s = 60;
   spec.theta_noise_rad = kNoise;
   const SimulatedRun run = simulate_history(spec);
@@ -133,7 +133,7 @@ TEST(Ekf, StillStartNoiseEstimateMatchesTheTruth) {
   double worst = 0;
   for (std::uint32_t seed = 1; seed <= 10; ++seed) {
     SimulationSpec spec;
-    spec.wind = model::ramped_wind({3.0, 0}, 2.0, 1.0);
+    spec.wind = reference::ramped_wind({3.0, 0}, 2.0, 1.0);
     spec.duration_s = 3;
     spec.theta_noise_rad = kNoise;
     spec.seed = seed;
@@ -147,7 +147,7 @@ TEST(Ekf, WithoutAStillStartTheNoiseComesFromTheWholeRun) {
   // The Fig. 7 run: the wind blows from t = 0, so nothing is still; and a run
   // whose first seconds have no angles (the tracker saw no ball there).
   SimulationSpec spec;
-  spec.wind = model::constant_wind({4.35, 0});
+  spec.wind = reference::steady_wind({4.35, 0});
   spec.duration_s = 60;
   spec.theta_noise_rad = kNoise;
   SimulatedRun run = simulate_history(spec);
@@ -201,7 +201,7 @@ TEST(Ekf, TracksASlowGustAndTheSmootherDoesBetter) {
 
 // Gusts as the synthetic blower makes them: an Ornstein–Uhlenbeck process
 // (3 % RMS of the mean, 0.3 s correlation) on a 5 ms grid, scaled by the ramp.
-model::WindFunction turbulent_wind(double mean_m_s, double intensity, std::uint32_t seed) {
+reference::WindFn turbulent_wind(double mean_m_s, double intensity, std::uint32_t seed) {
   const double dt = 0.005, tau = 0.3, rms = intensity * mean_m_s;
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0, 1);
@@ -239,7 +239,7 @@ TEST(Ekf, MildTurbulenceMeanWithinATenthOfTheTrueMean) {
 
 TEST(Ekf, PredictsThroughMissingFramesWithGrowingUncertainty) {
   SimulationSpec spec;
-  spec.wind = model::ramped_wind({4.0, 0}, 2.0, 1.0);
+  spec.wind = reference::ramped_wind({4.0, 0}, 2.0, 1.0);
   spec.duration_s = 40;
   spec.theta_noise_rad = kNoise;
   SimulatedRun run = simulate_history(spec);
@@ -261,7 +261,7 @@ TEST(Ekf, PredictsThroughMissingFramesWithGrowingUncertainty) {
 
 TEST(Ekf, GateRejectsATrackingGlitch) {
   SimulationSpec spec;
-  spec.wind = model::ramped_wind({3.0, 0}, 2.0, 1.0);
+  spec.wind = reference::ramped_wind({3.0, 0}, 2.0, 1.0);
   spec.duration_s = 20;
   spec.theta_noise_rad = kNoise;
   SimulatedRun run = simulate_history(spec);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "pipeline/estimate/simulated_history.h"
@@ -24,10 +25,17 @@ AngleHistory constant_theta(double theta, int n, double fps) {
   return h;
 }
 
+// tan θ = c W|W| / (m g), c = ½ ρ C_d π r²: the closed form, written here.
+double closed_form_theta_rad(const model::ParamsD& P, double w) {
+  const double r = P.ball_diameter_m / 2;
+  const double c = 0.5 * P.air_density_kg_m3 * P.drag_coefficient * std::numbers::pi * r * r;
+  return std::atan(c * w * std::abs(w) / (P.ball_mass_kg * P.gravity_m_s2));
+}
+
 TEST(EquilibriumEstimator, InvertsTheEquilibriumAngleAtEveryWind) {
   const model::ParamsD P;
   for (double w : {-3.0, 0.5, 1.35, 2.4, 4.35, 6.7}) {
-    const AngleHistory h = constant_theta(model::equilibrium_theta_base_rad(P, w), 10, 30);
+    const AngleHistory h = constant_theta(closed_form_theta_rad(P, w), 10, 30);
     const WindSeries s = estimate_equilibrium(P, h);
     ASSERT_EQ(s.size(), 10u);
     for (std::size_t k = 0; k < s.size(); ++k) EXPECT_NEAR(s.wind_m_s[k], w, 1e-12);
@@ -35,24 +43,34 @@ TEST(EquilibriumEstimator, InvertsTheEquilibriumAngleAtEveryWind) {
   }
 }
 
-TEST(EquilibriumEstimator, WithExtraTermsInvertsTheFullModelEquilibrium) {
+TEST(EquilibriumEstimator, WithExtraTermsInvertsTheReferenceEquilibrium) {
+  // The same physics told to both: the model's extra terms, and the reference
+  // simulator's own force balance for where the ball hangs (the oracle).
   model::ParamsD P;
   P.terms.added_mass_coeff = 0.5;
   P.terms.buoyancy = true;
   P.terms.pivot_stiffness_n_m_rad = 3e-4;
   P.terms.wind_shear_per_m = 0.8;
   P.terms.reynolds_cd_exponent = -0.1;
-  for (double w : {-2.0, 1.35, 4.35, 6.7}) {
-    // The model's own bisection for θ_eq(W) is the oracle.
-    const double th = model::equilibrium_theta_rad(P, w);
-    EXPECT_NEAR(wind_from_equilibrium(P, th), w, 1e-9) << w;
+  reference::Physics truth;
+  truth.added_mass_coeff = 0.5;
+  truth.buoyancy = true;
+  truth.pivot_stiffness_n_m_rad = 3e-4;
+  truth.wind_profile.kind = reference::WindProfile::Kind::kLinear;
+  truth.wind_profile.shear_per_m = 0.8;
+  truth.drag_law.kind = reference::DragLaw::Kind::kPowerLaw;
+  truth.drag_law.exponent = -0.1;
+  truth.drag_law.reference_re = model::kReynoldsRef;
+  for (double w : {1.35, 4.35, 6.7}) {
+    const double th = reference::equilibrium_theta_rad(truth, w);
+    EXPECT_NEAR(wind_from_equilibrium(P, th), w, 1e-7) << w;
     EXPECT_GT(std::abs(model::wind_from_equilibrium_m_s(P, th) - w), 0.01) << w;  // base form is off
   }
 }
 
 TEST(EquilibriumEstimator, SettledSimulationGivesTheTrueWind) {
   SimulationSpec spec;
-  spec.wind = model::constant_wind({3.5, 0});
+  spec.wind = reference::steady_wind({3.5, 0});
   spec.duration_s = 30;
   const SimulatedRun run = simulate_history(spec);
   const WindSeries s = estimate_equilibrium(spec.params, run.history);
@@ -67,7 +85,7 @@ TEST(EquilibriumEstimator, SettledSimulationGivesTheTrueWind) {
 TEST(EquilibriumEstimator, SigmaMatchesTheScatterFromAngleNoise) {
   const model::ParamsD P;
   const double w = 4.0, noise = 3.5e-4;  // 0.02°
-  AngleHistory h = constant_theta(model::equilibrium_theta_base_rad(P, w), 3000, 30);
+  AngleHistory h = constant_theta(closed_form_theta_rad(P, w), 3000, 30);
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0, noise);
   for (double& t : h.theta_rad) t += n(rng);

@@ -15,7 +15,7 @@ namespace {
 const SimulatedRun& one_minute() {
   static const SimulatedRun run = [] {
     SimulationSpec spec;
-    spec.wind = model::ramped_wind({4.35, 0}, 2.0, 1.0);
+    spec.wind = reference::ramped_wind({4.35, 0}, 2.0, 1.0);
     spec.duration_s = 60;
     spec.theta_noise_rad = 3.5e-4;
     return simulate_history(spec);

@@ -55,7 +55,7 @@ class StagesTest : public ::testing::Test {
     }
     store::put_run(db, run);
     SimulationSpec spec;
-    spec.wind = model::ramped_wind({W, 0}, 2.0, 1.0);
+    spec.wind = reference::ramped_wind({W, 0}, 2.0, 1.0);
     spec.duration_s = duration_s;
     spec.theta_noise_rad = kNoise;
     spec.seed = static_cast<std::uint32_t>(throttle);

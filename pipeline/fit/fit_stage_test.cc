@@ -42,7 +42,7 @@ void put_angles(const store::Database& db, const RunSamples& r) {
 }
 
 TEST_F(FitStageTest, FitsDragFromTheFreeSwingAndStoresIt) {
-  model::ParamsD truth;
+  reference::Physics truth;
   truth.length_m = 0.62;  // string 0.60 m + radius 0.02 m
   truth.drag_coefficient = 0.48;
   store::Database db = store::Database::open(path());

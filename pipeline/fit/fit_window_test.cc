@@ -14,7 +14,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 
 TEST(FitWindow, NoiseEstimateMatchesInjectedNoise) {
-  model::ParamsD P;
+  reference::Physics P;
   testing::SimulatedRun s;
   s.duration_s = 5;
   s.noise_rad = 0.05 * kDeg;
@@ -24,7 +24,7 @@ TEST(FitWindow, NoiseEstimateMatchesInjectedNoise) {
 }
 
 TEST(FitWindow, MotionStartsAtTheRelease) {
-  model::ParamsD P;
+  reference::Physics P;
   testing::SimulatedRun s;
   s.theta0_rad = 84 * kDeg;
   s.duration_s = 5;
@@ -40,7 +40,7 @@ TEST(FitWindow, MotionStartsAtTheRelease) {
 }
 
 TEST(FitWindow, WindWindowStartsAfterTheRamp) {
-  model::ParamsD P;
+  reference::Physics P;
   testing::SimulatedRun s;
   s.wind_m_s = 4.0;
   s.wind_start_s = 3.0;

@@ -1,13 +1,14 @@
 #pragma once
-// Test helpers: simulated angle histories with known truth (the model's
-// Cartesian simulator, an integrator independent of the fit's planar RK4).
+// Test helpers: simulated angle histories with known truth, from the reference
+// simulator (datasets/reference: another formulation and integrator, sharing no
+// code with the model the fit integrates).
 
 #include <cmath>
 #include <random>
 #include <string>
 
 #include "pipeline/fit/trajectory_fit.h"
-#include "pipeline/model/simulator.h"
+#include "datasets/reference/reference_pendulum.h"
 
 namespace windbob::fit::testing {
 
@@ -27,14 +28,14 @@ struct SimulatedRun {
 };
 
 // Stated times and signed in-plane angles θ = atan2(x, −z) (+ φ = atan2(y, x')).
-inline RunSamples simulate_run_samples(const model::ParamsD& truth, const SimulatedRun& s,
+inline RunSamples simulate_run_samples(const reference::Physics& truth, const SimulatedRun& s,
                                        std::vector<double>* phi_rad = nullptr) {
-  const model::WindFunction wind =
-      s.wind_start_s < 0 ? model::constant_wind({s.wind_m_s, s.wind_y_m_s})
-                         : model::ramped_wind({s.wind_m_s, s.wind_y_m_s}, s.wind_start_s, s.wind_ramp_s);
-  const auto states = model::simulate(truth, wind,
-                                      model::state_from_spherical(truth.length_m, s.theta0_rad, 0, 0, 0),
-                                      s.duration_s * s.time_scale, s.time_scale / s.fps);
+  const reference::WindFn wind =
+      s.wind_start_s < 0 ? reference::steady_wind({s.wind_m_s, s.wind_y_m_s})
+                         : reference::ramped_wind({s.wind_m_s, s.wind_y_m_s}, s.wind_start_s, s.wind_ramp_s);
+  const auto states = reference::simulate(truth, wind,
+                                          reference::state_from_angles(truth.length_m, s.theta0_rad, 0, 0, 0),
+                                          s.duration_s * s.time_scale, s.time_scale / s.fps);
   std::mt19937 rng(s.seed);
   std::normal_distribution<double> noise(0.0, s.noise_rad);
   RunSamples r;
@@ -50,6 +51,20 @@ inline RunSamples simulate_run_samples(const model::ParamsD& truth, const Simula
     if (phi_rad) phi_rad->push_back(std::atan2(p.y(), std::hypot(p.x(), p.z())) + n2);
   }
   return r;
+}
+
+// The base model's parameters for `truth`'s apparatus and constant C_d: what a
+// fit is told before it starts (its effect terms left at zero).
+inline model::ParamsD base_params_of(const reference::Physics& truth) {
+  model::ParamsD p;
+  p.ball_mass_kg = truth.mass_kg;
+  p.ball_diameter_m = truth.diameter_m;
+  p.length_m = truth.length_m;
+  p.air_density_kg_m3 = truth.air_density_kg_m3;
+  p.air_viscosity_pa_s = truth.air_viscosity_pa_s;
+  p.gravity_m_s2 = truth.gravity_m_s2;
+  p.drag_coefficient = truth.drag_coefficient;
+  return p;
 }
 
 }  // namespace windbob::fit::testing

@@ -1,6 +1,6 @@
-// The trajectory fitter against simulated truth: data from the model's Cartesian
-// simulator (an independent integrator, 1 ms steps), seeded noise, dropped frames
-// (every 17th missing in the free swing).
+// The trajectory fitter against simulated truth: data from the reference
+// simulator (another formulation and integrator than the model the fit uses),
+// seeded noise, dropped frames (every 17th missing in the free swing).
 
 #include "pipeline/fit/trajectory_fit.h"
 
@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-RunSamples simulate_samples(const model::ParamsD& truth, double theta0_rad, double wind_m_s,
+RunSamples simulate_samples(const reference::Physics& truth, double theta0_rad, double wind_m_s,
                             double duration_s, double fps, double noise_rad, unsigned seed,
                             int drop_every = 0, double time_scale = 1.0,
                             const std::string& id = "run") {
@@ -35,11 +35,11 @@ RunSamples simulate_samples(const model::ParamsD& truth, double theta0_rad, doub
 }
 
 TEST(TrajectoryFit, RecoversDragFromAn84DegreeFreeSwing) {
-  model::ParamsD truth;
+  reference::Physics truth;
   truth.drag_coefficient = 0.47;
   const RunSamples run = simulate_samples(truth, 84 * kDeg, 0.0, 40.0, 30.0, 0.02 * kDeg, 1, 17);
   FitOptions o;
-  o.base = truth;
+  o.base = testing::base_params_of(truth);
   o.base.drag_coefficient = 0.40;  // start 15 % off
   const FitResult f = fit_trajectories({run}, o);
   const Estimate* cd = f.find("cd");
@@ -56,16 +56,15 @@ TEST(TrajectoryFit, RecoversDragFromAn84DegreeFreeSwing) {
 }
 
 TEST(TrajectoryFit, FitsAFrameRateErrorAndAnExtraTerm) {
-  model::ParamsD truth;
+  reference::Physics truth;
   truth.drag_coefficient = 0.44;
-  truth.terms.linear_damping_kg_s = 2e-5;
+  truth.linear_damping_kg_s = 2e-5;
   // The camera says 30 fps but runs 1 % faster: stated times are 1 % too long.
   const RunSamples run = simulate_samples(truth, 60 * kDeg, 0.0, 30.0, 30.0, 0.02 * kDeg, 2, 0,
                                           1.0 / 1.01);
   FitOptions o;
-  o.base = truth;
+  o.base = testing::base_params_of(truth);
   o.base.drag_coefficient = 0.45;
-  o.base.terms.linear_damping_kg_s = 0;
   o.free_global = {GlobalParam::cd, GlobalParam::linear_damping, GlobalParam::time_scale};
   const FitResult f = fit_trajectories({run}, o);
   EXPECT_NEAR(f.time_scale, 1.0 / 1.01, 1e-4) << f.brief_report;
@@ -74,14 +73,14 @@ TEST(TrajectoryFit, FitsAFrameRateErrorAndAnExtraTerm) {
 }
 
 TEST(TrajectoryFit, FitsPerRunWindAndDragOverSeveralRuns) {
-  model::ParamsD truth;
+  reference::Physics truth;
   truth.drag_coefficient = 0.46;
   std::vector<RunSamples> runs = {
       simulate_samples(truth, 84 * kDeg, 0.0, 30.0, 30.0, 0.02 * kDeg, 3, 0, 1.0, "free"),
       simulate_samples(truth, 0.0, 3.0, 15.0, 30.0, 0.02 * kDeg, 4, 0, 1.0, "w3"),
       simulate_samples(truth, 0.0, 5.5, 15.0, 30.0, 0.02 * kDeg, 5, 0, 1.0, "w55")};
   FitOptions o;
-  o.base = truth;
+  o.base = testing::base_params_of(truth);
   o.base.drag_coefficient = 0.42;
   const FitResult f = fit_trajectories(runs, o);
   EXPECT_NEAR(f.params.drag_coefficient, 0.46, 0.005 * 0.46) << f.brief_report;
