@@ -13,7 +13,7 @@ SimulatedRun simulate_history(const SimulationSpec& spec) {
   const reference::State start = reference::state_from_angles(
       P.length_m, std::abs(spec.theta0_rad), mirrored ? std::numbers::pi : 0.0,
       mirrored ? -spec.theta_dot0_rad_s : spec.theta_dot0_rad_s, 0.0);
-  const auto samples = reference::simulate(P, spec.wind, start, spec.duration_s, 1.0 / spec.fps);
+  const auto samples = reference::simulate(P, spec.wind, start, spec.duration_s, 1.0 / spec.fps, spec.tolerances);
   std::mt19937 rng(spec.seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   SimulatedRun run;

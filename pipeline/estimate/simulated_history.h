@@ -31,6 +31,9 @@ struct SimulationSpec {
   double fps = 30;
   double theta_noise_rad = 0;  // σ of the Gaussian noise added to θ
   std::uint32_t seed = 1;
+  // The reference integrator's; looser is faster where the wind has kinks (gusts
+  // on a grid), and 1e-8 still keeps θ far below any tracking noise.
+  reference::Tolerances tolerances;
 };
 
 // Planar runs only (the wind along x, no out-of-plane motion). θ is the signed

@@ -15,6 +15,7 @@
 #include <random>
 
 #include "datasets/reference/reference_pendulum.h"
+#include "pipeline/diagnose/simulated_campaign.h"
 #include "pipeline/estimate/ekf.h"
 #include "pipeline/estimate/equilibrium_estimator.h"
 #include "pipeline/estimate/rts_smoother.h"
@@ -233,6 +234,44 @@ TEST(EstimatorsVsReference, FilterAndSmootherSigmasCoverTheirErrorsInSteadyWind)
   EXPECT_NEAR(rts.one(), 0.68, 0.12);
   EXPECT_NEAR(rts.two(), 0.95, 0.06);
   EXPECT_NEAR(nis_sum / ekf.n, 1.0, 0.1);
+}
+
+TEST(EstimatorsVsReference, InGustsTheFilterSigmaCoversTheWindItTracks) {
+  // Ornstein–Uhlenbeck gusts (3 % RMS, 0.3 s correlation) are not the filter's
+  // random walk; told the walk whose short-term increments match them
+  // (q = 2 σ_g² / τ), its σ must still cover the instantaneous wind.
+  Coverage ekf, rts;
+  double nis_sum = 0;
+  const double intensity = 0.03, tau_s = 0.3;
+  for (double W : {2.4, 5.5}) {
+    for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+      SimulationSpec spec;
+      spec.duration_s = 30;
+      spec.wind = diagnose::testing::gusty_wind(W, 0, 2.0, 1.0, intensity, spec.duration_s + 1, seed);
+      spec.theta_noise_rad = kNoise_rad;
+      spec.seed = seed * 104729 + static_cast<std::uint32_t>(W * 10);
+      spec.tolerances.absolute = spec.tolerances.relative = 1e-8;
+      const SimulatedRun run = estimate::simulate_history(spec);
+      estimate::EkfOptions o = matched_ekf_options();
+      o.wind_walk_m2_s3 = 2 * std::pow(intensity * W, 2) / tau_s;
+      const estimate::EkfPass pass = estimate::run_ekf(spec.params, run.history, o);
+      const WindSeries f = estimate::ekf_wind(run.history, pass);
+      const WindSeries s = estimate::smoothed_wind(run.history, estimate::rts_smooth(pass));
+      const std::size_t mid = s.size() * 2 / 3;
+      ekf.add(f.wind_m_s.back() - run.true_wind_m_s.back(), f.sigma_m_s.back());
+      rts.add(s.wind_m_s[mid] - run.true_wind_m_s[mid], s.sigma_m_s[mid]);
+      nis_sum += estimate::mean_nis(pass);
+    }
+  }
+  std::printf("gusts, %d runs: ekf 1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s); "
+              "rts 1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s); mean NIS %.3f\n",
+              ekf.n, 100 * ekf.one(), 100 * ekf.two(), std::sqrt(ekf.sq_error / ekf.n),
+              std::sqrt(ekf.sq_sigma / ekf.n), 100 * rts.one(), 100 * rts.two(),
+              std::sqrt(rts.sq_error / rts.n), std::sqrt(rts.sq_sigma / rts.n), nis_sum / ekf.n);
+  EXPECT_NEAR(ekf.one(), 0.68, 0.12);
+  EXPECT_NEAR(ekf.two(), 0.95, 0.06);
+  EXPECT_NEAR(rts.one(), 0.68, 0.12);
+  EXPECT_NEAR(rts.two(), 0.95, 0.06);
 }
 
 }  // namespace
