@@ -7,10 +7,11 @@ add_library(windbob_datasets
   frame_renderer.cc
   video_encoder.cc
   anemometer_log.cc
-  generate.cc)
+  generate.cc
+  reference_physics.cc)
 target_include_directories(windbob_datasets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_datasets
-  PUBLIC windbob_model windbob_campaign windbob_core opencv_core opencv_imgproc Eigen3::Eigen
+  PUBLIC windbob_model windbob_reference windbob_campaign windbob_core opencv_core opencv_imgproc Eigen3::Eigen
   PRIVATE PkgConfig::FFMPEG Threads::Threads)
 
 add_executable(windbob-synth main.cc)

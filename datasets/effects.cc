@@ -13,11 +13,15 @@ const std::vector<EffectInfo>& effect_catalogue() {
       {"length_offset", "m", 0.01, "true pendulum length = manifest length + value"},
       {"reynolds_cd", "exponent", 0.1, "C_d(Re) = C_d (Re / 1.35e4)^value"},
       {"wind_shear", "1/m", 0.5, "wind grows with height: w (1 + value (z + L))"},
-      {"wake_asymmetry", "fraction", 0.1, "drag x (1 - value tanh(v.w_hat / 0.05 m/s))"},
+      {"wake_asymmetry", "fraction", 0.1,
+       "wind felt swinging downwind x (1 - value), built up over 0.2 m/s (not the model's a)"},
       {"frame_rate", "fraction", -0.01, "true fps = container fps x (1 + value)"},
       {"angle_offset", "deg", 1.0, "camera roll: image vertical is not the true vertical"},
       {"out_of_plane", "deg", 5.0, "wind azimuth out of the camera's plane, towards +y"},
       {"turbulence", "fraction", 0.03, "gust RMS as a fraction of the mean wind"},
+      {"drag_curve", "switch", 1.0, "C_d follows the standard sphere curve, equal to C_d at Re of 5 m/s"},
+      {"jet_profile", "m", 0.15, "Gaussian jet across the height: w exp(-h^2 / (2 value^2))"},
+      {"string_drag", "m", 0.5e-3, "drag on a string of this diameter (C_d 1.2), by its moment"},
   };
   return all;
 }

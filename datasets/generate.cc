@@ -13,9 +13,10 @@
 #include <thread>
 
 #include "datasets/frame_renderer.h"
+#include "datasets/reference/reference_pendulum.h"
+#include "datasets/reference_physics.h"
 #include "datasets/scene.h"
 #include "datasets/video_encoder.h"
-#include "pipeline/model/derived.h"
 #include "pipeline/model/params_json.h"
 
 namespace windbob::synth {
@@ -103,7 +104,7 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
   const bool wind_run = run.kind == campaign::RunKind::kWind;
   if (wind_run) truth.anemometer_log = run.id + "_anemometer.csv";
 
-  const model::ParamsD params = true_params(spec);
+  const reference::Physics physics = physics_for(spec);
   const PinholeCamera camera = campaign_camera(spec);
   const BlowerWind wind = run_wind(spec, run_index);
   truth.wind_m_s = wind.spec().mean_m_s;
@@ -111,13 +112,12 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
   truth.wind_ramp_s = wind.spec().ramp_s;
 
   const double theta0 = run.theta0_deg * std::numbers::pi / 180.0;
-  const model::CartesianState initial = model::state_from_spherical(params.length_m, theta0, 0, 0, 0);
+  const reference::State initial = reference::state_from_angles(physics.length_m, theta0, 0, 0, 0);
   const bool held = run.kind == campaign::RunKind::kFreeSwing && spec.release_s > 0;
   truth.release_s = held ? spec.release_s : 0;
   const double t0 = held ? spec.release_s : -truth.exposure_s / 2;
-  model::Simulator sim(params, wind.function(), initial, t0);
-  model::CartesianState held_state = initial;
-  held_state.p_m *= params.length_m / held_state.p_m.norm();
+  reference::Simulator sim(physics, wind.function(), initial, t0);
+  const double radius_m = physics.diameter_m / 2;
 
   const long n_frames = std::max<long>(1, std::lround(truth.duration_s * spec.fps));
   const int K = spec.exposure_frames > 0 ? kExposureSamples : 1;
@@ -125,28 +125,29 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
   for (long k = 0; k < n_frames; ++k) {
     FrameTruth f;
     f.t_s = static_cast<double>(k) / truth.true_fps;
-    model::Sample mid;
+    Eigen::Vector3d mid = initial.p_m;
     for (int j = 0; j < K; ++j) {
       const double t = K == 1 ? f.t_s : f.t_s + truth.exposure_s * (static_cast<double>(j) / (K - 1) - 0.5);
-      model::Sample s;
-      if (held && t < spec.release_s) {
-        s = model::make_sample(params, t, held_state, wind.at(t));
-      } else {
+      Eigen::Vector3d p = initial.p_m;  // held still until released
+      if (!(held && t < spec.release_s)) {
         sim.advance_to(t);
-        s = sim.sample();
+        p = sim.sample().p_m;
       }
-      f.exposure_p_m.push_back(s.p_m);
-      if (j == K / 2) mid = s;
+      f.exposure_p_m.push_back(p);
+      if (j == K / 2) mid = p;
     }
-    f.theta_rad = mid.theta_rad;
-    f.phi_rad = mid.phi_rad;
-    f.theta_xz_rad = std::atan2(mid.p_m.x(), -mid.p_m.z());
-    f.p_m = mid.p_m;
-    f.centre_px = camera.project(mid.p_m);
-    f.radius_px = camera.sphere_radius_px(mid.p_m, params.radius_m());
+    const double horiz = std::hypot(mid.x(), mid.y());
+    f.theta_rad = std::atan2(horiz, -mid.z());
+    f.phi_rad = horiz > 1e-12 * physics.length_m ? std::atan2(mid.y(), mid.x()) : 0;  // undefined at rest
+    f.theta_xz_rad = std::atan2(mid.x(), -mid.z());
+    f.p_m = mid;
+    f.centre_px = camera.project(mid);
+    f.radius_px = camera.sphere_radius_px(mid, radius_m);
     truth.frames.push_back(std::move(f));
   }
-  truth.slack = sim.slack();
+  truth.slack.slack_steps = sim.slack_samples();
+  truth.slack.first_slack_t_s = sim.first_slack_t_s();
+  truth.slack.min_tension_n = sim.min_tension_n();
 
   const double t_end = truth.frames.back().t_s;
   truth.last_10s = wind_stats(wind, std::max(0.0, t_end - 10), t_end);
@@ -161,7 +162,7 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
       sq += a * a;
     }
     if (n > 1) truth.turbulence_rms_m_s = std::sqrt(std::max(0.0, sq / n - (sum / n) * (sum / n)));
-    truth.equilibrium_theta_rad = model::equilibrium_theta_rad(params, truth.wind_m_s.norm());
+    truth.equilibrium_theta_rad = reference::equilibrium_theta_rad(physics, truth.wind_m_s.norm());
   }
 
   // The run's clock: runs start kRunSpacing_s apart, at a random fraction of a
@@ -343,6 +344,7 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
                 {"distractor", t.spec.distractor},
                 {"occlusion_events", occ},
                 {"slack_steps", t.slack.slack_steps},
+                {"min_tension_n", t.slack.min_tension_n},
                 {"frames", fr}};
     if (t.spec.kind == campaign::RunKind::kFreeSwing) {
       run["theta0_rad"] = t.spec.theta0_deg * std::numbers::pi / 180.0;
@@ -371,9 +373,15 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
           {"spec", spec_to_json(spec)},
           {"params", model::params_to_json(truep)},
           {"nominal_params", model::params_to_json(nominal_params(spec))},
-          {"drag_coefficient", truep.drag_coefficient},
-          {"length_m", truep.length_m},
+          {"drag_coefficient", spec.drag_coefficient},
+          {"length_m", physics_for(spec).length_m},
           {"effects", effects},
+          {"reference",
+           {{"simulator", "reference::Simulator: Lagrange's equations in (x, y), Dormand-Prince 5(4), dense output"},
+            {"tolerances", {{"absolute", reference::Tolerances{}.absolute},
+                            {"relative", reference::Tolerances{}.relative},
+                            {"max_step_s", reference::Tolerances{}.max_step_s}}},
+            {"physics", physics_to_json(physics_for(spec))}}},
           {"camera", camera},
           {"image_convention", "pixel (0, 0) is the centre of the top-left pixel; x right, y down"},
           {"runs", jruns}};

@@ -10,8 +10,9 @@
 // Output folder: manifest.json (the pipeline's input, pipeline/campaign), one
 // H.264 MP4 per run (<id>.mp4), one anemometer log per wind run
 // (<id>_anemometer.csv), truth.json (README "## windbob-synth" lists its keys).
-// The motion is the model's (pipeline/model Simulator with ExtraTerms); the
-// effects frame_rate, angle_offset, out_of_plane and turbulence live here.
+// The motion is the reference simulator's (datasets/reference, which shares no
+// code with pipeline/model), with the physics of datasets/reference_physics.h;
+// the effects frame_rate, angle_offset, out_of_plane and turbulence live here.
 // Deterministic for a seed (videos byte-identical given the same x264 build and
 // thread count; the truth always).
 
@@ -59,8 +60,8 @@ struct RunTruth {
   Eigen::Vector2d wind_m_s = Eigen::Vector2d::Zero();  // steady mean vector
   WindStats last_10s;                   // of the true wind over the last 10 s
   double turbulence_rms_m_s = 0;        // gust RMS (along-wind std) once ramped up
-  double equilibrium_theta_rad = 0;     // planar equilibrium for |wind_m_s|
-  model::SlackReport slack;
+  double equilibrium_theta_rad = 0;     // planar equilibrium for |wind_m_s| (reference)
+  model::SlackReport slack;             // from the reference: slack_steps counts samples
   std::vector<FrameTruth> frames;
   std::vector<OcclusionEvent> occlusions;
   std::vector<AnemometerReading> anemometer;  // empty for a free swing
@@ -68,9 +69,10 @@ struct RunTruth {
   std::string video, anemometer_log;    // file names inside the output folder
 };
 
-// The physics of a campaign, without rendering.
+// The pipeline-facing parameters of a campaign (truth.json's "params" and
+// "nominal_params"); the motion itself uses physics_for(spec).
 model::ParamsD nominal_params(const CampaignSpec& spec);  // what the manifest implies + true C_d
-model::ParamsD true_params(const CampaignSpec& spec);     // with the physics effects
+model::ParamsD true_params(const CampaignSpec& spec);     // with the effects the model also has
 PinholeCamera campaign_camera(const CampaignSpec& spec);  // roll = camera_roll_deg + angle_offset
 uint64_t run_seed(const CampaignSpec& spec, size_t run_index);
 BlowerWind run_wind(const CampaignSpec& spec, size_t run_index);

@@ -1,6 +1,6 @@
 // The generator against independent oracles: the ball's rendered mask against
-// the truth's projected centre, the truth's θ against the model simulated
-// directly, the frame-rate effect against its exact period ratio, every hidden
+// the truth's projected centre, the truth's θ (made by the reference simulator)
+// against the pipeline's model simulated directly, the frame-rate effect against its exact period ratio, every hidden
 // effect against the direction physics says, anemometer logs parsed back
 // against the true wind, and a small campaign decoded back.
 
@@ -17,6 +17,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "datasets/reference_physics.h"
 #include "datasets/scene.h"
 #include "pipeline/campaign/manifest.h"
 #include "pipeline/core/json_reader.h"
@@ -149,7 +150,9 @@ TEST(SynthRender, DecodedVideoShowsThePinkBallAtTheTruth) {
   fs::remove_all(dir);
 }
 
-TEST(SynthTruth, ThetaEqualsTheModelSimulatedDirectly) {
+// Truth comes from the reference simulator; the pipeline's model, a separate
+// implementation, must reproduce it where both describe the same physics.
+TEST(SynthTruth, ThetaAgreesWithThePipelineModelSimulatedDirectly) {
   CampaignSpec spec = small_spec(12);
   spec.runs = {free_run(), wind_run("t50", 4.35)};
   for (size_t r = 0; r < 2; ++r) {
@@ -270,6 +273,55 @@ TEST(SynthEffects, EachPhysicsEffectChangesTheTruthAsPhysicsSays) {
   EXPECT_GT(theta_std(gusty, 20), 0.3 * kDeg);
   EXPECT_NEAR(gusty.turbulence_rms_m_s, 0.05 * 6.7, 0.4 * 0.05 * 6.7);
   EXPECT_EQ(wind0.turbulence_rms_m_s, 0);
+
+  // Shapes the pipeline has no candidate for. The sphere drag curve, scaled to
+  // the true C_d at 5 m/s, is steeper above it: the ball settles where
+  // tan θ = ½ ρ C_d(Re at 6.7 m/s) A W² / (m g).
+  const auto curve = [](double re) {
+    return 24 / re * (1 + 0.15 * std::pow(re, 0.687)) + 0.42 / (1 + 42500 * std::pow(re, -1.16));
+  };
+  const campaign::Apparatus& a = spec.apparatus;
+  const auto re = [&](double w) { return a.air_density_kg_m3 * w * a.ball_diameter_m / a.air_viscosity_pa_s; };
+  const double area = std::numbers::pi * a.ball_diameter_m * a.ball_diameter_m / 4;
+  const double cd_67 = spec.drag_coefficient * curve(re(6.7)) / curve(re(5.0));
+  const double theta_curve =
+      std::atan(0.5 * a.air_density_kg_m3 * cd_67 * area * 6.7 * 6.7 / (a.ball_mass_kg * a.gravity_m_s2));
+  const RunTruth drag_curve = with("drag_curve", 1, 1);
+  EXPECT_NEAR(drag_curve.equilibrium_theta_rad, theta_curve, 1e-9);
+  EXPECT_NEAR(mean_theta(drag_curve, 25, 30), theta_curve, 0.01 * kDeg);
+  EXPECT_GT(theta_curve, mean0 + 0.2 * kDeg);
+  // A Gaussian jet: the ball rises out of the core and feels less wind.
+  const RunTruth jet = with("jet_profile", 0.15, 1);
+  EXPECT_LT(mean_theta(jet, 25, 30), mean0 - 1.0 * kDeg);
+  EXPECT_NEAR(mean_theta(jet, 25, 30), jet.equilibrium_theta_rad, 0.01 * kDeg);
+  // Drag on the string adds to the ball's: further out.
+  const RunTruth string = with("string_drag", 0.5e-3, 1);
+  EXPECT_GT(mean_theta(string, 25, 30), mean0 + 1.0 * kDeg);
+  EXPECT_NEAR(mean_theta(string, 25, 30), string.equilibrium_theta_rad, 0.01 * kDeg);
+}
+
+TEST(SynthEffects, PhysicsForMapsEachEffectToTheReferenceTerm) {
+  CampaignSpec spec;
+  spec.effects = {{"added_mass", 0.5}, {"reynolds_cd", 0.1}, {"jet_profile", 0.2}, {"string_drag", 1e-3},
+                  {"wake_asymmetry", 0.1}, {"length_offset", 0.01}, {"coulomb_friction", 3e-5}};
+  const reference::Physics P = physics_for(spec);
+  EXPECT_DOUBLE_EQ(P.length_m, 0.58 + 0.02 + 0.01);
+  EXPECT_DOUBLE_EQ(P.drag_coefficient, 0.50);
+  EXPECT_DOUBLE_EQ(P.added_mass_coeff, 0.5);
+  EXPECT_TRUE(P.buoyancy);
+  EXPECT_EQ(P.drag_law.kind, reference::DragLaw::Kind::kPowerLaw);
+  // Re of the default ball at 5 m/s: the meaning of β is the model's 1.35e4's.
+  EXPECT_NEAR(P.drag_law.reference_re, 1.35e4, 0.003 * 1.35e4);
+  EXPECT_EQ(P.wind_profile.kind, reference::WindProfile::Kind::kGaussian);
+  EXPECT_DOUBLE_EQ(P.wind_profile.half_width_m, 0.2);
+  EXPECT_DOUBLE_EQ(P.string_diameter_m, 1e-3);
+  EXPECT_DOUBLE_EQ(P.wake_deficit, 0.1);
+  EXPECT_DOUBLE_EQ(P.pivot_friction_torque_n_m, 3e-5);
+  EXPECT_EQ(P.linear_damping_kg_s, 0);
+  spec.effects["wind_shear"] = 0.5;
+  EXPECT_THROW(physics_for(spec), std::invalid_argument);
+  spec.effects = {{"drag_curve", 1}, {"reynolds_cd", 0.1}};
+  EXPECT_THROW(physics_for(spec), std::invalid_argument);
 }
 
 // A simple, separate reader of the log format the README documents.
@@ -360,6 +412,14 @@ TEST(SynthCampaign, SmallCampaignHasAReadableManifestTruthAndVideos) {
   EXPECT_DOUBLE_EQ(truth["params"]["drag_coefficient"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(truth["params"]["terms"]["added_mass_coeff"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(truth["effects"]["added_mass"].get<double>(), 0.5);
+  // What the truth's motion was made with.
+  const auto& physics = truth["reference"]["physics"];
+  EXPECT_DOUBLE_EQ(physics["added_mass_coeff"].get<double>(), 0.5);
+  EXPECT_TRUE(physics["buoyancy"].get<bool>());
+  EXPECT_TRUE(physics["froude_krylov"].get<bool>());
+  EXPECT_EQ(physics["drag_law"]["kind"], "constant");
+  EXPECT_EQ(physics["wind_profile"]["kind"], "uniform");
+  EXPECT_DOUBLE_EQ(physics["length_m"].get<double>(), 0.60);
   EXPECT_DOUBLE_EQ(truth["camera"]["pivot_px"][0].get<double>(), (*m.camera.pivot_px)[0]);
   const auto& frames = truth["runs"][1]["frames"];
   EXPECT_EQ(frames["t_s"].size(), 90u);

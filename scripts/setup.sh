@@ -9,6 +9,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # fast YUV decode
   ffmpeg                   # encoding synthetic videos, decode benchmark
   libceres-dev libeigen3-dev
+  libboost-dev             # Boost.Odeint and Boost.Math (headers) for the reference simulator
   libsqlite3-dev sqlite3
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
