@@ -5,18 +5,22 @@
 namespace windbob::synth {
 
 reference::Physics physics_for(const CampaignSpec& spec) {
-  const EffectValues& fx = spec.effects;
-  for (const auto& [id, value] : fx) require_known_effect(id);
   const campaign::Apparatus& a = spec.apparatus;
   reference::Physics P;
   P.mass_kg = a.ball_mass_kg;
   P.diameter_m = a.ball_diameter_m;
-  P.length_m = a.length_m() + effect_or(fx, "length_offset", 0);
-  if (!(P.length_m > 0)) throw std::invalid_argument("length_offset makes the pendulum length <= 0");
+  P.length_m = a.length_m();
   P.air_density_kg_m3 = a.air_density_kg_m3;
   P.air_viscosity_pa_s = a.air_viscosity_pa_s;
   P.gravity_m_s2 = a.gravity_m_s2;
   P.drag_coefficient = spec.drag_coefficient;
+  return with_physics_effects(P, spec.effects);
+}
+
+reference::Physics with_physics_effects(reference::Physics P, const EffectValues& fx) {
+  for (const auto& [id, value] : fx) require_known_effect(id);
+  P.length_m += effect_or(fx, "length_offset", 0);
+  if (!(P.length_m > 0)) throw std::invalid_argument("length_offset makes the pendulum length <= 0");
   const double re_ref = reference::reynolds_number(P, kReferenceWindSpeed_m_s);
 
   if (fx.count("reynolds_cd") && fx.count("drag_curve"))
@@ -29,7 +33,7 @@ reference::Physics physics_for(const CampaignSpec& spec) {
   if (effect_or(fx, "drag_curve") != 0) {
     // Scaled so the true C_d still holds at the reference speed.
     P.drag_law.kind = reference::DragLaw::Kind::kSphereCurve;
-    P.drag_law.scale = spec.drag_coefficient / reference::sphere_drag_curve(re_ref);
+    P.drag_law.scale = P.drag_coefficient / reference::sphere_drag_curve(re_ref);
   }
 
   if (fx.count("wind_shear") && fx.count("jet_profile"))

@@ -14,6 +14,10 @@ namespace windbob::synth {
 // effects that define the same thing twice (reynolds_cd with drag_curve,
 // wind_shear with jet_profile).
 reference::Physics physics_for(const CampaignSpec& spec);
+// `nominal` (apparatus and true C_d) with each physics effect of `effects` as its
+// physical term; the generator-level effects (frame_rate, angle_offset,
+// out_of_plane, turbulence) are left to the caller. Throws as physics_for.
+reference::Physics with_physics_effects(reference::Physics nominal, const EffectValues& effects);
 
 // Every field, with the drag law and profile by name: what truth.json's
 // "reference" records.

@@ -11,5 +11,5 @@ add_executable(windbob_diagnose_test
   diagnose_stage_test.cc
   diagnose_test.cc
   turbulence_test.cc)
-target_link_libraries(windbob_diagnose_test PRIVATE windbob_diagnose windbob_reference GTest::gtest_main)
+target_link_libraries(windbob_diagnose_test PRIVATE windbob_diagnose windbob_datasets GTest::gtest_main)
 gtest_discover_tests(windbob_diagnose_test DISCOVERY_TIMEOUT 60)

@@ -15,6 +15,7 @@
 #include "pipeline/diagnose/diagnose.h"
 #include "pipeline/fit/fit_window.h"
 #include "datasets/reference/reference_pendulum.h"
+#include "datasets/reference_physics.h"
 #include "pipeline/model/parameters.h"
 
 namespace windbob::diagnose::testing {
@@ -57,26 +58,17 @@ inline reference::WindFn gusty_wind(double W, double Wy, double start_s, double 
 inline std::vector<DiagnoseRun> simulated_campaign(const CampaignSpec& s, model::ParamsD* manifest_out = nullptr) {
   model::ParamsD manifest;  // what the pipeline is told
   manifest.drag_coefficient = 0.45;
-  reference::Physics truth;  // the same standard ball as the manifest's defaults
-  truth.drag_coefficient = s.drag_coefficient;
+  reference::Physics nominal;  // the same standard ball as the manifest's defaults
+  nominal.drag_coefficient = s.drag_coefficient;
   double time_scale = 1, azimuth = 0, turbulence = 0;
+  synth::EffectValues physics_effects;
   const std::string& e = s.effect;
-  if (e == "added_mass") truth.added_mass_coeff = s.value, truth.buoyancy = true;
-  else if (e == "linear_damping") truth.linear_damping_kg_s = s.value;
-  else if (e == "coulomb_friction") truth.pivot_friction_torque_n_m = s.value;
-  else if (e == "pivot_stiffness") truth.pivot_stiffness_n_m_rad = s.value;
-  else if (e == "length_offset") truth.length_m += s.value;
-  else if (e == "reynolds_cd") {
-    truth.drag_law.kind = reference::DragLaw::Kind::kPowerLaw;
-    truth.drag_law.exponent = s.value;
-  } else if (e == "wind_shear") {
-    truth.wind_profile.kind = reference::WindProfile::Kind::kLinear;
-    truth.wind_profile.shear_per_m = s.value;
-  } else if (e == "wake_asymmetry") truth.wake_deficit = s.value;
-  else if (e == "frame_rate") time_scale = 1 / (1 + s.value);
+  if (e == "frame_rate") time_scale = 1 / (1 + s.value);
   else if (e == "out_of_plane") azimuth = s.value * std::numbers::pi / 180;
   else if (e == "turbulence") turbulence = s.value;
-  else if (!e.empty()) throw std::invalid_argument("unknown effect " + e);
+  else if (!e.empty()) physics_effects[e] = s.value;
+  // The generator's own mapping of each effect to its physical term.
+  const reference::Physics truth = synth::with_physics_effects(nominal, physics_effects);
   if (manifest_out) *manifest_out = manifest;
 
   std::mt19937 rng(s.seed);
