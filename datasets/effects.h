@@ -1,5 +1,5 @@
 #pragma once
-// The hidden effects a synthetic campaign can switch on (issue 3, DESIGN §5).
+// The hidden effects a synthetic campaign can switch on.
 // Identifiers are shared by specs, truth files and `windbob-diagnose`. Each has
 // one magnitude with a unit; `--effect ID` alone uses the default magnitude.
 // The motion is the reference simulator's (datasets/reference), each physics

@@ -1,5 +1,5 @@
 #pragma once
-// windbob_datasets: synthetic campaigns with known truth (issue 3, DESIGN §4).
+// windbob_datasets: synthetic campaigns with known truth.
 //
 //   windbob::synth::CampaignSpec spec;          // the default campaign
 //   spec.scale = 0.25; spec.duration_s = 8;     // small and short, for a test

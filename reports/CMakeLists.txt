@@ -1,4 +1,4 @@
-# The report: figures through gnuplot, CSV exports, index.html (DESIGN §6).
+# The report: figures through gnuplot, CSV exports, index.html .
 file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER report_sources EXCLUDE REGEX "(_test|main|test_store)\\.cc$")
 add_library(windbob_reports ${report_sources})

@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The tables the pipeline promises to outside tools (DESIGN §3).
+// The tables the pipeline promises to outside tools (docs/architecture.md).
 const char* const kContractTables[] = {"campaign", "run",      "detection",   "kinematics",
                                        "fit",      "estimate", "summary",     "discrepancy",
                                        "stage_run"};

@@ -1,5 +1,5 @@
 #pragma once
-// The whole report of a campaign (DESIGN §6), drawn from the store and the model
+// The whole report of a campaign , drawn from the store and the model
 // only: figures (PNG, SVG, data file and gnuplot script each), CSV exports of
 // every store table, and an index.html that shows them. The last step of
 // `windbob run`, and what `windbob-report` runs.

@@ -1,5 +1,5 @@
 #pragma once
-// Method 2 of DESIGN §2: at every frame, the W that makes the model's planar
+// The dynamic estimator (docs/physics.md): at every frame, the W that makes the model's planar
 // equation θ̈ = f(θ, θ̇, W) hold, solved in least squares with Ceres over a short
 // window of frames (W taken constant across it) so that noisy data, which has
 // no exact root, gives a residual that shows where the model and data disagree.

@@ -1,5 +1,5 @@
 #pragma once
-// Method 3 of DESIGN §2: the sampled-data extended Kalman filter. State
+// The EKF estimator (docs/physics.md): the sampled-data extended Kalman filter. State
 // x = [θ, θ̇, W] with ẋ = f(x) = [θ̇, planar_theta_ddot(θ, θ̇, W), 0] from the
 // model; process noise drives θ̈ (unmodelled forces) and W (a random walk);
 // measurement z_k = θ_k + v_k at each frame. Between frames the mean and the

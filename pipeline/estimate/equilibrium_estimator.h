@@ -1,5 +1,5 @@
 #pragma once
-// Method 1 of DESIGN §2: W = sign(θ) sqrt(m g |tan θ| / c) at every frame
+// The equilibrium estimator (docs/physics.md): W = sign(θ) sqrt(m g |tan θ| / c) at every frame
 // (model::wind_from_equilibrium_m_s), as if the ball hung still at each θ.
 // With extra terms in the model (a fit found them), the same idea on the full
 // planar equation: the W for which θ̈(θ, θ̇ = 0, W) = 0.

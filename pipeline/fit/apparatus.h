@@ -1,6 +1,6 @@
 #pragma once
 // Model parameters of a campaign from its manifest's "apparatus" object
-// (DESIGN §3): ball mass and diameter, the free string length as measured
+// (docs/manifest.md): ball mass and diameter, the free string length as measured
 // (L adds the ball's radius), air density and viscosity, gravity.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The ball's 3-D position from one side-on pinhole camera (DESIGN §1 frame).
+// The ball's 3-D position from one side-on pinhole camera (the frame of docs/physics.md).
 //
 // A ball off the swing plane is magnified about the principal point, not the
 // pivot, so its image angle about the pivot is not its in-plane angle: at 60–70 %
@@ -17,7 +17,7 @@
 // the default 1080p camera (θ 0–90°), so the solve holds while the ball stays
 // within about 0.1 m of the plane on the camera's side (any distance beyond).
 //
-// World frame (DESIGN §1): origin at the pivot, x downwind (image `side` times
+// World frame (docs/physics.md): origin at the pivot, x downwind (image `side` times
 // the downwind sign), z up (−down), y = z × x. With downwind to the image right,
 // +y points away from the camera. Angles:
 //   θ_xz = atan2(x, −z)   the in-plane angle the planar model uses (kinematics

@@ -6,7 +6,7 @@
 
 namespace windbob::model {
 
-// Base model (DESIGN §1): tan θ_eq = c W² / (m g); sign follows W (θ > 0 downwind).
+// Base model (docs/physics.md): tan θ_eq = c W² / (m g); sign follows W (θ > 0 downwind).
 double equilibrium_theta_base_rad(const ParamsD& params, double wind_m_s);
 
 // Equilibrium of the full planar model (every extra term), solved by bisection

@@ -32,7 +32,7 @@ TEST(Derived, StiffnessAndBuoyancyMoveTheEquilibriumTheRightWay) {
 }
 
 TEST(Derived, ReynoldsNumberOfTheStandardBall) {
-  // DESIGN §1: Re ≈ 1.35e4 at 5 m/s for a 40 mm ball.
+  // docs/physics.md: Re ≈ 1.35e4 at 5 m/s for a 40 mm ball.
   EXPECT_NEAR(reynolds_number(ParamsD{}, 5.0), 1.225 * 5 * 0.04 / 1.81e-5, 1e-9);
   EXPECT_NEAR(reynolds_number(ParamsD{}, 5.0) / 1.35e4, 1.0, 0.01);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Physical parameters of the ball-on-a-string pendulum (DESIGN §1), templated on
+// Physical parameters of the ball-on-a-string pendulum (docs/physics.md), templated on
 // the scalar so Ceres Jets can flow through any of them during a fit.
 
 #include <cmath>
@@ -7,7 +7,7 @@
 
 namespace windbob::model {
 
-// Physical terms beyond the base model of DESIGN §1. All zero (and buoyancy off)
+// Physical terms beyond the base model (docs/physics.md). All zero (and buoyancy off)
 // is the base model. The synthetic generator switches them on as hidden effects;
 // the discrepancy workflow fits them as candidates. Identifiers in comments are
 // the effect names shared by specs, truth files and `windbob-diagnose`.

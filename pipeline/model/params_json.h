@@ -1,6 +1,6 @@
 #pragma once
 // Model parameters from and to JSON. Keys carry units; absent keys keep the
-// defaults of DESIGN §1. Extra terms sit under "terms", keyed by the effect names.
+// defaults of docs/physics.md. Extra terms sit under "terms", keyed by the effect names.
 
 #include <nlohmann/json.hpp>
 

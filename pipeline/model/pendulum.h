@@ -1,5 +1,5 @@
 #pragma once
-// The equations of motion of DESIGN §1, written once and templated on the scalar:
+// The equations of motion (docs/physics.md), written once and templated on the scalar:
 // the simulator, the fits (Ceres autodiff) and the EKF all instantiate these.
 //
 // Frame: pivot at the origin, x along the primary wind, z up. Bob at p = L n.

@@ -85,7 +85,7 @@ TEST(Pendulum, CartesianFormIsFiniteAtTheBottomWhereSphericalIsNot) {
   EXPECT_TRUE(a.allFinite());
   double thdd = 0, phdd = 0;
   spherical_acceleration<double>(P, 0.0, 0.0, 1.0, 0.5, {2.0, 0.0}, &thdd, &phdd);
-  EXPECT_FALSE(std::isfinite(phdd));  // 1/sin θ: the singularity DESIGN §1 warns of
+  EXPECT_FALSE(std::isfinite(phdd));  // 1/sin θ: the singularity of the spherical form
 }
 
 TEST(Pendulum, AutodiffIsFiniteStartingFromRestInStillAir) {

@@ -125,7 +125,7 @@ TEST(Simulator, SmallOscillationFrequencyAndDecayMatchTheLinearisation) {
 }
 
 TEST(Simulator, LowWindDampedFrequencyFallsBelowStillAir) {
-  // DESIGN §1: at low wind ω_d = sqrt(ω0² − σ²) can be below sqrt(g/L).
+  // docs/physics.md: at low wind ω_d = sqrt(ω0² − σ²) can be below sqrt(g/L).
   const ParamsD P;
   const SmallOscillation lin = small_oscillation(P, 1.35);
   EXPECT_LT(lin.omega_d_rad_s, std::sqrt(P.gravity_m_s2 / P.length_m));

@@ -1,5 +1,5 @@
 #pragma once
-// The SQLite store every stage reads and writes (DESIGN §3). This file is the
+// The SQLite store every stage reads and writes (docs/architecture.md). This file is the
 // connection, prepared statements, transactions and schema migrations; the typed
 // calls per concept live beside it (runs.h, stage_runs.h, …). No SQL outside
 // pipeline/store.
