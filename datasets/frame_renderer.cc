@@ -53,10 +53,41 @@ cv::Rect hand_box(const FrameContent& c, const cv::Size& size) {
 
 }  // namespace
 
+void bgr_to_i420(const cv::Mat3b& image, const cv::Rect& region, video::ChromaLocation loc, cv::Mat& i420) {
+  // cvtColor's I420 takes each 2x2 block's top-left pixel for chroma; for any
+  // other siting it is given the image resampled at the sample's position
+  // (chroma is linear in BGR), and only its chroma is kept.
+  cv::cvtColor(image(region), i420, cv::COLOR_BGR2YUV_I420);
+  const cv::Point2d o = video::chroma_sample_origin_px(loc, 1, 1);
+  if (o.x == 0 && o.y == 0) return;
+  const cv::Rect grown = cv::Rect(region.x, region.y, region.width + 1, region.height + 1) &
+                         cv::Rect(0, 0, image.cols, image.rows);
+  cv::Mat3b src;
+  cv::copyMakeBorder(image(grown), src, 0, region.height + 1 - grown.height, 0,
+                     region.width + 1 - grown.width, cv::BORDER_REPLICATE);
+  const float wx[2] = {static_cast<float>(1 - o.x), static_cast<float>(o.x)};
+  const float wy[2] = {static_cast<float>(1 - o.y), static_cast<float>(o.y)};
+  cv::Mat3b shifted(region.size());
+  for (int y = 0; y < region.height; ++y) {
+    const cv::Vec3b* r0 = src.ptr<cv::Vec3b>(y);
+    const cv::Vec3b* r1 = src.ptr<cv::Vec3b>(y + 1);
+    cv::Vec3b* out = shifted.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < region.width; ++x)
+      for (int ch = 0; ch < 3; ++ch)
+        out[x][ch] = cv::saturate_cast<uchar>(wy[0] * (wx[0] * r0[x][ch] + wx[1] * r0[x + 1][ch]) +
+                                              wy[1] * (wx[0] * r1[x][ch] + wx[1] * r1[x + 1][ch]));
+  }
+  cv::Mat chroma;
+  cv::cvtColor(shifted, chroma, cv::COLOR_BGR2YUV_I420);
+  const size_t luma = static_cast<size_t>(region.width) * region.height;
+  std::memcpy(i420.data + luma, chroma.data + luma, luma / 2);
+}
+
 FrameRenderer::FrameRenderer(cv::Mat3b background_bgr, const SensorOptions& sensor)
     : background_bgr_(std::move(background_bgr)), rng_(sensor.seed), sensor_(sensor) {
   frame_bgr_ = background_bgr_.clone();
-  cv::cvtColor(background_bgr_, background_i420_, cv::COLOR_BGR2YUV_I420);
+  bgr_to_i420(background_bgr_, cv::Rect(0, 0, background_bgr_.cols, background_bgr_.rows),
+              sensor.chroma_location, background_i420_);
   clean_i420_ = background_i420_.clone();
   out_i420_ = background_i420_.clone();
   const int W = background_bgr_.cols, H = background_bgr_.rows;
@@ -239,7 +270,7 @@ void FrameRenderer::draw_hand(const FrameContent& c, const cv::Rect& box) {
 void FrameRenderer::update_yuv(const cv::Rect& region) {
   if (region.empty()) return;
   cv::Mat part;
-  cv::cvtColor(frame_bgr_(region), part, cv::COLOR_BGR2YUV_I420);
+  bgr_to_i420(frame_bgr_, region, sensor_.chroma_location, part);
   const int W = frame_bgr_.cols, H = frame_bgr_.rows;
   const int w = region.width, h = region.height;
   uint8_t* dst = clean_i420_.data;

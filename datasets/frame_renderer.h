@@ -16,6 +16,7 @@
 #include <opencv2/core.hpp>
 
 #include "datasets/camera.h"
+#include "pipeline/video/yuv_frame.h"
 
 namespace windbob::synth {
 
@@ -42,7 +43,15 @@ struct SensorOptions {
   double noise_y = 2.0, noise_uv = 1.2;  // σ in 8-bit levels
   double flicker = 0.01;                 // relative amplitude of the lighting flicker
   uint64_t seed = 1;
+  // Where each 4:2:0 chroma sample is taken (point-sampled there, bilinearly
+  // between pixels); the encoder writes the same into the stream.
+  video::ChromaLocation chroma_location = video::ChromaLocation::kTopLeft;
 };
+
+// BGR of `region` (even-aligned) of `image` to I420 (cv::COLOR_BGR2YUV_I420's
+// coefficients and layout) with chroma sampled at `loc`; pixels right of or
+// below the image repeat its edge.
+void bgr_to_i420(const cv::Mat3b& image, const cv::Rect& region, video::ChromaLocation loc, cv::Mat& i420);
 
 class FrameRenderer {
  public:

@@ -237,6 +237,7 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
   sensor.noise_y = spec.sensor_noise;
   sensor.noise_uv = 0.6 * spec.sensor_noise;
   sensor.flicker = spec.flicker;
+  sensor.chroma_location = spec.encoder.chroma_location;  // as the encoder declares it
   FrameRenderer renderer(paint_background(camera, scene), sensor);
   const auto [num, den] = fps_rational(spec.fps);
   H264Writer video((fs::path(out_dir) / truth.video).string(), camera.width_px, camera.height_px,

@@ -83,12 +83,9 @@ struct TrackerParams {
   // ball is that many of its own radii from the pivot at any angle — which holds
   // for the free swing held at 84° as well as for a ball hanging at rest.
   std::optional<double> length_in_ball_radii;
-  // ffmpeg's RGB to 4:2:0 conversion (the test clips') sites chroma at the
-  // centre of each 2x2 block. (windbob-synth's videos are converted by
-  // OpenCV's cvtColor BGR2YUV_I420, which takes each 2x2 block's top-left
-  // pixel: siting (0, 0), unfiltered — measured; the calibrated centre's
-  // offset absorbs the difference, the mask centroid does not.)
-  ChromaSiting siting{0.5, 0.5};
+  // Chroma siting: the stream's own (video::YuvFrame::chroma_location) unless
+  // forced here, for experiments on what a wrong siting does.
+  SitingOverride siting;
 };
 
 inline nlohmann::json to_json(const TrackerParams& p) {
@@ -123,7 +120,8 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"pivot_px", p.pivot_px ? nlohmann::json{p.pivot_px->x, p.pivot_px->y} : nlohmann::json()},
           {"length_in_ball_radii",
            p.length_in_ball_radii ? nlohmann::json(*p.length_in_ball_radii) : nlohmann::json()},
-          {"chroma_siting_px", {p.siting.x_px, p.siting.y_px}}};
+          {"forced_chroma_siting_px",
+           p.siting ? nlohmann::json{p.siting->x_px, p.siting->y_px} : nlohmann::json()}};
 }
 
 }  // namespace windbob::vision

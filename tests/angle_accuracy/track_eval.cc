@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     if (luma_rms >= 0) opt.params.max_background_luma_rms = luma_rms;
     if (!siting.empty()) {
       const auto comma = siting.find(',');
-      opt.params.siting = {std::stod(siting.substr(0, comma)), std::stod(siting.substr(comma + 1))};
+      opt.params.siting = vision::ChromaSiting{std::stod(siting.substr(0, comma)), std::stod(siting.substr(comma + 1))};
     }
     for (const auto& run : truth.at("runs")) {
       const std::string id = run["id"];
