@@ -45,12 +45,13 @@ struct TrackerParams {
   // ball is the learnt one (static_background) where it is known, else planes
   // fitted to the box's border, and where that border is cluttered the mask
   // centroid is the fallback.
-  // Only for balls of at least calibrated_centre_min_radius_px: on smaller ones
-  // (quarter scale) chroma is too coarse for it (measured: the free swing's
-  // amplitude decay, hence the drag fit, moved).
+  // At every ball size; an offset is used only when the calibration frames
+  // pin it down to max_centre_offset_sigma_px (its median's standard error
+  // from their scatter: a small ball's coarse chroma and few rim pixels scatter
+  // it), else that way of measuring the centre is skipped.
   bool calibrated_centre = true;
   double chroma_weight = 1.0;
-  double calibrated_centre_min_radius_px = 12;
+  double max_centre_offset_sigma_px = 0.1;
   // The weighted centre measures coverage against the scene learnt from the
   // still first frames wherever they saw it (background.h), rather than planes
   // fitted around the ball, which a cluttered scene breaks.
@@ -104,7 +105,7 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"coverage_weighted_centre", p.coverage_weighted_centre},
           {"calibrated_centre", p.calibrated_centre},
           {"chroma_weight", p.chroma_weight},
-          {"calibrated_centre_min_radius_px", p.calibrated_centre_min_radius_px},
+          {"max_centre_offset_sigma_px", p.max_centre_offset_sigma_px},
           {"static_background", p.static_background},
           {"rim_only_max_speed_radii", p.rim_only_max_speed_radii},
           {"in_flight_calibration_max_speed_px", p.in_flight_calibration_max_speed_px},
