@@ -55,8 +55,13 @@ TEST(ChromaSiting, SameCentreWhicheverSitingTheStreamDeclares) {
   const video::testing::ScratchDir scratch;
   synth::CampaignSpec spec;
   spec.scale = 0.5;  // radius ≈ 13 px: the chroma grid is coarse against the ball
-  spec.duration_s = 3;
-  spec.runs = {synth::CampaignSpec::default_runs().front()};  // held still, then the swing
+  spec.duration_s = 5;
+  // The ball still for 3 s, then blown out to 12° (slow: little blur).
+  synth::RunSpec run;
+  run.id = "t40";
+  run.throttle_pct = 40;
+  run.wind_m_s = 3.3;
+  spec.runs = {run};
   spec.encoder.chroma_location = video::ChromaLocation::kTopLeft;
   const auto top_left = synth::generate_campaign(spec, scratch / "top_left");
   spec.encoder.chroma_location = video::ChromaLocation::kBottom;
@@ -81,13 +86,19 @@ TEST(ChromaSiting, SameCentreWhicheverSitingTheStreamDeclares) {
     EXPECT_GE(a.frames, n - 2);
     EXPECT_GE(b.frames, n - 2);
     EXPECT_LT((a.mean_px - b.mean_px).norm(), 0.1) << calibrated;
-    EXPECT_LT(a.rms_px, 0.4) << calibrated;
-    EXPECT_LT(b.rms_px, 0.4) << calibrated;
-    if (!calibrated) {
-      // Chroma drawn (0.5, 1) px up-left of the ball's: the mask follows it.
+    const double bound_px = calibrated ? 0.2 : 0.6;  // the mask's threshold is biased by shading
+    EXPECT_LT(a.rms_px, bound_px) << calibrated;
+    EXPECT_LT(b.rms_px, bound_px) << calibrated;
+    if (calibrated) {
+      // The still ball's calibration absorbs most of the shift (it is fixed),
+      // not where blur and the learnt scene change the weighting.
+      EXPECT_GT(wrong.rms_px, b.rms_px + 0.05);
+    } else {
+      // Chroma read (0.5, 1) px up-left of where it was sampled: the mask follows it.
       const Eigen::Vector2d shift = wrong.mean_px - b.mean_px;
-      EXPECT_LT(shift.y(), -0.4);
-      EXPECT_LT(shift.x(), -0.15);
+      EXPECT_LT(shift.y(), -0.6);
+      EXPECT_LT(shift.x(), -0.25);
+      EXPECT_GT(wrong.rms_px, 2 * b.rms_px);
     }
   }
 }
