@@ -114,6 +114,7 @@ const cv::Mat& FrameRenderer::render(const FrameContent& c) {
   const Eigen::Vector2d& mid = c.ball_centres_px[c.ball_centres_px.size() / 2];
   cv::Rect region = box_around(c.pivot_px, mid, 3);
   for (const auto& p : c.ball_centres_px) region = unite(region, box_around(p, p, c.ball_radius_px + 3));
+  for (const auto& o : c.ball_outlines) region = unite(region, box_around(o.centre_px, o.centre_px, o.semi_major_px + 3));
   cv::Rect hbox;
   if (c.hand) {
     hbox = hand_box(c, size);
@@ -153,13 +154,22 @@ void FrameRenderer::draw_string(const FrameContent& c, const cv::Rect& region) {
 void FrameRenderer::draw_ball(const FrameContent& c) {
   const auto& centres = c.ball_centres_px;
   const double r = c.ball_radius_px;
+  // Each sample's outline: the perspective ellipse when given, else a disc.
+  std::vector<SphereOutline> outlines = c.ball_outlines;
+  if (outlines.size() != centres.size()) {
+    outlines.assign(centres.size(), SphereOutline{});
+    for (size_t i = 0; i < centres.size(); ++i) {
+      outlines[i].centre_px = centres[i];
+      outlines[i].semi_major_px = outlines[i].semi_minor_px = r;
+    }
+  }
   double path_px = 0;
-  for (size_t i = 1; i < centres.size(); ++i) path_px += (centres[i] - centres[i - 1]).norm();
+  for (size_t i = 1; i < outlines.size(); ++i) path_px += (outlines[i].centre_px - outlines[i - 1].centre_px).norm();
   // Enough discs that consecutive ones overlap to within ~0.7 px: smooth blur.
   const int discs = std::clamp(static_cast<int>(std::ceil(path_px / 0.7)), 1, 160);
 
   cv::Rect box;
-  for (const auto& p : centres) box = unite(box, box_around(p, p, r + 2));
+  for (const auto& o : outlines) box = unite(box, box_around(o.centre_px, o.centre_px, o.semi_major_px + 2));
   box &= cv::Rect(0, 0, frame_bgr_.cols, frame_bgr_.rows);
   ball_.roi = box;
   ball_.alpha = cv::Mat1f::zeros(box.size());
@@ -170,31 +180,43 @@ void FrameRenderer::draw_ball(const FrameContent& c) {
   const Eigen::Vector3d light = Eigen::Vector3d(-0.45, -0.6, 0.66).normalized();
   const Eigen::Vector3d half = (light + Eigen::Vector3d(0, 0, 1)).normalized();
   const float w = 1.0f / static_cast<float>(discs);
-  const double span = static_cast<double>(centres.size() - 1);
+  const double span = static_cast<double>(outlines.size() - 1);
   for (int d = 0; d < discs; ++d) {
-    // Position at the disc's time, uniform over the exposure, interpolated
+    // Outline at the disc's time, uniform over the exposure, interpolated
     // between the simulated sub-exposure samples.
-    Eigen::Vector2d p = centres.front();
-    if (centres.size() > 1) {
+    SphereOutline o = outlines.front();
+    if (outlines.size() > 1) {
       const double u = (d + 0.5) / discs * span;
-      const size_t i = std::min(static_cast<size_t>(u), centres.size() - 2);
+      const size_t i = std::min(static_cast<size_t>(u), outlines.size() - 2);
       const double f = u - static_cast<double>(i);
-      p = (1 - f) * centres[i] + f * centres[i + 1];
+      const SphereOutline &a = outlines[i], &b = outlines[i + 1];
+      o.centre_px = (1 - f) * a.centre_px + f * b.centre_px;
+      o.major_axis = ((1 - f) * a.major_axis + f * b.major_axis).normalized();
+      o.semi_major_px = (1 - f) * a.semi_major_px + f * b.semi_major_px;
+      o.semi_minor_px = (1 - f) * a.semi_minor_px + f * b.semi_minor_px;
     }
-    const int x0 = std::max(box.x, static_cast<int>(std::floor(p.x() - r - 1)));
-    const int x1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(p.x() + r + 1)));
-    const int y0 = std::max(box.y, static_cast<int>(std::floor(p.y() - r - 1)));
-    const int y1 = std::min(box.y + box.height - 1, static_cast<int>(std::ceil(p.y() + r + 1)));
+    const Eigen::Vector2d& p = o.centre_px;
+    const double ra = o.semi_major_px, rb = o.semi_minor_px;
+    const double ex = o.major_axis.x(), ey = o.major_axis.y();
+    const int x0 = std::max(box.x, static_cast<int>(std::floor(p.x() - ra - 1)));
+    const int x1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(p.x() + ra + 1)));
+    const int y0 = std::max(box.y, static_cast<int>(std::floor(p.y() - ra - 1)));
+    const int y1 = std::min(box.y + box.height - 1, static_cast<int>(std::ceil(p.y() + ra + 1)));
     for (int y = y0; y <= y1; ++y) {
       float* a = ball_.alpha.ptr<float>(y - box.y);
       cv::Vec3f* col = ball_.premultiplied_bgr.ptr<cv::Vec3f>(y - box.y);
       const double dy = y - p.y();
       for (int x = x0; x <= x1; ++x) {
         const double dx = x - p.x();
-        const double dist = std::sqrt(dx * dx + dy * dy);
-        const double cov = std::clamp(r + 0.5 - dist, 0.0, 1.0);
+        // Elliptic coordinates (1 on the outline); the distance to the outline
+        // to first order, q − 1 over |∇q| (for a disc exactly |p| − r).
+        const double sn = (dx * ex + dy * ey) / ra, st = (dy * ex - dx * ey) / rb;
+        const double q = std::sqrt(sn * sn + st * st);
+        const double grad = q > 0 ? std::hypot(sn / ra, st / rb) / q : 1 / rb;
+        const double cov = std::clamp(0.5 - (q - 1) / grad, 0.0, 1.0);
         if (cov <= 0) continue;
-        const double nx = dx / r, ny = dy / r;
+        // Shading as on a disc, in the ellipse's own coordinates.
+        const double nx = sn * ex - st * ey, ny = sn * ey + st * ex;
         const double nz = std::sqrt(std::max(0.0, 1.0 - nx * nx - ny * ny));
         const double diffuse = std::max(0.0, light.x() * nx + light.y() * ny + light.z() * nz);
         double spec = std::max(0.0, half.x() * nx + half.y() * ny + half.z() * nz);

@@ -2,7 +2,7 @@
 // Renders one run's frames: the static background (painted once) with, per
 // frame, only a region around the moving things redrawn — the string, the ball
 // averaged over its exposure (motion blur: discs at sub-exposure positions,
-// analytic anti-aliased coverage, Lambert shading and a specular glare), and a
+// or the sphere's perspective ellipses, analytic anti-aliased coverage, Lambert shading and a specular glare), and a
 // hand when one passes. The frame is kept in YUV 4:2:0 and only the redrawn
 // region is re-converted; then the "sensor" adds lighting flicker (global gain)
 // and noise (σ ≈ 2 levels in Y, 1.2 in U/V) to a copy, which is what the
@@ -25,6 +25,9 @@ struct FrameContent {
   Eigen::Vector2d pivot_px;
   std::vector<Eigen::Vector2d> ball_centres_px;  // across the exposure, in time order
   double ball_radius_px = 0;
+  // The ball's perspective outlines at the same times (PinholeCamera::
+  // sphere_outline_px); empty: discs of ball_radius_px at ball_centres_px.
+  std::vector<SphereOutline> ball_outlines;
   bool hand = false;
   Eigen::Vector2d hand_px = Eigen::Vector2d::Zero();  // palm centre
   double hand_scale = 1;                             // 1 at 1080p

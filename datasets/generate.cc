@@ -204,7 +204,10 @@ FrameContent frame_content(const CampaignSpec& spec, const PinholeCamera& camera
   const FrameTruth& f = truth.frames.at(frame_index);
   FrameContent c;
   c.pivot_px = camera.project(Eigen::Vector3d::Zero());
-  for (const auto& p : f.exposure_p_m) c.ball_centres_px.push_back(camera.project(p));
+  for (const auto& p : f.exposure_p_m) {
+    c.ball_centres_px.push_back(camera.project(p));
+    c.ball_outlines.push_back(camera.sphere_outline_px(p, spec.apparatus.ball_diameter_m / 2));
+  }
   c.ball_radius_px = f.radius_px;
   c.time_s = f.t_s;
   c.hand_scale = spec.scale;
