@@ -103,9 +103,21 @@ bool is_iso_clock(const std::string& s) {
   return true;
 }
 
+// A 1σ uncertainty: > 0 and smaller than what it qualifies (`of`, named).
+std::optional<double> uncertainty(const JsonReader& in, const std::string& key, double of,
+                                  const std::string& of_name) {
+  if (!in.has(key)) return std::nullopt;
+  const double v = positive(in, key, 0);
+  if (!(v < of))
+    in.fail(key, "expected an uncertainty smaller than " + of_name + " (" + short_number(of) +
+                     "), got " + in.node()[key].dump());
+  return v;
+}
+
 Apparatus read_apparatus(const JsonReader& in) {
   only_keys(in, {"ball_mass_kg", "ball_diameter_m", "string_length_m", "air_density_kg_m3",
-                 "air_viscosity_pa_s", "gravity_m_s2"});
+                 "air_viscosity_pa_s", "gravity_m_s2", "string_length_uncertainty_m",
+                 "ball_mass_uncertainty_kg", "ball_diameter_uncertainty_m"});
   Apparatus a;
   a.ball_mass_kg = positive(in, "ball_mass_kg", a.ball_mass_kg);
   a.ball_diameter_m = positive(in, "ball_diameter_m", a.ball_diameter_m);
@@ -116,12 +128,23 @@ Apparatus read_apparatus(const JsonReader& in) {
   a.air_density_kg_m3 = positive(in, "air_density_kg_m3", a.air_density_kg_m3);
   a.air_viscosity_pa_s = positive(in, "air_viscosity_pa_s", a.air_viscosity_pa_s);
   a.gravity_m_s2 = positive(in, "gravity_m_s2", a.gravity_m_s2);
+  a.string_length_uncertainty_m =
+      uncertainty(in, "string_length_uncertainty_m", a.string_length_m, "string_length_m");
+  a.ball_mass_uncertainty_kg = uncertainty(in, "ball_mass_uncertainty_kg", a.ball_mass_kg, "ball_mass_kg");
+  a.ball_diameter_uncertainty_m =
+      uncertainty(in, "ball_diameter_uncertainty_m", a.ball_diameter_m, "ball_diameter_m");
   return a;
 }
 
 Camera read_camera(const JsonReader& in, const fs::path& dir, const ManifestReadOptions& opt) {
-  only_keys(in, {"pivot_px", "calibration_file", "focal_px", "principal_px"});
+  only_keys(in, {"pivot_px", "calibration_file", "focal_px", "principal_px", "fps_uncertainty"});
   Camera c;
+  if (in.has("fps_uncertainty")) {
+    c.fps_uncertainty = positive(in, "fps_uncertainty", 0);
+    if (!(*c.fps_uncertainty <= 0.5))
+      in.fail("fps_uncertainty", "expected a fraction in (0, 0.5] (0.01 for ±1 %), got " +
+                                     in.node()["fps_uncertainty"].dump());
+  }
   if (in.has("pivot_px")) c.pivot_px = number_array<2>(in, "pivot_px", "[x, y] in pixels");
   if (in.has("focal_px")) c.focal_px = positive(in, "focal_px", 0);
   if (in.has("principal_px")) {
@@ -262,12 +285,19 @@ nlohmann::json manifest_to_json(const Manifest& m, const std::string& base_dir) 
                     {"air_density_kg_m3", m.apparatus.air_density_kg_m3},
                     {"air_viscosity_pa_s", m.apparatus.air_viscosity_pa_s},
                     {"gravity_m_s2", m.apparatus.gravity_m_s2}};
+  if (m.apparatus.string_length_uncertainty_m)
+    apparatus["string_length_uncertainty_m"] = *m.apparatus.string_length_uncertainty_m;
+  if (m.apparatus.ball_mass_uncertainty_kg)
+    apparatus["ball_mass_uncertainty_kg"] = *m.apparatus.ball_mass_uncertainty_kg;
+  if (m.apparatus.ball_diameter_uncertainty_m)
+    apparatus["ball_diameter_uncertainty_m"] = *m.apparatus.ball_diameter_uncertainty_m;
   json camera = json::object();
   if (m.camera.pivot_px) camera["pivot_px"] = *m.camera.pivot_px;
   if (!m.camera.calibration_file.empty())
     camera["calibration_file"] = relative_to(m.camera.calibration_file, base);
   if (m.camera.focal_px) camera["focal_px"] = *m.camera.focal_px;
   if (m.camera.principal_px) camera["principal_px"] = *m.camera.principal_px;
+  if (m.camera.fps_uncertainty) camera["fps_uncertainty"] = *m.camera.fps_uncertainty;
   json doc = {{"campaign", m.campaign}, {"apparatus", apparatus}, {"camera", camera}};
   if (m.tracking.hsv_low && m.tracking.hsv_high)
     doc["tracking"] = {{"hsv_low", *m.tracking.hsv_low}, {"hsv_high", *m.tracking.hsv_high}};

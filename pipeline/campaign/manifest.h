@@ -35,8 +35,25 @@ struct Apparatus {
   double air_density_kg_m3 = 1.225;
   double air_viscosity_pa_s = 1.81e-5;
   double gravity_m_s2 = 9.81;
+  // How well the user knows what they measured (1σ; absent = the defaults
+  // below). The discrepancy workflow holds a fitted length offset to these.
+  std::optional<double> string_length_uncertainty_m, ball_mass_uncertainty_kg,
+      ball_diameter_uncertainty_m;
+  // A tape measure from the pivot to the ball's surface: ±2 mm.
+  static constexpr double kDefaultStringLengthUncertaintyM = 0.002;
+  // A regulation 40 mm ball weighs 2.67–2.77 g: ±0.05 g unweighed.
+  static constexpr double kDefaultBallMassUncertaintyKg = 5e-5;
+  // Regulation balls are 40.0–40.6 mm across: ±0.5 mm.
+  static constexpr double kDefaultBallDiameterUncertaintyM = 5e-4;
 
   double length_m() const { return string_length_m + 0.5 * ball_diameter_m; }
+  double string_length_sigma_m() const {
+    return string_length_uncertainty_m.value_or(kDefaultStringLengthUncertaintyM);
+  }
+  double ball_mass_sigma_kg() const { return ball_mass_uncertainty_kg.value_or(kDefaultBallMassUncertaintyKg); }
+  double ball_diameter_sigma_m() const {
+    return ball_diameter_uncertainty_m.value_or(kDefaultBallDiameterUncertaintyM);
+  }
   // Model parameters with the model's default drag coefficient (to be fitted).
   model::ParamsD params() const;
 };
@@ -52,6 +69,12 @@ struct Camera {
   // "## Manifest"); principal_px without focal_px is an error.
   std::optional<double> focal_px;
   std::optional<std::array<double, 2>> principal_px;
+  // Fractional uncertainty (1σ) of the container's frame rate against the
+  // camera's real one. Webcam clocks and their frame timing are off by 1–2 %;
+  // with σ = 1 % a 2 % error is a 2σ event (admitted), beyond 4 % implausible.
+  std::optional<double> fps_uncertainty;
+  static constexpr double kDefaultFpsUncertainty = 0.01;
+  double fps_sigma() const { return fps_uncertainty.value_or(kDefaultFpsUncertainty); }
 };
 
 struct Tracking {

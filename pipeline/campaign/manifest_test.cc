@@ -128,6 +128,19 @@ TEST_F(ManifestTest, ErrorsNameTheJsonPathAndWhatWasExpected) {
       {"/tracking/hsv_high", nullptr, "/tracking/hsv_high", "come together"},
       {"/runs", json::array(), "/runs", "at least one run"},
       {"/campaign", nullptr, "/campaign", "missing"},
+      {"/apparatus/string_length_uncertainty_m", 0, "/apparatus/string_length_uncertainty_m", "> 0"},
+      {"/apparatus/string_length_uncertainty_m", 0.7, "/apparatus/string_length_uncertainty_m",
+       "smaller than string_length_m (0.58), got 0.7"},
+      {"/apparatus/ball_mass_uncertainty_kg", "0.1 g", "/apparatus/ball_mass_uncertainty_kg",
+       "expected a number"},
+      {"/apparatus/ball_mass_uncertainty_kg", 0.003, "/apparatus/ball_mass_uncertainty_kg",
+       "smaller than ball_mass_kg"},
+      {"/apparatus/ball_diameter_uncertainty_m", -1e-4, "/apparatus/ball_diameter_uncertainty_m", "> 0"},
+      {"/apparatus/ball_diameter_uncertainty_m", 0.05, "/apparatus/ball_diameter_uncertainty_m",
+       "smaller than ball_diameter_m"},
+      {"/camera/fps_uncertainty", 2, "/camera/fps_uncertainty", "fraction in (0, 0.5] (0.01 for ±1 %), got 2"},
+      {"/camera/fps_uncertainty", 0, "/camera/fps_uncertainty", "> 0"},
+      {"/camera/fps_uncertainty_pct", 1, "/camera/fps_uncertainty_pct", "unknown key"},
   };
   for (const Case& c : cases) {
     json doc = good();
@@ -163,6 +176,38 @@ TEST_F(ManifestTest, CameraIntrinsicsAreOptionalAndRoundTrip) {
   const Manifest c = read_manifest(out);
   EXPECT_DOUBLE_EQ(*c.camera.focal_px, 1664.0);
   EXPECT_DOUBLE_EQ((*c.camera.principal_px)[0], 955.5);
+}
+
+// How well the user knows the measured quantities: documented defaults when
+// absent (and then not written back), the given values otherwise, round trip.
+TEST_F(ManifestTest, MeasurementUncertaintiesDefaultAndRoundTrip) {
+  const Manifest a = read_manifest(write(good()));
+  EXPECT_FALSE(a.apparatus.string_length_uncertainty_m.has_value());
+  EXPECT_DOUBLE_EQ(a.apparatus.string_length_sigma_m(), 0.002);
+  EXPECT_DOUBLE_EQ(a.apparatus.ball_mass_sigma_kg(), 5e-5);
+  EXPECT_DOUBLE_EQ(a.apparatus.ball_diameter_sigma_m(), 5e-4);
+  EXPECT_DOUBLE_EQ(a.camera.fps_sigma(), 0.01);
+  const json plain = manifest_to_json(a, dir_.string());
+  EXPECT_FALSE(plain["apparatus"].contains("string_length_uncertainty_m"));
+  EXPECT_FALSE(plain["camera"].contains("fps_uncertainty"));
+
+  json doc = good();
+  doc["apparatus"]["string_length_uncertainty_m"] = 0.01;
+  doc["apparatus"]["ball_mass_uncertainty_kg"] = 1e-4;
+  doc["apparatus"]["ball_diameter_uncertainty_m"] = 2e-4;
+  doc["camera"]["fps_uncertainty"] = 0.02;
+  const Manifest b = read_manifest(write(doc));
+  EXPECT_DOUBLE_EQ(b.apparatus.string_length_sigma_m(), 0.01);
+  EXPECT_DOUBLE_EQ(b.apparatus.ball_mass_sigma_kg(), 1e-4);
+  EXPECT_DOUBLE_EQ(b.apparatus.ball_diameter_sigma_m(), 2e-4);
+  EXPECT_DOUBLE_EQ(b.camera.fps_sigma(), 0.02);
+  const std::string out = (dir_ / "copy.json").string();
+  write_manifest(b, out);
+  const Manifest c = read_manifest(out);
+  EXPECT_DOUBLE_EQ(*c.apparatus.string_length_uncertainty_m, 0.01);
+  EXPECT_DOUBLE_EQ(*c.apparatus.ball_mass_uncertainty_kg, 1e-4);
+  EXPECT_DOUBLE_EQ(*c.apparatus.ball_diameter_uncertainty_m, 2e-4);
+  EXPECT_DOUBLE_EQ(*c.camera.fps_uncertainty, 0.02);
 }
 
 TEST_F(ManifestTest, BadSyntaxAndMissingFileNameTheFile) {
@@ -216,6 +261,10 @@ TEST_F(ManifestTest, SchemaListsEveryKey) {
   doc["camera"]["principal_px"] = {960.0, 540.0};
   doc["apparatus"]["air_viscosity_pa_s"] = 1.8e-5;
   doc["apparatus"]["gravity_m_s2"] = 9.8;
+  doc["apparatus"]["string_length_uncertainty_m"] = 0.003;
+  doc["apparatus"]["ball_mass_uncertainty_kg"] = 1e-4;
+  doc["apparatus"]["ball_diameter_uncertainty_m"] = 3e-4;
+  doc["camera"]["fps_uncertainty"] = 0.015;
   const Manifest m = read_manifest(write(doc));
   const json written = manifest_to_json(m, dir_.string());
   auto expect_subset = [](const json& obj, const std::set<std::string>& allowed, const std::string& where) {
