@@ -5,10 +5,11 @@ add_library(windbob_diagnose
   disagreement.cc
   turbulence.cc)
 target_include_directories(windbob_diagnose PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_diagnose PUBLIC windbob_fit)
+target_link_libraries(windbob_diagnose PUBLIC windbob_fit windbob_campaign PRIVATE spdlog::spdlog)
 
 add_executable(windbob_diagnose_test
   diagnose_stage_test.cc
+  diagnose_decision_test.cc
   diagnose_test.cc
   turbulence_test.cc)
 target_link_libraries(windbob_diagnose_test PRIVATE windbob_diagnose GTest::gtest_main)

@@ -1,6 +1,7 @@
 #include "pipeline/diagnose/candidates.h"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <set>
 
 namespace windbob::diagnose {
@@ -8,29 +9,37 @@ namespace windbob::diagnose {
 using fit::GlobalParam;
 
 const std::vector<Candidate>& candidate_library() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
   static const std::vector<Candidate> all = {
       {"added_mass", "C_a", CandidateKind::refit, GlobalParam::added_mass_coeff,
-       "inertia and weight (period, with buoyancy)"},
+       "inertia and weight (period, with buoyancy)",
+       {0, inf, false, "a negative added mass does not exist"}},
       {"linear_damping", "b_kg_s", CandidateKind::refit, GlobalParam::linear_damping,
-       "decay at low speed (exponential tail)"},
+       "decay at low speed (exponential tail)",
+       {0, inf, false, "negative damping would feed the swing"}},
       {"coulomb_friction", "torque_n_m", CandidateKind::refit, GlobalParam::coulomb_friction,
-       "decay at small amplitude (linear tail)"},
+       "decay at small amplitude (linear tail)",
+       {0, inf, false, "friction only takes energy out"}},
       {"pivot_stiffness", "k_n_m_rad", CandidateKind::refit, GlobalParam::pivot_stiffness,
-       "restoring torque (shorter period, smaller deflection)"},
+       "restoring torque (shorter period, smaller deflection)",
+       {0, inf, false, "a bent string or tape resists rotation, it does not push the ball away from rest"}},
       {"length_offset", "delta_length_m", CandidateKind::refit, GlobalParam::length,
-       "pendulum length (period)"},
+       "pendulum length (period)", {}, PriorKind::length},
       {"reynolds_cd", "beta", CandidateKind::refit, GlobalParam::reynolds_cd,
-       "drag at different speeds (decay vs amplitude and wind)"},
+       "drag at different speeds (decay vs amplitude and wind)",
+       {-1, 1, false, "no sphere's drag falls faster than Stokes' C_d ∝ Re^-1 or rises as fast as Re^1"}},
       {"wind_shear", "s_per_m", CandidateKind::refit, GlobalParam::wind_shear,
-       "wind felt at large deflection"},
+       "wind felt at large deflection", {}},
       {"wake_asymmetry", "a", CandidateKind::refit, GlobalParam::wake_asymmetry,
-       "drag swinging with vs against the wind"},
+       "drag swinging with vs against the wind",
+       {-1, 1, true, "the drag's difference with and against the wind cannot exceed the drag"}},
       {"frame_rate", "fps_fraction", CandidateKind::refit, GlobalParam::time_scale,
-       "every time scale (period and decay alike)"},
+       "every time scale (period and decay alike)",
+       {-1, inf, true, "a frame rate is positive"}, PriorKind::frame_rate},
       {"out_of_plane", "wind_azimuth_deg", CandidateKind::out_of_plane, GlobalParam::cd,
-       "the ball's azimuth φ (apparent size, horizontal track)"},
+       "the ball's azimuth φ (apparent size, horizontal track)", {}},
       {"turbulence", "intensity", CandidateKind::turbulence, GlobalParam::cd,
-       "unmodelled low-frequency motion in steady wind"},
+       "unmodelled low-frequency motion in steady wind", {0, inf, false, "an RMS is not negative"}},
   };
   return all;
 }
@@ -51,6 +60,87 @@ double effect_magnitude(const Candidate& c, double v, const model::ParamsD& mani
 
 double effect_magnitude_slope(const Candidate& c, double v) {
   return c.global == GlobalParam::time_scale ? -1.0 / (v * v) : 1.0;
+}
+
+MeasurementPriors::MeasurementPriors(const campaign::Apparatus& a, const campaign::Camera& c)
+    // L = string + D/2: both uncertainties enter.
+    : length_sigma_m(std::hypot(a.string_length_sigma_m(), 0.5 * a.ball_diameter_sigma_m())),
+      fps_sigma(c.fps_sigma()),
+      ball_mass_sigma_kg(a.ball_mass_sigma_kg()),
+      ball_diameter_sigma_m(a.ball_diameter_sigma_m()) {}
+
+std::optional<double> prior_sigma(const Candidate& c, const MeasurementPriors& p) {
+  switch (c.prior) {
+    case PriorKind::length: return p.length_sigma_m;
+    case PriorKind::frame_rate: return p.fps_sigma;
+    case PriorKind::none: break;
+  }
+  return std::nullopt;
+}
+
+Admissibility judge(const Candidate& c, double v, double sigma, const MeasurementPriors& p, double max_sigmas) {
+  Admissibility a;
+  const Domain& d = c.domain;
+  const bool below = d.open ? !(v > d.min) : !(v >= d.min);
+  const bool above = d.open ? !(v < d.max) : !(v <= d.max);
+  if (below || above) {
+    const double bound = below ? d.min : d.max;
+    if (std::isfinite(sigma) && std::abs(v - bound) <= domain_sigmas * sigma) {
+      a.at_bound = true;
+      a.why = fmt::format("{} = {:.3g} ± {:.2g}: at its bound {:g} within the errors (the data do not ask for it)",
+                          c.parameter, v, sigma, bound);
+    } else {
+      a.physical = false;
+      a.why = fmt::format("{} = {:.3g} {} {:g}: not physical ({})", c.parameter, v,
+                          below ? (d.open ? "<=" : "<") : (d.open ? ">=" : ">"), bound, d.reason);
+    }
+    return a;
+  }
+  const std::optional<double> prior = prior_sigma(c, p);
+  if (!prior) return a;
+  const double z = v / *prior;
+  a.prior_penalty = z * z;
+  if (std::abs(z) > max_sigmas) {
+    a.plausible = false;
+    a.why = c.prior == PriorKind::length
+                ? fmt::format("a length offset of {:+.1f} mm is {:.1f}σ of the ±{:.1f} mm the pendulum length is "
+                              "known to (apparatus.string_length_uncertainty_m, ball_diameter_uncertainty_m): "
+                              "implausible beyond {:g}σ",
+                              1e3 * v, std::abs(z), 1e3 * *prior, max_sigmas)
+                : fmt::format("a frame-rate error of {:+.2f} % is {:.1f}σ of the ±{:.2f} % the frame rate is "
+                              "known to (camera.fps_uncertainty): implausible beyond {:g}σ",
+                              100 * v, std::abs(z), 100 * *prior, max_sigmas);
+  }
+  return a;
+}
+
+std::pair<double, double> fit_bounds(const Candidate& c, const model::ParamsD& manifest,
+                                     const MeasurementPriors& p, double max_sigmas) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  switch (c.prior) {
+    case PriorKind::length: {
+      const double w = max_sigmas * p.length_sigma_m;
+      return {manifest.length_m - w, manifest.length_m + w};
+    }
+    case PriorKind::frame_rate: {
+      // time_scale = 1 / (1 + ε) for ε within ±max_sigmas·σ.
+      const double w = max_sigmas * p.fps_sigma;
+      return {1 / (1 + w), w < 1 ? 1 / (1 - w) : inf};
+    }
+    case PriorKind::none: break;
+  }
+  // Open ends: a hair inside.
+  const double lo = c.domain.open ? c.domain.min + 1e-9 : c.domain.min;
+  const double hi = c.domain.open ? c.domain.max - 1e-9 : c.domain.max;
+  return {lo, hi};
+}
+
+double systematic_sigma(const Candidate& c, double v, const model::ParamsD& m, const MeasurementPriors& p) {
+  if (c.global != GlobalParam::added_mass_coeff) return 0;
+  // Period and weight fix (1 + C_a)·ρV/m, so C_a carries the relative errors of
+  // m and of V ∝ D³.
+  return std::abs(1 + v) * std::hypot(p.ball_mass_sigma_kg / m.ball_mass_kg,
+                                      3 * p.ball_diameter_sigma_m / m.ball_diameter_m);
 }
 
 std::string separating_experiment(const std::string& a, const std::string& b) {

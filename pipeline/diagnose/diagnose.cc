@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 #include <numbers>
 #include <set>
 
@@ -17,6 +17,8 @@ constexpr double kDeg = 180 / std::numbers::pi;
 
 struct ModelSpec {
   std::set<GlobalParam> free = {GlobalParam::cd};
+  // The terms already added: held inside their domain and prior in refits.
+  std::set<GlobalParam> bounded;
   std::vector<std::string> effects;
   bool buoyancy() const { return free.count(GlobalParam::added_mass_coeff) > 0; }
 };
@@ -45,6 +47,10 @@ class Workflow {
     fo.base.terms.buoyancy = m.buoyancy();
     fo.time_scale = warm ? warm->time_scale : 1.0;
     fo.free_global = m.free;
+    for (GlobalParam p : m.bounded)
+      for (const Candidate& c : candidate_library())
+        if (c.kind == CandidateKind::refit && c.global == p)
+          fo.bounds[p] = fit_bounds(c, o_.manifest, o_.priors, o_.max_prior_sigmas);
     fo.max_step_s = o_.max_step_s;
     fo.num_threads = o_.num_threads;
     if (warm) {
@@ -108,11 +114,6 @@ std::vector<RunGap> gaps(const fit::FitResult& before, const fit::FitResult* aft
   return g;
 }
 
-std::string fmt(const char* f, double a) {
-  char b[128];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
 
 // The disagreement numbers that bear on a candidate, as one clause.
 std::string evidence(const Candidate& c, const Disagreement& d) {
@@ -121,10 +122,10 @@ std::string evidence(const Candidate& c, const Disagreement& d) {
     if (m.wind_run) continue;
     const auto& p = m.period_shift;
     const auto& a = m.amplitude_shift;
-    s += "free swing " + m.run_id + ": period " + fmt("%+.2f", 100 * p[0]) + "/" +
-         fmt("%+.2f", 100 * p[1]) + "/" + fmt("%+.2f", 100 * p[2]) +
-         " % vs model (early/middle/late), amplitude " + fmt("%+.1f", 100 * a[0]) + "/" +
-         fmt("%+.1f", 100 * a[1]) + "/" + fmt("%+.1f", 100 * a[2]) + " %";
+    s += "free swing " + m.run_id + ": period " + fmt::format("{:+.2f}", 100 * p[0]) + "/" +
+         fmt::format("{:+.2f}", 100 * p[1]) + "/" + fmt::format("{:+.2f}", 100 * p[2]) +
+         " % vs model (early/middle/late), amplitude " + fmt::format("{:+.1f}", 100 * a[0]) + "/" +
+         fmt::format("{:+.1f}", 100 * a[1]) + "/" + fmt::format("{:+.1f}", 100 * a[2]) + " %";
     break;
   }
   double worst = 0;
@@ -133,12 +134,84 @@ std::string evidence(const Candidate& c, const Disagreement& d) {
     if (m.wind_run && m.rms_rad > worst) worst = m.rms_rad, w = &m;
   if (w) {
     if (!s.empty()) s += "; ";
-    s += "worst wind run " + w->run_id + " (W " + fmt("%.2f", w->wind_m_s) + " m/s): RMS " +
-         fmt("%.4f", w->rms_rad * kDeg) + "°, period " + fmt("%+.2f", 100 * w->period_shift[0]) +
-         " %, with/against-wind asymmetry " + fmt("%+.4f", w->asymmetry_rad * kDeg) + "°";
+    s += "worst wind run " + w->run_id + " (W " + fmt::format("{:.2f}", w->wind_m_s) + " m/s): RMS " +
+         fmt::format("{:.4f}", w->rms_rad * kDeg) + "°, period " + fmt::format("{:+.2f}", 100 * w->period_shift[0]) +
+         " %, with/against-wind asymmetry " + fmt::format("{:+.4f}", w->asymmetry_rad * kDeg) + "°";
   }
   (void)c;
   return s;
+}
+
+// Where a residual no candidate explains lives (which runs, what shape), and
+// what kind of term would make it: the ending's message.
+std::string unexplained_signature(const Disagreement& d, const model::ParamsD& params, double ratio_limit) {
+  const double f0_hz = std::sqrt(params.gravity_m_s2 / params.length_m) / (2 * std::numbers::pi);
+  std::vector<const RunMetrics*> carriers;
+  for (const RunMetrics& m : d.runs)
+    if (m.noise_rad > 0 && m.rms_rad > ratio_limit * m.noise_rad) carriers.push_back(&m);
+  if (carriers.empty())
+    return "spread thinly over every run (none alone is above " + fmt::format("{:g}", ratio_limit) +
+           "× its floor): look for a slow error common to all runs (tracking, camera)";
+  std::string s = "carried by ";
+  bool free_swing = false, wind = false, line_off_pendulum = false, slow = false, decay = false;
+  double line_hz = NAN;
+  for (size_t i = 0; i < carriers.size(); ++i) {
+    const RunMetrics& m = *carriers[i];
+    s += (i ? "; " : "") + m.run_id +
+         (m.wind_run ? fmt::format(" (wind {:.2f} m/s", m.wind_m_s) : std::string(" (free swing")) +
+         fmt::format(", {:.4f}° = {:.1f}× its floor", m.rms_rad * kDeg, m.rms_rad / m.noise_rad);
+    (m.wind_run ? wind : free_swing) = true;
+    if (std::isfinite(m.spectrum_peak_fraction) && m.spectrum_peak_fraction >= 0.3) {
+      // Swings at large amplitude run slower than f0: a band, not a point.
+      const double rel = m.spectrum_peak_hz / f0_hz;
+      const bool pendulum = (rel > 0.75 && rel < 1.15) || (rel > 1.8 && rel < 2.2) || (rel > 2.7 && rel < 3.3);
+      s += fmt::format(", a line at {:.1f} Hz with {:.0f} % of its residual power{}", m.spectrum_peak_hz,
+                       100 * m.spectrum_peak_fraction,
+                       pendulum ? " (the swing's own frequency or a harmonic)"
+                                : fmt::format(" (not the pendulum's {:.2f} Hz)", f0_hz));
+      if (!pendulum) line_off_pendulum = true, line_hz = m.spectrum_peak_hz;
+    }
+    if (std::isfinite(m.low_frequency_fraction) && m.low_frequency_fraction >= 0.5) {
+      s += fmt::format(", {:.0f} % of it below half the pendulum frequency", 100 * m.low_frequency_fraction);
+      slow = true;
+    }
+    if (!m.wind_run && std::isfinite(m.amplitude_shift[0]) && std::isfinite(m.amplitude_shift[2])) {
+      s += fmt::format(", amplitude {:+.1f}/{:+.1f}/{:+.1f} % vs model (early/middle/late)",
+                       100 * m.amplitude_shift[0], 100 * m.amplitude_shift[1], 100 * m.amplitude_shift[2]);
+      // The decay is wrong in a way that changes over the swing.
+      decay = decay || std::abs(m.amplitude_shift[2] - m.amplitude_shift[0]) > 0.01;
+    }
+    if (m.wind_run && std::isfinite(m.asymmetry_rad))
+      s += fmt::format(", with/against-wind asymmetry {:+.4f}°", m.asymmetry_rad * kDeg);
+    s += ")";
+  }
+  // Does it grow with the wind?
+  bool grows_with_wind = false;
+  {
+    const RunMetrics *lo = nullptr, *hi = nullptr;
+    for (const RunMetrics& m : d.runs)
+      if (m.wind_run && m.noise_rad > 0) {
+        if (!lo || m.wind_m_s < lo->wind_m_s) lo = &m;
+        if (!hi || m.wind_m_s > hi->wind_m_s) hi = &m;
+      }
+    grows_with_wind = lo && hi && lo != hi && hi->rms_rad / hi->noise_rad > 1.5 * (lo->rms_rad / lo->noise_rad);
+    if (grows_with_wind) s += "; it grows with the wind speed";
+  }
+  std::string kind;
+  if (line_off_pendulum)
+    kind = fmt::format("a periodic disturbance at {:.1f} Hz that the pendulum's equations do not make: look for a "
+                       "vibrating stand or camera, or a periodic tracking error, before adding physics",
+                       line_hz);
+  else if (grows_with_wind || (free_swing && decay))
+    kind = "a drag that depends on speed differently from the library's terms: try a Reynolds-dependent C_d "
+           "curve (the standard sphere drag curve, not a single power law)";
+  else if (wind && slow)
+    kind = "slow motion in steady wind: an unsteady blower or gusts (a stochastic forcing)";
+  else if (free_swing && !wind)
+    kind = "a term acting on the free swing alone: a loss or restoring force outside the library";
+  else
+    kind = "a term outside the library";
+  return s + ". What would fit it: " + kind;
 }
 
 }  // namespace
@@ -161,8 +234,10 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
   struct Refit {
     CandidateOutcome row;
     fit::FitResult fit;
-    double excess_after = 0;
+    Admissibility admissibility;
+    double delta_bic = 0;
     bool significant = false;
+    std::string not_significant;  // which test failed
   };
   std::vector<Refit> cached_refits;
 
@@ -186,6 +261,9 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       ModelSpec m = model;
       m.free.insert(c->global);
       Refit r;
+      // The candidate's own parameter is fitted without bounds, so the verdict
+      // can say which value the data ask for; one outside its domain would sit
+      // at the bound, explain nothing, and be rejected either way.
       r.fit = wf.fit_full(m, &current);
       CandidateOutcome& row = r.row;
       row.step = step;
@@ -196,59 +274,74 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       const double ne = n_eff(r.fit);
       // The solver's σ treats every sample as independent; the residual of
       // video angles is correlated over many frames (tracking error, unmodelled
-      // motion): scale by √(N / N_eff).
-      row.sigma = std::abs(effect_magnitude_slope(*c, e->value)) * e->sigma *
-                  std::sqrt(n_total / std::max(ne, 1.0));
+      // motion): scale by √(N / N_eff). What the fit holds fixed adds its own.
+      row.sigma = std::hypot(std::abs(effect_magnitude_slope(*c, e->value)) * e->sigma *
+                                 std::sqrt(n_total / std::max(ne, 1.0)),
+                             systematic_sigma(*c, row.value, o.manifest, o.priors));
       row.rms_before_rad = current.residual_rms_rad;
       row.rms_after_rad = r.fit.residual_rms_rad;
       const double rss1 = rss(r.fit);
-      row.score = ne * std::log(rss1 / rss0) + std::log(ne);
+      r.admissibility = judge(*c, row.value, row.sigma, o.priors, o.max_prior_sigmas);
+      r.delta_bic = ne * std::log(rss1 / rss0) + std::log(ne);
+      row.prior_penalty = r.admissibility.prior_penalty;
+      row.score = r.delta_bic + row.prior_penalty;
       row.explained = excess0 > 0 ? (rss0 - rss1) / excess0 : 0.0;
-      r.excess_after = rss1 - n_total * noise2;
       row.heldout_rms_before_rad = heldout_current;
-      const bool promising = row.score < -o.bic_threshold && row.explained >= o.min_explained;
-      // Held-out prediction only for candidates that pass the in-sample tests.
-      if (promising) row.heldout_rms_after_rad = wf.heldout_rms(m, r.fit);
-      r.significant = promising && std::isfinite(row.heldout_rms_after_rad) &&
-                      row.heldout_rms_after_rad < (1 - o.min_heldout_gain) * heldout_current;
+      std::string& why = r.not_significant;
+      if (!(row.score < -o.bic_threshold))
+        why = fmt::format("score {:.1f} not below -{:g}", row.score, o.bic_threshold);
+      else if (row.explained < o.min_explained)
+        why = fmt::format("explains less than {:.0f} % of the excess", 100 * o.min_explained);
+      // Held-out prediction only for admissible candidates that pass the in-sample tests.
+      if (r.admissibility.admissible() && why.empty()) {
+        row.heldout_rms_after_rad = wf.heldout_rms(m, r.fit);
+        if (!(std::isfinite(row.heldout_rms_after_rad) &&
+              row.heldout_rms_after_rad < (1 - o.min_heldout_gain) * heldout_current))
+          why = fmt::format("held-out RMS not down by {:.0f} %", 100 * o.min_heldout_gain);
+      }
+      r.significant = r.admissibility.admissible() && why.empty();
       row.runs = gaps(current, &r.fit);
       refits.push_back(std::move(r));
     }
     model_changed = false;
 
-    // The winner and its look-alikes.
+    // The best admissible significant candidate, and those within the margin of
+    // its score: the data cannot tell them apart.
     const Refit* best = nullptr;
     for (const Refit& r : refits)
       if (r.significant && (!best || r.row.score < best->row.score)) best = &r;
     std::vector<const Refit*> group;
-    if (best) {
-      const double margin = 2 * o.bic_threshold * noise2 * (n_total / std::max(n_eff(best->fit), 1.0));
+    if (best)
       for (const Refit& r : refits)
-        if (r.significant &&
-            (&r == best || r.excess_after <= o.ambiguity_factor * std::max(best->excess_after, 0.0) + margin))
-          group.push_back(&r);
-    }
+        if (r.significant && r.row.score <= best->row.score + o.ambiguity_margin) group.push_back(&r);
     const std::string ev = evidence(*find_candidate(best ? best->row.effect : "turbulence"), st.before);
     for (Refit& r : refits) {
       CandidateOutcome row = r.row;
       row.step = step;
       const bool in_group = std::find(group.begin(), group.end(), &r) != group.end();
-      char head[512];
-      std::snprintf(head, sizeof head,
-                    "%s = %.4g ± %.2g; RMS %.4f° → %.4f°, explains %.0f %% of the excess over the "
-                    "noise floor, ΔBIC %.1f, held-out RMS %.4f° → %.4f°",
-                    row.parameter.c_str(), row.value, row.sigma, row.rms_before_rad * kDeg,
-                    row.rms_after_rad * kDeg, 100 * row.explained, row.score,
-                    row.heldout_rms_before_rad * kDeg, row.heldout_rms_after_rad * kDeg);
-      row.message = head;
-      if (!in_group) {
+      const std::string prior =
+          row.prior_penalty > 0 ? fmt::format(" + prior {:.1f} = score {:.1f}", row.prior_penalty, row.score) : "";
+      const std::string head = fmt::format(
+          "{} = {:.4g} ± {:.2g}; RMS {:.4f}° → {:.4f}°, explains {:.0f} % of the excess over the noise floor, "
+          "ΔBIC {:.1f}{}, held-out RMS {:.4f}° → {}",
+          row.parameter, row.value, row.sigma, row.rms_before_rad * kDeg, row.rms_after_rad * kDeg,
+          100 * row.explained, r.delta_bic, prior, row.heldout_rms_before_rad * kDeg,
+          std::isfinite(row.heldout_rms_after_rad) ? fmt::format("{:.4f}°", row.heldout_rms_after_rad * kDeg)
+                                                   : std::string("not predicted"));
+      if (!r.admissibility.admissible()) {
         row.verdict = "rejected";
-        row.message += r.significant ? " (significant, but explains clearly less than " + best->row.effect + ")"
-                                     : " (not significant)";
+        row.message = r.admissibility.why + " — " + head;
+      } else if (!in_group) {
+        row.verdict = "rejected";
+        row.message = head + (r.significant ? fmt::format(" (significant, but its score is {:.1f} above {}'s: "
+                                                          "clearly worse, beyond the margin of {:g})",
+                                                          row.score - best->row.score, best->row.effect,
+                                                          o.ambiguity_margin)
+                                            : " (not significant: " + r.not_significant + ")");
       } else if (group.size() == 1) {
         row.verdict = "added";
         row.message = ev + " → " + row.effect + " (acts on " + find_candidate(row.effect)->acts_on +
-                      "): " + row.message;
+                      "): " + head;
       } else {
         row.verdict = "ambiguous";
         std::string others;
@@ -257,8 +350,11 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
             others += (others.empty() ? "" : "; ") + g->row.effect + ": " +
                       separating_experiment(row.effect, g->row.effect);
           }
-        row.message = ev + " → " + row.effect + " explains the data as well as its look-alike(s): " +
-                      row.message + ". To separate: " + others;
+        row.message = ev + " → " + row.effect +
+                      fmt::format(" explains the data as well as its look-alike(s) (scores within {:g} of the "
+                                  "best, {}): ",
+                                  o.ambiguity_margin, best->row.effect) +
+                      head + ". To separate: " + others;
       }
       st.candidates.push_back(row);
     }
@@ -267,6 +363,7 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       // Add the winner (the best of an ambiguous group) and go on.
       const Candidate* c = find_candidate(best->row.effect);
       model.free.insert(c->global);
+      model.bounded.insert(c->global);
       model.effects.push_back(c->effect);
       added.insert(c->effect);
       st.added.push_back(c->effect);
@@ -323,7 +420,7 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           row.score = -std::abs(mean) / sigma;
           significant = std::abs(mean) >= o.phi_sigmas * sigma && std::abs(mean) >= o.min_azimuth_rad;
           row.message = "the ball hangs out of the camera's plane in steady wind: azimuth φ = " +
-                        fmt("%.2f", row.value) + " ± " + fmt("%.2f", row.sigma) + "° over " +
+                        fmt::format("{:.2f}", row.value) + " ± " + fmt::format("{:.2f}", row.sigma) + "° over " +
                         std::to_string(runs_with_phi) + " wind run(s)";
         }
       } else {  // turbulence
@@ -346,7 +443,7 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           gusts.push_back(estimate_gusts(current.params, m.wind_m_s, t, r, m.noise_rad));
           // Sampling error of a variance from n / correlation independent samples.
           stat_rel.push_back(std::sqrt(0.5 * correlation_length(r) / static_cast<double>(std::max<size_t>(r.size(), 1))));
-          per_run += (per_run.empty() ? "" : ", ") + m.run_id + " " + fmt("%.3f", gusts.back().intensity);
+          per_run += (per_run.empty() ? "" : ", ") + m.run_id + " " + fmt::format("{:.3f}", gusts.back().intensity);
         }
         if (gusts.empty()) {
           row.message = "no wind run to look for gusts in";
@@ -376,11 +473,11 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           row.score = -ratio;
           significant = ratio >= o.turbulence_variance_ratio && corr > 3 &&
                         row.value >= o.min_gust_intensity;
-          row.message = "settled wind runs keep moving: residual variance " + fmt("%.1f", ratio) +
-                        "× the measurement noise, correlated over " + fmt("%.0f", corr) +
+          row.message = "settled wind runs keep moving: residual variance " + fmt::format("{:.1f}", ratio) +
+                        "× the measurement noise, correlated over " + fmt::format("{:.0f}", corr) +
                         " samples; gust intensity from the residual spectrum over the pendulum's "
                         "response (per run " + per_run + "; weighted by the runs' response to gusts): " +
-                        fmt("%.3f", row.value) + " ± " + fmt("%.3f", row.sigma) +
+                        fmt::format("{:.3f}", row.value) + " ± " + fmt::format("{:.3f}", row.sigma) +
                         " (a stochastic forcing: it does not shrink a deterministic residual)";
         }
       }
@@ -401,16 +498,27 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       out.steps.push_back(std::move(st));
       continue;
     }
+    // The ending: at the noise floor, or the named stochastic forcing left, or
+    // a residual nothing in the library explains.
     CandidateOutcome none;
     none.step = step;
     none.effect = "none";
     none.rms_before_rad = none.rms_after_rad = current.residual_rms_rad;
-    none.verdict = "none";
-    none.message = std::string("no candidate is significant: ") +
-                   (added.count("turbulence") ? "what is left is the named stochastic forcing"
-                                              : "the model explains the data to its noise floor") +
-                   " (noise " + fmt("%.4f", st.before.noise_rad * kDeg) + "°, residual RMS " +
-                   fmt("%.4f", current.residual_rms_rad * kDeg) + "°)";
+    const double floor_rad = st.before.noise_rad;
+    const double ratio = floor_rad > 0 ? current.residual_rms_rad / floor_rad : INFINITY;
+    const std::string numbers = fmt::format("residual {:.4f}° = {:.1f}× the noise floor {:.4f}°",
+                                            current.residual_rms_rad * kDeg, ratio, floor_rad * kDeg);
+    if (added.count("turbulence")) {
+      none.verdict = "none";
+      none.message = "no candidate is significant: what is left is the named stochastic forcing (" + numbers + ")";
+    } else if (ratio > o.unexplained_ratio) {
+      none.verdict = "unexplained";
+      none.message = "unexplained: " + numbers + "; " +
+                     unexplained_signature(st.before, current.params, o.unexplained_ratio);
+    } else {
+      none.verdict = "none";
+      none.message = "no candidate is significant: the model explains the data to its noise floor (" + numbers + ")";
+    }
     none.runs = gaps(current, nullptr);
     st.candidates.push_back(none);
     out.steps.push_back(std::move(st));
@@ -422,8 +530,8 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
   for (const auto& e : model.effects) out.model.push_back(e);
   // The report.
   std::string& s = out.summary;
-  s += "base model: C_d = " + fmt("%.4f", out.base_fit.params.drag_coefficient) + ", residual RMS " +
-       fmt("%.4f", out.base_fit.residual_rms_rad * kDeg) + "°\n";
+  s += "base model: C_d = " + fmt::format("{:.4f}", out.base_fit.params.drag_coefficient) + ", residual RMS " +
+       fmt::format("{:.4f}", out.base_fit.residual_rms_rad * kDeg) + "°\n";
   for (const DiagnoseStep& st : out.steps) {
     s += "step " + std::to_string(st.step) + ": " + st.before.summary();
     for (const CandidateOutcome& c : st.candidates)
@@ -431,7 +539,7 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
   }
   s += "final model: ";
   for (size_t i = 0; i < out.model.size(); ++i) s += (i ? " + " : "") + out.model[i];
-  s += ", residual RMS " + fmt("%.4f", out.final_fit.residual_rms_rad * kDeg) + "°\n";
+  s += ", residual RMS " + fmt::format("{:.4f}", out.final_fit.residual_rms_rad * kDeg) + "°\n";
   return out;
 }
 

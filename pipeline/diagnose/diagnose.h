@@ -1,9 +1,13 @@
 #pragma once
-// The discrepancy workflow of issue 7 over measured angle histories: fit the
-// base model to every run, measure the disagreement, try each candidate effect
-// (refit with Ceres), score it by an information criterion and by the error on
-// held-out data, name the winner with its magnitude ± sigma and the evidence,
-// add it, and repeat until nothing significant is left.
+// The discrepancy workflow over measured angle histories: fit the base model
+// to every run, measure the disagreement, try each candidate effect (refit with
+// Ceres), judge its value against the candidate's physical domain and the
+// user's measurement uncertainty, score it by an information criterion plus
+// that prior and by the error on held-out data, name the best admissible one
+// with its magnitude ± sigma and the evidence, add it, and repeat until nothing
+// significant is left — then say whether the model reached the noise floor or
+// what is left unexplained. The rule is written out in README.md ("How the
+// discrepancy workflow decides").
 
 #include <string>
 #include <vector>
@@ -23,15 +27,26 @@ struct DiagnoseOptions {
   model::ParamsD manifest;          // the apparatus as the manifest describes it
   std::vector<std::string> effects; // candidates to try; empty: the whole library
   int max_steps = 4;
-  // Significance: ΔBIC (with the effective sample count of autocorrelated
-  // residuals) below −bic_threshold, at least `min_explained` of the excess
-  // residual variance (over the noise floor) explained, and held-out error down.
+  // How well the user knows the length and the frame rate (the manifest's
+  // uncertainties); a fitted error of either is judged against it.
+  MeasurementPriors priors;
+  // Beyond this many σ of its prior a value is implausible and rejected; inside,
+  // (value / σ)² is added to the candidate's score.
+  double max_prior_sigmas = 4;
+  // Significance: score (ΔBIC with the effective sample count of autocorrelated
+  // residuals, plus the prior) below −bic_threshold, at least `min_explained` of
+  // the excess residual variance (over the noise floor) explained, and held-out
+  // error down by `min_heldout_gain`.
   double bic_threshold = 10;
   double min_explained = 0.2;
   double min_heldout_gain = 0.02;
-  // Look-alikes: a candidate whose remaining excess is within this factor of
-  // the winner's (plus the BIC margin) explains the data equally well.
-  double ambiguity_factor = 2.0;
+  // Look-alikes: significant admissible candidates whose score is within this
+  // margin of the best's explain the data equally well (10: "strong evidence"
+  // on the BIC scale separates them).
+  double ambiguity_margin = 10;
+  // The ending: a residual RMS above this multiple of the noise floor with no
+  // candidate left is reported 'unexplained', not 'none'.
+  double unexplained_ratio = 1.5;
   double heldout_fraction = 0.4;    // last part of every run predicted, not fitted
   // Out-of-plane: |mean φ| ≥ this many standard errors and ≥ min_azimuth.
   double phi_sigmas = 5;
@@ -53,12 +68,13 @@ struct RunGap {
 // One row of the `discrepancy` table (plus what the companions keep).
 struct CandidateOutcome {
   int step = 0;
-  std::string effect;     // an identifier of candidates.h, or "none"
+  std::string effect;     // an identifier of candidates.h, or "none" (the ending)
   std::string parameter;  // its magnitude's name
   double value = 0, sigma = NAN;
   double rms_before_rad = 0, rms_after_rad = 0;  // pooled over the campaign
-  double score = 0;        // ΔBIC against the step's current model (lower is better)
-  std::string verdict;     // added | rejected | ambiguous | none
+  double score = 0;        // ΔBIC against the step's current model plus the prior (lower is better)
+  double prior_penalty = 0;  // (value / σ_prior)², included in score
+  std::string verdict;     // added | rejected | ambiguous | none | unexplained
   double explained = 0;    // fraction of the excess residual variance explained
   double heldout_rms_before_rad = NAN, heldout_rms_after_rad = NAN;
   std::string message;     // evidence, and the separating experiment when ambiguous

@@ -78,19 +78,6 @@ TEST(Diagnose, NamesPivotStiffnessWithItsMagnitude) {
   EXPECT_LT(c->runs[0].rms_after_rad, 0.5 * c->runs[0].rms_before_rad);
 }
 
-TEST(Diagnose, AddedMassIsAmbiguousWithLengthAndFrameRate) {
-  const Diagnosis d = run(small("added_mass", 0.5));
-  const CandidateOutcome* am = row(d, 1, "added_mass");
-  ASSERT_NE(am, nullptr);
-  EXPECT_EQ(am->verdict, "ambiguous") << d.summary;
-  EXPECT_NEAR(am->value, 0.5, 0.25 * 0.5);
-  EXPECT_NE(am->message.find("To separate"), std::string::npos);
-  // Its look-alikes share the step, each with the same verdict.
-  EXPECT_EQ(row(d, 1, "length_offset")->verdict, "ambiguous");
-  EXPECT_EQ(row(d, 1, "frame_rate")->verdict, "ambiguous");
-  EXPECT_EQ(row(d, 1, "linear_damping")->verdict, "rejected");
-}
-
 TEST(Diagnose, OutOfPlaneIsSeenInPhi) {
   const Diagnosis d = run(small("out_of_plane", 5.0));
   ASSERT_EQ(d.named.size(), 1u) << d.summary;

@@ -117,6 +117,14 @@ std::unique_ptr<Problem> build(const std::vector<RunSamples>& runs, const FitOpt
   bound(GlobalParam::length, 0.05, 10.0);
   bound(GlobalParam::time_scale, 0.5, 2.0);
   bound(GlobalParam::added_mass_coeff, -20.0, 20.0);
+  for (const auto& [p, b] : o.bounds) {
+    if (!o.free_global.count(p)) continue;
+    const int i = static_cast<int>(p);
+    if (std::isfinite(b.first)) P->problem.SetParameterLowerBound(g.data(), i, b.first);
+    else P->problem.SetParameterLowerBound(g.data(), i, -std::numeric_limits<double>::max());
+    if (std::isfinite(b.second)) P->problem.SetParameterUpperBound(g.data(), i, b.second);
+    else P->problem.SetParameterUpperBound(g.data(), i, std::numeric_limits<double>::max());
+  }
   return P;
 }
 
@@ -165,6 +173,8 @@ FitResult fit_trajectories(const std::vector<RunSamples>& runs, const FitOptions
   check_runs(runs);
   GlobalVector g = global_vector(o.base, o.time_scale);
   for (GlobalParam p : o.free_global) g[static_cast<int>(p)] = nonzero_start(p, g[static_cast<int>(p)]);
+  for (const auto& [p, b] : o.bounds)
+    if (o.free_global.count(p)) g[static_cast<int>(p)] = std::clamp(g[static_cast<int>(p)], b.first, b.second);
   std::vector<std::array<double, kNumRunParams>> r;
   double longest_s = 0;
   if (!o.initial_runs.empty() && o.initial_runs.size() != runs.size())

@@ -6,7 +6,9 @@
 // samples. Which parameters are free is chosen per fit.
 
 #include <Eigen/Core>
+#include <map>
 #include <set>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,10 @@ struct FitOptions {
   model::ParamsD base;                   // fixed values and start values
   double time_scale = 1.0;               // start value / fixed value
   std::set<GlobalParam> free_global = {GlobalParam::cd};
+  // Lower and upper bounds of free globals, replacing the defaults (C_d in
+  // [0.01, 5], L in [0.05, 10] m, time scale in [0.5, 2], C_a in [−20, 20]);
+  // an infinite end is no bound. The start value must lie inside.
+  std::map<GlobalParam, std::pair<double, double>> bounds;
   std::set<RunParam> free_run = {RunParam::theta0, RunParam::theta_dot0};
   bool free_wind = true;                 // the wind of every wind run
   double max_step_s = 1.0 / 150;         // RK4 step bound
