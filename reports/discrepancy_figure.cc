@@ -108,6 +108,18 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
     fig.tables.push_back(std::move(t));
     return missing(fig, "Every stored residual is zero; there is no gap to draw.");
   }
+  // The noise floor the final model is judged against (pooled, last step): a
+  // residual that ends well above it is what the workflow calls unexplained.
+  double floor_deg = NAN;
+  int floor_step = -1;
+  for (const auto& m : d->metrics)
+    if (m.run_id.empty() && m.metric == "noise_rad" && m.value && m.step > floor_step)
+      floor_step = m.step, floor_deg = *m.value * kRad2Deg;
+  if (std::isfinite(floor_deg) && floor_deg > 0) {
+    lo = std::min(lo, floor_deg);
+    plot += ", \\\n     " + fmt("%.6g", floor_deg) + " with lines dt 2 lw 2 lc rgb \"#000000\" title " +
+            gnuplot_string("noise floor " + fmt("%.4f°", floor_deg));
+  }
   std::string xtics = "set xtics (";
   for (std::size_t i = 0; i < run_ids.size(); ++i)
     xtics += (i ? ", " : "") + gnuplot_string(run_ids[i]) + " " + std::to_string(i);
@@ -128,8 +140,13 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
                         "run and after each effect the workflow added; the final model is " +
                         d->final_model + ". Pooled over the campaign: " +
                         fmt("%.4f°", d->rows.front().rms_before_rad * kRad2Deg) + " before, " +
-                        fmt("%.4f°", pooled_after_rad * kRad2Deg) +
-                        " after. " + d->summary;
+                        fmt("%.4f°", pooled_after_rad * kRad2Deg) + " after" +
+                        (std::isfinite(floor_deg) ? "; the dashed line is the noise floor, " + fmt("%.4f°", floor_deg) +
+                                                        (d->rows.back().verdict == "unexplained"
+                                                             ? ", which the final model stays well above (unexplained)"
+                                                             : "")
+                                                  : std::string()) +
+                        ". " + d->summary;
   fig.caption = caption;
   fig.tables.push_back(std::move(t));
   return draw(fig, spec, target);

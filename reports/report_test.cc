@@ -153,6 +153,41 @@ TEST_F(ReportTest, DiscrepancyFigureDrawsTheStoredGapPerRunBeforeAndAfter) {
   EXPECT_NE(html.find("base + linear_damping"), std::string::npos);
 }
 
+// A diagnosis that ends 'unexplained' is stored as such, and the figure draws
+// the noise floor the final model stays above.
+TEST_F(ReportTest, DiscrepancyFigureDrawsTheNoiseFloorOfAnUnexplainedEnding) {
+  const std::string store_path = (dir_ / "c.sqlite").string();
+  testing::build_test_store(store_path);
+  const store::Database db = store::Database::open_existing(store_path);
+  const auto runs = store::list_runs(db);
+  store::DiagnosisRecord d;
+  d.final_model = "base";
+  d.summary = "nothing explains it.";
+  store::DiscrepancyRow r;
+  r.step = 1, r.effect = "none", r.verdict = "unexplained";
+  r.rms_before_rad = r.rms_after_rad = 0.001;
+  r.message = "unexplained: residual 0.0573° = 5.7× the noise floor 0.0100°";
+  for (const auto& run : runs) r.runs.push_back({run.run_id, 0.001, 0.001});
+  d.rows = {r};
+  d.metrics = {{1, "", "noise_rad", 0.0100 * M_PI / 180}};
+  {
+    store::Transaction tx(db);
+    store::replace_diagnosis(db, d);
+    tx.commit();
+  }
+  const auto back = store::get_diagnosis(db);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->rows.back().verdict, "unexplained");
+  ReportOptions options;
+  options.out_dir = dir_ / "report";
+  const ReportResult rep = run_report(db, options);
+  EXPECT_EQ(rep.figures_failed, 0);
+  const std::string script = read_text(rep.dir / "figures" / "discrepancy_before_after.gp");
+  EXPECT_NE(script.find("0.01 with lines"), std::string::npos) << script;
+  EXPECT_NE(script.find("noise floor 0.0100°"), std::string::npos) << script;
+  EXPECT_NE(read_text(rep.index_html).find("stays well above (unexplained)"), std::string::npos);
+}
+
 // Builds the default test store once per test and reports it into dir_/report.
 class SyntheticReportTest : public ReportTest {
  protected:

@@ -272,6 +272,22 @@ Manifest manifest_from_json(const nlohmann::json& doc, const std::string& file,
   return m;
 }
 
+ApparatusAndCamera apparatus_and_camera_from_text(const std::string& text, const std::string& file) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file, "", std::string("not valid JSON: ") + e.what());
+  }
+  const JsonReader in(doc, file);
+  in.require_object();
+  ApparatusAndCamera out;
+  if (in.has("apparatus")) out.apparatus = read_apparatus(in.child("apparatus"));
+  if (in.has("camera"))
+    out.camera = read_camera(in.child("camera"), fs::path(file).parent_path(), {.require_files = false});
+  return out;
+}
+
 Manifest read_manifest(const std::string& path, const ManifestReadOptions& options) {
   return manifest_from_json(JsonReader::parse_file(path), path, options);
 }

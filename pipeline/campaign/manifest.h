@@ -116,6 +116,15 @@ Manifest read_manifest(const std::string& path, const ManifestReadOptions& optio
 Manifest manifest_from_json(const nlohmann::json& doc, const std::string& file,
                             const ManifestReadOptions& options = {});
 
+// The "apparatus" and "camera" objects of a manifest's text, checked as
+// read_manifest checks them (defaults for an absent object; files need not
+// exist), for stages that keep only the manifest's text in the store.
+struct ApparatusAndCamera {
+  Apparatus apparatus;
+  Camera camera;
+};
+ApparatusAndCamera apparatus_and_camera_from_text(const std::string& text, const std::string& file);
+
 // The JSON form, with paths written relative to `base_dir`.
 nlohmann::json manifest_to_json(const Manifest& manifest, const std::string& base_dir);
 // Writes atomically (temporary file, then rename) with paths relative to the

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "pipeline/campaign/manifest.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
 #include "pipeline/fit/apparatus.h"
@@ -89,6 +90,10 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
   if (!campaign) throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
   DiagnoseOptions dopt;
   dopt.manifest = fit::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
+  {
+    const auto known = campaign::apparatus_and_camera_from_text(campaign->manifest_json, campaign->manifest_path);
+    dopt.priors = MeasurementPriors(known.apparatus, known.camera);
+  }
   dopt.effects = o.effects;
   dopt.max_steps = o.max_steps;
   dopt.num_threads = o.num_threads;
@@ -104,7 +109,11 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
   if (!has_free) out.warnings.push_back("no free-swing run: C_d and the wind of each run are told apart by the wind runs' dynamics alone");
 
   nlohmann::json inputs = {{"effects", o.effects}, {"max_steps", o.max_steps},
-                           {"apparatus", model::params_to_json(dopt.manifest)}};
+                           {"apparatus", model::params_to_json(dopt.manifest)},
+                           {"priors", {{"length_sigma_m", dopt.priors.length_sigma_m},
+                                       {"fps_sigma", dopt.priors.fps_sigma},
+                                       {"ball_mass_sigma_kg", dopt.priors.ball_mass_sigma_kg},
+                                       {"ball_diameter_sigma_m", dopt.priors.ball_diameter_sigma_m}}}};
   bool traceable = true;
   for (const auto& r : samples) {
     const auto k = store::latest_ok_stage_run(db, "kinematics", r.run_id);

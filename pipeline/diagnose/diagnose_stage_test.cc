@@ -9,6 +9,7 @@
 
 #include <filesystem>
 
+#include "pipeline/core/error.h"
 #include "pipeline/core/version.h"
 #include "pipeline/diagnose/simulated_campaign.h"
 #include "pipeline/store/fits.h"
@@ -101,6 +102,23 @@ TEST_F(DiagnoseStageTest, StoresTheWholeDiagnosis) {
   const DiagnoseStageOutcome again = run_diagnose_stage(db, o);
   EXPECT_TRUE(again.skipped);
   EXPECT_EQ(again.record.final_model, "base + coulomb_friction");
+}
+
+// The manifest's measurement uncertainties reach the workflow, checked as the
+// manifest reader checks them: a bad one names the file, the key and the problem.
+TEST_F(DiagnoseStageTest, BadMeasurementUncertaintyNamesFileAndKey) {
+  store::Database db = store::Database::open(path());
+  store::put_campaign(db, {"c", "/data/m.json",
+                           R"({"campaign": "c", "apparatus": {"string_length_m": 0.58},
+                               "camera": {"fps_uncertainty": 2}})", ""});
+  try {
+    run_diagnose_stage(db, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "/data/m.json");
+    EXPECT_EQ(e.where(), "/camera/fps_uncertainty");
+    EXPECT_NE(e.problem().find("fraction in (0, 0.5]"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(DiagnoseStageTest, UnknownCandidateIsAClearError) {

@@ -1,5 +1,5 @@
 #pragma once
-// Where a fitted model and the data disagree, as numbers (issue 7, step 2):
+// Where a fitted model and the data disagree, as numbers:
 // per run the residual RMS and its noise floor, the period and amplitude shift
 // early/middle/late in the window (from a regression of the residual on the
 // model's own θ̇ and θ: r ≈ −θ̇·δt(t) + (θ − θ̄)·α), the with/against-wind

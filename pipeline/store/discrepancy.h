@@ -23,7 +23,7 @@ struct DiscrepancyRow {
   std::optional<double> value, sigma;
   double rms_before_rad = 0, rms_after_rad = 0;
   std::optional<double> score;
-  std::string verdict;  // added | rejected | ambiguous | none
+  std::string verdict;  // added | rejected | ambiguous | none | unexplained
   std::optional<double> explained, heldout_rms_before_rad, heldout_rms_after_rad;
   std::string message;
   std::vector<DiscrepancyRunGap> runs;

@@ -18,8 +18,25 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Find where the pendulum model and the measured angles disagree, name the missing\n"
       "physical effect with its magnitude ± sigma and the evidence, add it, and show the\n"
-      "gap shrink (issue 7). Candidates that explain the data equally well are reported\n"
-      "'ambiguous' with an experiment that would separate them."};
+      "gap shrink.\n"
+      "\n"
+      "How it decides, per step (README: \"How the discrepancy workflow decides\"):\n"
+      "  - each candidate is refitted with its parameter free; a value outside its\n"
+      "    physical domain (C_a, damping, friction, pivot stiffness >= 0; wake asymmetry\n"
+      "    in (-1, 1); Reynolds exponent in [-1, 1]) is rejected as not physical;\n"
+      "  - a length offset or frame-rate error beyond 4 sigma of the manifest's\n"
+      "    uncertainty (apparatus.string_length_uncertainty_m, default 2 mm;\n"
+      "    camera.fps_uncertainty, default 1 %) is rejected as implausible; inside,\n"
+      "    (value / sigma)^2 is added to its score;\n"
+      "  - score = Delta-BIC (effective sample count) + prior; significant when below\n"
+      "    -10, explaining >= 20 % of the excess over the noise floor, and predicting\n"
+      "    held-out data >= 2 % better;\n"
+      "  - the loop goes on with the best-scoring significant admissible candidate;\n"
+      "    those within 10 of its score are 'ambiguous' (with an experiment that would\n"
+      "    separate them), the rest 'rejected' with the reason;\n"
+      "  - when nothing is significant the diagnosis ends 'none' if the residual is\n"
+      "    within 1.5x the noise floor, else 'unexplained' with the ratio, the runs\n"
+      "    that carry it and the kind of term that would fit it."};
   std::string store_path;
   diagnose::DiagnoseStageOptions o;
   app.add_option("--store", store_path, "the campaign's SQLite store")->required();
