@@ -114,7 +114,6 @@ std::vector<RunGap> gaps(const fit::FitResult& before, const fit::FitResult* aft
   return g;
 }
 
-
 // The disagreement numbers that bear on a candidate, as one clause.
 std::string evidence(const Candidate& c, const Disagreement& d) {
   std::string s;

@@ -1,12 +1,13 @@
 // How the discrepancy workflow decides, against known truth: impossible and
 // implausible values are rejected, the loop goes on with the best admissible
-// candidate, and a residual no candidate explains ends 'unexplained'.
+// candidate, and a residual no candidate explains ends 'unexplained' (the null
+// campaign's 'none' is Diagnose.NullCampaignNamesNothing). Each campaign costs
+// 10–40 s.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <numbers>
 
 #include "pipeline/diagnose/diagnose.h"
@@ -26,23 +27,18 @@ testing::CampaignSpec small(const std::string& effect, double value) {
   return s;
 }
 
-// Each campaign is diagnosed once and shared by the tests that read it.
-const Diagnosis& diagnosed(const std::string& key, const std::vector<DiagnoseRun>& runs,
-                           const DiagnoseOptions& o) {
-  static std::map<std::string, Diagnosis> cache;
-  auto it = cache.find(key);
-  if (it == cache.end()) {
-    it = cache.emplace(key, diagnose(runs, o)).first;
-    std::printf("%s:\n%s", key.c_str(), it->second.summary.c_str());
-    for (const DiagnoseStep& st : it->second.steps)
-      for (const CandidateOutcome& c : st.candidates)
-        std::printf("  step %d %-16s %-11s value %-10.4g score %-10.1f %.160s\n", c.step, c.effect.c_str(),
-                    c.verdict.c_str(), c.value, c.score, c.message.c_str());
-  }
-  return it->second;
+// Diagnoses and prints every row, so a failure shows the whole decision.
+Diagnosis diagnosed(const std::string& name, const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& o) {
+  Diagnosis d = diagnose(runs, o);
+  std::printf("%s:\n%s", name.c_str(), d.summary.c_str());
+  for (const DiagnoseStep& st : d.steps)
+    for (const CandidateOutcome& c : st.candidates)
+      std::printf("  step %d %-16s %-11s value %-10.4g score %-10.1f %.200s\n", c.step, c.effect.c_str(),
+                  c.verdict.c_str(), c.value, c.score, c.message.c_str());
+  return d;
 }
 
-const Diagnosis& campaign(const std::string& effect, double value) {
+Diagnosis campaign(const std::string& effect, double value) {
   DiagnoseOptions o;
   const auto runs = testing::simulated_campaign(small(effect, value), &o.manifest);
   return diagnosed(effect, runs, o);
@@ -135,7 +131,7 @@ TEST(Admissibility, DomainsPriorsAndBounds) {
 }
 
 TEST(DiagnoseDecision, FrameRateErrorIsNamedFrameRate) {
-  const Diagnosis& d = campaign("frame_rate", -0.02);
+  const Diagnosis d = campaign("frame_rate", -0.02);
   ASSERT_FALSE(d.named.empty()) << d.summary;
   EXPECT_EQ(d.named.front(), "frame_rate") << d.summary;
   const CandidateOutcome* fr = row(d, 1, "frame_rate");
@@ -144,11 +140,8 @@ TEST(DiagnoseDecision, FrameRateErrorIsNamedFrameRate) {
   EXPECT_NEAR(fr->value, -0.02, 0.1 * 0.02) << fr->message;
   expect_admissible(d);
   expect_continues_with_the_best(d);
-}
 
-TEST(DiagnoseDecision, NegativeAddedMassIsRejectedAsNotPhysical) {
-  // The frame-rate campaign's period shift pulls C_a below zero.
-  const Diagnosis& d = campaign("frame_rate", -0.02);
+  // The same period shift pulls C_a below zero: rejected, naming the domain.
   const CandidateOutcome* am = row(d, 1, "added_mass");
   ASSERT_NE(am, nullptr);
   ASSERT_LT(am->value, 0) << am->message;
@@ -165,7 +158,7 @@ TEST(DiagnoseDecision, NegativeAddedMassIsRejectedAsNotPhysical) {
 }
 
 TEST(DiagnoseDecision, AddedMassIsNamedAddedMass) {
-  const Diagnosis& d = campaign("added_mass", 0.5);
+  const Diagnosis d = campaign("added_mass", 0.5);
   ASSERT_FALSE(d.named.empty()) << d.summary;
   EXPECT_EQ(d.named.front(), "added_mass") << d.summary;
   const CandidateOutcome* am = row(d, 1, "added_mass");
@@ -188,15 +181,6 @@ TEST(DiagnoseDecision, AddedMassIsNamedAddedMass) {
     }
 }
 
-TEST(DiagnoseDecision, NullCampaignEndsNone) {
-  const Diagnosis& d = campaign("", 0);
-  EXPECT_TRUE(d.named.empty()) << d.summary;
-  ASSERT_FALSE(d.steps.empty());
-  const CandidateOutcome& last = d.steps.back().candidates.back();
-  EXPECT_EQ(last.effect, "none");
-  EXPECT_EQ(last.verdict, "none") << last.message;
-}
-
 TEST(DiagnoseDecision, AResidualNoCandidateHasEndsUnexplained) {
   // A stand that vibrates at 1.7 Hz during the free swing: 0.1° of a
   // deterministic sinusoid on θ that no physical candidate of the library makes.
@@ -207,7 +191,7 @@ TEST(DiagnoseDecision, AResidualNoCandidateHasEndsUnexplained) {
     if (!r.samples.wind_run)
       for (size_t i = 0; i < r.samples.t_s.size(); ++i)
         r.samples.theta_rad[i] += amplitude_rad * std::sin(2 * std::numbers::pi * f_hz * r.samples.t_s[i]);
-  const Diagnosis& d = diagnosed("vibration", runs, o);
+  const Diagnosis d = diagnosed("vibration", runs, o);
   ASSERT_FALSE(d.steps.empty());
   const CandidateOutcome& last = d.steps.back().candidates.back();
   EXPECT_EQ(last.effect, "none");

@@ -48,6 +48,21 @@ struct HiddenCase {
 
 void PrintTo(const HiddenCase& c, std::ostream* os) { *os << (c.effect.empty() ? "none" : c.effect); }
 
+// A hidden length offset is an error in what the user measured: the campaign
+// must say the string is known no better than that (the default ±2 mm makes
+// the generator's 10 mm a 5σ, implausible error). ±5 mm puts it at 2σ.
+void state_uncertainty(const HiddenCase& c, const fs::path& dir) {
+  if (c.effect != "length_offset") return;
+  const fs::path path = dir / "manifest.json";
+  nlohmann::json m;
+  {
+    std::ifstream in(path);
+    m = nlohmann::json::parse(in);
+  }
+  m["apparatus"]["string_length_uncertainty_m"] = 0.005;
+  std::ofstream(path) << m.dump(2);
+}
+
 void check_diagnosis(const HiddenCase& c, const std::string& store) {
   const auto db = windbob::store::Database::open_existing(store);
   const auto d = windbob::store::get_diagnosis(db);
@@ -107,6 +122,7 @@ TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
   if (c.effect == "turbulence") synth = synth.replace(synth.find("turbulence=0"), 12, "turbulence=0.03");
   const std::string store = (dir / "campaign.sqlite").string();
   const double t_synth = run_timed(synth + " > " + (dir.string() + ".synth.log") + " 2>&1");
+  state_uncertainty(c, dir);
   const double t_video = run_timed(bin + "/windbob run " + (dir / "manifest.json").string() + " --store " + store +
                                    " --plain > " + dir.string() + ".run.log 2>&1");
   const double t_diag = run_timed(bin + "/windbob-diagnose --store " + store + " > " + dir.string() +
@@ -137,6 +153,7 @@ TEST_P(HiddenEffect, IsNamedFromTrueAngles) {
   if (!c.effect.empty() && c.effect != "turbulence") synth += " --effect " + c.effect + "=" + v;
   const std::string store = (dir / "campaign.sqlite").string();
   run_timed(synth + " > " + dir.string() + ".synth.log 2>&1");
+  state_uncertainty(c, dir);
   run_timed(bin + "/windbob run " + (dir / "manifest.json").string() + " --store " + store +
             " --plain --until decode > " + dir.string() + ".run.log 2>&1");
   {
