@@ -45,8 +45,10 @@ struct DiagnoseOptions {
   // on the BIC scale separates them).
   double ambiguity_margin = 10;
   // The ending: a residual RMS above this multiple of the noise floor with no
-  // candidate left is reported 'unexplained', not 'none'.
-  double unexplained_ratio = 1.5;
+  // candidate left is reported 'unexplained', not 'none'. The floor counts only
+  // white tracking noise; the correlated part of video tracking error leaves a
+  // complete model at about 2× it, so the line sits at 3×.
+  double unexplained_ratio = 3.0;
   double heldout_fraction = 0.4;    // last part of every run predicted, not fitted
   // Out-of-plane: |mean φ| ≥ this many standard errors and ≥ min_azimuth.
   double phi_sigmas = 5;

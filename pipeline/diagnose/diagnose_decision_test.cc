@@ -182,11 +182,11 @@ TEST(DiagnoseDecision, AddedMassIsNamedAddedMass) {
 }
 
 TEST(DiagnoseDecision, AResidualNoCandidateHasEndsUnexplained) {
-  // A stand that vibrates at 1.7 Hz during the free swing: 0.1° of a
+  // A stand that vibrates at 1.7 Hz during the free swing: 0.2° of a
   // deterministic sinusoid on θ that no physical candidate of the library makes.
   DiagnoseOptions o;
   auto runs = testing::simulated_campaign(small("", 0), &o.manifest);
-  const double amplitude_rad = 0.1 * std::numbers::pi / 180, f_hz = 1.7;
+  const double amplitude_rad = 0.2 * std::numbers::pi / 180, f_hz = 1.7;
   for (DiagnoseRun& r : runs)
     if (!r.samples.wind_run)
       for (size_t i = 0; i < r.samples.t_s.size(); ++i)
@@ -197,7 +197,7 @@ TEST(DiagnoseDecision, AResidualNoCandidateHasEndsUnexplained) {
   EXPECT_EQ(last.effect, "none");
   EXPECT_EQ(last.verdict, "unexplained") << d.summary;
   const double ratio = d.final_fit.residual_rms_rad / d.steps.back().before.noise_rad;
-  EXPECT_GT(ratio, 1.5);
+  EXPECT_GT(ratio, o.unexplained_ratio);
   char r[32];
   std::snprintf(r, sizeof r, "%.1f× the noise floor", ratio);
   EXPECT_NE(last.message.find(r), std::string::npos) << last.message;

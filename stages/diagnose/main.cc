@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
       "    those within 10 of its score are 'ambiguous' (with an experiment that would\n"
       "    separate them), the rest 'rejected' with the reason;\n"
       "  - when nothing is significant the diagnosis ends 'none' if the residual is\n"
-      "    within 1.5x the noise floor, else 'unexplained' with the ratio, the runs\n"
+      "    within 3x the noise floor, else 'unexplained' with the ratio, the runs\n"
       "    that carry it and the kind of term that would fit it."};
   std::string store_path;
   diagnose::DiagnoseStageOptions o;
