@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
-
 namespace windbob::synth {
 
 Eigen::Vector2d PinholeCamera::project(const Eigen::Vector3d& p_m) const {
@@ -15,28 +13,6 @@ Eigen::Vector2d PinholeCamera::project(const Eigen::Vector3d& p_m) const {
 double PinholeCamera::sphere_radius_px(const Eigen::Vector3d& p_m, double radius_m) const {
   const double dist = (p_m - centre_m).norm();
   return focal_px * radius_m / std::sqrt(dist * dist - radius_m * radius_m);
-}
-
-SphereOutline PinholeCamera::sphere_outline_px(const Eigen::Vector3d& p_m, double radius_m) const {
-  // A ray q (camera frame) touches the sphere centred at C when the angle to C
-  // is asin(r/|C|): (q·C)² = |q|² (|C|² − r²). On the image plane q = (m, 1),
-  // m the normalised image point; rotated so that C = (ρ, 0, z), the ellipse
-  // has centre m = ρ z / (z² − r²) and semi-axes r √(|C|² − r²) / (z² − r²)
-  // (radial) and r / √(z² − r²).
-  const Eigen::Vector3d c = to_camera(p_m);
-  const double r2 = radius_m * radius_m, z = c.z(), d2 = c.squaredNorm();
-  const double rho = std::hypot(c.x(), c.y());
-  SphereOutline o;
-  if (rho > 0) o.major_axis = Eigen::Vector2d(c.x(), c.y()) / rho;
-  const double den = z * z - r2;
-  o.centre_px = principal_px + focal_px * (rho * z / den) * o.major_axis;
-  o.semi_major_px = focal_px * radius_m * std::sqrt(d2 - r2) / den;
-  o.semi_minor_px = focal_px * radius_m / std::sqrt(den);
-  Eigen::Matrix3d k_inv;
-  k_inv << 1 / focal_px, 0, -principal_px.x() / focal_px, 0, 1 / focal_px, -principal_px.y() / focal_px, 0, 0, 1;
-  const Eigen::Matrix3d m = c * c.transpose() - (d2 - r2) * Eigen::Matrix3d::Identity();
-  o.conic = -k_inv.transpose() * m * k_inv;
-  return o;
 }
 
 double PinholeCamera::pixels_per_m_at_swing_plane() const {

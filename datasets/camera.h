@@ -9,19 +9,6 @@
 
 namespace windbob::synth {
 
-// A sphere's outline in a pinhole image: the cone of rays tangent to it cut by
-// the image plane, an ellipse elongated along the line from the principal
-// point, whose centre lies farther out than the projection of the sphere's
-// centre (by f tanα r² / (z² − r²), α the centre's angle off the optical axis
-// and z its depth).
-struct SphereOutline {
-  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();    // the ellipse's centre
-  Eigen::Vector2d major_axis = Eigen::Vector2d::UnitX();  // unit; radial from the principal point
-  double semi_major_px = 0, semi_minor_px = 0;
-  // [u v 1] conic [u v 1]ᵀ: 0 on the outline, < 0 inside.
-  Eigen::Matrix3d conic = Eigen::Matrix3d::Zero();
-};
-
 struct PinholeCamera {
   int width_px = 1920, height_px = 1080;
   double focal_px = 1664;              // ≈ 60° horizontal field of view
@@ -36,13 +23,10 @@ struct PinholeCamera {
   }
   Eigen::Vector2d project(const Eigen::Vector3d& p_m) const;
   // Apparent radius of a sphere of radius r centred at p: f·tan(asin(r/dist)),
-  // its outline's radius on the optical axis. Off the axis the outline is
-  // sphere_outline_px's ellipse: semi-axes larger by about 1/cosα (minor) and
-  // 1/cos²α (major), centre up to 0.25 px from the projected centre at the
-  // frame's edge at 1080p.
+  // the disc the ball is drawn as (the exact perspective outline is an ellipse
+  // whose centre differs from the projected centre by < 0.25 px at the frame's
+  // edge at 1080p; the generator draws and reports the projected centre).
   double sphere_radius_px(const Eigen::Vector3d& p_m, double radius_m) const;
-  // The sphere's exact outline (the sphere wholly in front of the camera).
-  SphereOutline sphere_outline_px(const Eigen::Vector3d& p_m, double radius_m) const;
   // Pixels per metre in the swing plane along the optical axis: f / distance.
   double pixels_per_m_at_swing_plane() const;
   // Rotation of the image about the principal point by the roll (the map from an

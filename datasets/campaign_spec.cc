@@ -136,23 +136,9 @@ CampaignSpec spec_from_json(const JsonReader& in) {
   }
   if (in.has("encoder")) {
     const JsonReader e = in.child("encoder");
-    only_keys(e, {"crf", "preset", "chroma_siting"});
+    only_keys(e, {"crf", "preset"});
     s.encoder.crf = static_cast<int>(e.number_or("crf", s.encoder.crf));
     s.encoder.preset = e.string_or("preset", s.encoder.preset);
-    if (e.has("chroma_siting")) {
-      const std::string name = e.string("chroma_siting");
-      bool known = false;
-      for (const auto loc : {video::ChromaLocation::kLeft, video::ChromaLocation::kCenter,
-                             video::ChromaLocation::kTopLeft, video::ChromaLocation::kTop,
-                             video::ChromaLocation::kBottomLeft, video::ChromaLocation::kBottom})
-        if (name == video::to_string(loc)) {
-          s.encoder.chroma_location = loc;
-          known = true;
-        }
-      if (!known)
-        throw InputError(e.file(), e.path() + "/chroma_siting",
-                         "expected one of left, center, topleft, top, bottomleft, bottom, got \"" + name + "\"");
-    }
   }
   if (in.has("runs")) {
     const JsonReader runs = in.child("runs");
@@ -233,9 +219,7 @@ nlohmann::json spec_to_json(const CampaignSpec& s) {
             {"air_viscosity_pa_s", a.air_viscosity_pa_s},
             {"gravity_m_s2", a.gravity_m_s2}}},
           {"effects", s.effects},
-          {"encoder", {{"crf", s.encoder.crf},
-                       {"preset", s.encoder.preset},
-                       {"chroma_siting", video::to_string(s.encoder.chroma_location)}}},
+          {"encoder", {{"crf", s.encoder.crf}, {"preset", s.encoder.preset}}},
           {"runs", runs}};
 }
 

@@ -13,7 +13,7 @@
 //    "video_start_clock", "apparatus": {"ball_mass_kg", "ball_diameter_m",
 //    "string_length_m", "drag_coefficient", "air_density_kg_m3",
 //    "air_viscosity_pa_s", "gravity_m_s2"}, "effects": {"ID": value, ...},
-//    "encoder": {"crf", "preset", "chroma_siting"}, "runs": [{"id", "kind", "throttle_pct",
+//    "encoder": {"crf", "preset"}, "runs": [{"id", "kind", "throttle_pct",
 //    "wind_m_s", "theta0_deg", "duration_s", "occlusion", "distractor",
 //    "anemometer_unit", "anemometer_clock", "anemometer_noise"}]}
 // ("effects" replaces the default set: {} switches turbulence off too.)

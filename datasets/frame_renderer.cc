@@ -53,41 +53,10 @@ cv::Rect hand_box(const FrameContent& c, const cv::Size& size) {
 
 }  // namespace
 
-void bgr_to_i420(const cv::Mat3b& image, const cv::Rect& region, video::ChromaLocation loc, cv::Mat& i420) {
-  // cvtColor's I420 takes each 2x2 block's top-left pixel for chroma; for any
-  // other siting it is given the image resampled at the sample's position
-  // (chroma is linear in BGR), and only its chroma is kept.
-  cv::cvtColor(image(region), i420, cv::COLOR_BGR2YUV_I420);
-  const cv::Point2d o = video::chroma_sample_origin_px(loc, 1, 1);
-  if (o.x == 0 && o.y == 0) return;
-  const cv::Rect grown = cv::Rect(region.x, region.y, region.width + 1, region.height + 1) &
-                         cv::Rect(0, 0, image.cols, image.rows);
-  cv::Mat3b src;
-  cv::copyMakeBorder(image(grown), src, 0, region.height + 1 - grown.height, 0,
-                     region.width + 1 - grown.width, cv::BORDER_REPLICATE);
-  const float wx[2] = {static_cast<float>(1 - o.x), static_cast<float>(o.x)};
-  const float wy[2] = {static_cast<float>(1 - o.y), static_cast<float>(o.y)};
-  cv::Mat3b shifted(region.size());
-  for (int y = 0; y < region.height; ++y) {
-    const cv::Vec3b* r0 = src.ptr<cv::Vec3b>(y);
-    const cv::Vec3b* r1 = src.ptr<cv::Vec3b>(y + 1);
-    cv::Vec3b* out = shifted.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < region.width; ++x)
-      for (int ch = 0; ch < 3; ++ch)
-        out[x][ch] = cv::saturate_cast<uchar>(wy[0] * (wx[0] * r0[x][ch] + wx[1] * r0[x + 1][ch]) +
-                                              wy[1] * (wx[0] * r1[x][ch] + wx[1] * r1[x + 1][ch]));
-  }
-  cv::Mat chroma;
-  cv::cvtColor(shifted, chroma, cv::COLOR_BGR2YUV_I420);
-  const size_t luma = static_cast<size_t>(region.width) * region.height;
-  std::memcpy(i420.data + luma, chroma.data + luma, luma / 2);
-}
-
 FrameRenderer::FrameRenderer(cv::Mat3b background_bgr, const SensorOptions& sensor)
     : background_bgr_(std::move(background_bgr)), rng_(sensor.seed), sensor_(sensor) {
   frame_bgr_ = background_bgr_.clone();
-  bgr_to_i420(background_bgr_, cv::Rect(0, 0, background_bgr_.cols, background_bgr_.rows),
-              sensor.chroma_location, background_i420_);
+  cv::cvtColor(background_bgr_, background_i420_, cv::COLOR_BGR2YUV_I420);
   clean_i420_ = background_i420_.clone();
   out_i420_ = background_i420_.clone();
   const int W = background_bgr_.cols, H = background_bgr_.rows;
@@ -114,7 +83,6 @@ const cv::Mat& FrameRenderer::render(const FrameContent& c) {
   const Eigen::Vector2d& mid = c.ball_centres_px[c.ball_centres_px.size() / 2];
   cv::Rect region = box_around(c.pivot_px, mid, 3);
   for (const auto& p : c.ball_centres_px) region = unite(region, box_around(p, p, c.ball_radius_px + 3));
-  for (const auto& o : c.ball_outlines) region = unite(region, box_around(o.centre_px, o.centre_px, o.semi_major_px + 3));
   cv::Rect hbox;
   if (c.hand) {
     hbox = hand_box(c, size);
@@ -154,22 +122,13 @@ void FrameRenderer::draw_string(const FrameContent& c, const cv::Rect& region) {
 void FrameRenderer::draw_ball(const FrameContent& c) {
   const auto& centres = c.ball_centres_px;
   const double r = c.ball_radius_px;
-  // Each sample's outline: the perspective ellipse when given, else a disc.
-  std::vector<SphereOutline> outlines = c.ball_outlines;
-  if (outlines.size() != centres.size()) {
-    outlines.assign(centres.size(), SphereOutline{});
-    for (size_t i = 0; i < centres.size(); ++i) {
-      outlines[i].centre_px = centres[i];
-      outlines[i].semi_major_px = outlines[i].semi_minor_px = r;
-    }
-  }
   double path_px = 0;
-  for (size_t i = 1; i < outlines.size(); ++i) path_px += (outlines[i].centre_px - outlines[i - 1].centre_px).norm();
+  for (size_t i = 1; i < centres.size(); ++i) path_px += (centres[i] - centres[i - 1]).norm();
   // Enough discs that consecutive ones overlap to within ~0.7 px: smooth blur.
   const int discs = std::clamp(static_cast<int>(std::ceil(path_px / 0.7)), 1, 160);
 
   cv::Rect box;
-  for (const auto& o : outlines) box = unite(box, box_around(o.centre_px, o.centre_px, o.semi_major_px + 2));
+  for (const auto& p : centres) box = unite(box, box_around(p, p, r + 2));
   box &= cv::Rect(0, 0, frame_bgr_.cols, frame_bgr_.rows);
   ball_.roi = box;
   ball_.alpha = cv::Mat1f::zeros(box.size());
@@ -180,43 +139,31 @@ void FrameRenderer::draw_ball(const FrameContent& c) {
   const Eigen::Vector3d light = Eigen::Vector3d(-0.45, -0.6, 0.66).normalized();
   const Eigen::Vector3d half = (light + Eigen::Vector3d(0, 0, 1)).normalized();
   const float w = 1.0f / static_cast<float>(discs);
-  const double span = static_cast<double>(outlines.size() - 1);
+  const double span = static_cast<double>(centres.size() - 1);
   for (int d = 0; d < discs; ++d) {
-    // Outline at the disc's time, uniform over the exposure, interpolated
+    // Position at the disc's time, uniform over the exposure, interpolated
     // between the simulated sub-exposure samples.
-    SphereOutline o = outlines.front();
-    if (outlines.size() > 1) {
+    Eigen::Vector2d p = centres.front();
+    if (centres.size() > 1) {
       const double u = (d + 0.5) / discs * span;
-      const size_t i = std::min(static_cast<size_t>(u), outlines.size() - 2);
+      const size_t i = std::min(static_cast<size_t>(u), centres.size() - 2);
       const double f = u - static_cast<double>(i);
-      const SphereOutline &a = outlines[i], &b = outlines[i + 1];
-      o.centre_px = (1 - f) * a.centre_px + f * b.centre_px;
-      o.major_axis = ((1 - f) * a.major_axis + f * b.major_axis).normalized();
-      o.semi_major_px = (1 - f) * a.semi_major_px + f * b.semi_major_px;
-      o.semi_minor_px = (1 - f) * a.semi_minor_px + f * b.semi_minor_px;
+      p = (1 - f) * centres[i] + f * centres[i + 1];
     }
-    const Eigen::Vector2d& p = o.centre_px;
-    const double ra = o.semi_major_px, rb = o.semi_minor_px;
-    const double ex = o.major_axis.x(), ey = o.major_axis.y();
-    const int x0 = std::max(box.x, static_cast<int>(std::floor(p.x() - ra - 1)));
-    const int x1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(p.x() + ra + 1)));
-    const int y0 = std::max(box.y, static_cast<int>(std::floor(p.y() - ra - 1)));
-    const int y1 = std::min(box.y + box.height - 1, static_cast<int>(std::ceil(p.y() + ra + 1)));
+    const int x0 = std::max(box.x, static_cast<int>(std::floor(p.x() - r - 1)));
+    const int x1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(p.x() + r + 1)));
+    const int y0 = std::max(box.y, static_cast<int>(std::floor(p.y() - r - 1)));
+    const int y1 = std::min(box.y + box.height - 1, static_cast<int>(std::ceil(p.y() + r + 1)));
     for (int y = y0; y <= y1; ++y) {
       float* a = ball_.alpha.ptr<float>(y - box.y);
       cv::Vec3f* col = ball_.premultiplied_bgr.ptr<cv::Vec3f>(y - box.y);
       const double dy = y - p.y();
       for (int x = x0; x <= x1; ++x) {
         const double dx = x - p.x();
-        // Elliptic coordinates (1 on the outline); the distance to the outline
-        // to first order, q − 1 over |∇q| (for a disc exactly |p| − r).
-        const double sn = (dx * ex + dy * ey) / ra, st = (dy * ex - dx * ey) / rb;
-        const double q = std::sqrt(sn * sn + st * st);
-        const double grad = q > 0 ? std::hypot(sn / ra, st / rb) / q : 1 / rb;
-        const double cov = std::clamp(0.5 - (q - 1) / grad, 0.0, 1.0);
+        const double dist = std::sqrt(dx * dx + dy * dy);
+        const double cov = std::clamp(r + 0.5 - dist, 0.0, 1.0);
         if (cov <= 0) continue;
-        // Shading as on a disc, in the ellipse's own coordinates.
-        const double nx = sn * ex - st * ey, ny = sn * ey + st * ex;
+        const double nx = dx / r, ny = dy / r;
         const double nz = std::sqrt(std::max(0.0, 1.0 - nx * nx - ny * ny));
         const double diffuse = std::max(0.0, light.x() * nx + light.y() * ny + light.z() * nz);
         double spec = std::max(0.0, half.x() * nx + half.y() * ny + half.z() * nz);
@@ -292,7 +239,7 @@ void FrameRenderer::draw_hand(const FrameContent& c, const cv::Rect& box) {
 void FrameRenderer::update_yuv(const cv::Rect& region) {
   if (region.empty()) return;
   cv::Mat part;
-  bgr_to_i420(frame_bgr_, region, sensor_.chroma_location, part);
+  cv::cvtColor(frame_bgr_(region), part, cv::COLOR_BGR2YUV_I420);
   const int W = frame_bgr_.cols, H = frame_bgr_.rows;
   const int w = region.width, h = region.height;
   uint8_t* dst = clean_i420_.data;

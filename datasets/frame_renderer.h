@@ -2,7 +2,7 @@
 // Renders one run's frames: the static background (painted once) with, per
 // frame, only a region around the moving things redrawn — the string, the ball
 // averaged over its exposure (motion blur: discs at sub-exposure positions,
-// or the sphere's perspective ellipses, analytic anti-aliased coverage, Lambert shading and a specular glare), and a
+// analytic anti-aliased coverage, Lambert shading and a specular glare), and a
 // hand when one passes. The frame is kept in YUV 4:2:0 and only the redrawn
 // region is re-converted; then the "sensor" adds lighting flicker (global gain)
 // and noise (σ ≈ 2 levels in Y, 1.2 in U/V) to a copy, which is what the
@@ -16,7 +16,6 @@
 #include <opencv2/core.hpp>
 
 #include "datasets/camera.h"
-#include "pipeline/video/yuv_frame.h"
 
 namespace windbob::synth {
 
@@ -25,9 +24,6 @@ struct FrameContent {
   Eigen::Vector2d pivot_px;
   std::vector<Eigen::Vector2d> ball_centres_px;  // across the exposure, in time order
   double ball_radius_px = 0;
-  // The ball's perspective outlines at the same times (PinholeCamera::
-  // sphere_outline_px); empty: discs of ball_radius_px at ball_centres_px.
-  std::vector<SphereOutline> ball_outlines;
   bool hand = false;
   Eigen::Vector2d hand_px = Eigen::Vector2d::Zero();  // palm centre
   double hand_scale = 1;                             // 1 at 1080p
@@ -46,15 +42,7 @@ struct SensorOptions {
   double noise_y = 2.0, noise_uv = 1.2;  // σ in 8-bit levels
   double flicker = 0.01;                 // relative amplitude of the lighting flicker
   uint64_t seed = 1;
-  // Where each 4:2:0 chroma sample is taken (point-sampled there, bilinearly
-  // between pixels); the encoder writes the same into the stream.
-  video::ChromaLocation chroma_location = video::ChromaLocation::kTopLeft;
 };
-
-// BGR of `region` (even-aligned) of `image` to I420 (cv::COLOR_BGR2YUV_I420's
-// coefficients and layout) with chroma sampled at `loc`; pixels right of or
-// below the image repeat its edge.
-void bgr_to_i420(const cv::Mat3b& image, const cv::Rect& region, video::ChromaLocation loc, cv::Mat& i420);
 
 class FrameRenderer {
  public:

@@ -205,10 +205,7 @@ FrameContent frame_content(const CampaignSpec& spec, const PinholeCamera& camera
   const FrameTruth& f = truth.frames.at(frame_index);
   FrameContent c;
   c.pivot_px = camera.project(Eigen::Vector3d::Zero());
-  for (const auto& p : f.exposure_p_m) {
-    c.ball_centres_px.push_back(camera.project(p));
-    c.ball_outlines.push_back(camera.sphere_outline_px(p, spec.apparatus.ball_diameter_m / 2));
-  }
+  for (const auto& p : f.exposure_p_m) c.ball_centres_px.push_back(camera.project(p));
   c.ball_radius_px = f.radius_px;
   c.time_s = f.t_s;
   c.hand_scale = spec.scale;
@@ -241,7 +238,6 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
   sensor.noise_y = spec.sensor_noise;
   sensor.noise_uv = 0.6 * spec.sensor_noise;
   sensor.flicker = spec.flicker;
-  sensor.chroma_location = spec.encoder.chroma_location;  // as the encoder declares it
   FrameRenderer renderer(paint_background(camera, scene), sensor);
   const auto [num, den] = fps_rational(spec.fps);
   H264Writer video((fs::path(out_dir) / truth.video).string(), camera.width_px, camera.height_px,

@@ -100,91 +100,14 @@ TEST(SynthRender, BallMaskCentroidMatchesTruthCentre) {
       const Eigen::Vector2d c = alpha_centroid_px(renderer.ball());
       const double err = (c - truth.frames[k].centre_px).norm();
       worst = std::max(worst, err);
-      // The mask's area is the sphere's outline's, π a b (motion blur keeps
-      // the integral).
+      // The mask's area is the disc's: π r² (motion blur keeps the integral).
       double area = 0;
       for (int y = 0; y < renderer.ball().alpha.rows; ++y)
         for (int x = 0; x < renderer.ball().alpha.cols; ++x) area += renderer.ball().alpha(y, x);
-      const SphereOutline o = camera.sphere_outline_px(truth.frames[k].p_m, spec.apparatus.ball_diameter_m / 2);
-      ASSERT_NEAR(area, std::numbers::pi * o.semi_major_px * o.semi_minor_px, 0.01 * area)
-          << spec.runs[r].id << " frame " << k;
+      ASSERT_NEAR(area, std::numbers::pi * std::pow(truth.frames[k].radius_px, 2),
+                  0.03 * area) << spec.runs[r].id << " frame " << k;
     }
     EXPECT_LE(worst, 0.2) << spec.runs[r].id;
-  }
-}
-
-// A sphere seen by a pinhole: the rays tangent to it form a cone about the ray
-// to its centre, half-angle asin(r/d); the image plane cuts it in an ellipse.
-// The oracle here is that cone, written directly as the conic of pixels
-// (K⁻ᵀ (C Cᵀ − (d² − r²) I) K⁻¹ in camera coordinates C), and the ellipse's
-// centre derived from it: rotated so the centre's ray is at angle α in the x–z
-// plane, the conic's centre is at tan-offset d² sinα cosα / (d² cos²α − r²),
-// i.e. f tanα r² / (d² cos²α − r²) beyond the projected centre f tanα.
-TEST(SynthRender, BallIsThePerspectiveEllipseOfTheSphere) {
-  const PinholeCamera camera = make_campaign_camera(1920, 1080, 0);
-  const Eigen::Matrix3d cam_to_world = camera.world_to_camera.transpose();
-  for (const double radius_m : {0.02, 0.06}) {
-    // Near the frame's lower right corner: α ≈ 30°.
-    const Eigen::Vector3d c_cam(0.62, 0.34, 1.28);
-    const Eigen::Vector3d p = cam_to_world * c_cam + camera.centre_m;
-    const double f = camera.focal_px, r = radius_m, d = c_cam.norm();
-    const double tan_a = std::hypot(c_cam.x(), c_cam.y()) / c_cam.z(), cos_a = c_cam.z() / d;
-    const Eigen::Vector2d radial = Eigen::Vector2d(c_cam.x(), c_cam.y()).normalized();
-    const Eigen::Vector2d projected = camera.project(p);
-    const Eigen::Vector2d ellipse_centre =
-        projected + f * tan_a * r * r / (d * d * cos_a * cos_a - r * r) * radial;
-    Eigen::Matrix3d k_inv;
-    k_inv << 1 / f, 0, -camera.principal_px.x() / f, 0, 1 / f, -camera.principal_px.y() / f, 0, 0, 1;
-    const Eigen::Matrix3d conic =
-        k_inv.transpose() * (c_cam * c_cam.transpose() - (d * d - r * r) * Eigen::Matrix3d::Identity()) * k_inv;
-
-    FrameContent content;
-    content.pivot_px = camera.project(Eigen::Vector3d::Zero());
-    content.ball_centres_px = {projected};
-    content.ball_radius_px = camera.sphere_radius_px(p, r);
-    content.ball_outlines = {camera.sphere_outline_px(p, r)};
-    FrameRenderer renderer(paint_background(camera, {}), {});
-    renderer.render(content);
-    const BallLayer& ball = renderer.ball();
-    // Every pixel well inside the cone is covered, every one well outside is
-    // not (signed distance to the conic to first order: F / |∇F|).
-    int inside = 0, outside = 0;
-    double area = 0;
-    for (int y = 0; y < ball.alpha.rows; ++y)
-      for (int x = 0; x < ball.alpha.cols; ++x) {
-        const Eigen::Vector3d q(ball.roi.x + x, ball.roi.y + y, 1);
-        const Eigen::Vector3d g = conic * q;
-        const double dist_px = -(q.dot(g)) / (2 * std::hypot(g.x(), g.y()));  // > 0 outside
-        const float a = ball.alpha(y, x);
-        area += a;
-        if (dist_px < -0.75) {
-          ++inside;
-          ASSERT_NEAR(a, 1.0, 1e-4) << x << "," << y;
-        } else if (dist_px > 0.75) {
-          ++outside;
-          ASSERT_EQ(a, 0.0f) << x << "," << y;
-        } else {
-          ASSERT_NEAR(a, std::clamp(0.5 - dist_px, 0.0, 1.0), 0.05) << x << "," << y;
-        }
-      }
-    EXPECT_GT(inside, 1000);
-    EXPECT_GT(outside, 100);
-    // Semi-axes of the same conic: r √(d² − r²) / (d² cos²α − r²) radially,
-    // r / √(d² cos²α − r²) across (in units of f).
-    const double z2 = d * d * cos_a * cos_a - r * r;
-    const double major_px = f * r * std::sqrt(d * d - r * r) / z2, minor_px = f * r / std::sqrt(z2);
-    EXPECT_NEAR(area, std::numbers::pi * major_px * minor_px, 2e-3 * area) << radius_m;
-    EXPECT_GT(major_px / minor_px, 1.1);  // visibly elongated this far out
-    const Eigen::Vector2d centroid = alpha_centroid_px(ball);
-    std::printf("r %.2f m: ellipse %.3f x %.3f px, centre %.3f px beyond the projected centre; drawn centroid "
-                "%.4f px from the ellipse's centre\n",
-                radius_m, major_px, minor_px, (ellipse_centre - projected).norm(),
-                (centroid - ellipse_centre).norm());
-    EXPECT_LT((centroid - ellipse_centre).norm(), 0.01) << radius_m;
-    if (radius_m == 0.02) {  // the campaign's ball, at the corner of a 1080p frame
-      EXPECT_NEAR((ellipse_centre - projected).norm(), 0.224, 0.005);
-      EXPECT_GT((centroid - projected).norm(), 0.21);
-    }
   }
 }
 
@@ -200,9 +123,8 @@ TEST(SynthRender, DecodedVideoShowsThePinkBallAtTheTruth) {
   EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 540);
   EXPECT_NEAR(cap.get(cv::CAP_PROP_FPS), 30.0, 1e-6);
   const RunTruth& truth = out.runs[0];
-  const PinholeCamera camera = campaign_camera(spec);
   cv::Mat bgr, hsv, mask;
-  double worst = 0, worst_ellipse = 0;
+  double worst = 0;
   int frames = 0;
   for (size_t k = 0; cap.read(bgr); ++k, ++frames) {
     if (k % 10) continue;
@@ -221,17 +143,10 @@ TEST(SynthRender, DecodedVideoShowsThePinkBallAtTheTruth) {
     const cv::Moments m = cv::moments(filled, true);
     const Eigen::Vector2d c(m.m10 / m.m00, m.m01 / m.m00);
     worst = std::max(worst, (c - truth.frames[k].centre_px).norm());
-    const Eigen::Vector2d e = camera.sphere_outline_px(truth.frames[k].p_m, spec.apparatus.ball_diameter_m / 2).centre_px;
-    worst_ellipse = std::max(worst_ellipse, (c - e).norm());
   }
   EXPECT_EQ(frames, static_cast<int>(truth.frames.size()));
-  std::printf("thresholded centroid vs projected centre: worst %.3f px; vs the outline's centre %.3f px\n", worst,
-              worst_ellipse);
-  // A plain threshold on a noisy, compressed frame, its chroma point-sampled
-  // (top-left siting): about half a pixel, measured 0.51 px from the outline's
-  // centre, 0.53 px from the projected centre.
-  EXPECT_LE(worst_ellipse, 0.6);
-  EXPECT_LE(worst, 0.6);
+  // A plain threshold on a noisy, compressed frame: a fraction of a pixel.
+  EXPECT_LE(worst, 0.5);
   fs::remove_all(dir);
 }
 

@@ -89,17 +89,6 @@ H264Writer::H264Writer(std::string path, int width, int height, int fps_num, int
   m.enc->color_primaries = AVCOL_PRI_SMPTE170M;
   m.enc->color_trc = AVCOL_TRC_SMPTE170M;
   m.enc->color_range = AVCOL_RANGE_MPEG;
-  m.enc->chroma_sample_location = [&] {
-    switch (options.chroma_location) {
-      case video::ChromaLocation::kLeft: return AVCHROMA_LOC_LEFT;
-      case video::ChromaLocation::kCenter: return AVCHROMA_LOC_CENTER;
-      case video::ChromaLocation::kTopLeft: return AVCHROMA_LOC_TOPLEFT;
-      case video::ChromaLocation::kTop: return AVCHROMA_LOC_TOP;
-      case video::ChromaLocation::kBottomLeft: return AVCHROMA_LOC_BOTTOMLEFT;
-      case video::ChromaLocation::kBottom: return AVCHROMA_LOC_BOTTOM;
-    }
-    return AVCHROMA_LOC_LEFT;
-  }();
   if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   av_opt_set(m.enc->priv_data, "preset", options.preset.c_str(), 0);
   av_opt_set(m.enc->priv_data, "crf", std::to_string(options.crf).c_str(), 0);

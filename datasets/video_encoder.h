@@ -11,8 +11,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "pipeline/video/yuv_frame.h"
-
 namespace windbob::synth {
 
 struct EncoderOptions {
@@ -22,9 +20,6 @@ struct EncoderOptions {
   // encodes ~3× faster than "veryfast".
   std::string preset = "ultrafast";
   int threads = 0;                  // 0: x264 chooses
-  // The frames' chroma siting, written into the H.264 VUI (FrameRenderer's
-  // SensorOptions::chroma_location says where it sampled).
-  video::ChromaLocation chroma_location = video::ChromaLocation::kTopLeft;
 };
 
 class H264Writer {

@@ -18,20 +18,6 @@ namespace windbob::video {
 
 namespace {
 
-// The frame's declared siting, else the stream's; unspecified is the
-// H.264/MPEG-2 default (left).
-ChromaLocation chroma_location_of(AVChromaLocation frame_loc, AVChromaLocation stream_loc) {
-  const AVChromaLocation loc = frame_loc != AVCHROMA_LOC_UNSPECIFIED ? frame_loc : stream_loc;
-  switch (loc) {
-    case AVCHROMA_LOC_CENTER: return ChromaLocation::kCenter;
-    case AVCHROMA_LOC_TOPLEFT: return ChromaLocation::kTopLeft;
-    case AVCHROMA_LOC_TOP: return ChromaLocation::kTop;
-    case AVCHROMA_LOC_BOTTOMLEFT: return ChromaLocation::kBottomLeft;
-    case AVCHROMA_LOC_BOTTOM: return ChromaLocation::kBottom;
-    default: return ChromaLocation::kLeft;
-  }
-}
-
 class LibavSource : public FrameSource {
  public:
   LibavSource(const std::string& path, const SourceOptions& opt) : path_(path) {
@@ -128,7 +114,6 @@ class LibavSource : public FrameSource {
       out.v = cv::Mat(ch, cw, CV_8UC1, frame_->data[2], static_cast<size_t>(frame_->linesize[2]));
       out.chroma_shift_x = d->log2_chroma_w;
       out.chroma_shift_y = d->log2_chroma_h;
-      out.chroma_location = chroma_location_of(frame_->chroma_location, ctx_->chroma_sample_location);
       out.matrix = full ? (bt709 ? YuvMatrix::kBt709Full : YuvMatrix::kBt601Full)
                         : (bt709 ? YuvMatrix::kBt709Limited : YuvMatrix::kBt601Limited);
       return;

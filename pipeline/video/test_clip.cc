@@ -136,8 +136,6 @@ ClipTruth write_mp4(const ClipSpec& s, const std::string& path, int crf, bool fa
                           std::to_string(s.width) + "x" + std::to_string(s.height) + " -r " +
                           std::to_string(s.fps) + " -i - -c:v libx264 -preset veryfast -crf " +
                           std::to_string(crf) + " -pix_fmt yuv420p " +
-                          // swscale's RGB to 4:2:0 averages each 2x2 block: say so in the stream.
-                          "-chroma_sample_location center " +
                           (faststart ? "-movflags +faststart " : "") + "'" + path + "'";
   FILE* pipe = popen(cmd.c_str(), "w");
   if (!pipe) throw std::runtime_error("cannot run ffmpeg");

@@ -19,7 +19,7 @@ cv::Mat mean_plane(const std::vector<video::YuvFrame>& frames, cv::Mat video::Yu
 }  // namespace
 
 void StaticBackground::init(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma,
-                            SitingOverride siting, cv::Point2d ball_px, double exclude_px,
+                            ChromaSiting siting, cv::Point2d ball_px, double exclude_px,
                             const std::optional<cv::Point2d>& pivot_px) {
   known_.release();
   tinted_.release();

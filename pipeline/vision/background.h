@@ -24,7 +24,7 @@ class StaticBackground {
  public:
   // From still frames (chroma coverage measured with the ball's model), leaving out the disc of radius exclude_px around the
   // ball and, when the pivot is known, the string (a band along pivot → ball).
-  void init(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma, SitingOverride siting,
+  void init(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma, ChromaSiting siting,
             cv::Point2d ball_px, double exclude_px, const std::optional<cv::Point2d>& pivot_px);
   bool empty() const { return known_.empty(); }
   // Whether every pixel of r (image coordinates, inside the frame) is known.

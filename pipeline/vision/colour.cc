@@ -40,7 +40,7 @@ void convert(const cv::Mat& y, const cv::Mat& u, const cv::Mat& v, video::YuvMat
 
 namespace {
 // U and V of roi (luma pixels) at full resolution, bilinear, respecting siting.
-void upsample_chroma(const video::YuvFrame& f, const cv::Rect& roi, SitingOverride forced, cv::Mat& u,
+void upsample_chroma(const video::YuvFrame& f, const cv::Rect& roi, ChromaSiting siting, cv::Mat& u,
                      cv::Mat& v) {
   if (f.chroma_shift_x == 0 && f.chroma_shift_y == 0) {
     u = f.u(roi);
@@ -48,7 +48,6 @@ void upsample_chroma(const video::YuvFrame& f, const cv::Rect& roi, SitingOverri
     return;
   }
   const double sx = 1 << f.chroma_shift_x, sy = 1 << f.chroma_shift_y;
-  const ChromaSiting siting = forced ? *forced : chroma_siting(f);
   const double ox = f.chroma_shift_x ? siting.x_px : 0, oy = f.chroma_shift_y ? siting.y_px : 0;
   // Chroma samples covering the roi plus one on each side for interpolation.
   const cv::Rect bounds(0, 0, f.u.cols, f.u.rows);
@@ -73,12 +72,7 @@ bool HsvRange::contains(const cv::Vec3b& p) const {
   return h_ok && p[1] >= low[1] && p[1] <= high[1] && p[2] >= low[2] && p[2] <= high[2];
 }
 
-ChromaSiting chroma_siting(const video::YuvFrame& f) {
-  const cv::Point2d o = video::chroma_sample_origin_px(f.chroma_location, f.chroma_shift_x, f.chroma_shift_y);
-  return {o.x, o.y};
-}
-
-void yuv_roi_to_bgr(const video::YuvFrame& f, const cv::Rect& roi, cv::Mat& bgr, SitingOverride siting) {
+void yuv_roi_to_bgr(const video::YuvFrame& f, const cv::Rect& roi, cv::Mat& bgr, ChromaSiting siting) {
   const cv::Mat y = f.y(roi);
   if (f.chroma_shift_x == 0 && f.chroma_shift_y == 0) {
     convert(y, f.u(roi), f.v(roi), f.matrix, bgr);
@@ -104,7 +98,7 @@ void yuv_frame_to_bgr_half(const video::YuvFrame& f, cv::Mat& bgr) {
 }
 
 void chroma_alpha(const video::YuvFrame& f, const cv::Rect& roi, const ChromaModel& m, cv::Mat& alpha,
-                  cv::Mat& mask, SitingOverride siting, cv::Mat* raw_alpha, cv::Mat* perp_out) {
+                  cv::Mat& mask, ChromaSiting siting, cv::Mat* raw_alpha, cv::Mat* perp_out) {
   cv::Mat u8, v8, u, v;
   upsample_chroma(f, roi, siting, u8, v8);
   const double n2 = m.du * m.du + m.dv * m.dv;
@@ -140,7 +134,7 @@ ChromaModel chroma_model_from_hsv(const HsvRange& r) {
 }
 
 ChromaModel fit_chroma_model(const std::vector<video::YuvFrame>& frames, cv::Point2d c, double r,
-                             SitingOverride siting) {
+                             ChromaSiting siting) {
   std::vector<cv::Vec2d> samples;
   std::vector<double> lumas;
   for (const auto& f : frames) {

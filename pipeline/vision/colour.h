@@ -7,7 +7,6 @@
 
 #include <array>
 #include <cmath>
-#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -28,16 +27,9 @@ struct ChromaSiting {
   double x_px = 0, y_px = 0.5;
 };
 
-// The siting the frame's stream declares (video::YuvFrame::chroma_location).
-ChromaSiting chroma_siting(const video::YuvFrame& frame);
-
-// Every function below takes the siting from the frame unless one is forced
-// (for experiments: TrackerParams::forced_siting).
-using SitingOverride = std::optional<ChromaSiting>;
-
 // BGR of roi (in luma pixels) of the frame.
 void yuv_roi_to_bgr(const video::YuvFrame& frame, const cv::Rect& roi, cv::Mat& bgr,
-                    SitingOverride siting = {});
+                    ChromaSiting siting = {});
 // The whole frame at half resolution (luma averaged 2x2), for searching.
 void yuv_frame_to_bgr_half(const video::YuvFrame& frame, cv::Mat& bgr);
 
@@ -66,9 +58,9 @@ struct ChromaModel {
 };
 
 // alpha (CV_32F, coverage estimate; 0 off the ball's chroma line) and mask (CV_8U 0/255) of roi (luma pixels),
-// chroma upsampled bilinearly to full resolution with the frame's siting.
+// chroma upsampled bilinearly to full resolution with the given siting.
 void chroma_alpha(const video::YuvFrame& frame, const cv::Rect& roi, const ChromaModel& model,
-                  cv::Mat& alpha, cv::Mat& mask, SitingOverride siting = {},
+                  cv::Mat& alpha, cv::Mat& mask, ChromaSiting siting = {},
                   cv::Mat* raw_alpha = nullptr,  // alpha before zeroing other hues
                   cv::Mat* perp = nullptr);      // signed distance from the ball's chroma line
 
@@ -81,6 +73,6 @@ ChromaModel chroma_model_from_hsv(const HsvRange& range);
 // Fits the model to the ball's pixels inside radius 0.8 r of centre in the given
 // (still) frames; glare (low chroma) is left out.
 ChromaModel fit_chroma_model(const std::vector<video::YuvFrame>& frames, cv::Point2d centre_px,
-                             double radius_px, SitingOverride siting = {});
+                             double radius_px, ChromaSiting siting = {});
 
 }  // namespace windbob::vision

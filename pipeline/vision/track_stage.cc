@@ -160,8 +160,6 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   res.full_searches = tracker->full_searches();
   res.centre_bias_px = tracker->centre_bias_px();
   res.alpha_bias_px = tracker->alpha_bias_px();
-  res.centre_bias_sigma_px = tracker->centre_bias_sigma_px();
-  res.alpha_bias_sigma_px = tracker->alpha_bias_sigma_px();
   res.weighted_frames = tracker->weighted_frames();
   res.static_background_frames = tracker->static_background_frames();
   return res;

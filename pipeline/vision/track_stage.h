@@ -10,7 +10,6 @@
 // is skipped (fresh) when decode's newest result, the options, the colour range
 // and the code version are unchanged, unless options.force.
 
-#include <cmath>
 #include <optional>
 #include <string>
 
@@ -41,7 +40,6 @@ struct TrackResult {
   std::int64_t frames_decoded = 0, full_searches = 0;
   // The weighted centres' calibrated offsets (coverage, chroma alone) (TrackerParams::calibrated_centre), if any.
   std::optional<cv::Point2d> centre_bias_px, alpha_bias_px;
-  double centre_bias_sigma_px = NAN, alpha_bias_sigma_px = NAN;  // their standard errors (NaN: none)
   std::int64_t weighted_frames = 0;  // frames centred by them
   std::int64_t static_background_frames = 0;  // of which against the learnt scene
 };

@@ -57,26 +57,6 @@ double mad(std::vector<float>& v) {
   return 1.4826 * v[v.size() / 2];
 }
 
-// The median of per-frame centre offsets and its standard error (the robust
-// spread over √n, times 1.2533: the median's scatter over a normal sample).
-struct OffsetEstimate {
-  cv::Point2d offset_px;
-  double sigma_px = 0;
-};
-OffsetEstimate median_offset(const std::vector<double>& x, const std::vector<double>& y) {
-  OffsetEstimate e;
-  e.offset_px = cv::Point2d(median(x), median(y));
-  std::vector<float> rx, ry;
-  for (size_t i = 0; i < x.size(); ++i) {
-    rx.push_back(static_cast<float>(std::abs(x[i] - e.offset_px.x)));
-    ry.push_back(static_cast<float>(std::abs(y[i] - e.offset_px.y)));
-  }
-  const double n = static_cast<double>(x.size());
-  // Fewer than three frames cannot show their scatter.
-  e.sigma_px = n < 3 ? INFINITY : 1.2533 * std::hypot(mad(rx), mad(ry)) / std::sqrt(n);
-  return e;
-}
-
 double max_radius(const TrackerParams& p, const video::YuvFrame& f) {
   return p.max_radius_fraction * f.height();
 }
@@ -399,9 +379,6 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     } else {
       ++weighted_failed_;
     }
-    // The mask's centroid, where it stands in, less its own offset on the
-    // still ball (shading and glare cut the mask unevenly).
-    if (f.blob.centre_px == best->centre_px && mask_bias_) f.blob.centre_px -= *mask_bias_;
     if (ring_disturbed_) f.kind = Found::kPartial;
   }
   if (f.kind == Found::kBall && params_.coverage_weighted_centre) {
@@ -704,11 +681,11 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
   for (int rim = 0; rim < 2; ++rim) {
     centre_bias_[rim].reset();
     alpha_bias_[rim].reset();
-    offset_sigma_px_[0][rim] = offset_sigma_px_[1][rim] = NAN;
   }
-  mask_bias_.reset();
   calibrated_ = false;
-  if (!params_.calibrated_centre || params_.coverage_weighted_centre || history_.empty()) return false;
+  if (!params_.calibrated_centre || params_.coverage_weighted_centre || history_.empty() ||
+      radius_px_ < params_.calibrated_centre_min_radius_px)
+    return false;
   in_calibration_ = true;
   struct Done {
     bool& flag;
@@ -716,7 +693,6 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
   } done{in_calibration_};
   const cv::Point2d c0 = history_.back().centre;
   std::vector<double> d[2][2][2];  // [chroma_only][rim][x, y]
-  std::vector<double> mask_d[2];    // the mask centroid's [x, y]
   std::vector<cv::Point2d> outline;
   int seen = 0;
   for (const auto& f : frames) {
@@ -729,8 +705,6 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
     if (!lc) continue;
     ++seen;
     outline.push_back(*lc);
-    mask_d[0].push_back(found.blob.centre_px.x - lc->x);
-    mask_d[1].push_back(found.blob.centre_px.y - lc->y);
     for (int chroma_only = 0; chroma_only < 2; ++chroma_only)
       for (int rim = 0; rim < 2; ++rim)
         if (const auto wc = weighted_centre(f, found.blob, 0, chroma_only, rim)) {
@@ -743,18 +717,11 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
   for (const auto& p : outline)
     if (distance(p, outline.front()) > 0.3) return false;
   const size_t need = std::max<size_t>(1, static_cast<size_t>(seen / 2));
-  if (const OffsetEstimate e = median_offset(mask_d[0], mask_d[1]); e.sigma_px <= params_.max_centre_offset_sigma_px)
-    mask_bias_ = e.offset_px;
-  // An offset is used only when the still frames pin it down (a small ball's
-  // coarse chroma and few rim pixels scatter it).
   for (int rim = 0; rim < 2; ++rim) {
-    for (int chroma_only = 0; chroma_only < 2; ++chroma_only) {
-      if (d[chroma_only][rim][0].size() < need) continue;
-      const OffsetEstimate e = median_offset(d[chroma_only][rim][0], d[chroma_only][rim][1]);
-      offset_sigma_px_[chroma_only][rim] = e.sigma_px;
-      if (e.sigma_px <= params_.max_centre_offset_sigma_px)
-        (chroma_only ? alpha_bias_ : centre_bias_)[rim] = e.offset_px;
-    }
+    if (d[0][rim][0].size() >= need)
+      centre_bias_[rim] = cv::Point2d(median(d[0][rim][0]), median(d[0][rim][1]));
+    if (d[1][rim][0].size() >= need)
+      alpha_bias_[rim] = cv::Point2d(median(d[1][rim][0]), median(d[1][rim][1]));
     calibrated_ = calibrated_ || centre_bias_[rim] || alpha_bias_[rim];
   }
   return calibrated_;
@@ -766,7 +733,8 @@ void BallTracker::calibrate_in_flight(const video::YuvFrame& frame, const Blob& 
   // it at the turning points, where the ball is momentarily sharp, against its
   // luma outline, as on still frames.
   if (in_calibration_ || centre_bias_[1] || !params_.calibrated_centre || params_.coverage_weighted_centre ||
-      background_.empty() || !(speed <= params_.in_flight_calibration_max_speed_px))
+      background_.empty() || radius_px_ < params_.calibrated_centre_min_radius_px ||
+      !(speed <= params_.in_flight_calibration_max_speed_px))
     return;
   const auto lc = luma_circle_centre(frame, b.centre_px, radius_px_);
   if (!lc) return;
@@ -782,13 +750,9 @@ void BallTracker::calibrate_in_flight(const video::YuvFrame& frame, const Blob& 
       x.push_back(o.x);
       y.push_back(o.y);
     }
-    const OffsetEstimate e = median_offset(x, y);
-    offset_sigma_px_[0][k] = e.sigma_px;
-    if (e.sigma_px <= params_.max_centre_offset_sigma_px) centre_bias_[k] = e.offset_px;
+    centre_bias_[k] = cv::Point2d(median(x), median(y));
   }
-  calibrated_ = calibrated_ || centre_bias_[0] || centre_bias_[1];
-  if (!centre_bias_[1])  // not pinned down: measure again at the next turning points
-    for (auto& o : flight_offsets_) o.clear();
+  calibrated_ = true;
 }
 
 bool BallTracker::learn_background(const std::vector<video::YuvFrame>& frames) {

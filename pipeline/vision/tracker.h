@@ -7,7 +7,6 @@
 // centre ('occluded' when the track expects it inside the image, 'lost'
 // otherwise, 'rejected' for a ball-coloured blob that is not a ball).
 
-#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -59,10 +58,6 @@ class BallTracker {
   // The offsets (of the coverage model over the whole ball: blurred frames).
   std::optional<cv::Point2d> centre_bias_px() const { return centre_bias_[0]; }
   std::optional<cv::Point2d> alpha_bias_px() const { return alpha_bias_[0]; }
-  // Their standard errors as measured (NaN: not measured); an offset less
-  // certain than TrackerParams::max_centre_offset_sigma_px is not used.
-  double centre_bias_sigma_px() const { return offset_sigma_px_[0][0]; }
-  double alpha_bias_sigma_px() const { return offset_sigma_px_[1][0]; }
 
   // Learns the scene behind the ball (TrackerParams::static_background) from
   // still frames of the ball at the seeded place; returns whether it could.
@@ -122,8 +117,6 @@ class BallTracker {
   std::int64_t static_background_frames_ = 0;
   // Calibrated offsets of either, [1] with the rim only.
   std::optional<cv::Point2d> centre_bias_[2], alpha_bias_[2];
-  double offset_sigma_px_[2][2] = {{NAN, NAN}, {NAN, NAN}};  // [chroma_only][rim]
-  std::optional<cv::Point2d> mask_bias_;  // the mask centroid's offset on the still ball
   bool calibrated_ = false;
   bool in_calibration_ = false;
   void calibrate_in_flight(const video::YuvFrame& frame, const Blob& b, double speed);

@@ -45,13 +45,12 @@ struct TrackerParams {
   // ball is the learnt one (static_background) where it is known, else planes
   // fitted to the box's border, and where that border is cluttered the mask
   // centroid is the fallback.
-  // At every ball size; an offset is used only when the calibration frames
-  // pin it down to max_centre_offset_sigma_px (its median's standard error
-  // from their scatter: a small ball's coarse chroma and few rim pixels scatter
-  // it), else that way of measuring the centre is skipped.
+  // Only for balls of at least calibrated_centre_min_radius_px: on smaller ones
+  // (quarter scale) chroma is too coarse for it (measured: the free swing's
+  // amplitude decay, hence the drag fit, moved).
   bool calibrated_centre = true;
   double chroma_weight = 1.0;
-  double max_centre_offset_sigma_px = 0.1;
+  double calibrated_centre_min_radius_px = 12;
   // The weighted centre measures coverage against the scene learnt from the
   // still first frames wherever they saw it (background.h), rather than planes
   // fitted around the ball, which a cluttered scene breaks.
@@ -84,9 +83,12 @@ struct TrackerParams {
   // ball is that many of its own radii from the pivot at any angle — which holds
   // for the free swing held at 84° as well as for a ball hanging at rest.
   std::optional<double> length_in_ball_radii;
-  // Chroma siting: the stream's own (video::YuvFrame::chroma_location) unless
-  // forced here, for experiments on what a wrong siting does.
-  SitingOverride siting;
+  // ffmpeg's RGB to 4:2:0 conversion (the test clips') sites chroma at the
+  // centre of each 2x2 block. (windbob-synth's videos are converted by
+  // OpenCV's cvtColor BGR2YUV_I420, which takes each 2x2 block's top-left
+  // pixel: siting (0, 0), unfiltered — measured; the calibrated centre's
+  // offset absorbs the difference, the mask centroid does not.)
+  ChromaSiting siting{0.5, 0.5};
 };
 
 inline nlohmann::json to_json(const TrackerParams& p) {
@@ -105,7 +107,7 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"coverage_weighted_centre", p.coverage_weighted_centre},
           {"calibrated_centre", p.calibrated_centre},
           {"chroma_weight", p.chroma_weight},
-          {"max_centre_offset_sigma_px", p.max_centre_offset_sigma_px},
+          {"calibrated_centre_min_radius_px", p.calibrated_centre_min_radius_px},
           {"static_background", p.static_background},
           {"rim_only_max_speed_radii", p.rim_only_max_speed_radii},
           {"in_flight_calibration_max_speed_px", p.in_flight_calibration_max_speed_px},
@@ -121,8 +123,7 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"pivot_px", p.pivot_px ? nlohmann::json{p.pivot_px->x, p.pivot_px->y} : nlohmann::json()},
           {"length_in_ball_radii",
            p.length_in_ball_radii ? nlohmann::json(*p.length_in_ball_radii) : nlohmann::json()},
-          {"forced_chroma_siting_px",
-           p.siting ? nlohmann::json{p.siting->x_px, p.siting->y_px} : nlohmann::json()}};
+          {"chroma_siting_px", {p.siting.x_px, p.siting.y_px}}};
 }
 
 }  // namespace windbob::vision

@@ -10,7 +10,7 @@ target_link_libraries(windbob_angle_accuracy_tool PRIVATE windbob_angle_accuracy
 # The end-to-end test needs the generator and the tracker (tests/ is added after
 # pipeline/ and datasets/, so their targets are known here).
 if(TARGET windbob_datasets AND TARGET windbob_vision)
-  add_executable(windbob_video_to_angles_test video_to_angles_test.cc chroma_siting_test.cc)
+  add_executable(windbob_video_to_angles_test video_to_angles_test.cc)
   target_link_libraries(windbob_video_to_angles_test PRIVATE windbob_angle_accuracy
     windbob_campaign_driver windbob_datasets windbob_vision GTest::gtest_main)
   # Tracker-only accuracy on a decoded synthetic campaign (for tuning).

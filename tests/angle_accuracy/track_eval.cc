@@ -26,7 +26,6 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   std::string runs_arg, csv_dir;
   int coverage = -1, calibrated = -1, static_bg = -1;
-  double max_offset_sigma = -1;
   double rim_speed = -1, chroma_weight = -1, alpha_rms = -1, luma_rms = -1;
   std::string siting;  // "x,y" in luma pixels
   for (int i = 2; i + 1 < argc; i += 2) {
@@ -41,7 +40,6 @@ int main(int argc, char** argv) {
     else if (a == "--luma-rms") luma_rms = std::stod(v);
     else if (a == "--static-background") static_bg = std::stoi(v);
     else if (a == "--rim-speed") rim_speed = std::stod(v);
-    else if (a == "--max-offset-sigma") max_offset_sigma = std::stod(v);
   }
   try {
     const nlohmann::json truth = JsonReader::parse_file(dir + "/truth.json");
@@ -54,13 +52,12 @@ int main(int argc, char** argv) {
     if (calibrated >= 0) opt.params.calibrated_centre = calibrated;
     if (static_bg >= 0) opt.params.static_background = static_bg;
     if (rim_speed >= 0) opt.params.rim_only_max_speed_radii = rim_speed;
-    if (max_offset_sigma >= 0) opt.params.max_centre_offset_sigma_px = max_offset_sigma;
     if (chroma_weight >= 0) opt.params.chroma_weight = chroma_weight;
     if (alpha_rms >= 0) opt.params.max_background_alpha_rms = alpha_rms;
     if (luma_rms >= 0) opt.params.max_background_luma_rms = luma_rms;
     if (!siting.empty()) {
       const auto comma = siting.find(',');
-      opt.params.siting = vision::ChromaSiting{std::stod(siting.substr(0, comma)), std::stod(siting.substr(comma + 1))};
+      opt.params.siting = {std::stod(siting.substr(0, comma)), std::stod(siting.substr(comma + 1))};
     }
     for (const auto& run : truth.at("runs")) {
       const std::string id = run["id"];
@@ -78,8 +75,6 @@ int main(int argc, char** argv) {
                   static_cast<long long>(res.weighted_frames), static_cast<long long>(res.static_background_frames));
       if (res.centre_bias_px) std::printf("      coverage centre bias %+.3f %+.3f px\n", res.centre_bias_px->x, res.centre_bias_px->y);
       if (res.alpha_bias_px) std::printf("      chroma centre bias %+.3f %+.3f px\n", res.alpha_bias_px->x, res.alpha_bias_px->y);
-      std::printf("      offset standard error: coverage %.3f px, chroma %.3f px\n", res.centre_bias_sigma_px,
-                  res.alpha_bias_sigma_px);
       if (!a.missed.empty()) {
         std::printf("      missed:");
         for (const auto& [fr, st] : a.missed) std::printf(" %lld:%s", static_cast<long long>(fr), st.c_str());
