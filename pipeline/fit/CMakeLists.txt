@@ -11,5 +11,5 @@ add_executable(windbob_fit_test
   fit_stage_test.cc
   fit_window_test.cc
   trajectory_fit_test.cc)
-target_link_libraries(windbob_fit_test PRIVATE windbob_fit windbob_reference GTest::gtest_main)
+target_link_libraries(windbob_fit_test PRIVATE windbob_fit windbob_estimate_testing GTest::gtest_main)
 gtest_discover_tests(windbob_fit_test DISCOVERY_TIMEOUT 60)

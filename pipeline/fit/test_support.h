@@ -9,6 +9,7 @@
 
 #include "pipeline/fit/trajectory_fit.h"
 #include "datasets/reference/reference_pendulum.h"
+#include "pipeline/estimate/simulated_history.h"
 
 namespace windbob::fit::testing {
 
@@ -53,18 +54,7 @@ inline RunSamples simulate_run_samples(const reference::Physics& truth, const Si
   return r;
 }
 
-// The base model's parameters for `truth`'s apparatus and constant C_d: what a
-// fit is told before it starts (its effect terms left at zero).
-inline model::ParamsD base_params_of(const reference::Physics& truth) {
-  model::ParamsD p;
-  p.ball_mass_kg = truth.mass_kg;
-  p.ball_diameter_m = truth.diameter_m;
-  p.length_m = truth.length_m;
-  p.air_density_kg_m3 = truth.air_density_kg_m3;
-  p.air_viscosity_pa_s = truth.air_viscosity_pa_s;
-  p.gravity_m_s2 = truth.gravity_m_s2;
-  p.drag_coefficient = truth.drag_coefficient;
-  return p;
-}
+// What a fit is told before it starts: the base model of the truth's apparatus.
+using estimate::base_params_of;
 
 }  // namespace windbob::fit::testing

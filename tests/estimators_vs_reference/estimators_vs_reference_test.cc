@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "datasets/reference/reference_pendulum.h"
 #include "pipeline/diagnose/simulated_campaign.h"
@@ -194,7 +195,24 @@ struct Coverage {
   }
   double one() const { return static_cast<double>(within_1) / n; }
   double two() const { return static_cast<double>(within_2) / n; }
+  std::string line() const {
+    char b[160];
+    std::snprintf(b, sizeof b, "1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s)", 100 * one(),
+                  100 * two(), std::sqrt(sq_error / n), std::sqrt(sq_sigma / n));
+    return b;
+  }
 };
+
+// Both estimators' coverage against the 68 % / 95 % of a consistent σ. 80 runs:
+// the binomial 1σ of a 68 % share is 5 points, so ±12 is a 2.4σ band.
+void expect_consistent(const char* what, const Coverage& ekf, const Coverage& rts, double nis) {
+  std::printf("%s, %d runs: ekf %s; rts %s; mean NIS %.3f\n", what, ekf.n, ekf.line().c_str(),
+              rts.line().c_str(), nis);
+  for (const Coverage* c : {&ekf, &rts}) {
+    EXPECT_NEAR(c->one(), 0.68, 0.12) << what;
+    EXPECT_NEAR(c->two(), 0.95, 0.06) << what;
+  }
+}
 
 TEST(EstimatorsVsReference, FilterAndSmootherSigmasCoverTheirErrorsInSteadyWind) {
   // The filter's model matches the truth: a wind steady from the start (no
@@ -223,16 +241,7 @@ TEST(EstimatorsVsReference, FilterAndSmootherSigmasCoverTheirErrorsInSteadyWind)
       nis_sum += estimate::mean_nis(pass);
     }
   }
-  std::printf("steady wind, %d runs: ekf 1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s); "
-              "rts 1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s); mean NIS %.3f\n",
-              ekf.n, 100 * ekf.one(), 100 * ekf.two(), std::sqrt(ekf.sq_error / ekf.n),
-              std::sqrt(ekf.sq_sigma / ekf.n), 100 * rts.one(), 100 * rts.two(),
-              std::sqrt(rts.sq_error / rts.n), std::sqrt(rts.sq_sigma / rts.n), nis_sum / ekf.n);
-  // 80 runs: the binomial 1σ of a 68 % share is 5 points, so ±12 is a 2.4σ band.
-  EXPECT_NEAR(ekf.one(), 0.68, 0.12);
-  EXPECT_NEAR(ekf.two(), 0.95, 0.06);
-  EXPECT_NEAR(rts.one(), 0.68, 0.12);
-  EXPECT_NEAR(rts.two(), 0.95, 0.06);
+  expect_consistent("steady wind", ekf, rts, nis_sum / ekf.n);
   EXPECT_NEAR(nis_sum / ekf.n, 1.0, 0.1);
 }
 
@@ -263,15 +272,7 @@ TEST(EstimatorsVsReference, InGustsTheFilterSigmaCoversTheWindItTracks) {
       nis_sum += estimate::mean_nis(pass);
     }
   }
-  std::printf("gusts, %d runs: ekf 1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s); "
-              "rts 1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s); mean NIS %.3f\n",
-              ekf.n, 100 * ekf.one(), 100 * ekf.two(), std::sqrt(ekf.sq_error / ekf.n),
-              std::sqrt(ekf.sq_sigma / ekf.n), 100 * rts.one(), 100 * rts.two(),
-              std::sqrt(rts.sq_error / rts.n), std::sqrt(rts.sq_sigma / rts.n), nis_sum / ekf.n);
-  EXPECT_NEAR(ekf.one(), 0.68, 0.12);
-  EXPECT_NEAR(ekf.two(), 0.95, 0.06);
-  EXPECT_NEAR(rts.one(), 0.68, 0.12);
-  EXPECT_NEAR(rts.two(), 0.95, 0.06);
+  expect_consistent("gusts", ekf, rts, nis_sum / ekf.n);
 }
 
 }  // namespace
