@@ -1,6 +1,6 @@
 #pragma once
 // What a synthetic campaign should contain. A default-constructed CampaignSpec is
-// the default campaign of issue 3 / DESIGN §4: L = 0.60 m (string 0.58 m + 20 mm),
+// the default campaign: L = 0.60 m (string 0.58 m + 20 mm),
 // true C_d = 0.50 (not the model's default 0.45, so a fit has something to find),
 // a free swing released from rest at 84° with the blower off, and wind runs at
 // throttle 20..70 % (1.35..6.7 m/s), 60 s each, ball still for 3 s, blower ramp

@@ -1,4 +1,4 @@
-// The discrepancy workflow's before/after figure (DESIGN §5): per run, the
+// The discrepancy workflow's before/after figure: per run, the
 // residual RMS of the base model and after each effect the workflow added, on a
 // log axis so a gap that shrinks tenfold reads as clearly as one that halves;
 // the candidates tried and their verdicts follow as a table.

@@ -1,5 +1,5 @@
 #pragma once
-// The campaign manifest (DESIGN §3): what the whole pipeline reads. A campaign is
+// The campaign manifest (docs/manifest.md): what the whole pipeline reads. A campaign is
 // one apparatus filmed by one camera over several runs (a free swing and wind runs
 // at blower throttle settings), each with its video and optionally an anemometer
 // log or a single reading.

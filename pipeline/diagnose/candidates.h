@@ -1,5 +1,5 @@
 #pragma once
-// The library of candidate effects the discrepancy workflow tries (DESIGN §5).
+// The library of candidate effects the discrepancy workflow tries.
 // Identifiers are those of the synthetic generator, and each candidate reports
 // its magnitude in the generator's unit, so a named effect can be checked
 // against the truth it was hidden with. Each has a physical domain (C_a ≥ 0, …)

@@ -1,6 +1,6 @@
 #pragma once
 // A decoded frame as the tracker sees it: 8-bit Y, U (Cb), V (Cr) planes, chroma
-// possibly subsampled, never converted to BGR as a whole (DESIGN §3: colour work
+// possibly subsampled, never converted to BGR as a whole (colour work
 // happens only inside the region of interest).
 
 #include <cstdint>

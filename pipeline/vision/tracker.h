@@ -1,5 +1,5 @@
 #pragma once
-// Frame-by-frame ball tracking on YUV frames (DESIGN §3 "Video → angles"):
+// Frame-by-frame ball tracking on YUV frames:
 // predict the centre from the last detections, search a region of interest
 // around it (colour conversion only there), and fall back to a half-resolution
 // search of the whole frame when the ball is not found. Each frame gets a
