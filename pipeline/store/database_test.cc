@@ -50,6 +50,41 @@ TEST_F(StoreTest, MigrationsAscendFromOne) {
   }
 }
 
+// A store written before estimates named their model: its rows survive the
+// migration as the base model's.
+TEST_F(StoreTest, EstimatesOfAnOlderStoreBecomeTheBaseModel) {
+  const std::string file = path("old.sqlite");
+  {
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+    for (const SchemaMigration& m : schema_migrations())
+      if (m.version <= 6) {
+        ASSERT_EQ(sqlite3_exec(raw, m.sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << m.name;
+      }
+    const char* rows =
+        "INSERT INTO run (run_id, kind, video_path) VALUES ('w30', 'wind', '/v/w30.mp4');"
+        "INSERT INTO estimate (run_id, method, frame, t_s, wind_m_s) VALUES ('w30', 'ekf', 0, 0, 2.5);"
+        "INSERT INTO estimate_info (run_id, method, params_json, options_json, n_frames, n_estimates, "
+        "n_outliers) VALUES ('w30', 'ekf', '{}', '{}', 1, 1, 0);"
+        "INSERT INTO summary (run_id, method, window_s, t_begin_s, t_end_s, mean_m_s, n) "
+        "VALUES ('w30', 'ekf', 10, 0, 10, 2.5, 1);"
+        "INSERT INTO calibration (method, window_s, n_runs, slope_m_s_per_pct, intercept_m_s, "
+        "residual_rms_m_s) VALUES ('ekf', 10, 2, 0.1, 0, 0);"
+        "PRAGMA user_version = 6;";
+    ASSERT_EQ(sqlite3_exec(raw, rows, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(raw);
+    sqlite3_close(raw);
+  }
+  Database db = Database::open(file);
+  EXPECT_EQ(db.schema_version(), Database::latest_schema_version());
+  for (const char* table : {"estimate", "estimate_info", "summary", "calibration"}) {
+    Statement st = db.prepare(std::string("SELECT model, count(*) FROM ") + table + " GROUP BY model");
+    ASSERT_TRUE(st.step()) << table;
+    EXPECT_EQ(st.column_text(0), "base") << table;
+    EXPECT_EQ(st.column_int(1), 1) << table;
+    EXPECT_FALSE(st.step()) << table;
+  }
+}
+
 TEST_F(StoreTest, DeletingARunCascadesToItsRows) {
   Database db = Database::open(path("a.sqlite"));
   put_run(db, {"free", "free_swing", std::nullopt, "/v/free.mp4", {}, {}, {}, {}});

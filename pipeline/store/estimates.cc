@@ -10,31 +10,34 @@ constexpr const char* kMethodOrder =
 
 void replace_estimates(const Database& db, const EstimateInfo& info,
                        const std::vector<EstimateRow>& rows) {
-  Statement del = db.prepare("DELETE FROM estimate WHERE run_id = ? AND method = ?");
-  del.bind_all(info.run_id, info.method);
+  Statement del =
+      db.prepare("DELETE FROM estimate WHERE run_id = ? AND model = ? AND method = ?");
+  del.bind_all(info.run_id, info.model, info.method);
   del.run();
   Statement ins = db.prepare(
-      "INSERT INTO estimate (run_id, method, frame, t_s, wind_m_s, sigma_m_s, residual, outlier) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+      "INSERT INTO estimate (run_id, model, method, frame, t_s, wind_m_s, sigma_m_s, residual, "
+      "outlier) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const EstimateRow& r : rows) {
-    ins.bind_all(info.run_id, info.method, r.frame, r.t_s, r.wind_m_s, r.sigma_m_s, r.residual,
-                 r.outlier ? 1 : 0);
+    ins.bind_all(info.run_id, info.model, info.method, r.frame, r.t_s, r.wind_m_s, r.sigma_m_s,
+                 r.residual, r.outlier ? 1 : 0);
     ins.run();
   }
   Statement put = db.prepare(
-      "INSERT OR REPLACE INTO estimate_info (run_id, method, stage_run_id, fit_id, params_json, "
-      "options_json, n_frames, n_estimates, n_outliers) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  put.bind_all(info.run_id, info.method, info.stage_run_id, info.fit_id, info.params_json,
-               info.options_json, info.n_frames, info.n_estimates, info.n_outliers);
+      "INSERT OR REPLACE INTO estimate_info (run_id, model, method, stage_run_id, fit_id, "
+      "params_json, options_json, n_frames, n_estimates, n_outliers) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  put.bind_all(info.run_id, info.model, info.method, info.stage_run_id, info.fit_id,
+               info.params_json, info.options_json, info.n_frames, info.n_estimates,
+               info.n_outliers);
   put.run();
 }
 
 std::vector<EstimateRow> get_estimates(const Database& db, const std::string& run_id,
-                                       const std::string& method) {
+                                       const std::string& method, const std::string& model) {
   Statement st = db.prepare(
       "SELECT frame, t_s, wind_m_s, sigma_m_s, residual, outlier FROM estimate "
-      "WHERE run_id = ? AND method = ? ORDER BY frame");
-  st.bind_all(run_id, method);
+      "WHERE run_id = ? AND model = ? AND method = ? ORDER BY frame");
+  st.bind_all(run_id, model, method);
   std::vector<EstimateRow> out;
   while (st.step())
     out.push_back({st.column_int(0), st.column_double(1), st.column_optional_double(2),
@@ -44,15 +47,17 @@ std::vector<EstimateRow> get_estimates(const Database& db, const std::string& ru
 }
 
 std::optional<EstimateInfo> get_estimate_info(const Database& db, const std::string& run_id,
-                                              const std::string& method) {
+                                              const std::string& method,
+                                              const std::string& model) {
   Statement st = db.prepare(
       "SELECT stage_run_id, fit_id, params_json, options_json, n_frames, n_estimates, n_outliers "
-      "FROM estimate_info WHERE run_id = ? AND method = ?");
-  st.bind_all(run_id, method);
+      "FROM estimate_info WHERE run_id = ? AND model = ? AND method = ?");
+  st.bind_all(run_id, model, method);
   if (!st.step()) return std::nullopt;
   EstimateInfo i;
   i.run_id = run_id;
   i.method = method;
+  i.model = model;
   if (!st.is_null(0)) i.stage_run_id = st.column_int(0);
   if (!st.is_null(1)) i.fit_id = st.column_int(1);
   i.params_json = st.column_text(2);
@@ -63,13 +68,29 @@ std::optional<EstimateInfo> get_estimate_info(const Database& db, const std::str
   return i;
 }
 
-std::vector<std::string> estimate_methods(const Database& db, const std::string& run_id) {
-  Statement st = db.prepare(std::string("SELECT method FROM estimate_info WHERE run_id = ? ORDER BY ") +
-                            kMethodOrder);
-  st.bind_all(run_id);
+std::vector<std::string> estimate_methods(const Database& db, const std::string& run_id,
+                                          const std::string& model) {
+  Statement st = db.prepare(
+      std::string("SELECT method FROM estimate_info WHERE run_id = ? AND model = ? ORDER BY ") +
+      kMethodOrder);
+  st.bind_all(run_id, model);
   std::vector<std::string> out;
   while (st.step()) out.push_back(st.column_text(0));
   return out;
+}
+
+std::vector<std::string> estimate_models(const Database& db) {
+  Statement st = db.prepare(
+      "SELECT model FROM (SELECT model FROM estimate_info UNION SELECT model FROM summary) "
+      "ORDER BY model <> 'base', model");
+  std::vector<std::string> out;
+  while (st.step()) out.push_back(st.column_text(0));
+  return out;
+}
+
+void delete_non_base_estimates(const Database& db) {
+  for (const char* table : {"estimate", "estimate_info", "summary", "calibration"})
+    db.exec(std::string("DELETE FROM ") + table + " WHERE model <> 'base'");
 }
 
 void replace_anemometer(const Database& db, const std::string& run_id,
@@ -102,39 +123,48 @@ std::vector<AnemometerReading> get_anemometer(const Database& db, const std::str
 }
 
 void replace_summaries(const Database& db, const std::vector<SummaryRecord>& summaries,
-                       const std::vector<CalibrationRecord>& calibrations) {
-  db.exec("DELETE FROM summary");
-  db.exec("DELETE FROM calibration");
+                       const std::vector<CalibrationRecord>& calibrations,
+                       const std::string& model) {
+  for (const char* table : {"summary", "calibration"}) {
+    Statement del = db.prepare(std::string("DELETE FROM ") + table + " WHERE model = ?");
+    del.bind_all(model);
+    del.run();
+  }
   Statement s = db.prepare(
-      "INSERT INTO summary (run_id, method, window_s, t_begin_s, t_end_s, mean_m_s, std_m_s, n, "
-      "anemometer_mean_m_s, anemometer_std_m_s, anemometer_n) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "INSERT INTO summary (run_id, model, method, window_s, t_begin_s, t_end_s, mean_m_s, "
+      "std_m_s, n, anemometer_mean_m_s, anemometer_std_m_s, anemometer_n, u_scatter_m_s, "
+      "u_model_m_s, u_angle_m_s, u_m_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const SummaryRecord& r : summaries) {
-    s.bind_all(r.run_id, r.method, r.window_s, r.t_begin_s, r.t_end_s, r.mean_m_s, r.std_m_s, r.n,
-               r.anemometer_mean_m_s, r.anemometer_std_m_s, r.anemometer_n);
+    s.bind_all(r.run_id, model, r.method, r.window_s, r.t_begin_s, r.t_end_s, r.mean_m_s,
+               r.std_m_s, r.n, r.anemometer_mean_m_s, r.anemometer_std_m_s, r.anemometer_n,
+               r.u_scatter_m_s, r.u_model_m_s, r.u_angle_m_s, r.u_m_s);
     s.run();
   }
   Statement c = db.prepare(
-      "INSERT INTO calibration (method, window_s, n_runs, slope_m_s_per_pct, "
+      "INSERT INTO calibration (model, method, window_s, n_runs, slope_m_s_per_pct, "
       "slope_sigma_m_s_per_pct, intercept_m_s, intercept_sigma_m_s, slope_intercept_correlation, "
-      "residual_rms_m_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "residual_rms_m_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const CalibrationRecord& r : calibrations) {
-    c.bind_all(r.method, r.window_s, r.n_runs, r.slope_m_s_per_pct, r.slope_sigma_m_s_per_pct,
-               r.intercept_m_s, r.intercept_sigma_m_s, r.slope_intercept_correlation,
-               r.residual_rms_m_s);
+    c.bind_all(model, r.method, r.window_s, r.n_runs, r.slope_m_s_per_pct,
+               r.slope_sigma_m_s_per_pct, r.intercept_m_s, r.intercept_sigma_m_s,
+               r.slope_intercept_correlation, r.residual_rms_m_s);
     c.run();
   }
 }
 
-std::vector<SummaryRecord> list_summaries(const Database& db) {
+std::vector<SummaryRecord> list_summaries(const Database& db, const std::string& model) {
   Statement st = db.prepare(
       std::string("SELECT s.run_id, s.method, s.window_s, s.t_begin_s, s.t_end_s, s.mean_m_s, "
-                  "s.std_m_s, s.n, s.anemometer_mean_m_s, s.anemometer_std_m_s, s.anemometer_n "
-                  "FROM summary s JOIN run r USING (run_id) ORDER BY r.throttle_pct, s.run_id, ") +
+                  "s.std_m_s, s.n, s.anemometer_mean_m_s, s.anemometer_std_m_s, s.anemometer_n, "
+                  "s.u_scatter_m_s, s.u_model_m_s, s.u_angle_m_s, s.u_m_s "
+                  "FROM summary s JOIN run r USING (run_id) WHERE s.model = ? "
+                  "ORDER BY r.throttle_pct, s.run_id, ") +
       kMethodOrder);
+  st.bind_all(model);
   std::vector<SummaryRecord> out;
   while (st.step()) {
     SummaryRecord r;
+    r.model = model;
     r.run_id = st.column_text(0);
     r.method = st.column_text(1);
     r.window_s = st.column_double(2);
@@ -146,20 +176,26 @@ std::vector<SummaryRecord> list_summaries(const Database& db) {
     r.anemometer_mean_m_s = st.column_optional_double(8);
     r.anemometer_std_m_s = st.column_optional_double(9);
     r.anemometer_n = st.column_int(10);
+    r.u_scatter_m_s = st.column_optional_double(11);
+    r.u_model_m_s = st.column_optional_double(12);
+    r.u_angle_m_s = st.column_optional_double(13);
+    r.u_m_s = st.column_optional_double(14);
     out.push_back(std::move(r));
   }
   return out;
 }
 
-std::vector<CalibrationRecord> list_calibrations(const Database& db) {
+std::vector<CalibrationRecord> list_calibrations(const Database& db, const std::string& model) {
   Statement st = db.prepare(
       std::string("SELECT method, window_s, n_runs, slope_m_s_per_pct, slope_sigma_m_s_per_pct, "
                   "intercept_m_s, intercept_sigma_m_s, slope_intercept_correlation, "
-                  "residual_rms_m_s FROM calibration ORDER BY ") +
+                  "residual_rms_m_s FROM calibration WHERE model = ? ORDER BY ") +
       kMethodOrder);
+  st.bind_all(model);
   std::vector<CalibrationRecord> out;
   while (st.step()) {
     CalibrationRecord r;
+    r.model = model;
     r.method = st.column_text(0);
     r.window_s = st.column_double(1);
     r.n_runs = st.column_int(2);

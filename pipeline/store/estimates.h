@@ -1,7 +1,9 @@
 #pragma once
-// Typed access to wind estimation (schema 004): estimates per run, method and
-// frame; anemometer readings; per-run summaries and the campaign's calibration
-// lines. (Estimation reads its angles through kinematics.h.)
+// Typed access to wind estimation (schemas 004 and 007): estimates per run,
+// model, method and frame; anemometer readings; per-run summaries and the
+// campaign's calibration lines. Every row names its model: kBaseModel, or the
+// diagnosed model's name ("base + wind_shear"). (Estimation reads its angles
+// through kinematics.h.)
 
 #include <cstdint>
 #include <optional>
@@ -11,6 +13,8 @@
 #include "pipeline/store/database.h"
 
 namespace windbob::store {
+
+inline constexpr const char* kBaseModel = "base";
 
 // ---- estimates ----
 struct EstimateRow {
@@ -25,18 +29,27 @@ struct EstimateInfo {
   std::optional<std::int64_t> stage_run_id, fit_id;
   std::string params_json, options_json;
   std::int64_t n_frames = 0, n_estimates = 0, n_outliers = 0;
+  std::string model = kBaseModel;
 };
 
-// Replaces one run's series of one method and its info (call inside the
-// stage's transaction).
+// Replaces one run's series of one model and method, and its info (call inside
+// the stage's transaction).
 void replace_estimates(const Database& db, const EstimateInfo& info,
                        const std::vector<EstimateRow>& rows);
 std::vector<EstimateRow> get_estimates(const Database& db, const std::string& run_id,
-                                       const std::string& method);
+                                       const std::string& method,
+                                       const std::string& model = kBaseModel);
 std::optional<EstimateInfo> get_estimate_info(const Database& db, const std::string& run_id,
-                                              const std::string& method);
+                                              const std::string& method,
+                                              const std::string& model = kBaseModel);
 // Methods with estimates for a run, in the order equilibrium, dynamic, ekf, ekf_smoothed.
-std::vector<std::string> estimate_methods(const Database& db, const std::string& run_id);
+std::vector<std::string> estimate_methods(const Database& db, const std::string& run_id,
+                                          const std::string& model = kBaseModel);
+// The models with estimates or summaries: kBaseModel first, then the others by name.
+std::vector<std::string> estimate_models(const Database& db);
+// Removes every estimate, summary and calibration row of every model but the
+// base one (a new diagnosis replaces the diagnosed model's rows).
+void delete_non_base_estimates(const Database& db);
 
 // ---- anemometer ----
 struct AnemometerSource {
@@ -61,6 +74,10 @@ struct SummaryRecord {
   std::int64_t n = 0;
   std::optional<double> anemometer_mean_m_s, anemometer_std_m_s;
   std::int64_t anemometer_n = 0;
+  // Standard uncertainty of mean_m_s: from the estimates' scatter, from the
+  // fitted model's parameters, from the angle, and the three in quadrature.
+  std::optional<double> u_scatter_m_s, u_model_m_s, u_angle_m_s, u_m_s;
+  std::string model = kBaseModel;
 };
 struct CalibrationRecord {
   std::string method;
@@ -71,14 +88,17 @@ struct CalibrationRecord {
   double intercept_m_s = 0;
   std::optional<double> intercept_sigma_m_s, slope_intercept_correlation;
   double residual_rms_m_s = 0;
+  std::string model = kBaseModel;
 };
 
-// Replace every summary and calibration row (windbob-summarize recomputes the
-// whole campaign in one transaction).
+// Replace every summary and calibration row of one model (its stage recomputes
+// the whole campaign in one transaction); the records' own model is ignored.
 void replace_summaries(const Database& db, const std::vector<SummaryRecord>& summaries,
-                       const std::vector<CalibrationRecord>& calibrations);
-// By throttle (through run), then method order as in estimate_methods.
-std::vector<SummaryRecord> list_summaries(const Database& db);
-std::vector<CalibrationRecord> list_calibrations(const Database& db);
+                       const std::vector<CalibrationRecord>& calibrations,
+                       const std::string& model = kBaseModel);
+// One model's rows: by throttle (through run), then method order as in estimate_methods.
+std::vector<SummaryRecord> list_summaries(const Database& db, const std::string& model = kBaseModel);
+std::vector<CalibrationRecord> list_calibrations(const Database& db,
+                                                 const std::string& model = kBaseModel);
 
 }  // namespace windbob::store

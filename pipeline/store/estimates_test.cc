@@ -1,5 +1,6 @@
-// Round trips of the estimation tables (schema 004): NULLs stay NULL, series
-// are replaced not appended, method order is the paper's, deletion cascades.
+// Round trips of the estimation tables (schemas 004, 007): NULLs stay NULL,
+// series are replaced not appended, method order is the paper's, deletion
+// cascades, and a second model's rows sit beside the base ones.
 
 #include "pipeline/store/estimates.h"
 
@@ -83,9 +84,9 @@ TEST_F(EstimatesStoreTest, AnemometerSummariesAndCalibrationRoundTrip) {
   replace_anemometer(db, "w60", {std::nullopt, "m/s", false}, {{std::nullopt, 4.3}});
   EXPECT_FALSE(get_anemometer(db, "w60")[0].t_s);
 
-  SummaryRecord s60{"w60", "ekf", 10, 50, 60, 4.3, 0.05, 301, 4.2, std::nullopt, 1};
-  SummaryRecord s30{"w30", "ekf_smoothed", 10, 50, 60, 2.3, 0.01, 301, std::nullopt, std::nullopt, 0};
-  SummaryRecord s30b{"w30", "equilibrium", 10, 50, 60, std::nullopt, std::nullopt, 0, 2.1, 0.1, 11};
+  SummaryRecord s60{"w60", "ekf", 10, 50, 60, 4.3, 0.05, 301, 4.2, std::nullopt, 1, 0.01, 0.02, 0.025, 0.03};
+  SummaryRecord s30{"w30", "ekf_smoothed", 10, 50, 60, 2.3, 0.01, 301, std::nullopt, std::nullopt, 0, {}, {}, {}, {}};
+  SummaryRecord s30b{"w30", "equilibrium", 10, 50, 60, std::nullopt, std::nullopt, 0, 2.1, 0.1, 11, {}, {}, {}, {}};
   CalibrationRecord c{"ekf", 10, 2, 0.075, std::nullopt, 0.5, std::nullopt, std::nullopt, 0.0};
   replace_summaries(db, {s60, s30, s30b}, {c});
   auto got = list_summaries(db);
@@ -99,6 +100,10 @@ TEST_F(EstimatesStoreTest, AnemometerSummariesAndCalibrationRoundTrip) {
   EXPECT_EQ(got[2].run_id, "w60");
   EXPECT_EQ(got[2].n, 301);
   EXPECT_FALSE(got[2].anemometer_std_m_s);
+  EXPECT_DOUBLE_EQ(*got[2].u_model_m_s, 0.02);
+  EXPECT_DOUBLE_EQ(*got[2].u_angle_m_s, 0.025);
+  EXPECT_DOUBLE_EQ(*got[2].u_m_s, 0.03);
+  EXPECT_FALSE(got[1].u_m_s);
   const auto cal = list_calibrations(db);
   ASSERT_EQ(cal.size(), 1u);
   EXPECT_DOUBLE_EQ(cal[0].slope_m_s_per_pct, 0.075);
@@ -107,6 +112,43 @@ TEST_F(EstimatesStoreTest, AnemometerSummariesAndCalibrationRoundTrip) {
   replace_summaries(db, {s60}, {});
   EXPECT_EQ(list_summaries(db).size(), 1u);
   EXPECT_TRUE(list_calibrations(db).empty());
+}
+
+TEST_F(EstimatesStoreTest, ModelsSitSideBySide) {
+  const Database& db = *db_;
+  const std::string diag = "base + wind_shear";
+  EstimateInfo base{"w30", "ekf", {}, 1, "{}", "{}", 1, 1, 0};
+  EstimateInfo other = base;
+  other.model = diag;
+  other.fit_id = 2;
+  replace_estimates(db, base, {{0, 0.0, 2.0, 0.1, {}, false}});
+  replace_estimates(db, other, {{0, 0.0, 2.2, 0.1, {}, false}});
+  EXPECT_DOUBLE_EQ(*get_estimates(db, "w30", "ekf")[0].wind_m_s, 2.0);
+  EXPECT_DOUBLE_EQ(*get_estimates(db, "w30", "ekf", diag)[0].wind_m_s, 2.2);
+  EXPECT_EQ(*get_estimate_info(db, "w30", "ekf", diag)->fit_id, 2);
+  EXPECT_EQ(get_estimate_info(db, "w30", "ekf", diag)->model, diag);
+
+  SummaryRecord s{"w30", "ekf", 10, 50, 60, 2.0, 0.05, 301, 2.3, 0.1, 10, {}, {}, {}, {}};
+  CalibrationRecord c{"ekf", 10, 2, 0.075, std::nullopt, 0.5, std::nullopt, std::nullopt, 0.0};
+  replace_summaries(db, {s}, {c});
+  s.mean_m_s = 2.2;
+  c.slope_m_s_per_pct = 0.08;
+  replace_summaries(db, {s}, {c}, diag);
+  EXPECT_EQ(estimate_models(db), (std::vector<std::string>{"base", diag}));
+  EXPECT_DOUBLE_EQ(*list_summaries(db)[0].mean_m_s, 2.0);
+  EXPECT_DOUBLE_EQ(*list_summaries(db, diag)[0].mean_m_s, 2.2);
+  EXPECT_EQ(list_summaries(db, diag)[0].model, diag);
+  EXPECT_DOUBLE_EQ(list_calibrations(db, diag)[0].slope_m_s_per_pct, 0.08);
+  // Rewriting the base summaries leaves the other model's alone.
+  replace_summaries(db, {}, {});
+  EXPECT_TRUE(list_summaries(db).empty());
+  EXPECT_EQ(list_summaries(db, diag).size(), 1u);
+
+  delete_non_base_estimates(db);
+  EXPECT_EQ(estimate_models(db), (std::vector<std::string>{"base"}));
+  EXPECT_TRUE(get_estimates(db, "w30", "ekf", diag).empty());
+  EXPECT_TRUE(list_calibrations(db, diag).empty());
+  EXPECT_EQ(get_estimates(db, "w30", "ekf").size(), 1u);
 }
 
 }  // namespace
