@@ -58,6 +58,11 @@ model::ParamsD apply_physics_effects(const model::ParamsD& nominal, const Effect
   t.reynolds_cd_exponent = effect_or(effects, "reynolds_cd", t.reynolds_cd_exponent);
   t.wind_shear_per_m = effect_or(effects, "wind_shear", t.wind_shear_per_m);
   t.wake_asymmetry = effect_or(effects, "wake_asymmetry", t.wake_asymmetry);
+  if (effects.count("jet_profile")) {
+    const double half_width_m = effects.at("jet_profile");
+    if (!(half_width_m > 0)) throw std::invalid_argument("jet_profile: the half-width must be > 0 m");
+    t.jet_curvature_per_m2 = 1 / (2 * half_width_m * half_width_m);
+  }
   p.length_m += effect_or(effects, "length_offset", 0);
   if (!(p.length_m > 0)) throw std::invalid_argument("length_offset makes the pendulum length <= 0");
   return p;

@@ -22,8 +22,8 @@
 //                     scales the drag by (1 − a tanh(ṗ·ŵ / 0.05 m/s)): the magnitudes differ
 //   drag_curve        switch (1: on): C_d follows the standard     1         sphere-curve drag law
 //                     sphere curve (Clift & Gauvin), scaled to the true C_d at Re₅
-//   jet_profile       half-width in m of a Gaussian jet centred   0.15      Gaussian wind profile
-//                     on the rest height
+//   jet_profile       half-width σ in m of a Gaussian jet centred 0.15      Gaussian wind profile
+//                     on the rest height (the pipeline fits κ = 1 / (2σ²))
 //   string_drag       string diameter in m (C_d 1.2)              0.5e-3    string_diameter_m
 //   frame_rate        fractional error: true fps = nominal (1+ε)  −0.01     generator (timing)
 //   angle_offset      camera roll in degrees (image vertical      1.0       generator (camera)
@@ -31,7 +31,7 @@
 //   out_of_plane      wind azimuth in degrees from x towards y    5.0       generator (wind)
 //   turbulence        gust RMS as a fraction of the mean wind     0.03      generator (wind)
 //
-// The last three physics effects have no pipeline candidate: they test what the
+// drag_curve and string_drag have no pipeline candidate: they test what the
 // pipeline does with a shape it cannot fit.
 //
 // Why these magnitudes: each changes the motion by roughly 1–5 % in the quantity
@@ -73,8 +73,8 @@ double effect_or(const EffectValues& effects, const std::string& id, double off_
 
 // The pipeline-facing parameters: `nominal` (what the manifest describes, with
 // the true drag coefficient) with every physics effect the pipeline's model also
-// has applied (ExtraTerms, length). drag_curve, jet_profile and string_drag have
-// no such term and are left out; truth's motion does not come from these.
+// has applied (ExtraTerms, length). drag_curve and string_drag have no such term
+// and are left out; truth's motion does not come from these.
 model::ParamsD apply_physics_effects(const model::ParamsD& nominal, const EffectValues& effects);
 
 }  // namespace windbob::synth

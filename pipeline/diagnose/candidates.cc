@@ -30,6 +30,10 @@ const std::vector<Candidate>& candidate_library() {
        {-1, 1, false, "no sphere's drag falls faster than Stokes' C_d ∝ Re^-1 or rises as fast as Re^1"}},
       {"wind_shear", "s_per_m", CandidateKind::refit, GlobalParam::wind_shear,
        "wind felt at large deflection", {}},
+      {"jet_profile", "half_width_m", CandidateKind::refit, GlobalParam::jet_curvature,
+       "wind felt at large deflection, falling off faster the further out (a jet's core)",
+       {0, inf, false, "a jet is fastest on its axis: a wind that grows away from the rest position is not a jet"},
+       PriorKind::none, true},
       {"wake_asymmetry", "a", CandidateKind::refit, GlobalParam::wake_asymmetry,
        "drag swinging with vs against the wind",
        {-1, 1, true, "the drag's difference with and against the wind cannot exceed the drag"}},
@@ -54,12 +58,20 @@ double effect_magnitude(const Candidate& c, double v, const model::ParamsD& mani
   switch (c.global) {
     case GlobalParam::length: return v - manifest.length_m;
     case GlobalParam::time_scale: return 1.0 / v - 1.0;  // true fps = stated (1 + ε)
+    // Half-width σ of w exp(−h² / (2σ²)); a uniform wind (κ ≤ 0) has none.
+    case GlobalParam::jet_curvature:
+      return v > 0 ? 1.0 / std::sqrt(2 * v) : std::numeric_limits<double>::infinity();
     default: return v;
   }
 }
 
 double effect_magnitude_slope(const Candidate& c, double v) {
-  return c.global == GlobalParam::time_scale ? -1.0 / (v * v) : 1.0;
+  switch (c.global) {
+    case GlobalParam::time_scale: return -1.0 / (v * v);
+    case GlobalParam::jet_curvature:
+      return v > 0 ? -std::pow(2 * v, -1.5) : std::numeric_limits<double>::quiet_NaN();
+    default: return 1.0;
+  }
 }
 
 MeasurementPriors::MeasurementPriors(const campaign::Apparatus& a, const campaign::Camera& c)
@@ -160,7 +172,12 @@ std::string separating_experiment(const std::string& a, const std::string& b) {
   if (is("linear_damping", "reynolds_cd") || is("coulomb_friction", "reynolds_cd"))
     return "free swings from several release angles: a Reynolds-dependent C_d changes the decay "
            "with speed, pivot losses with amplitude only";
-  if (is("wind_shear", "wake_asymmetry") || is("wind_shear", "reynolds_cd"))
+  if (is("wind_shear", "jet_profile"))
+    return "map the blower's wind speed with the anemometer at several heights above the rest "
+           "position (a shear changes linearly with height, a jet falls off like a bell curve), "
+           "or add a run at a higher throttle, where the ball leaves the jet's core";
+  if (is("wind_shear", "wake_asymmetry") || is("wind_shear", "reynolds_cd") ||
+      is("jet_profile", "wake_asymmetry") || is("jet_profile", "reynolds_cd"))
     return "map the blower's wind profile with the anemometer at several heights";
   if (is("pivot_stiffness", "length_offset") || is("pivot_stiffness", "added_mass"))
     return "free swings from small and large release angles: pivot stiffness matters most at "

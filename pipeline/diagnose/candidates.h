@@ -43,6 +43,10 @@ struct Candidate {
   std::string acts_on;    // what it changes, for the evidence line
   Domain domain;
   PriorKind prior = PriorKind::none;
+  // The domain bounds the fitted parameter itself, not the reported magnitude
+  // (a jet's half-width σ = 1/√(2κ) is reported; κ ≥ 0 is what can be judged,
+  // also near the uniform wind κ = 0 where σ is unbounded).
+  bool domain_on_fitted = false;
 };
 
 // How well the user knows what they measured (1σ), from the manifest.

@@ -280,7 +280,11 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       row.rms_before_rad = current.residual_rms_rad;
       row.rms_after_rad = r.fit.residual_rms_rad;
       const double rss1 = rss(r.fit);
-      r.admissibility = judge(*c, row.value, row.sigma, o.priors, o.max_prior_sigmas);
+      r.admissibility =
+          c->domain_on_fitted
+              ? judge(*c, e->value, e->sigma * std::sqrt(n_total / std::max(ne, 1.0)), o.priors,
+                      o.max_prior_sigmas)
+              : judge(*c, row.value, row.sigma, o.priors, o.max_prior_sigmas);
       r.delta_bic = ne * std::log(rss1 / rss0) + std::log(ne);
       row.prior_penalty = r.admissibility.prior_penalty;
       row.score = r.delta_bic + row.prior_penalty;

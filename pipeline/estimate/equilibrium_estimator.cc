@@ -13,7 +13,8 @@ namespace {
 bool base_model(const model::ExtraTerms<double>& X) {
   return X.added_mass_coeff == 0 && !X.buoyancy && X.linear_damping_kg_s == 0 &&
          X.coulomb_torque_n_m == 0 && X.pivot_stiffness_n_m_rad == 0 &&
-         X.reynolds_cd_exponent == 0 && X.wind_shear_per_m == 0 && X.wake_asymmetry == 0;
+         X.reynolds_cd_exponent == 0 && X.wind_shear_per_m == 0 && X.wake_asymmetry == 0 &&
+         X.jet_curvature_per_m2 == 0;
 }
 
 // W with θ̈(θ, 0, W) = 0 in the full planar model, by bisection on W between 0

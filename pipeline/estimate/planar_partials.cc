@@ -14,8 +14,12 @@ PlanarPartials planar_partials(const model::ParamsD& P, double theta, double ome
   const double st = std::sin(theta), ct = std::cos(theta);
   const D dst = ct * e_th, dct = -st * e_th;
 
-  const double k = 1 + X.wind_shear_per_m * L * (1 - ct);
-  const D dk = -X.wind_shear_per_m * L * dct;
+  // Profile k(h) = (1 + s h) exp(−κ h²) at h = L (1 − cos θ).
+  const double h = L * (1 - ct);
+  const D dh = -L * dct;
+  const double jet = std::exp(-X.jet_curvature_per_m2 * h * h);
+  const double k = (1 + X.wind_shear_per_m * h) * jet;
+  const D dk = (X.wind_shear_per_m * jet - 2 * X.jet_curvature_per_m2 * h * k) * dh;
   const double Wb = W * k;
   const D dWb = W * dk + k * e_w;
 

@@ -25,6 +25,7 @@ model::ParamsD all_terms() {
   P.terms.reynolds_cd_exponent = -0.1;
   P.terms.wind_shear_per_m = 0.8;
   P.terms.wake_asymmetry = 0.1;
+  P.terms.jet_curvature_per_m2 = 1 / (2 * 0.15 * 0.15);
   return P;
 }
 

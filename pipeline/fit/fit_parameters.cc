@@ -6,7 +6,7 @@ namespace {
 constexpr std::array<std::string_view, kNumGlobalParams> kGlobalNames = {
     "cd",          "added_mass_coeff", "linear_damping_kg_s", "coulomb_torque_n_m",
     "pivot_stiffness_n_m_rad", "reynolds_cd_exponent", "wind_shear_per_m",
-    "wake_asymmetry", "length_m", "time_scale"};
+    "wake_asymmetry", "length_m", "time_scale", "jet_curvature_per_m2"};
 constexpr std::array<std::string_view, kNumRunParams> kRunNames = {
     "theta0_rad", "theta_dot0_rad_s", "time_offset_s", "angle_offset_rad", "wind_m_s"};
 }  // namespace
@@ -30,7 +30,8 @@ GlobalVector global_vector(const model::ParamsD& P, double time_scale) {
           P.terms.wind_shear_per_m,
           P.terms.wake_asymmetry,
           P.length_m,
-          time_scale};
+          time_scale,
+          P.terms.jet_curvature_per_m2};
 }
 
 }  // namespace windbob::fit

@@ -25,8 +25,9 @@ enum class GlobalParam {
   wake_asymmetry,     // wake_asymmetry: a
   length,             // length_offset: pivot-to-centre length L in m
   time_scale,         // frame_rate: true time per stated time (f_stated / f_true)
+  jet_curvature,      // jet_profile: κ in 1/m² of w exp(−κ h²)
 };
-inline constexpr int kNumGlobalParams = 10;
+inline constexpr int kNumGlobalParams = 11;
 
 // Per run. The order is the layout of each run's nuisance block.
 enum class RunParam {
@@ -61,6 +62,7 @@ model::Params<T> params_from_global(const model::ParamsD& base, const T* g) {
   P.terms.wind_shear_per_m = g[6];
   P.terms.wake_asymmetry = g[7];
   P.length_m = g[8];
+  P.terms.jet_curvature_per_m2 = g[10];
   return P;
 }
 

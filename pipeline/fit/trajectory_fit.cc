@@ -46,6 +46,7 @@ double nonzero_start(GlobalParam p, double v) {
     case GlobalParam::reynolds_cd: return 1e-4;
     case GlobalParam::wind_shear: return 1e-4;
     case GlobalParam::wake_asymmetry: return 1e-4;
+    case GlobalParam::jet_curvature: return 1e-4;
     default: return v;
   }
 }

@@ -21,6 +21,7 @@ struct ExtraTerms {
   T reynolds_cd_exponent{0};     // reynolds_cd: C_d(Re) = C_d (Re/Re_ref)^β
   T wind_shear_per_m{0};         // wind_shear: w(z) = w (1 + s (z + L))
   T wake_asymmetry{0};           // wake_asymmetry: drag × (1 − a tanh(ṗ·ŵ / v_ref))
+  T jet_curvature_per_m2{0};     // jet_profile: w(h) = w exp(−κ h²), κ = 1 / (2 σ_jet²)
 
   template <typename U>
   ExtraTerms<U> cast() const {
@@ -33,6 +34,7 @@ struct ExtraTerms {
     o.reynolds_cd_exponent = U(reynolds_cd_exponent);
     o.wind_shear_per_m = U(wind_shear_per_m);
     o.wake_asymmetry = U(wake_asymmetry);
+    o.jet_curvature_per_m2 = U(jet_curvature_per_m2);
     return o;
   }
 };

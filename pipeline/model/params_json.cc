@@ -7,7 +7,8 @@ ExtraTerms<double> terms_from_json(const JsonReader& in) {
   static const char* known[] = {"added_mass_coeff",      "buoyancy",
                                 "linear_damping_kg_s",   "coulomb_torque_n_m",
                                 "pivot_stiffness_n_m_rad", "reynolds_cd_exponent",
-                                "wind_shear_per_m",      "wake_asymmetry"};
+                                "wind_shear_per_m",      "wake_asymmetry",
+                                "jet_curvature_per_m2"};
   for (const auto& [key, value] : in.node().items()) {
     bool ok = false;
     for (const char* k : known) ok = ok || key == k;
@@ -21,6 +22,7 @@ ExtraTerms<double> terms_from_json(const JsonReader& in) {
   t.pivot_stiffness_n_m_rad = in.number_or("pivot_stiffness_n_m_rad", 0);
   t.reynolds_cd_exponent = in.number_or("reynolds_cd_exponent", 0);
   t.wind_shear_per_m = in.number_or("wind_shear_per_m", 0);
+  t.jet_curvature_per_m2 = in.number_or("jet_curvature_per_m2", 0);
   t.wake_asymmetry = in.number_or("wake_asymmetry", 0);
   return t;
 }
@@ -33,6 +35,7 @@ nlohmann::json terms_to_json(const ExtraTerms<double>& t) {
           {"pivot_stiffness_n_m_rad", t.pivot_stiffness_n_m_rad},
           {"reynolds_cd_exponent", t.reynolds_cd_exponent},
           {"wind_shear_per_m", t.wind_shear_per_m},
+          {"jet_curvature_per_m2", t.jet_curvature_per_m2},
           {"wake_asymmetry", t.wake_asymmetry}};
 }
 

@@ -17,11 +17,23 @@ using Vec3 = Eigen::Matrix<T, 3, 1>;
 template <typename T>
 using Vec2 = Eigen::Matrix<T, 2, 1>;
 
-// Wind felt by the ball: the wind at the rest height, scaled by shear with the
-// height above rest (z + L).
+// The wind profile: the wind at height h above the rest position over the wind
+// at rest (where the anemometer is held): linear shear, times a Gaussian jet
+// whose axis is at the rest height.
+template <typename T>
+T wind_profile_factor(const ExtraTerms<T>& X, const T& height_above_rest_m) {
+  using std::exp;
+  const T& h = height_above_rest_m;
+  T f = T(1) + X.wind_shear_per_m * h;
+  if (value_of(X.jet_curvature_per_m2) != 0.0) f = f * exp(-X.jet_curvature_per_m2 * h * h);
+  return f;
+}
+
+// Wind felt by the ball: the wind at the rest height, scaled by the profile at
+// the ball's height above rest (z + L).
 template <typename T>
 Vec3<T> wind_at_ball(const Params<T>& P, const Vec3<T>& p, const Vec2<T>& wind) {
-  const T scale = T(1) + P.terms.wind_shear_per_m * (p.z() + P.length_m);
+  const T scale = wind_profile_factor(P.terms, T(p.z() + P.length_m));
   return Vec3<T>(wind.x() * scale, wind.y() * scale, T(0));
 }
 
@@ -132,7 +144,7 @@ T planar_theta_ddot(const Params<T>& P, const T& theta, const T& theta_dot, cons
   const ExtraTerms<T>& X = P.terms;
   const T st = sin(theta), ct = cos(theta);
   const T L = P.length_m;
-  const T Wb = W * (T(1) + X.wind_shear_per_m * L * (T(1) - ct));
+  const T Wb = W * wind_profile_factor(X, T(L * (T(1) - ct)));
   const T s = L * theta_dot - Wb * ct;  // u·e_θ
   const T speed = sqrt(s * s + Wb * Wb * st * st + T(kSpeedGuard_m_s * kSpeedGuard_m_s));
   T cd = P.drag_coefficient;

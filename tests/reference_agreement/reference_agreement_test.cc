@@ -109,6 +109,12 @@ const EffectCase kEffects[] = {
        R.wind_profile.shear_per_m = 0.5;
      },
      1e-7},
+    {"Gaussian jet", [](model::ParamsD& P) { P.terms.jet_curvature_per_m2 = 1 / (2 * 0.15 * 0.15); },
+     [](reference::Physics& R) {
+       R.wind_profile.kind = reference::WindProfile::Kind::kGaussian;
+       R.wind_profile.half_width_m = 0.15;
+     },
+     1e-7},
     {"power-law C_d", [](model::ParamsD& P) { P.terms.reynolds_cd_exponent = 0.1; },
      [](reference::Physics& R) {
        R.drag_law.kind = reference::DragLaw::Kind::kPowerLaw;
