@@ -3,8 +3,8 @@ file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER report_sources EXCLUDE REGEX "(_test|main|test_store)\\.cc$")
 add_library(windbob_reports ${report_sources})
 target_include_directories(windbob_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_reports PUBLIC windbob_store windbob_model windbob_estimate windbob_fit windbob_campaign
-                      windbob_core)
+target_link_libraries(windbob_reports PUBLIC windbob_store windbob_model windbob_estimate windbob_estimate_stages windbob_fit windbob_campaign
+                      windbob_core fmt::fmt)
 
 add_executable(windbob-report main.cc)
 target_link_libraries(windbob-report PRIVATE windbob_reports CLI11::CLI11 spdlog::spdlog)

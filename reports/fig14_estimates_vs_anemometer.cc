@@ -1,5 +1,6 @@
 // Fig. 14 of the paper: per throttle, each method's mean ± std over the last
-// window against the anemometer, with the throttle → wind calibration line.
+// window against the anemometer, with the throttle → wind calibration line;
+// drawn for the base model and again for the diagnosed one.
 
 #include <cmath>
 #include <cstdio>
@@ -30,17 +31,17 @@ constexpr const char* kCalibrationMethod = "ekf";
 
 }  // namespace
 
-PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target) {
+namespace {
+
+PageFigure fig14_for_model(const FigureTarget& target, const std::string& model, PageFigure fig,
+                           const std::string& stem) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "fig14";
-  fig.title = "Fig. 14 — Wind estimates per throttle against the anemometer";
-  const auto summaries = store::list_summaries(*ctx.db);
+  const auto summaries = store::list_summaries(*ctx.db, model);
   if (summaries.empty())
     return missing(fig, "No per-run summaries are in the store yet (windbob-summarize has not run).");
 
   FigureSpec spec;
-  spec.stem = "fig14_estimates_vs_anemometer";
+  spec.stem = stem;
   std::string plots;
   double window_s = 0, thr_min = 1e9, thr_max = -1e9;
   // Anemometer mean ± std per run (the same in every method's row).
@@ -87,7 +88,7 @@ PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target) {
              "\"anemometer\"";
   }
   std::string calibration_text = "No calibration line is stored.";
-  for (const auto& c : store::list_calibrations(*ctx.db)) {
+  for (const auto& c : store::list_calibrations(*ctx.db, model)) {
     if (c.method != kCalibrationMethod) continue;
     char b[512];
     std::snprintf(b, sizeof b,
@@ -107,19 +108,37 @@ PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target) {
   }
   char b[640];
   std::snprintf(b, sizeof b,
-                "set title \"Wind per throttle: estimates (mean ± std of the last %.0f s) and "
-                "the anemometer\"\nset xlabel \"blower throttle (%%)\"\n"
+                "set title \"Wind per throttle (model %s): estimates (mean ± std of the last "
+                "%.0f s) and the anemometer\"\nset xlabel \"blower throttle (%%)\"\n"
                 "set ylabel \"wind speed W (m/s)\"\nset grid\nset key top left box opaque\n"
                 "set xrange [%g:%g]\nset yrange [0:*]\n",
-                window_s, thr_min - 5, thr_max + 5);
+                model.c_str(), window_s, thr_min - 5, thr_max + 5);
   spec.body = std::string(b) + plots + "\n";
   std::snprintf(b, sizeof b,
                 "Each wind run's estimates averaged over its last %.0f s, per method (bars: ± "
                 "one standard deviation over the window; methods set side by side around each "
                 "throttle), and the anemometer's mean ± std over the same window. ",
                 window_s);
-  fig.caption = b + calibration_text;
+  fig.caption = "Model: " + model + ". " + b + calibration_text;
   return draw(fig, spec, target);
+}
+
+}  // namespace
+
+PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target) {
+  PageFigure fig;
+  fig.id = "fig14";
+  fig.title = "Fig. 14 — Wind estimates per throttle against the anemometer";
+  return fig14_for_model(target, store::kBaseModel, fig, "fig14_estimates_vs_anemometer");
+}
+
+std::optional<PageFigure> fig14_diagnosed(const FigureTarget& target) {
+  const std::string model = diagnosed_model(*target.ctx->db);
+  if (model.empty()) return std::nullopt;
+  PageFigure fig;
+  fig.id = "fig14_diagnosed";
+  fig.title = "Fig. 14 with the diagnosed model (" + model + ")";
+  return fig14_for_model(target, model, fig, "fig14_estimates_vs_anemometer_diagnosed");
 }
 
 }  // namespace windbob::reports

@@ -57,6 +57,13 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target);
 PageFigure fig12b_equilibrium_angle(const FigureTarget& target);
 PageFigure fig13_run_estimators(const FigureTarget& target);
 PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target);
+// Only when the store holds estimates with a diagnosed model (windbob run --diagnose).
+std::optional<PageFigure> fig14_diagnosed(const FigureTarget& target);
+// The gap estimate − anemometer per throttle, with the base model and (when
+// there is one) the diagnosed model.
+PageFigure anemometer_gap_figure(const FigureTarget& target);
+// The diagnosed model with estimates in the store, or "" when there is none.
+std::string diagnosed_model(const store::Database& db);
 PageFigure discrepancy_figure(const FigureTarget& target);
 
 }  // namespace windbob::reports

@@ -14,6 +14,7 @@
 #include <fcntl.h>
 
 #include "pipeline/core/version.h"
+#include "pipeline/estimate/anemometer_gap.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/report_queries.h"
@@ -133,18 +134,54 @@ HtmlTable summary_table(const ReportContext& ctx) {
   return t;
 }
 
+// Drawn only when there is a diagnosed model; an empty id otherwise.
+PageFigure fig14_diagnosed_or_skip(const FigureTarget& target) {
+  return fig14_diagnosed(target).value_or(PageFigure{});
+}
+
 HtmlTable calibration_table(const store::Database& db) {
   HtmlTable t;
   t.caption = "Throttle → wind calibration lines (table calibration): W = intercept + slope · "
-              "throttle";
-  t.header = {"method", "runs", "intercept (m/s)", "± (m/s)", "slope (m/s per %)", "±",
+              "throttle, per model";
+  t.header = {"model", "method", "runs", "intercept (m/s)", "± (m/s)", "slope (m/s per %)", "±",
               "residual RMS (m/s)"};
-  for (const auto& c : store::list_calibrations(db))
-    t.rows.push_back({c.method, std::to_string(c.n_runs), fmt("%.4f", c.intercept_m_s),
-                      c.intercept_sigma_m_s ? fmt("%.4f", *c.intercept_sigma_m_s) : "",
-                      fmt("%.5f", c.slope_m_s_per_pct),
-                      c.slope_sigma_m_s_per_pct ? fmt("%.5f", *c.slope_sigma_m_s_per_pct) : "",
-                      fmt("%.4f", c.residual_rms_m_s)});
+  for (const std::string& model : store::estimate_models(db))
+    for (const auto& c : store::list_calibrations(db, model))
+      t.rows.push_back({model, c.method, std::to_string(c.n_runs), fmt("%.4f", c.intercept_m_s),
+                        c.intercept_sigma_m_s ? fmt("%.4f", *c.intercept_sigma_m_s) : "",
+                        fmt("%.5f", c.slope_m_s_per_pct),
+                        c.slope_sigma_m_s_per_pct ? fmt("%.5f", *c.slope_sigma_m_s_per_pct) : "",
+                        fmt("%.4f", c.residual_rms_m_s)});
+  return t;
+}
+
+// Base and diagnosed model side by side for the EKF, with the gap to the
+// anemometer and what is left beyond its expanded uncertainty.
+std::optional<HtmlTable> model_comparison_table(const ReportContext& ctx) {
+  const std::string model = diagnosed_model(*ctx.db);
+  if (model.empty()) return std::nullopt;
+  const estimate::GapComparison g = estimate::compare_anemometer_gap(
+      ctx.runs, store::list_summaries(*ctx.db), store::list_summaries(*ctx.db, model), model, "ekf");
+  HtmlTable t;
+  t.caption = "EKF wind with the base model and with " + model +
+              " (m/s, ± the standard uncertainty u of the window mean), the gap to the "
+              "anemometer, and its expanded uncertainty U = 2u. Mean gap " +
+              fmt("%+.3f", g.base.mean_m_s) + " → " + fmt("%+.3f", g.diagnosed.mean_m_s) +
+              " m/s, RMS " + fmt("%.3f", g.base.rms_m_s) + " → " + fmt("%.3f", g.diagnosed.rms_m_s) +
+              " m/s.";
+  t.header = {"run", "throttle (%)", "anemometer", "EKF base", "EKF " + model, "gap base",
+              "gap " + model, "U of the gap", "left over"};
+  const auto pm = [](const std::optional<double>& m, const std::optional<double>& u) {
+    return m ? fmt("%.3f", *m) + (u ? " ± " + fmt("%.3f", *u) : "") : std::string();
+  };
+  for (const estimate::GapRow& r : g.rows)
+    t.rows.push_back({r.run_id, r.throttle_pct ? fmt("%.0f", *r.throttle_pct) : "",
+                      pm(r.anemometer_m_s, r.anemometer_u_m_s), pm(r.base_m_s, r.base_u_m_s),
+                      pm(r.diagnosed_m_s, r.diagnosed_u_m_s),
+                      r.gap_base_m_s ? fmt("%+.3f", *r.gap_base_m_s) : "",
+                      r.gap_diagnosed_m_s ? fmt("%+.3f", *r.gap_diagnosed_m_s) : "",
+                      r.gap_diagnosed_u_m_s ? fmt("%.3f", 2 * *r.gap_diagnosed_u_m_s) : "",
+                      r.left_over ? fmt("%+.3f m/s", *r.gap_diagnosed_m_s) : "no"});
   return t;
 }
 
@@ -286,9 +323,11 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
                                 fig10_pixel_track,            fig11_angles,
                                 fig12a_throttle_histories,    fig12b_equilibrium_angle,
                                 fig13_run_estimators,         fig14_estimates_vs_anemometer,
+                                fig14_diagnosed_or_skip,      anemometer_gap_figure,
                                 discrepancy_figure};
     for (FigureFn f : figures) {
       PageFigure fig = f(target);
+      if (fig.id.empty()) continue;  // a figure that does not apply to this store
       if (fig.png) {
         ++result.figures_drawn;
       } else {
@@ -299,6 +338,7 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
     }
 
     page.tables.push_back(summary_table(ctx));
+    if (auto t = model_comparison_table(ctx)) page.tables.push_back(std::move(*t));
     page.tables.push_back(calibration_table(db));
     page.tables.push_back(fit_table(ctx));
     page.tables.push_back(runs_table(ctx));

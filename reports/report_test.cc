@@ -76,14 +76,14 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
   options.out_dir = dir_ / "report";
   const ReportResult r = run_report(db, options);
   EXPECT_EQ(r.figures_failed, 0);
-  EXPECT_EQ(r.figures_drawn, 8);
+  EXPECT_EQ(r.figures_drawn, 9);
   EXPECT_EQ(r.figures_missing, 1);  // the discrepancy workflow has not run
   EXPECT_TRUE(fs::exists(r.index_html));
   const fs::path figs = r.dir / "figures";
   for (const char* stem : {"fig07_simulated_estimators", "fig09_free_swing_fit",
                            "fig10_pixel_track", "fig11_angles", "fig12a_throttle_histories",
                            "fig12b_equilibrium_angle", "fig13_run_estimators",
-                           "fig14_estimates_vs_anemometer"}) {
+                           "fig14_estimates_vs_anemometer", "anemometer_gap"}) {
     for (const char* ext : {".png", ".svg", ".dat", ".gp"}) {
       const fs::path p = figs / (std::string(stem) + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
@@ -92,8 +92,10 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
   }
   const std::string html = read_text(r.index_html);
   for (const char* id : {"fig07", "fig09", "fig10", "fig11", "fig12a", "fig12b", "fig13",
-                         "fig14", "discrepancy"})
+                         "fig14", "anemometer_gap", "discrepancy"})
     EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
+  // Without a diagnosis there is no second Fig. 14.
+  EXPECT_EQ(html.find("id=\"fig14_diagnosed\""), std::string::npos);
   // Stage totals: the test store ran decode, track and kinematics once per run.
   EXPECT_NE(html.find("<tr><td>track</td><td>4</td><td>4</td><td>0</td><td>0</td>"),
             std::string::npos);
@@ -356,7 +358,7 @@ TEST_F(ReportTest, MissingDataGivesNotesNotACrash) {
   const ReportResult e = run_report(empty, options);
   EXPECT_EQ(e.figures_failed, 0);
   EXPECT_EQ(e.figures_drawn, 2);  // Figs. 7 and 12b, from the model
-  EXPECT_EQ(e.figures_missing, 7);
+  EXPECT_EQ(e.figures_missing, 8);
   EXPECT_NE(read_text(e.index_html).find("No run with tracked frames"), std::string::npos);
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "pipeline/diagnose/diagnose_stage.h"
+#include "pipeline/estimate/reestimate_stage.h"
 #include "pipeline/estimate/estimate_stage.h"
 #include "pipeline/estimate/summarize_stage.h"
 #include "pipeline/fit/fit_stage.h"
@@ -85,6 +86,14 @@ StageReport diagnose(const StageContext& c) {
           "final model " + out.record.final_model + (named.empty() ? ", nothing named" : ": " + named)};
 }
 
+// Every wind run again with the diagnosed model, beside the base estimates.
+StageReport reestimate(const StageContext& c) {
+  estimate::ReestimateOptions o;
+  o.force = c.force;
+  const auto out = estimate::run_reestimate_stage(c.db, o);
+  return {out.skipped, 0, 0, out.message};
+}
+
 // The report is rebuilt every time (it has no freshness of its own; it is cheap
 // beside the video stages and replaces the previous one atomically).
 StageReport report(const StageContext& c) {
@@ -117,7 +126,8 @@ const std::vector<StageEntry>& driver_stages_with_diagnose() {
   static const std::vector<StageEntry> table = [] {
     std::vector<StageEntry> t = driver_stages();
     auto at = std::find_if(t.begin(), t.end(), [](const StageEntry& s) { return s.name == "report"; });
-    t.insert(at, {"diagnose", Scope::kCampaign, false, nullptr, diagnose});
+    at = t.insert(at, {"diagnose", Scope::kCampaign, false, nullptr, diagnose});
+    t.insert(at + 1, {"reestimate", Scope::kCampaign, false, nullptr, reestimate});
     return t;
   }();
   return table;

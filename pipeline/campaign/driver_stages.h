@@ -49,7 +49,8 @@ struct StageEntry {
 // The campaign's stages, in pipeline order.
 const std::vector<StageEntry>& driver_stages();
 // The same with the stages that run only when asked (`windbob run --diagnose`):
-// diagnose (the discrepancy workflow) after summarize, before report.
+// diagnose (the discrepancy workflow) after summarize, then reestimate (every
+// wind run again with the diagnosed model), before report.
 const std::vector<StageEntry>& driver_stages_with_diagnose();
 
 }  // namespace windbob::campaign

@@ -1,5 +1,6 @@
 #include "pipeline/campaign/results_table.h"
 
+#include "pipeline/estimate/anemometer_gap.h"
 #include "pipeline/estimate/summarize_stage.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
@@ -11,8 +12,17 @@ std::string results_table(const std::string& store_path) {
   const auto db = store::Database::open_existing(store_path);
   const auto summaries = store::list_summaries(db);
   if (summaries.empty()) return {};
-  return estimate::format_summary_table(store::list_runs(db), summaries,
-                                        store::list_calibrations(db));
+  const auto runs = store::list_runs(db);
+  const auto calibrations = store::list_calibrations(db);
+  std::string out = estimate::format_summary_table(runs, summaries, calibrations);
+  // The diagnosed model's estimates, when windbob-diagnose added an effect.
+  for (const std::string& model : store::estimate_models(db)) {
+    if (model == store::kBaseModel) continue;
+    out += "\n" + estimate::format_model_comparison(runs, summaries, calibrations,
+                                                    store::list_summaries(db, model),
+                                                    store::list_calibrations(db, model), model);
+  }
+  return out;
 }
 
 }  // namespace windbob::campaign

@@ -11,10 +11,14 @@ add_library(windbob_estimate
 target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_estimate PUBLIC windbob_model Eigen3::Eigen PRIVATE Ceres::ceres)
 
-# The two stages over the store: windbob-estimate and windbob-summarize.
-add_library(windbob_estimate_stages estimate_stage.cc summarize_stage.cc)
+# The stages over the store: windbob-estimate, windbob-summarize, and the
+# estimates again with the diagnosed model.
+add_library(windbob_estimate_stages estimate_stage.cc summarize_stage.cc reestimate_stage.cc
+            anemometer_gap.cc
+            model_uncertainty.cc)
 target_link_libraries(windbob_estimate_stages PUBLIC windbob_estimate windbob_store
-                      PRIVATE windbob_anemometer windbob_fit windbob_core)
+                      nlohmann_json::nlohmann_json
+                      PRIVATE windbob_anemometer windbob_fit windbob_core fmt::fmt)
 
 # Simulated angle histories with known truth, for tests and the benchmark.
 add_library(windbob_estimate_testing simulated_history.cc)
@@ -26,10 +30,11 @@ add_executable(windbob_estimate_test
   dynamic_estimator_test.cc
   ekf_test.cc
   window_summary_test.cc
+  model_uncertainty_test.cc
   stages_test.cc)
 target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_estimate_testing
                       windbob_estimate_stages windbob_store windbob_model windbob_signal
-                      Ceres::ceres GTest::gtest_main)
+                      windbob_fit Ceres::ceres GTest::gtest_main)
 gtest_discover_tests(windbob_estimate_test DISCOVERY_TIMEOUT 60)
 
 add_executable(estimate_bench estimate_bench.cc)

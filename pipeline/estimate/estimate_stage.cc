@@ -23,7 +23,9 @@ namespace {
 
 constexpr const char* kStage = "estimate";
 
-nlohmann::json to_json(const EstimateOptions& o) {
+}  // namespace
+
+nlohmann::json options_to_json(const EstimateOptions& o) {
   const EquilibriumOptions& q = o.equilibrium;
   const DynamicOptions& d = o.dynamic;
   const EkfOptions& e = o.ekf;
@@ -47,6 +49,8 @@ nlohmann::json to_json(const EstimateOptions& o) {
             {"gate_sigma", e.gate_sigma},
             {"gate_max_rejections", e.gate_max_rejections}}}};
 }
+
+namespace {
 
 std::optional<double> finite(double x) {
   return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
@@ -94,6 +98,36 @@ RunEstimates estimate_run(const model::ParamsD& P, const AngleHistory& h,
   return r;
 }
 
+std::int64_t store_run_estimates(const store::Database& db, const std::string& run_id,
+                                 const std::string& model, std::int64_t stage_run_id,
+                                 std::optional<std::int64_t> fit_id,
+                                 const nlohmann::json& params_json,
+                                 const nlohmann::json& options_json, const RunEstimates& est) {
+  std::int64_t n_outliers_dynamic = 0;
+  for (const WindSeries* s : {&est.equilibrium, &est.dynamic, &est.ekf, &est.ekf_smoothed}) {
+    store::EstimateInfo info;
+    info.run_id = run_id;
+    info.model = model;
+    info.method = s->method;
+    info.stage_run_id = stage_run_id;
+    info.fit_id = fit_id;
+    info.params_json = params_json.dump();
+    nlohmann::json opts = options_json;
+    if (s->method == "ekf" || s->method == "ekf_smoothed") {
+      opts["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
+      opts["ekf"]["measurement_noise_source"] = est.measurement_noise_source;
+      opts["ekf"]["mean_nis"] =
+          std::isfinite(est.ekf_mean_nis) ? nlohmann::json(est.ekf_mean_nis) : nlohmann::json();
+    }
+    info.options_json = opts.dump();
+    info.n_frames = static_cast<std::int64_t>(s->size());
+    const auto rows = rows_of(*s, &info.n_estimates, &info.n_outliers);
+    if (s->method == "dynamic") n_outliers_dynamic = info.n_outliers;
+    store::replace_estimates(db, info, rows);
+  }
+  return n_outliers_dynamic;
+}
+
 model::ParamsD estimation_params(const store::Database& db,
                                  const std::optional<double>& drag_coefficient,
                                  std::optional<std::int64_t>* fit_id) {
@@ -120,7 +154,7 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
   std::optional<std::int64_t> fit_id;
   const model::ParamsD P = estimation_params(db, o.drag_coefficient, &fit_id);
   const nlohmann::json params_json = model::params_to_json(P);
-  const nlohmann::json options_json = to_json(o.methods);
+  const nlohmann::json options_json = options_to_json(o.methods);
 
   std::vector<store::RunRecord> runs;
   if (o.run_ids.empty()) {
@@ -161,28 +195,8 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
       store::Transaction tx(db);
-      std::int64_t n_outliers_dynamic = 0;
-      for (const WindSeries* s : {&est.equilibrium, &est.dynamic, &est.ekf, &est.ekf_smoothed}) {
-        store::EstimateInfo info;
-        info.run_id = run.run_id;
-        info.method = s->method;
-        info.stage_run_id = stage_run;
-        info.fit_id = fit_id;
-        info.params_json = params_json.dump();
-        nlohmann::json opts = options_json;
-        if (s->method == "ekf" || s->method == "ekf_smoothed")
-        {
-          opts["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
-          opts["ekf"]["measurement_noise_source"] = est.measurement_noise_source;
-          opts["ekf"]["mean_nis"] = std::isfinite(est.ekf_mean_nis) ? nlohmann::json(est.ekf_mean_nis)
-                                                                    : nlohmann::json();
-        }
-        info.options_json = opts.dump();
-        info.n_frames = static_cast<std::int64_t>(s->size());
-        const auto rows = rows_of(*s, &info.n_estimates, &info.n_outliers);
-        if (s->method == "dynamic") n_outliers_dynamic = info.n_outliers;
-        store::replace_estimates(db, info, rows);
-      }
+      const std::int64_t n_outliers_dynamic = store_run_estimates(
+          db, run.run_id, store::kBaseModel, stage_run, fit_id, params_json, options_json, est);
       // The last EKF value as a one-line sign of life for the log.
       char msg[256];
       std::snprintf(msg, sizeof msg,

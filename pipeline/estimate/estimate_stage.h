@@ -3,6 +3,7 @@
 // (equilibrium, dynamic, ekf, ekf_smoothed) with the newest fit's model, each
 // run's results and its stage_run row written in one transaction.
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,11 +41,22 @@ struct RunEstimates {
   double ekf_mean_nis = 0;           // mean_nis of its pass
 };
 
+// The methods' settings as estimate_info and the freshness hash record them.
+nlohmann::json options_to_json(const EstimateOptions& options);
+
 // Pure: the history from kinematics rows (NULL θ becomes NaN).
 AngleHistory history_from_rows(const std::vector<store::KinematicsRow>& rows);
 // Pure: every method over one history.
 RunEstimates estimate_run(const model::ParamsD& params, const AngleHistory& history,
                           const EstimateOptions& options);
+
+// Writes the four series of one run under `model` (inside the caller's
+// transaction); returns the dynamic method's outlier count, for the log.
+std::int64_t store_run_estimates(const store::Database& db, const std::string& run_id,
+                                 const std::string& model, std::int64_t stage_run_id,
+                                 std::optional<std::int64_t> fit_id,
+                                 const nlohmann::json& params_json,
+                                 const nlohmann::json& options_json, const RunEstimates& estimates);
 
 struct RunOutcome {
   std::string run_id;

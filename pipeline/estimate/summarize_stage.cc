@@ -11,6 +11,10 @@
 #include "pipeline/core/version.h"
 #include "pipeline/estimate/calibration_line.h"
 #include "pipeline/estimate/window_summary.h"
+#include "pipeline/core/json_reader.h"
+#include "pipeline/estimate/model_uncertainty.h"
+#include "pipeline/model/params_json.h"
+#include "pipeline/store/fits.h"
 #include "pipeline/store/stage_runs.h"
 
 namespace windbob::estimate {
@@ -59,6 +63,125 @@ std::optional<RunAnemometer> load_anemometer(const store::RunRecord& run) {
 
 }  // namespace
 
+ModelSummaries summarize_model(
+    const store::Database& db, const std::vector<store::RunRecord>& runs,
+    const std::map<std::string, std::vector<store::AnemometerReading>>& anemometer,
+    const std::string& model, double window_s, double covariance_scale) {
+  ModelSummaries out;
+  const bool base = model == store::kBaseModel;
+  std::map<std::int64_t, std::optional<store::FitRecord>> fits;  // by fit_id, read once
+  // Per method: (throttle, mean) of each summarised run, for the calibration.
+  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> points;
+  for (const store::RunRecord& run : runs) {
+    const std::vector<std::string> methods = store::estimate_methods(db, run.run_id, model);
+    if (methods.empty()) {
+      out.warnings.push_back("run '" + run.run_id + "' has no estimates" +
+                             (base ? "; run windbob-estimate" : " with model " + model));
+      continue;
+    }
+    const auto anem_it = anemometer.find(run.run_id);
+    const std::vector<store::AnemometerReading>* anem =
+        anem_it == anemometer.end() ? nullptr : &anem_it->second;
+    bool anemometer_done = false;
+    for (const std::string& method : methods) {
+      const std::vector<store::EstimateRow> rows = store::get_estimates(db, run.run_id, method, model);
+      if (rows.empty()) continue;
+      std::vector<double> t, w;
+      for (const store::EstimateRow& r : rows) {
+        t.push_back(r.t_s);
+        // A flagged frame (dynamic residual, EKF gate) does not enter the mean.
+        w.push_back(r.outlier ? std::nan("") : r.wind_m_s.value_or(std::nan("")));
+      }
+      TimeWindow window;
+      try {
+        window = last_window(t.front(), t.back(), window_s);
+      } catch (const WindowTooShort& e) {
+        out.warnings.push_back("run '" + run.run_id + "': " + e.what());
+        break;  // the same for every method
+      }
+      const WindowStats s = window_stats(t, w, window);
+      store::SummaryRecord rec;
+      rec.run_id = run.run_id;
+      rec.model = model;
+      rec.method = method;
+      rec.window_s = window_s;
+      rec.t_begin_s = window.begin_s;
+      rec.t_end_s = window.end_s;
+      rec.mean_m_s = finite(s.mean);
+      rec.std_m_s = s.n > 1 ? finite(s.std) : std::nullopt;
+      rec.n = static_cast<std::int64_t>(s.n);
+      rec.u_scatter_m_s = finite(batch_mean_sigma(t, w, window));
+      if (const auto info = store::get_estimate_info(db, run.run_id, method, model);
+          info && info->fit_id && rec.mean_m_s) {
+        auto [it, fresh] = fits.try_emplace(*info->fit_id);
+        if (fresh) it->second = store::get_fit(db, *info->fit_id);
+        if (it->second) {
+          const nlohmann::json doc = nlohmann::json::parse(info->params_json);
+          const model::ParamsD P = model::params_from_json(JsonReader(doc, db.path()));
+          rec.u_model_m_s =
+              finite(std::sqrt(covariance_scale) *
+                     wind_sigma_from_fit(P, *rec.mean_m_s, it->second->covariance_params,
+                                         it->second->covariance));
+          // The angle is known no better than the fitted model reproduces the
+          // measured angles (tracking error beyond the still ball's noise).
+          rec.u_angle_m_s =
+              finite(std::abs(wind_per_angle(P, *rec.mean_m_s)) * it->second->residual_rms_rad);
+        }
+      }
+      if (rec.u_scatter_m_s || rec.u_model_m_s || rec.u_angle_m_s) {
+        const double a = rec.u_scatter_m_s.value_or(0), b = rec.u_model_m_s.value_or(0),
+                     c = rec.u_angle_m_s.value_or(0);
+        rec.u_m_s = std::sqrt(a * a + b * b + c * c);
+      }
+      if (anem) {
+        std::vector<double> at, av;
+        for (const store::AnemometerReading& r : *anem) {
+          // A single reading stands for the whole run.
+          at.push_back(r.t_s.value_or(0.5 * (window.begin_s + window.end_s)));
+          av.push_back(r.speed_m_s);
+        }
+        const WindowStats a = window_stats(at, av, window);
+        rec.anemometer_n = static_cast<std::int64_t>(a.n);
+        rec.anemometer_mean_m_s = finite(a.mean);
+        rec.anemometer_std_m_s = a.n > 1 ? finite(a.std) : std::nullopt;
+        if (a.n == 0 && !anemometer_done && base)
+          out.warnings.push_back("run '" + run.run_id +
+                                 "': no anemometer reading inside the summary window");
+        if (!anemometer_done && base && rec.anemometer_mean_m_s && run.throttle_pct) {
+          points["anemometer"].first.push_back(*run.throttle_pct);
+          points["anemometer"].second.push_back(*rec.anemometer_mean_m_s);
+        }
+        anemometer_done = true;
+      }
+      if (rec.mean_m_s && run.throttle_pct) {
+        points[method].first.push_back(*run.throttle_pct);
+        points[method].second.push_back(*rec.mean_m_s);
+      }
+      out.summaries.push_back(rec);
+    }
+  }
+
+  for (const auto& [method, xy] : points) {
+    try {
+      const CalibrationLine line = fit_calibration_line(xy.first, xy.second);
+      store::CalibrationRecord c{method,
+                                 window_s,
+                                 static_cast<std::int64_t>(line.n),
+                                 line.slope_m_s_per_pct,
+                                 line.slope_sigma_m_s_per_pct,
+                                 line.intercept_m_s,
+                                 line.intercept_sigma_m_s,
+                                 line.slope_intercept_correlation,
+                                 line.residual_rms_m_s,
+                                 model};
+      out.calibrations.push_back(c);
+    } catch (const std::invalid_argument& e) {
+      out.warnings.push_back(method + ": no calibration line: " + e.what());
+    }
+  }
+  return out;
+}
+
 SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeOptions& o) {
   std::vector<store::RunRecord> runs;
   for (const store::RunRecord& r : store::list_runs(db))
@@ -89,82 +212,16 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
   const std::int64_t stage_run = store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
   try {
     std::map<std::string, RunAnemometer> anemometers;
-    // Per method: (throttle, mean) of each summarised run, for the calibration.
-    std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> points;
-    for (const store::RunRecord& run : runs) {
-      const std::vector<std::string> methods = store::estimate_methods(db, run.run_id);
-      if (methods.empty()) {
-        out.warnings.push_back("run '" + run.run_id + "' has no estimates; run windbob-estimate");
-        continue;
+    std::map<std::string, std::vector<store::AnemometerReading>> readings;
+    for (const store::RunRecord& run : runs)
+      if (std::optional<RunAnemometer> a = load_anemometer(run)) {
+        readings[run.run_id] = a->readings;
+        anemometers[run.run_id] = std::move(*a);
       }
-      const std::optional<RunAnemometer> anem = load_anemometer(run);
-      bool anemometer_done = false;
-      for (const std::string& method : methods) {
-        const std::vector<store::EstimateRow> rows = store::get_estimates(db, run.run_id, method);
-        if (rows.empty()) continue;
-        std::vector<double> t, w;
-        for (const store::EstimateRow& r : rows) {
-          t.push_back(r.t_s);
-          // A flagged frame (dynamic residual, EKF gate) does not enter the mean.
-          w.push_back(r.outlier ? std::nan("") : r.wind_m_s.value_or(std::nan("")));
-        }
-        TimeWindow window;
-        try {
-          window = last_window(t.front(), t.back(), o.window_s);
-        } catch (const WindowTooShort& e) {
-          out.warnings.push_back("run '" + run.run_id + "': " + e.what());
-          break;  // the same for every method
-        }
-        const WindowStats s = window_stats(t, w, window);
-        store::SummaryRecord rec;
-        rec.run_id = run.run_id;
-        rec.method = method;
-        rec.window_s = o.window_s;
-        rec.t_begin_s = window.begin_s;
-        rec.t_end_s = window.end_s;
-        rec.mean_m_s = finite(s.mean);
-        rec.std_m_s = s.n > 1 ? finite(s.std) : std::nullopt;
-        rec.n = static_cast<std::int64_t>(s.n);
-        if (anem) {
-          std::vector<double> at, av;
-          for (const store::AnemometerReading& r : anem->readings) {
-            // A single reading stands for the whole run.
-            at.push_back(r.t_s.value_or(0.5 * (window.begin_s + window.end_s)));
-            av.push_back(r.speed_m_s);
-          }
-          const WindowStats a = window_stats(at, av, window);
-          rec.anemometer_n = static_cast<std::int64_t>(a.n);
-          rec.anemometer_mean_m_s = finite(a.mean);
-          rec.anemometer_std_m_s = a.n > 1 ? finite(a.std) : std::nullopt;
-          if (a.n == 0 && !anemometer_done)
-            out.warnings.push_back("run '" + run.run_id +
-                                   "': no anemometer reading inside the summary window");
-          if (!anemometer_done && rec.anemometer_mean_m_s && run.throttle_pct) {
-            points["anemometer"].first.push_back(*run.throttle_pct);
-            points["anemometer"].second.push_back(*rec.anemometer_mean_m_s);
-          }
-          anemometer_done = true;
-        }
-        if (rec.mean_m_s && run.throttle_pct) {
-          points[method].first.push_back(*run.throttle_pct);
-          points[method].second.push_back(*rec.mean_m_s);
-        }
-        out.summaries.push_back(rec);
-      }
-      if (anem) anemometers[run.run_id] = *anem;
-    }
-
-    for (const auto& [method, xy] : points) {
-      try {
-        const CalibrationLine line = fit_calibration_line(xy.first, xy.second);
-        out.calibrations.push_back({method, o.window_s, static_cast<std::int64_t>(line.n),
-                                    line.slope_m_s_per_pct, line.slope_sigma_m_s_per_pct,
-                                    line.intercept_m_s, line.intercept_sigma_m_s,
-                                    line.slope_intercept_correlation, line.residual_rms_m_s});
-      } catch (const std::invalid_argument& e) {
-        out.warnings.push_back(method + ": no calibration line: " + e.what());
-      }
-    }
+    ModelSummaries m = summarize_model(db, runs, readings, store::kBaseModel, o.window_s);
+    out.summaries = std::move(m.summaries);
+    out.calibrations = std::move(m.calibrations);
+    out.warnings = std::move(m.warnings);
 
     char msg[200];
     std::snprintf(msg, sizeof msg, "%zu summaries over the last %.1f s, %zu calibration lines, %zu warning(s)",

@@ -5,6 +5,7 @@
 // then per method the throttle → wind calibration line. The whole campaign is
 // recomputed and written in one transaction with its stage_run row.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,23 @@ struct SummarizeOutcome {
   std::vector<std::string> warnings;  // e.g. a run too short for the window
   std::string message;
 };
+
+// One model's summaries beside the anemometer's readings per run, and its
+// calibration lines (the anemometer's own line only with the base model). Each
+// mean carries its standard uncertainty: the batch-mean scatter; the fitted
+// parameters' covariance (times `covariance_scale`, e.g. N / N_eff when the
+// fit's residuals are correlated) carried to the wind; and the angle, known as
+// well as the fit reproduces the measured angles (its residual RMS), carried
+// by dW/dθ (model_uncertainty.h). Reads the store; writes nothing.
+struct ModelSummaries {
+  std::vector<store::SummaryRecord> summaries;
+  std::vector<store::CalibrationRecord> calibrations;
+  std::vector<std::string> warnings;
+};
+ModelSummaries summarize_model(
+    const store::Database& db, const std::vector<store::RunRecord>& runs,
+    const std::map<std::string, std::vector<store::AnemometerReading>>& anemometer,
+    const std::string& model, double window_s, double covariance_scale = 1.0);
 
 // Throws windbob::InputError for a bad anemometer log (nothing is written).
 SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeOptions& options);

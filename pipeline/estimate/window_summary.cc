@@ -1,5 +1,6 @@
 #include "pipeline/estimate/window_summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -44,6 +45,35 @@ WindowStats window_stats(const std::vector<double>& t_s, const std::vector<doubl
       ss += (values[k] - s.mean) * (values[k] - s.mean);
   s.std = s.n > 1 ? std::sqrt(ss / static_cast<double>(s.n - 1)) : 0.0;
   return s;
+}
+
+double batch_mean_sigma(const std::vector<double>& t_s, const std::vector<double>& values,
+                        const TimeWindow& w, int batches) {
+  if (t_s.size() != values.size())
+    throw std::invalid_argument("batch_mean_sigma: times and values differ in length");
+  if (batches < 2) throw std::invalid_argument("batch_mean_sigma: need at least 2 batches");
+  std::vector<double> v;
+  for (std::size_t k = 0; k < t_s.size(); ++k)
+    if (t_s[k] >= w.begin_s && t_s[k] <= w.end_s && std::isfinite(values[k]))
+      v.push_back(values[k]);
+  const std::size_t n = v.size();
+  if (n < 2) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t b = std::min<std::size_t>(static_cast<std::size_t>(batches), n / 2);
+  if (b < 2) {
+    const WindowStats s = window_stats(t_s, values, w);
+    return s.std / std::sqrt(static_cast<double>(s.n));
+  }
+  std::vector<double> means(b, 0.0);
+  for (std::size_t i = 0; i < b; ++i) {
+    const std::size_t lo = i * n / b, hi = (i + 1) * n / b;
+    for (std::size_t k = lo; k < hi; ++k) means[i] += v[k];
+    means[i] /= static_cast<double>(hi - lo);
+  }
+  double mean = 0;
+  for (double m : means) mean += m / static_cast<double>(b);
+  double ss = 0;
+  for (double m : means) ss += (m - mean) * (m - mean);
+  return std::sqrt(ss / static_cast<double>(b - 1) / static_cast<double>(b));
 }
 
 }  // namespace windbob::estimate

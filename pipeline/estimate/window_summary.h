@@ -35,4 +35,12 @@ struct WindowStats {
 WindowStats window_stats(const std::vector<double>& t_s, const std::vector<double>& values,
                          const TimeWindow& window);
 
+// Standard uncertainty of the window mean when successive values are
+// correlated (a filter's estimates are, over many frames): the finite values in
+// the window are cut into `batches` contiguous batches and the spread of the
+// batch means, over √batches, is returned. With fewer than two values per
+// batch: the plain std/√n; NaN with fewer than two values.
+double batch_mean_sigma(const std::vector<double>& t_s, const std::vector<double>& values,
+                        const TimeWindow& window, int batches = 10);
+
 }  // namespace windbob::estimate

@@ -30,6 +30,39 @@ TEST(WindowSummary, LastTenSecondsOfARun) {
   EXPECT_EQ(window_stats(t, v, last_window(0, 60, 5)).n, 151u);
 }
 
+// The uncertainty of a correlated window's mean, against the scatter of the
+// means over many independent realisations (AR(1), ρ = 0.8: the plain std/√n
+// is three times too small, since the variance of the mean is σ²/n·(1+ρ)/(1−ρ)).
+TEST(WindowSummary, BatchMeansCoverCorrelatedScatter) {
+  const int n = 300, realisations = 400;
+  const double rho = 0.8;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> white(0, 1);
+  std::vector<double> t(n);
+  for (int k = 0; k < n; ++k) t[k] = k / 30.0;
+  const TimeWindow w{t.front(), t.back()};
+  double sum_mean = 0, sum_mean2 = 0, sum_u2 = 0, sum_plain2 = 0;
+  for (int r = 0; r < realisations; ++r) {
+    std::vector<double> v(n);
+    double x = white(rng) / std::sqrt(1 - rho * rho);  // stationary start
+    for (int k = 0; k < n; ++k) v[k] = x = rho * x + white(rng);
+    const WindowStats s = window_stats(t, v, w);
+    sum_mean += s.mean;
+    sum_mean2 += s.mean * s.mean;
+    const double u = batch_mean_sigma(t, v, w);
+    sum_u2 += u * u;
+    sum_plain2 += s.std * s.std / n;
+  }
+  const double m = sum_mean / realisations;
+  const double scatter = std::sqrt(sum_mean2 / realisations - m * m);
+  const double u_rms = std::sqrt(sum_u2 / realisations);
+  EXPECT_NEAR(u_rms / scatter, 1.0, 0.2);
+  EXPECT_LT(std::sqrt(sum_plain2 / realisations) / scatter, 0.5);  // the plain formula is not
+  // Too few values: NaN; fewer than two per batch: std/√n.
+  EXPECT_TRUE(std::isnan(batch_mean_sigma({0.0}, {1.0}, {0, 1})));
+  EXPECT_NEAR(batch_mean_sigma({0, 1, 2}, {1, 2, 3}, {0, 2}), 1 / std::sqrt(3.0), 1e-12);
+}
+
 TEST(WindowSummary, NaNsAreSkippedAndCounted) {
   const std::vector<double> t{0, 1, 2, 3}, v{1, std::nan(""), 3, 5};
   const WindowStats s = window_stats(t, v, {0.5, 3});

@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   run->add_flag("--plain", plain, "plain log lines even on a terminal");
   bool diagnose = false;
   run->add_flag("--diagnose", diagnose,
-                "also run the discrepancy workflow (windbob-diagnose) before the report");
+                "also run the discrepancy workflow (windbob-diagnose) and estimate every wind run "
+                "again with the diagnosed model, before the report");
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_default_logger(spdlog::stderr_color_mt("windbob"));
@@ -48,7 +49,8 @@ int main(int argc, char** argv) {
   o.force.insert(force.begin(), force.end());
   if (plain) o.progress = campaign::ProgressStyle::kLog;
   try {
-    diagnose = diagnose || o.until == "diagnose" || o.force.count("diagnose");
+    for (const char* s : {"diagnose", "reestimate"})
+      diagnose = diagnose || o.until == s || o.force.count(s);
     const campaign::DriverResult r = campaign::run_campaign(
         manifest, o, diagnose ? campaign::driver_stages_with_diagnose() : campaign::driver_stages());
     int counts[4] = {0, 0, 0, 0};

@@ -1,0 +1,157 @@
+#include "pipeline/estimate/reestimate_stage.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "pipeline/core/json_reader.h"
+#include "pipeline/core/params_hash.h"
+#include "pipeline/core/version.h"
+#include "pipeline/model/params_json.h"
+#include "pipeline/store/discrepancy.h"
+#include "pipeline/store/fits.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/store/stage_runs.h"
+
+namespace windbob::estimate {
+namespace {
+constexpr const char* kStage = "reestimate";
+}  // namespace
+
+AngleHistory on_true_clock(const AngleHistory& h, double time_scale) {
+  if (!(time_scale > 0)) throw std::invalid_argument("time scale must be > 0");
+  AngleHistory out = h;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out.t_s[k] *= time_scale;
+    out.theta_dot_rad_s[k] /= time_scale;
+    out.theta_ddot_rad_s2[k] /= time_scale * time_scale;
+  }
+  return out;
+}
+
+ReestimateOutcome run_reestimate_stage(const store::Database& db, const ReestimateOptions& o) {
+  const auto diagnosis = store::get_diagnosis(db);
+  if (!diagnosis)
+    throw std::runtime_error(db.path() + ": no diagnosis in the store; run windbob-diagnose first");
+  if (!diagnosis->final_fit_id)
+    throw std::runtime_error(db.path() + ": the diagnosis has no final fit; run windbob-diagnose again");
+  const auto fit = store::get_fit(db, *diagnosis->final_fit_id);
+  if (!fit)
+    throw std::runtime_error(db.path() + ": the diagnosis's final fit " +
+                             std::to_string(*diagnosis->final_fit_id) + " is missing; run windbob-diagnose again");
+
+  std::vector<store::RunRecord> runs;
+  for (const store::RunRecord& r : store::list_runs(db))
+    if (r.kind == "wind") runs.push_back(r);
+
+  const nlohmann::json options_json = options_to_json(o.methods);
+  nlohmann::json inputs = {{"diagnosis", diagnosis->stage_run_id.value_or(-1)},
+                           {"final_fit", *diagnosis->final_fit_id},
+                           {"model", diagnosis->final_model},
+                           {"options", options_json},
+                           {"window_s", o.window_s}};
+  // The anemometer readings come from the summarize stage's parse of the logs.
+  const auto summarize = store::latest_ok_stage_run(db, "summarize", std::nullopt);
+  bool traceable = summarize.has_value();
+  inputs["summarize"] = summarize ? summarize->stage_run_id : -1;
+  for (const store::RunRecord& r : runs) {
+    const auto k = store::latest_ok_stage_run(db, "kinematics", r.run_id);
+    traceable = traceable && k.has_value();
+    inputs["runs"][r.run_id] = k ? k->stage_run_id : -1;
+  }
+  const std::string hash = params_hash(inputs);
+
+  ReestimateOutcome out;
+  out.model = diagnosis->final_model;
+  if (!o.force && traceable && store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+    out.skipped = true;
+    out.message = "estimates with " + out.model + " are fresh (inputs unchanged); skipped";
+    return out;
+  }
+
+  const std::int64_t stage_run = store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
+  try {
+    if (out.model == store::kBaseModel) {
+      store::Transaction tx(db);
+      store::delete_non_base_estimates(db);
+      out.message = "the diagnosis added nothing to the base model; the base estimates stand";
+      store::finish_stage_run(db, stage_run, "ok", out.message);
+      tx.commit();
+      return out;
+    }
+
+    const nlohmann::json params_doc = nlohmann::json::parse(fit->params_json);
+    const model::ParamsD P = model::params_from_json(
+        JsonReader(params_doc, db.path() + " (fit " + std::to_string(fit->fit_id) + ")"));
+    const store::FitParam* ts = fit->find("time_scale");
+    const double time_scale = ts ? ts->value : 1.0;
+    nlohmann::json params_json = model::params_to_json(P);
+    if (time_scale != 1.0) params_json["time_scale"] = time_scale;
+
+    const auto started = std::chrono::steady_clock::now();
+    std::size_t frames = 0;
+    std::vector<RunEstimates> estimates(runs.size());
+    std::vector<bool> ok(runs.size(), false);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      try {
+        const AngleHistory h = history_from_rows(store::get_kinematics(db, runs[i].run_id));
+        if (h.size() == 0)
+          throw std::runtime_error("no kinematics rows; run windbob-kinematics first");
+        estimates[i] = estimate_run(P, on_true_clock(h, time_scale), o.methods);
+        ok[i] = true;
+        frames += h.size();
+        out.runs.push_back({runs[i].run_id, RunOutcome::Status::kOk,
+                            fmt::format("EKF ends at {:.3f} m/s", estimates[i].ekf.wind_m_s.back())});
+      } catch (const std::exception& e) {
+        out.runs.push_back({runs[i].run_id, RunOutcome::Status::kFailed, e.what()});
+      }
+    }
+
+    store::Transaction tx(db);
+    store::delete_non_base_estimates(db);
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (ok[i])
+        store_run_estimates(db, runs[i].run_id, out.model, stage_run, fit->fit_id, params_json,
+                            options_json, estimates[i]);
+    std::map<std::string, std::vector<store::AnemometerReading>> readings;
+    for (const store::RunRecord& r : runs) {
+      auto a = store::get_anemometer(db, r.run_id);
+      if (!a.empty()) readings[r.run_id] = std::move(a);
+    }
+    // The fit's covariance treats every sample as independent; the diagnosis
+    // measured how many effectively are (its last step's pooled N_eff).
+    double covariance_scale = 1;
+    int last_step = 0;
+    for (const store::DiscrepancyMetric& m : diagnosis->metrics) last_step = std::max(last_step, m.step);
+    for (const store::DiscrepancyMetric& m : diagnosis->metrics)
+      if (m.step == last_step && m.run_id.empty() && m.metric == "n_eff" && m.value && *m.value > 0)
+        covariance_scale = std::max(1.0, static_cast<double>(fit->n_samples) / *m.value);
+    out.summaries = summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale);
+    store::replace_summaries(db, out.summaries.summaries, out.summaries.calibrations, out.model);
+    std::size_t failed = 0;
+    for (const RunOutcome& r : out.runs) failed += r.status == RunOutcome::Status::kFailed;
+    out.message = fmt::format("{} wind run(s) estimated again with {}{}, {} summaries, {} failed",
+                              runs.size() - failed, out.model,
+                              time_scale != 1.0 ? fmt::format(" (time scale {:.5f})", time_scale) : "",
+                              out.summaries.summaries.size(), failed);
+    std::string full = out.message;
+    for (const RunOutcome& r : out.runs)
+      if (r.status == RunOutcome::Status::kFailed) full += "; " + r.run_id + ": " + r.message;
+    for (const std::string& w : out.summaries.warnings) full += "; " + w;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    store::finish_stage_run(db, stage_run, "ok", full,
+                            seconds > 0 ? std::optional<double>(frames / seconds) : std::nullopt);
+    tx.commit();
+    return out;
+  } catch (const std::exception& e) {
+    store::finish_stage_run(db, stage_run, "failed", e.what());
+    throw;
+  }
+}
+
+}  // namespace windbob::estimate

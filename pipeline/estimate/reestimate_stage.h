@@ -1,0 +1,45 @@
+#pragma once
+// The reestimate stage: after windbob-diagnose, every wind run's angle history
+// through the four methods again, now with the diagnosed model (the final
+// fit's parameters: the added effects, C_d refitted with them, the length and
+// the camera's time scale when those were named), then that model's summaries
+// and calibration lines. Its rows sit beside the base model's under the final
+// model's name ("base + wind_shear"); a diagnosis that added nothing removes
+// them, and the base estimates stand. One transaction for the whole campaign.
+//
+// Which wind the numbers mean: the model's wind is the speed at the ball's rest
+// position (w(z) = w (1 + s (z + L)) is w at z = −L), where the anemometer is
+// held. An instrument effect (frame rate, length) corrects every estimate alike.
+
+#include <string>
+#include <vector>
+
+#include "pipeline/estimate/estimate_stage.h"
+#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/store/database.h"
+
+namespace windbob::estimate {
+
+struct ReestimateOptions {
+  EstimateOptions methods;
+  double window_s = 10;  // as windbob-summarize's
+  bool force = false;
+};
+
+struct ReestimateOutcome {
+  bool skipped = false;
+  std::string model;  // the diagnosed model, or "base" when nothing was added
+  std::vector<RunOutcome> runs;
+  ModelSummaries summaries;
+  std::string message;
+};
+
+// Pure: the history on the true clock, t_true = time_scale · t_stated (the
+// fit's time scale is f_stated / f_true), its rates rescaled to match.
+AngleHistory on_true_clock(const AngleHistory& history, double time_scale);
+
+// Throws std::runtime_error when the store holds no diagnosis (run
+// windbob-diagnose first) or its final fit is missing.
+ReestimateOutcome run_reestimate_stage(const store::Database& db, const ReestimateOptions& options);
+
+}  // namespace windbob::estimate

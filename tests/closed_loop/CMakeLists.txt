@@ -1,0 +1,12 @@
+# The loop closed: a campaign built like the paper's Fig. 14 (the ball leaves a
+# Gaussian jet's core as it deflects, the anemometer is held at the rest
+# position) through `windbob run --diagnose`; the estimates with the diagnosed
+# model must meet the true wind and the anemometer within their uncertainty.
+# Quarter-scale video, about two minutes on this machine. Label 'accuracy'.
+add_executable(windbob_closed_loop_test closed_loop_test.cc)
+target_link_libraries(windbob_closed_loop_test PRIVATE windbob_store windbob_estimate_stages
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(windbob_closed_loop_test windbob windbob-synth)
+target_compile_definitions(windbob_closed_loop_test PRIVATE WINDBOB_BIN_DIR="${WINDBOB_STAGE_BIN_DIR}")
+gtest_discover_tests(windbob_closed_loop_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS accuracy TIMEOUT 900)
