@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <utility>
+
+#include <opencv2/core.hpp>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -40,6 +43,7 @@ class LibavSource : public FrameSource {
     rc = avcodec_open2(ctx_, codec, nullptr);
     if (rc < 0) throw InputError(path, "", "cannot open the " + std::string(codec->name) + " decoder (" + av_error_string(rc) + ")");
     name_ = std::string("libav:") + codec->name;
+    rotation_cw_deg_ = display_rotation_cw_deg(fmt_->streams[stream_], path);
     frame_ = av_frame_alloc();
     pkt_ = av_packet_alloc();
   }
@@ -55,8 +59,15 @@ class LibavSource : public FrameSource {
   bool next(YuvFrame& out) override {
     for (;;) {
       const int rc = avcodec_receive_frame(ctx_, frame_);
+      if (rc == 0 && (frame_->flags & AV_FRAME_FLAG_DISCARD)) {
+        // Hidden by the edit list; libavcodec drops these itself, and the
+        // timeline leaves them out by the same flag.
+        av_frame_unref(frame_);
+        continue;
+      }
       if (rc == 0) {
         fill(out);
+        if (rotation_cw_deg_) turn_upright(out);
         return true;
       }
       if (rc == AVERROR_EOF) return false;
@@ -133,7 +144,24 @@ class LibavSource : public FrameSource {
     out.matrix = YuvMatrix::kBt601Limited;  // swscale's default output
   }
 
+  // As a player shows it (timeline.h): each plane turned, so the chroma
+  // subsampling turns with it (4:2:2 stored is 4:4:0 shown).
+  void turn_upright(YuvFrame& out) {
+    const int code = rotation_cw_deg_ == 90    ? cv::ROTATE_90_CLOCKWISE
+                     : rotation_cw_deg_ == 180 ? cv::ROTATE_180
+                                               : cv::ROTATE_90_COUNTERCLOCKWISE;
+    cv::rotate(out.y, turned_y_, code);
+    cv::rotate(out.u, turned_u_, code);
+    cv::rotate(out.v, turned_v_, code);
+    out.y = turned_y_;
+    out.u = turned_u_;
+    out.v = turned_v_;
+    if (rotation_cw_deg_ != 180) std::swap(out.chroma_shift_x, out.chroma_shift_y);
+  }
+
   std::string path_, name_;
+  int rotation_cw_deg_ = 0;
+  cv::Mat turned_y_, turned_u_, turned_v_;
   std::unique_ptr<AVFormatContext, FormatContextCloser> fmt_;
   int stream_ = -1;
   AVCodecContext* ctx_ = nullptr;

@@ -18,4 +18,12 @@ struct FormatContextCloser {
   void operator()(AVFormatContext* c) const { avformat_close_input(&c); }
 };
 
+// How far a player turns the stored frames clockwise to show them upright: 0,
+// 90, 180 or 270 degrees, from the stream's display matrix (phones film
+// portrait on a landscape sensor and say so there) or, without one, its
+// "rotate" tag. Angles off a multiple of 90 degrees are rounded to the nearest
+// one; throws windbob::InputError naming the file for a mirrored matrix (no
+// phone or webcam writes one, and turning alone cannot show it).
+int display_rotation_cw_deg(const AVStream* stream, const std::string& path);
+
 }  // namespace windbob::video

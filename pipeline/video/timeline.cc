@@ -7,8 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <tuple>
+#include <utility>
 
 #include <opencv2/imgcodecs.hpp>
+#include <spdlog/spdlog.h>
 
 #include "pipeline/core/error.h"
 #include "pipeline/video/image_sequence.h"
@@ -70,6 +73,8 @@ Timeline image_sequence_timeline(const std::string& path, const TimelineOptions&
   const cv::Mat first = cv::imread(files.front(), cv::IMREAD_COLOR);
   if (first.empty()) throw InputError(files.front(), "", "unreadable image (frame 0)");
   tl.info.fps = opt.image_sequence_fps;
+  tl.n_packets = static_cast<std::int64_t>(files.size());
+  tl.fps_min = tl.fps_max = opt.image_sequence_fps;
   tl.info.width = first.cols;
   tl.info.height = first.rows;
   tl.info.n_frames = static_cast<std::int64_t>(files.size());
@@ -79,7 +84,32 @@ Timeline image_sequence_timeline(const std::string& path, const TimelineOptions&
   return tl;
 }
 
+// Frame intervals per rate window: about one second, at most half the clip.
+std::int64_t rate_window_frames(std::int64_t n, double fps) {
+  const std::int64_t one_second = std::max<std::int64_t>(1, std::llround(fps));
+  return std::max<std::int64_t>(1, std::min(one_second, (n - 1) / 2));
+}
+
+std::pair<double, double> windowed_rate_range(const std::vector<store::FrameTime>& f, double fps) {
+  const auto n = static_cast<std::int64_t>(f.size());
+  if (n < 3) return {fps, fps};
+  const std::int64_t w = rate_window_frames(n, fps);
+  double lo = INFINITY, hi = 0;
+  for (std::int64_t i = 0; i + w < n; ++i) {
+    const double dt_s = f[static_cast<size_t>(i + w)].t_s - f[static_cast<size_t>(i)].t_s;
+    if (!(dt_s > 0)) continue;
+    lo = std::min(lo, w / dt_s);
+    hi = std::max(hi, w / dt_s);
+  }
+  return hi > 0 ? std::make_pair(lo, hi) : std::make_pair(fps, fps);
+}
+
 }  // namespace
+
+bool Timeline::frame_rate_varies() const {
+  return info.fps > 0 && (fps_max > info.fps * (1 + kFrameRateTolerance) ||
+                          fps_min < info.fps * (1 - kFrameRateTolerance));
+}
 
 std::int64_t frame_index_of_pts(const std::vector<store::FrameTime>& frames, std::int64_t pts) {
   const auto it = std::lower_bound(frames.begin(), frames.end(), pts,
@@ -130,21 +160,27 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
         throw InputError(path, "packet " + std::to_string(n_packets),
                          "corrupt or incomplete packet: truncated or damaged file");
       }
-      const std::int64_t t = pkt->pts != AV_NOPTS_VALUE ? pkt->pts : pkt->dts;
-      if (t == AV_NOPTS_VALUE) {
-        av_packet_free(&pkt);
-        throw InputError(path, "packet " + std::to_string(n_packets), "video packet without a timestamp");
-      }
-      pts.push_back(t);
       sum.add(pkt->data, static_cast<size_t>(pkt->size));
-      last_duration = pkt->duration;
-      max_end = std::max(max_end, t + pkt->duration);
       ++n_packets;
+      // Outside the edit list: decoded for its references, never shown (libavcodec
+      // drops its frame by the same flag).
+      if (!(pkt->flags & AV_PKT_FLAG_DISCARD)) {
+        const std::int64_t t = pkt->pts != AV_NOPTS_VALUE ? pkt->pts : pkt->dts;
+        if (t == AV_NOPTS_VALUE) {
+          av_packet_free(&pkt);
+          throw InputError(path, "packet " + std::to_string(n_packets - 1), "video packet without a timestamp");
+        }
+        pts.push_back(t);
+        last_duration = pkt->duration;
+        max_end = std::max(max_end, t + pkt->duration);
+      }
     }
     av_packet_unref(pkt);
   }
   av_packet_free(&pkt);
-  if (pts.empty()) throw InputError(path, "", "video stream holds no frames");
+  if (pts.empty())
+    throw InputError(path, "", n_packets ? "its edit list presents none of its " + std::to_string(n_packets) + " frames"
+                                         : std::string("video stream holds no frames"));
 
   std::sort(pts.begin(), pts.end());
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
@@ -152,9 +188,11 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
   const std::int64_t n = static_cast<std::int64_t>(pts.size());
   // A container that declares more frames, or a longer stream, than its packets
   // hold was cut short (e.g. a recording that stopped when the disk filled).
-  if (st->nb_frames > 0 && n < st->nb_frames)
+  // The declared count includes frames an edit list hides, so compare packets.
+  if (st->nb_frames > 0 && n_packets < st->nb_frames)
     throw InputError(path, "", "truncated: the container declares " + std::to_string(st->nb_frames) +
-                                   " frames but only " + std::to_string(n) + " are in the file");
+                                   " frames but only " + std::to_string(n_packets) + " are in the file");
+  tl.n_packets = n_packets;
   tl.frames.reserve(pts.size());
   for (std::int64_t i = 0; i < n; ++i)
     tl.frames.push_back({i, pts[static_cast<size_t>(i)], (pts[static_cast<size_t>(i)] - pts[0]) * tb});
@@ -163,16 +201,24 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
   if (!(fps > 0) || !std::isfinite(fps)) fps = av_q2d(st->r_frame_rate);
   const double frame_s = last_duration > 0 ? last_duration * tb : (fps > 0 ? 1 / fps : 0);
   tl.info.fps = fps;
-  tl.info.width = par->width;
-  tl.info.height = par->height;
+  tl.rotation_cw_deg = display_rotation_cw_deg(st, path);
+  const bool quarter_turn = tl.rotation_cw_deg == 90 || tl.rotation_cw_deg == 270;
+  tl.info.width = quarter_turn ? par->height : par->width;
+  tl.info.height = quarter_turn ? par->width : par->height;
   tl.info.n_frames = n;
   tl.info.duration_s = (max_end - pts[0]) * tb > span_s ? (max_end - pts[0]) * tb : span_s + frame_s;
+  // With an edit list the stream's duration is the edit's: the presented span.
   if (st->duration != AV_NOPTS_VALUE && st->duration > 0) {
     const double declared_s = st->duration * tb;
     if (tl.info.duration_s < 0.95 * declared_s - 2 * frame_s)
       throw InputError(path, "", "truncated: the stream declares " + std::to_string(declared_s) +
                                      " s but its frames end at " + std::to_string(tl.info.duration_s) + " s");
   }
+  std::tie(tl.fps_min, tl.fps_max) = windowed_rate_range(tl.frames, fps);
+  if (tl.frame_rate_varies())
+    spdlog::warn("{}: variable frame rate: {:.2f} to {:.2f} fps over {:.2f} s windows (mean {:.3f} fps); "
+                 "frame times come from the timestamps",
+                 path, tl.fps_min, tl.fps_max, rate_window_frames(n, fps) / fps, fps);
   const AVCodecDescriptor* cd = avcodec_descriptor_get(par->codec_id);
   tl.info.codec = cd ? cd->name : "unknown";
   tl.info.checksum = sum.hex();

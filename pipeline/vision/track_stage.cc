@@ -129,10 +129,20 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   tracker->calibrate_centre(first);
   tracker->learn_background(first);
 
-  std::int64_t done = 0, sequential = 0;
+  // Decode and timeline must agree frame for frame: a decoded frame is placed by
+  // its pts, and one whose pts the timeline lacks means the two read the file
+  // differently (or it changed since windbob-decode).
+  std::int64_t done = 0, sequential = 0, unmatched = 0;
+  std::optional<std::int64_t> first_unmatched_pts;
   const auto handle = [&](video::YuvFrame& frame) {
-    std::int64_t idx = frame.pts ? video::frame_index_of_pts(timeline, *frame.pts) : -1;
-    if (idx < 0) idx = sequential;  // sources without timestamps: in order
+    std::int64_t idx = sequential;  // sources without timestamps: in order
+    if (frame.pts) {
+      idx = video::frame_index_of_pts(timeline, *frame.pts);
+      if (idx < 0) {
+        if (!unmatched++) first_unmatched_pts = frame.pts;
+        return;
+      }
+    }
     sequential = idx + 1;
     if (idx >= n) return;
     frame.index = idx;
@@ -146,6 +156,11 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   for (auto& ff : first) handle(ff);
   first.clear();
   while (source->next(f)) handle(f);
+  if (unmatched)
+    throw InputError(video_path, "",
+                     fmt::format("{} decoded frames (the first at pts {}) are not in its timeline of {} "
+                                 "frames (changed since windbob-decode? run it again)",
+                                 unmatched, *first_unmatched_pts, n));
   if (done < n * 9 / 10)
     throw InputError(video_path, "", fmt::format("decoded only {} of the {} frames of its timeline "
                                                       "(changed since windbob-decode? run it again)", done, n));
