@@ -1,3 +1,8 @@
+# The encoder on its own: the decoder's tests make their clips with it too.
+add_library(windbob_video_encoder video_encoder.cc)
+target_include_directories(windbob_video_encoder PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(windbob_video_encoder PUBLIC opencv_core PRIVATE PkgConfig::FFMPEG)
+
 add_library(windbob_datasets
   effects.cc
   campaign_spec.cc
@@ -5,13 +10,12 @@ add_library(windbob_datasets
   blower_wind.cc
   scene.cc
   frame_renderer.cc
-  video_encoder.cc
   anemometer_log.cc
   generate.cc
   reference_physics.cc)
 target_include_directories(windbob_datasets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_datasets
-  PUBLIC windbob_model windbob_reference windbob_campaign windbob_core opencv_core opencv_imgproc Eigen3::Eigen
+  PUBLIC windbob_video_encoder windbob_model windbob_reference windbob_campaign windbob_core opencv_core opencv_imgproc Eigen3::Eigen
   PRIVATE PkgConfig::FFMPEG Threads::Threads)
 
 add_executable(windbob-synth main.cc)

@@ -240,7 +240,7 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
   sensor.flicker = spec.flicker;
   FrameRenderer renderer(paint_background(camera, scene), sensor);
   const auto [num, den] = fps_rational(spec.fps);
-  H264Writer video((fs::path(out_dir) / truth.video).string(), camera.width_px, camera.height_px,
+  VideoWriter video((fs::path(out_dir) / truth.video).string(), camera.width_px, camera.height_px,
                    num, den, spec.encoder);
   for (size_t k = 0; k < truth.frames.size(); ++k) {
     FrameTruth& f = truth.frames[k];

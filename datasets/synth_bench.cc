@@ -47,7 +47,7 @@ void BM_RenderAndEncodeFrame1080p(benchmark::State& state) {
   FrameRenderer renderer(paint_background(camera, {}), {});
   const std::string path = (std::filesystem::temp_directory_path() / "windbob_synth_bench.mp4").string();
   {
-    H264Writer video(path, camera.width_px, camera.height_px, 30, 1, spec.encoder);
+    VideoWriter video(path, camera.width_px, camera.height_px, 30, 1, spec.encoder);
     size_t k = 0;
     for (auto _ : state) {
       video.write(renderer.render(frame_content(spec, camera, truth, k)));

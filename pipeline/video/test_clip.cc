@@ -57,7 +57,36 @@ cv::Vec3f ball_colour(const cv::Scalar& base, double dx, double dy) {
   return c;
 }
 
+// 14 cells of kCodeCell px in a row: a white and a black marker, then 12 bits
+// (most significant first) white for 1.
+constexpr int kCodeCell = 6, kCodeBits = 12, kCodeX = 3, kCodeY = 3;
+
+void draw_frame_code(cv::Mat& bgr, int k) {
+  for (int c = 0; c < kCodeBits + 2; ++c) {
+    const bool white = c == 0 || (c >= 2 && ((k >> (kCodeBits - 1 - (c - 2))) & 1));
+    cv::rectangle(bgr, cv::Rect(kCodeX + c * kCodeCell, kCodeY, kCodeCell, kCodeCell),
+                  white ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0), cv::FILLED);
+  }
+}
+
 }  // namespace
+
+int read_frame_code(const cv::Mat& y) {
+  if (y.cols < kCodeX + (kCodeBits + 2) * kCodeCell || y.rows < kCodeY + kCodeCell) return -1;
+  const auto cell = [&](int c) {
+    return cv::mean(y(cv::Rect(kCodeX + c * kCodeCell + 1, kCodeY + 1, kCodeCell - 2, kCodeCell - 2)))[0];
+  };
+  const double white = cell(0), black = cell(1);
+  if (white - black < 100) return -1;
+  int k = 0;
+  for (int c = 2; c < kCodeBits + 2; ++c) {
+    const double v = cell(c);
+    // Each cell near one of the markers, or it is not a code.
+    if (std::min(std::abs(v - white), std::abs(v - black)) > 0.25 * (white - black)) return -1;
+    k = 2 * k + (v > 0.5 * (white + black));
+  }
+  return k;
+}
 
 ClipTruth render_clip(const ClipSpec& s, const std::function<void(int, const cv::Mat&)>& sink) {
   cv::RNG rng(s.seed);
@@ -67,8 +96,9 @@ ClipTruth render_clip(const ClipSpec& s, const std::function<void(int, const cv:
   const int ss = 4;  // supersamples per axis
   cv::Mat frame, out;
   for (int k = 0; k < s.n_frames; ++k) {
-    const double t = k / s.fps;
+    const double t = s.frame_times_s.empty() ? k / s.fps : s.frame_times_s.at(static_cast<size_t>(k));
     const cv::Point2d c = s.centre_px(t);
+    truth.t_s.push_back(t);
     truth.centre_px.push_back(c);
     // Motion blur: sub-exposure positions around the frame time.
     const int n_sub = 9;
@@ -126,6 +156,7 @@ ClipTruth render_clip(const ClipSpec& s, const std::function<void(int, const cv:
     rng.fill(noise, cv::RNG::NORMAL, 0, s.noise_sigma);
     frame += noise;
     frame.convertTo(out, CV_8UC3);
+    if (s.frame_code) draw_frame_code(out, k);
     sink(k, out);
   }
   return truth;
@@ -143,6 +174,31 @@ ClipTruth write_mp4(const ClipSpec& s, const std::string& path, int crf, bool fa
     for (int y = 0; y < bgr.rows; ++y) std::fwrite(bgr.ptr(y), 1, bgr.cols * 3, pipe);
   });
   if (pclose(pipe) != 0) throw std::runtime_error("ffmpeg failed encoding " + path);
+  return truth;
+}
+
+ClipTruth write_video(const ClipSpec& s, const std::string& path, const synth::EncoderOptions& options) {
+  const int rot = options.display_rotation_cw_deg;
+  const bool quarter = rot == 90 || rot == 270;
+  const int stored_w = quarter ? s.height : s.width, stored_h = quarter ? s.width : s.height;
+  // Rational nominal rate: 30 -> 30/1, 29.97 -> 30000/1001.
+  const int fps_den = std::abs(s.fps - std::round(s.fps)) < 1e-9 ? 1 : 1001;
+  const int fps_num = static_cast<int>(std::lround(s.fps * fps_den));
+  synth::VideoWriter writer(path, stored_w, stored_h, fps_num, fps_den, options);
+  cv::Mat stored, i420;
+  const ClipTruth truth = render_clip(s, [&](int k, const cv::Mat& bgr) {
+    // What the sensor recorded: the shown picture turned back.
+    if (rot == 90) cv::rotate(bgr, stored, cv::ROTATE_90_COUNTERCLOCKWISE);
+    else if (rot == 180) cv::rotate(bgr, stored, cv::ROTATE_180);
+    else if (rot == 270) cv::rotate(bgr, stored, cv::ROTATE_90_CLOCKWISE);
+    else stored = bgr;
+    cv::cvtColor(stored, i420, cv::COLOR_BGR2YUV_I420);
+    if (s.frame_times_s.empty())
+      writer.write(i420);
+    else
+      writer.write_at(i420, s.frame_times_s.at(static_cast<size_t>(k)) - s.frame_times_s.front());
+  });
+  writer.finish();
   return truth;
 }
 
