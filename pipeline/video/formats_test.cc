@@ -141,6 +141,7 @@ TEST(TimelineFormatsTest, EditListShowsOnlyTheTrimmedFrames) {
   EXPECT_EQ(p.total - p.discarded, 63) << "the edit list hides the rest";
   const Timeline tl = expect_shown(dir / "trim.mp4", truth, {12, 63, 160, 96});
   EXPECT_EQ(tl.n_packets, 90);
+  EXPECT_EQ(tl.n_hidden, 27);
   EXPECT_NEAR(tl.info.duration_s, 63 / 30.0, 1e-6);
   EXPECT_NEAR(tl.info.fps, 30, 1e-6);
   // A leading trim only: to the end.

@@ -164,7 +164,9 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
       ++n_packets;
       // Outside the edit list: decoded for its references, never shown (libavcodec
       // drops its frame by the same flag).
-      if (!(pkt->flags & AV_PKT_FLAG_DISCARD)) {
+      if (pkt->flags & AV_PKT_FLAG_DISCARD) {
+        ++tl.n_hidden;
+      } else {
         const std::int64_t t = pkt->pts != AV_NOPTS_VALUE ? pkt->pts : pkt->dts;
         if (t == AV_NOPTS_VALUE) {
           av_packet_free(&pkt);

@@ -36,6 +36,7 @@ struct Timeline {
   store::VideoInfo info;  // fps is the mean rate of the timeline
   std::vector<store::FrameTime> frames;  // presentation order, t_s from the first frame
   std::int64_t n_packets = 0;            // video packets in the file, presented or not
+  std::int64_t n_hidden = 0;             // of which the edit list hides
   int rotation_cw_deg = 0;               // turn applied to show the frames upright
   // The slowest and fastest frame rate over windows of about a second (half the
   // clip when shorter); equal to fps for a steady rate.
