@@ -144,6 +144,14 @@ TEST(TimelineFormatsTest, EditListShowsOnlyTheTrimmedFrames) {
   EXPECT_EQ(tl.n_hidden, 27);
   EXPECT_NEAR(tl.info.duration_s, 63 / 30.0, 1e-6);
   EXPECT_NEAR(tl.info.fps, 30, 1e-6);
+  // An end cut a GOP before the last keyframe of a webcam's stream (no
+  // B-frames): libavformat leaves the packets past the next keyframe out of
+  // its index, which is not truncation.
+  enc.preset = "ultrafast";
+  testing::write_video(coded_clip(160, 96, 90), dir / "webcam.mp4", enc);
+  synth::write_trimmed_mp4(dir / "webcam.mp4", dir / "short.mp4", 12 / 30.0, 40 / 30.0);
+  EXPECT_LT(count_packets(dir / "short.mp4").total, 90);
+  expect_shown(dir / "short.mp4", truth, {12, 28, 160, 96});
   // A leading trim only: to the end.
   synth::write_trimmed_mp4(dir / "full.mp4", dir / "head.mp4", 40 / 30.0);
   expect_shown(dir / "head.mp4", truth, {40, 50, 160, 96});

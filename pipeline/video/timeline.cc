@@ -190,9 +190,14 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
   const std::int64_t n = static_cast<std::int64_t>(pts.size());
   // A container that declares more frames, or a longer stream, than its packets
   // hold was cut short (e.g. a recording that stopped when the disk filled).
-  // The declared count includes frames an edit list hides, so compare packets.
-  if (st->nb_frames > 0 && n_packets < st->nb_frames)
-    throw InputError(path, "", "truncated: the container declares " + std::to_string(st->nb_frames) +
+  // The declared count includes frames an edit list hides, so compare packets;
+  // and libavformat leaves the samples past an edit list's end (after the next
+  // keyframe) out of its index, so the index, when shorter, is what it will read.
+  std::int64_t declared = st->nb_frames;
+  const int indexed = avformat_index_get_entries_count(st);
+  if (indexed > 0 && indexed < declared) declared = indexed;
+  if (declared > 0 && n_packets < declared)
+    throw InputError(path, "", "truncated: the container declares " + std::to_string(declared) +
                                    " frames but only " + std::to_string(n_packets) + " are in the file");
   tl.n_packets = n_packets;
   tl.frames.reserve(pts.size());
