@@ -61,6 +61,15 @@ void validate(const CampaignSpec& s) {
   if (!(s.sensor_noise >= 0 && s.sensor_noise <= 20)) bad("sensor_noise must be in [0, 20]");
   if (!(s.flicker >= 0 && s.flicker < 0.5)) bad("flicker must be in [0, 0.5)");
   if (!(s.encoder.crf >= 0 && s.encoder.crf <= 51)) bad("encoder crf must be in [0, 51]");
+  if (!have_encoder(s.encoder.codec)) bad("encoder codec " + s.encoder.codec + " is not in this libavcodec");
+  const int rot = s.encoder.display_rotation_cw_deg;
+  if (rot != 0 && rot != 90 && rot != 180 && rot != 270) bad("encoder rotation_cw_deg must be 0, 90, 180 or 270");
+  if (s.container != "mp4" && s.container != "mov" && s.container != "mkv" && s.container != "webm" &&
+      s.container != "avi")
+    bad("encoder container must be mp4, mov, mkv, webm or avi");
+  if (!(s.trim_lead_s >= 0 && s.trim_tail_s >= 0)) bad("encoder trim_lead_s and trim_tail_s must be >= 0");
+  if ((s.trim_lead_s > 0 || s.trim_tail_s > 0) && s.container != "mp4" && s.container != "mov")
+    bad("a trim needs an edit list: container mp4 or mov");
   if (s.runs.empty()) bad("no runs");
   for (const auto& [id, v] : s.effects) {
     require_known_effect(id);
@@ -136,9 +145,15 @@ CampaignSpec spec_from_json(const JsonReader& in) {
   }
   if (in.has("encoder")) {
     const JsonReader e = in.child("encoder");
-    only_keys(e, {"crf", "preset"});
+    only_keys(e, {"crf", "preset", "codec", "rotation_cw_deg", "container", "trim_lead_s", "trim_tail_s"});
     s.encoder.crf = static_cast<int>(e.number_or("crf", s.encoder.crf));
     s.encoder.preset = e.string_or("preset", s.encoder.preset);
+    s.encoder.codec = e.string_or("codec", s.encoder.codec);
+    s.encoder.display_rotation_cw_deg =
+        static_cast<int>(e.number_or("rotation_cw_deg", s.encoder.display_rotation_cw_deg));
+    s.container = e.string_or("container", s.container);
+    s.trim_lead_s = e.number_or("trim_lead_s", s.trim_lead_s);
+    s.trim_tail_s = e.number_or("trim_tail_s", s.trim_tail_s);
   }
   if (in.has("runs")) {
     const JsonReader runs = in.child("runs");
@@ -219,7 +234,14 @@ nlohmann::json spec_to_json(const CampaignSpec& s) {
             {"air_viscosity_pa_s", a.air_viscosity_pa_s},
             {"gravity_m_s2", a.gravity_m_s2}}},
           {"effects", s.effects},
-          {"encoder", {{"crf", s.encoder.crf}, {"preset", s.encoder.preset}}},
+          {"encoder",
+           {{"crf", s.encoder.crf},
+            {"preset", s.encoder.preset},
+            {"codec", s.encoder.codec},
+            {"rotation_cw_deg", s.encoder.display_rotation_cw_deg},
+            {"container", s.container},
+            {"trim_lead_s", s.trim_lead_s},
+            {"trim_tail_s", s.trim_tail_s}}},
           {"runs", runs}};
 }
 

@@ -13,7 +13,8 @@
 //    "video_start_clock", "apparatus": {"ball_mass_kg", "ball_diameter_m",
 //    "string_length_m", "drag_coefficient", "air_density_kg_m3",
 //    "air_viscosity_pa_s", "gravity_m_s2"}, "effects": {"ID": value, ...},
-//    "encoder": {"crf", "preset"}, "runs": [{"id", "kind", "throttle_pct",
+//    "encoder": {"crf", "preset", "codec", "rotation_cw_deg", "container",
+//    "trim_lead_s", "trim_tail_s"}, "runs": [{"id", "kind", "throttle_pct",
 //    "wind_m_s", "theta0_deg", "duration_s", "occlusion", "distractor",
 //    "anemometer_unit", "anemometer_clock", "anemometer_noise"}]}
 // ("effects" replaces the default set: {} switches turbulence off too.)
@@ -66,6 +67,12 @@ struct CampaignSpec {
 
   EffectValues effects = {{"turbulence", 0.03}};
   EncoderOptions encoder;
+  // Recorded-style videos: the container (the file's extension: mp4, mov,
+  // mkv, webm, avi), and an editor's trim: this much more is recorded before
+  // and after each run and hidden by an MP4 edit list (mp4/mov only), so the
+  // presented video is the run exactly and the truth is unchanged.
+  std::string container = "mp4";
+  double trim_lead_s = 0, trim_tail_s = 0;
   std::vector<RunSpec> runs = default_runs();
 
   static std::vector<RunSpec> default_runs();

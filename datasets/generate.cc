@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <opencv2/core.hpp>
+
 #include "datasets/frame_renderer.h"
 #include "datasets/reference/reference_pendulum.h"
 #include "datasets/reference_physics.h"
@@ -100,7 +102,7 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
   truth.nominal_fps = spec.fps;
   truth.true_fps = spec.fps * (1.0 + effect_or(spec.effects, "frame_rate"));
   truth.exposure_s = spec.exposure_frames / truth.true_fps;
-  truth.video = run.id + ".mp4";
+  truth.video = run.id + "." + spec.container;
   const bool wind_run = run.kind == campaign::RunKind::kWind;
   if (wind_run) truth.anemometer_log = run.id + "_anemometer.csv";
 
@@ -226,6 +228,32 @@ FrameContent frame_content(const CampaignSpec& spec, const PinholeCamera& camera
   return c;
 }
 
+namespace {
+
+// The I420 frame a sensor turned against the display rotation records: a
+// player turning it by rot_cw_deg shows the rendered (upright) picture.
+cv::Mat turned_for_sensor(const cv::Mat& i420, int width, int height, int rot_cw_deg) {
+  const int code = rot_cw_deg == 90    ? cv::ROTATE_90_COUNTERCLOCKWISE
+                   : rot_cw_deg == 180 ? cv::ROTATE_180
+                                       : cv::ROTATE_90_CLOCKWISE;
+  const int cw = width / 2, ch = height / 2;
+  const cv::Mat y = i420.rowRange(0, height);
+  const cv::Mat u(ch, cw, CV_8UC1, const_cast<uchar*>(i420.ptr(height)));
+  const cv::Mat v(ch, cw, CV_8UC1, const_cast<uchar*>(i420.ptr(height)) + static_cast<size_t>(cw) * ch);
+  const bool quarter = rot_cw_deg != 180;
+  const int out_w = quarter ? height : width, out_h = quarter ? width : height;
+  cv::Mat out(out_h * 3 / 2, out_w, CV_8UC1);
+  cv::Mat oy = out.rowRange(0, out_h);
+  cv::Mat ou(quarter ? cw : ch, quarter ? ch : cw, CV_8UC1, out.ptr(out_h));
+  cv::Mat ov(ou.rows, ou.cols, CV_8UC1, out.ptr(out_h) + static_cast<size_t>(cw) * ch);
+  cv::rotate(y, oy, code);
+  cv::rotate(u, ou, code);
+  cv::rotate(v, ov, code);
+  return out;
+}
+
+}  // namespace
+
 RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::string& out_dir) {
   RunTruth truth = simulate_run(spec, run_index);
   const RunSpec& run = truth.spec;
@@ -240,16 +268,36 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
   sensor.flicker = spec.flicker;
   FrameRenderer renderer(paint_background(camera, scene), sensor);
   const auto [num, den] = fps_rational(spec.fps);
-  VideoWriter video((fs::path(out_dir) / truth.video).string(), camera.width_px, camera.height_px,
-                   num, den, spec.encoder);
+  const int rot = spec.encoder.display_rotation_cw_deg;
+  const bool quarter = rot == 90 || rot == 270;
+  const int lead_frames = static_cast<int>(std::lround(spec.trim_lead_s * spec.fps));
+  const int tail_frames = static_cast<int>(std::lround(spec.trim_tail_s * spec.fps));
+  const bool trimmed = lead_frames > 0 || tail_frames > 0;
+  const std::string video_path = (fs::path(out_dir) / truth.video).string();
+  // A trimmed run is recorded whole first, then copied with its edit list.
+  const std::string recorded_path = trimmed ? video_path + ".untrimmed." + spec.container : video_path;
+  VideoWriter video(recorded_path, quarter ? camera.height_px : camera.width_px,
+                    quarter ? camera.width_px : camera.height_px, num, den, spec.encoder);
+  const auto write = [&](const cv::Mat& i420) {
+    video.write(rot ? turned_for_sensor(i420, camera.width_px, camera.height_px, rot) : i420);
+  };
+  // Before and after the take the scene is as at its first and last frame.
+  for (int k = 0; k < lead_frames; ++k) write(renderer.render(frame_content(spec, camera, truth, 0)));
   for (size_t k = 0; k < truth.frames.size(); ++k) {
     FrameTruth& f = truth.frames[k];
     const FrameContent c = frame_content(spec, camera, truth, k);
-    video.write(renderer.render(c));
+    write(renderer.render(c));
     f.occluded_fraction = renderer.occluded_fraction();
     f.occluded = f.occluded_fraction >= kOccludedFraction;
   }
+  for (int k = 0; k < tail_frames; ++k)
+    write(renderer.render(frame_content(spec, camera, truth, truth.frames.size() - 1)));
   video.finish();
+  if (trimmed) {
+    write_trimmed_mp4(recorded_path, video_path, lead_frames / spec.fps,
+                      (lead_frames + static_cast<double>(truth.frames.size())) / spec.fps);
+    fs::remove(recorded_path);
+  }
   if (!truth.anemometer_log.empty()) {
     AnemometerLogSpec log;
     log.unit = run.anemometer_unit;

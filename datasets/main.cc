@@ -17,13 +17,17 @@ int main(int argc, char** argv) {
       "Examples:\n"
       "  windbob-synth --out campaign                     # the default campaign\n"
       "  windbob-synth --out small --scale 0.25 --duration-s 10\n"
-      "  windbob-synth --out am --effect added_mass=0.5 --effect turbulence=0\n"};
+      "  windbob-synth --out am --effect added_mass=0.5 --effect turbulence=0\n"
+      "  windbob-synth --out phone --scale 0.25 --preset veryfast --rotate-cw-deg 90 --trim-lead-s 0.7\n"};
   std::string spec_path, out_dir;
   double scale = 0, duration_s = 0;
   long long seed = -1;
   int jobs = 0;
   std::vector<std::string> effects;
   bool list_effects = false;
+  std::string codec, container, preset;
+  int rotation_cw_deg = -1;
+  double trim_lead_s = -1, trim_tail_s = -1;
   app.add_option("spec", spec_path, "campaign spec JSON (see README '## windbob-synth')")
       ->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "output folder (created)");
@@ -34,6 +38,15 @@ int main(int argc, char** argv) {
                  "hidden effect ID=VALUE (or ID for its default magnitude); repeatable. "
                  "--list-effects shows ids, units and defaults");
   app.add_option("--jobs", jobs, "runs rendered in parallel (default: hardware threads)");
+  app.add_option("--preset", preset, "x264/x265 preset (default ultrafast, a webcam's; veryfast has B-frames)");
+  app.add_option("--codec", codec, "encoder: libx264 (default), libx265, libvpx-vp9 or mjpeg");
+  app.add_option("--container", container, "mp4 (default), mov, mkv, webm or avi");
+  app.add_option("--rotate-cw-deg", rotation_cw_deg,
+                 "display rotation a player applies (90: a phone filming upright); the frames are "
+                 "stored turned back, the truth is for the shown picture");
+  app.add_option("--trim-lead-s", trim_lead_s,
+                 "record this much before each run and hide it with an MP4 edit list, as an editor's trim");
+  app.add_option("--trim-tail-s", trim_tail_s, "the same after each run");
   app.add_flag("--list-effects", list_effects, "print the hidden effects and exit");
   CLI11_PARSE(app, argc, argv);
 
@@ -57,6 +70,12 @@ int main(int argc, char** argv) {
       for (auto& r : spec.runs) r.duration_s = 0;
     }
     if (seed >= 0) spec.seed = static_cast<uint64_t>(seed);
+    if (!codec.empty()) spec.encoder.codec = codec;
+    if (!preset.empty()) spec.encoder.preset = preset;
+    if (!container.empty()) spec.container = container;
+    if (rotation_cw_deg >= 0) spec.encoder.display_rotation_cw_deg = rotation_cw_deg;
+    if (trim_lead_s >= 0) spec.trim_lead_s = trim_lead_s;
+    if (trim_tail_s >= 0) spec.trim_tail_s = trim_tail_s;
     for (const std::string& e : effects) {
       const auto eq = e.find('=');
       const std::string id = e.substr(0, eq);
