@@ -11,6 +11,12 @@
 
 namespace windbob::estimate {
 
+// A covariance over named fitted globals (the fit tables' names).
+struct ParameterCovariance {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> matrix;
+};
+
 // Standard uncertainty (m/s) of `wind_m_s`, the steady wind that holds the ball
 // at its equilibrium angle under `params`, from the covariance of the fitted
 // globals. `names` label the covariance's rows as the fit tables do ("cd",

@@ -11,6 +11,8 @@
 #include "pipeline/core/json_reader.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
+#include "pipeline/fit/fit_stage.h"
+#include "pipeline/fit/jackknife.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/discrepancy.h"
 #include "pipeline/store/fits.h"
@@ -20,6 +22,46 @@
 namespace windbob::estimate {
 namespace {
 constexpr const char* kStage = "reestimate";
+
+// The diagnosed model refitted once per wind run, each time without that run:
+// how much the campaign's runs disagree about the shared parameters.
+ParameterCovariance jackknife_of_final_fit(const store::Database& db, const store::FitRecord& fit,
+                                           const model::ParamsD& P, double time_scale) {
+  const std::vector<fit::RunSamples> samples = fit::load_fit_runs(db, true, true, {});
+  fit::FitOptions fo;
+  fo.base = P;
+  fo.time_scale = time_scale;
+  fo.free_global.clear();
+  for (const store::FitParam& p : fit.params)
+    if (const auto g = fit::global_param_from_name(p.param)) fo.free_global.insert(*g);
+  // Warm start from the full fit's nuisance terms, as the diagnosis fitted them.
+  bool warm = true;
+  for (const fit::RunSamples& s : samples) {
+    const store::FitRunRecord* r = nullptr;
+    for (const auto& x : fit.runs)
+      if (x.run_id == s.run_id) r = &x;
+    if (!r) {
+      warm = false;
+      break;
+    }
+    std::array<double, fit::kNumRunParams> v{};
+    for (int i = 0; i < fit::kNumRunParams; ++i)
+      for (const store::FitParam& p : r->params)
+        if (p.param == fit::name(static_cast<fit::RunParam>(i))) v[i] = p.value;
+    fo.initial_runs.push_back(v);
+  }
+  if (warm) {
+    fo.first_horizon_s = 1e9;
+    fo.max_iterations_per_horizon = 100;
+  } else {
+    fo.initial_runs.clear();
+  }
+  std::vector<std::size_t> wind;
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    if (samples[k].wind_run) wind.push_back(k);
+  const fit::GlobalCovariance c = fit::jackknife_globals(samples, fo, wind);
+  return {c.names, c.matrix};
+}
 }  // namespace
 
 AngleHistory on_true_clock(const AngleHistory& h, double time_scale) {
@@ -111,6 +153,9 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
       }
     }
 
+    // Outside the write transaction: a minute of refits at most.
+    const ParameterCovariance jackknife = jackknife_of_final_fit(db, *fit, P, time_scale);
+
     store::Transaction tx(db);
     store::delete_non_base_estimates(db);
     for (std::size_t i = 0; i < runs.size(); ++i)
@@ -130,7 +175,8 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
     for (const store::DiscrepancyMetric& m : diagnosis->metrics)
       if (m.step == last_step && m.run_id.empty() && m.metric == "n_eff" && m.value && *m.value > 0)
         covariance_scale = std::max(1.0, static_cast<double>(fit->n_samples) / *m.value);
-    out.summaries = summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale);
+    out.summaries =
+        summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale, &jackknife);
     store::replace_summaries(db, out.summaries.summaries, out.summaries.calibrations, out.model);
     std::size_t failed = 0;
     for (const RunOutcome& r : out.runs) failed += r.status == RunOutcome::Status::kFailed;

@@ -66,7 +66,8 @@ std::optional<RunAnemometer> load_anemometer(const store::RunRecord& run) {
 ModelSummaries summarize_model(
     const store::Database& db, const std::vector<store::RunRecord>& runs,
     const std::map<std::string, std::vector<store::AnemometerReading>>& anemometer,
-    const std::string& model, double window_s, double covariance_scale) {
+    const std::string& model, double window_s, double covariance_scale,
+    const ParameterCovariance* jackknife) {
   ModelSummaries out;
   const bool base = model == store::kBaseModel;
   std::map<std::int64_t, std::optional<store::FitRecord>> fits;  // by fit_id, read once
@@ -118,10 +119,13 @@ ModelSummaries summarize_model(
         if (it->second) {
           const nlohmann::json doc = nlohmann::json::parse(info->params_json);
           const model::ParamsD P = model::params_from_json(JsonReader(doc, db.path()));
-          rec.u_model_m_s =
-              finite(std::sqrt(covariance_scale) *
-                     wind_sigma_from_fit(P, *rec.mean_m_s, it->second->covariance_params,
-                                         it->second->covariance));
+          double u_model = std::sqrt(covariance_scale) *
+                           wind_sigma_from_fit(P, *rec.mean_m_s, it->second->covariance_params,
+                                               it->second->covariance);
+          if (jackknife && !jackknife->matrix.empty())
+            u_model = std::max(u_model, wind_sigma_from_fit(P, *rec.mean_m_s, jackknife->names,
+                                                            jackknife->matrix));
+          rec.u_model_m_s = finite(u_model);
           // The angle is known no better than the fitted model reproduces the
           // measured angles (tracking error beyond the still ball's noise).
           rec.u_angle_m_s =

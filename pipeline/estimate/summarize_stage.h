@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/estimate/model_uncertainty.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/runs.h"
@@ -34,7 +35,9 @@ struct SummarizeOutcome {
 // parameters' covariance (times `covariance_scale`, e.g. N / N_eff when the
 // fit's residuals are correlated) carried to the wind; and the angle, known as
 // well as the fit reproduces the measured angles (its residual RMS), carried
-// by dW/dθ (model_uncertainty.h). Reads the store; writes nothing.
+// by dW/dθ (model_uncertainty.h). With a `jackknife` covariance of the same
+// globals, the parameter part is the larger of the two. Reads the store;
+// writes nothing.
 struct ModelSummaries {
   std::vector<store::SummaryRecord> summaries;
   std::vector<store::CalibrationRecord> calibrations;
@@ -43,7 +46,8 @@ struct ModelSummaries {
 ModelSummaries summarize_model(
     const store::Database& db, const std::vector<store::RunRecord>& runs,
     const std::map<std::string, std::vector<store::AnemometerReading>>& anemometer,
-    const std::string& model, double window_s, double covariance_scale = 1.0);
+    const std::string& model, double window_s, double covariance_scale = 1.0,
+    const ParameterCovariance* jackknife = nullptr);
 
 // Throws windbob::InputError for a bad anemometer log (nothing is written).
 SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeOptions& options);
