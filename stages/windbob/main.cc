@@ -1,26 +1,104 @@
 // windbob: the campaign driver. `windbob run MANIFEST` runs every stage over
 // every run of a campaign into one SQLite store, in parallel, skipping what is
 // fresh; Ctrl-C stops cleanly, and a rerun picks up where it stopped.
+// `windbob STAGE ARGS...` runs the stage's own executable, windbob-STAGE, with
+// ARGS (as `git` runs its commands), so one name on PATH reaches every stage.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <string_view>
 #include <thread>
+#include <unistd.h>
+#include <vector>
 
 #include "pipeline/campaign/driver.h"
 #include "pipeline/campaign/results_table.h"
 
+namespace {
+
+// The commands that are executables of their own; `windbob --help` lists them.
+struct StageCommand {
+  const char* name;  // runs windbob-<name>
+  const char* summary;
+};
+constexpr StageCommand kStageCommands[] = {
+    {"decode", "read each run's frame timeline from its video into the store"},
+    {"track", "find the ball in every frame of each decoded run"},
+    {"kinematics", "turn the ball centres into θ, θ̇, θ̈ (and φ) per frame"},
+    {"fit", "fit the drag coefficient to the free swing"},
+    {"estimate", "estimate the wind of every wind run, four ways"},
+    {"summarize", "each wind run's last seconds beside the anemometer; the throttle line"},
+    {"diagnose", "find which missing physical effect the data supports"},
+    {"report", "draw a store's figures, CSV exports and index.html"},
+    {"simulate", "simulate the pendulum in wind into a CSV trajectory (no store)"},
+    {"synth", "make a synthetic campaign with known truth (videos, logs, manifest)"},
+};
+
+const StageCommand* find_stage_command(std::string_view name) {
+  for (const auto& c : kStageCommands)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+// Replaces this process with windbob-<name> ARGS, so its exit status, output and
+// signals are the stage's own. Looks next to this executable first, so an
+// installed or built windbob runs its own stages, not others found on PATH.
+[[noreturn]] void exec_stage(const StageCommand& c, int argc, char** argv) {
+  namespace fs = std::filesystem;
+  const std::string program = std::string("windbob-") + c.name;
+  std::error_code ec;
+  const fs::path beside = fs::read_symlink("/proc/self/exe", ec).parent_path() / program;
+  const bool have_beside = !ec && ::access(beside.c_str(), X_OK) == 0;
+  std::string argv0 = have_beside ? beside.string() : program;
+  std::vector<char*> args{argv0.data()};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  if (have_beside) {
+    ::execv(beside.c_str(), args.data());
+  } else {
+    ::execvp(program.c_str(), args.data());
+  }
+  std::cerr << "windbob: cannot run " << program << ": " << std::strerror(errno) << " (looked in "
+            << (ec ? std::string("PATH") : beside.parent_path().string() + " and on PATH")
+            << ")\n";
+  std::exit(127);  // the shell's status for a command that cannot be found or run
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace windbob;
+  // Before anything else: a stage command becomes that stage's process.
+  if (argc > 1 && argv[1][0] != '-') {
+    if (const StageCommand* c = find_stage_command(argv[1])) exec_stage(*c, argc, argv);
+    if (std::string_view(argv[1]) != "run") {
+      std::cerr << "windbob: '" << argv[1] << "' is not a windbob command; the commands are run";
+      for (const auto& c : kStageCommands) std::cerr << ", " << c.name;
+      std::cerr << " (windbob --help says what each does)\n";
+      return 2;
+    }
+  }
   campaign::install_stop_signal_handlers();  // first: a Ctrl-C at any moment stops cleanly
   CLI::App app{"windbob: wind speed from videos of a ping-pong ball pendulum"};
   app.require_subcommand(1);
+  app.footer(
+      "`windbob NAME --help` shows a stage's options. Exit status: a stage's own; for run 0 when "
+      "every stage succeeded or was fresh, 1 when one failed, 130 when interrupted, 2 for an "
+      "error before the stages started; 2 for an unknown command, 127 when a stage's executable "
+      "cannot be run.");
   CLI::App* run = app.add_subcommand(
       "run",
       "Run every stage over every run of a campaign manifest (decode, kinematics, fit, "
       "estimate, summarize, …) into its store. Fresh stages are skipped; exit status 0 only "
       "when every stage of every run succeeded.");
+  // Listed for --help only: main() has handed these to windbob-NAME already.
+  for (const auto& c : kStageCommands)
+    app.add_subcommand(c.name, c.summary)->group("Stages (windbob NAME ARGS runs windbob-NAME ARGS)");
   std::string manifest;
   campaign::DriverOptions o;
   o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -42,6 +120,10 @@ int main(int argc, char** argv) {
   run->add_flag("--diagnose", diagnose,
                 "also run the discrepancy workflow (windbob-diagnose) before the report");
   CLI11_PARSE(app, argc, argv);
+  if (!run->parsed()) {  // a stage name after an option: stages take their options after it
+    std::cerr << "windbob: give the command first, e.g. windbob decode --store S\n";
+    return 2;
+  }
 
   spdlog::set_default_logger(spdlog::stderr_color_mt("windbob"));
   spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
