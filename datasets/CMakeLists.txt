@@ -11,7 +11,7 @@ add_library(windbob_datasets
   reference_physics.cc)
 target_include_directories(windbob_datasets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_datasets
-  PUBLIC windbob_model windbob_reference windbob_campaign windbob_core opencv_core opencv_imgproc Eigen3::Eigen
+  PUBLIC windbob_model windbob_reference windbob_config windbob_core opencv_core opencv_imgproc Eigen3::Eigen
   PRIVATE PkgConfig::FFMPEG Threads::Threads)
 
 add_executable(windbob-synth main.cc)

@@ -24,7 +24,7 @@
 
 #include "datasets/effects.h"
 #include "datasets/video_encoder.h"
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/core/json_reader.h"
 
 namespace windbob::synth {

@@ -19,7 +19,7 @@
 
 #include "datasets/reference_physics.h"
 #include "datasets/scene.h"
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/core/json_reader.h"
 
 namespace windbob::synth {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/report_queries.h"

@@ -1,16 +1,8 @@
-add_library(windbob_campaign manifest.cc)
-target_include_directories(windbob_campaign PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_campaign PUBLIC windbob_core windbob_model)
-
-add_executable(windbob_campaign_test manifest_test.cc)
-target_link_libraries(windbob_campaign_test PRIVATE windbob_campaign GTest::gtest_main)
-gtest_discover_tests(windbob_campaign_test DISCOVERY_TIMEOUT 60)
-
 # The campaign driver (`windbob run`): its own library, as it links every stage.
 add_library(windbob_campaign_driver driver.cc driver_progress.cc driver_stages.cc
   results_table.cc)
 target_include_directories(windbob_campaign_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_campaign_driver PUBLIC windbob_campaign windbob_store spdlog::spdlog
+target_link_libraries(windbob_campaign_driver PUBLIC windbob_config windbob_store spdlog::spdlog
   PRIVATE windbob_video windbob_kinematics windbob_fit windbob_diagnose windbob_estimate_stages windbob_reports
   Threads::Threads)
 # The tracker joins the table as soon as its library exists (evaluated at
@@ -26,4 +18,3 @@ target_link_libraries(windbob_campaign_driver_test PRIVATE windbob_campaign_driv
 target_compile_definitions(windbob_campaign_driver_test PRIVATE WINDBOB_BIN="$<TARGET_FILE:windbob>")
 add_dependencies(windbob_campaign_driver_test windbob)
 gtest_discover_tests(windbob_campaign_driver_test DISCOVERY_TIMEOUT 60)
-target_compile_definitions(windbob_campaign_test PRIVATE WINDBOB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "pipeline/campaign/driver_progress.h"
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
 #include "pipeline/store/runs.h"
 

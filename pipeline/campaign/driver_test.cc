@@ -12,7 +12,7 @@
 #include <fstream>
 #include <thread>
 
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/fit/fit_parameters.h"
 #include "pipeline/model/parameters.h"
 

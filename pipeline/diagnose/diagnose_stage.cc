@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/apparatus.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
-#include "pipeline/fit/apparatus.h"
 #include "pipeline/fit/fit_stage.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
@@ -89,7 +89,7 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
   const auto campaign = store::get_campaign(db);
   if (!campaign) throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
   DiagnoseOptions dopt;
-  dopt.manifest = fit::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
+  dopt.manifest = campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
   {
     const auto known = campaign::apparatus_and_camera_from_text(campaign->manifest_json, campaign->manifest_path);
     dopt.priors = MeasurementPriors(known.apparatus, known.camera);

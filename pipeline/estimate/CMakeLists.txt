@@ -14,7 +14,7 @@ target_link_libraries(windbob_estimate PUBLIC windbob_model Eigen3::Eigen PRIVAT
 # The two stages over the store: windbob-estimate and windbob-summarize.
 add_library(windbob_estimate_stages estimate_stage.cc summarize_stage.cc)
 target_link_libraries(windbob_estimate_stages PUBLIC windbob_estimate windbob_store
-                      PRIVATE windbob_anemometer windbob_fit windbob_core)
+                      PRIVATE windbob_anemometer windbob_config windbob_core)
 
 # Simulated angle histories with known truth, for tests and the benchmark.
 add_library(windbob_estimate_testing simulated_history.cc)

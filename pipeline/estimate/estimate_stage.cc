@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "pipeline/config/apparatus.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
 #include "pipeline/estimate/rts_smoother.h"
 #include "pipeline/estimate/still_noise.h"
-#include "pipeline/fit/apparatus.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
@@ -101,7 +101,7 @@ model::ParamsD estimation_params(const store::Database& db,
   if (drag_coefficient) {
     const auto campaign = store::get_campaign(db);
     if (!campaign) throw std::runtime_error(db.path() + ": no campaign in the store");
-    model::ParamsD P = fit::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
+    model::ParamsD P = campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
     P.drag_coefficient = *drag_coefficient;
     return P;
   }

@@ -1,11 +1,10 @@
 add_library(windbob_fit
-  apparatus.cc
   fit_parameters.cc
   fit_stage.cc
   fit_window.cc
   trajectory_fit.cc)
 target_include_directories(windbob_fit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_fit PUBLIC windbob_model windbob_store Ceres::ceres Eigen3::Eigen)
+target_link_libraries(windbob_fit PUBLIC windbob_model windbob_store windbob_config Ceres::ceres Eigen3::Eigen)
 
 add_executable(windbob_fit_test
   fit_stage_test.cc

@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "pipeline/config/apparatus.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
-#include "pipeline/fit/apparatus.h"
 #include "pipeline/fit/fit_window.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/model/params_json.h"
@@ -141,7 +141,7 @@ FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& 
   const auto campaign = store::get_campaign(db);
   if (!campaign) throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
   FitOptions fo;
-  fo.base = params_from_manifest(campaign->manifest_json, campaign->manifest_path);
+  fo.base = campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
   fo.max_step_s = o.max_step_s;
   for (const std::string& n : o.extra_free) {
     const auto p = global_param_from_name(n);

@@ -6,7 +6,7 @@ add_library(windbob_kinematics
   run_kinematics.cc
   kinematics_stage.cc)
 target_include_directories(windbob_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_kinematics PUBLIC windbob_signal windbob_store windbob_campaign
+target_link_libraries(windbob_kinematics PUBLIC windbob_signal windbob_store windbob_config
                       Eigen3::Eigen Ceres::ceres)
 
 add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.cc perspective_test.cc

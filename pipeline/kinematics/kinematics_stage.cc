@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
 #include "pipeline/kinematics/camera_geometry.h"

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/kinematics/synthetic_track_test_util.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"

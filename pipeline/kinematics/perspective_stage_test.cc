@@ -18,7 +18,7 @@
 #include <random>
 
 #include "datasets/generate.h"
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/kinematics/kinematics_stage.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"

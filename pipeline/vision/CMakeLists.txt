@@ -1,6 +1,6 @@
 add_library(windbob_vision colour.cc blobs.cc background.cc tracker.cc calibration.cc track_stage.cc)
 target_include_directories(windbob_vision PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_vision PUBLIC windbob_video windbob_store windbob_campaign windbob_core opencv_core opencv_imgproc spdlog::spdlog)
+target_link_libraries(windbob_vision PUBLIC windbob_video windbob_store windbob_config windbob_core opencv_core opencv_imgproc spdlog::spdlog)
 
 add_executable(windbob_vision_test tracker_test.cc track_stage_test.cc)
 target_link_libraries(windbob_vision_test PRIVATE windbob_vision windbob_video_testing GTest::gtest_main)

@@ -1,4 +1,4 @@
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 
 #include <cmath>
 #include <cstdio>

@@ -7,11 +7,11 @@
 
 #include "pipeline/model/parameters.h"
 
-namespace windbob::fit {
+namespace windbob::campaign {
 
 // `manifest_json` is the manifest's text, `manifest_path` names it in errors
 // (windbob::InputError with the JSON path).
 model::ParamsD params_from_manifest(const std::string& manifest_json,
                                     const std::string& manifest_path);
 
-}  // namespace windbob::fit
+}  // namespace windbob::campaign

@@ -2,7 +2,7 @@
 // a write/read round trip, and errors that name the file, the JSON path and what
 // was expected.
 
-#include "pipeline/campaign/manifest.h"
+#include "pipeline/config/manifest.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "pipeline/fit/apparatus.h"
+#include "pipeline/config/apparatus.h"
 
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/json_reader.h"
 
-namespace windbob::fit {
+namespace windbob::campaign {
 
 model::ParamsD params_from_manifest(const std::string& text, const std::string& path) {
   nlohmann::json j;
@@ -29,4 +29,4 @@ model::ParamsD params_from_manifest(const std::string& text, const std::string& 
   return P;
 }
 
-}  // namespace windbob::fit
+}  // namespace windbob::campaign
