@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "pipeline/store/each_run.h"
 #include "pipeline/video/decode_stage.h"
+#include "stages/common/each_run.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
 
   try {
     const store::Database db = store::Database::open_existing(store_path);
-    return store::for_each_run(db, run_id, "decode",
+    return stages::for_each_run(db, run_id, "decode",
                                [&](const std::string& id) { return video::run_decode(db, id, opt).message; });
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -12,17 +12,17 @@
 #include "pipeline/store/database.h"
 #include "pipeline/store/runs.h"
 
-namespace windbob::store {
+namespace windbob::stages {
 
 // run_one(run_id) runs the stage on one run and returns its summary message.
 template <class RunOne>
-int for_each_run(const Database& db, const std::string& run_id, const std::string& stage,
+int for_each_run(const store::Database& db, const std::string& run_id, const std::string& stage,
                  RunOne&& run_one) {
   std::vector<std::string> ids;
   if (!run_id.empty()) {
     ids.push_back(run_id);
   } else {
-    for (const auto& r : list_runs(db)) ids.push_back(r.run_id);
+    for (const auto& r : store::list_runs(db)) ids.push_back(r.run_id);
   }
   if (ids.empty()) spdlog::warn("{}: no runs in the store", db.path());
   int failed = 0;
@@ -37,4 +37,4 @@ int for_each_run(const Database& db, const std::string& run_id, const std::strin
   return failed ? 1 : 0;
 }
 
-}  // namespace windbob::store
+}  // namespace windbob::stages
