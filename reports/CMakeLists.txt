@@ -3,14 +3,13 @@ file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER report_sources EXCLUDE REGEX "(_test|main|test_store)\\.cc$")
 add_library(windbob_reports ${report_sources})
 target_include_directories(windbob_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_reports PUBLIC windbob_store windbob_model windbob_estimate windbob_fit windbob_campaign
+target_link_libraries(windbob_reports PUBLIC windbob_store windbob_model windbob_estimate windbob_fit windbob_config
                       windbob_core)
 
 add_executable(windbob-report main.cc)
 target_link_libraries(windbob-report PRIVATE windbob_reports CLI11::CLI11 spdlog::spdlog)
 
 file(GLOB report_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-list(FILTER report_tests EXCLUDE REGEX "campaign_report_test\\.cc$")
 add_executable(windbob_reports_test ${report_tests} test_store.cc)
 target_link_libraries(windbob_reports_test PRIVATE windbob_reports windbob_fit
                       windbob_estimate_stages GTest::gtest_main)
@@ -22,14 +21,3 @@ gtest_discover_tests(windbob_reports_test DISCOVERY_TIMEOUT 60)
 add_executable(windbob_reports_test_store test_store_main.cc test_store.cc)
 target_link_libraries(windbob_reports_test_store PRIVATE windbob_reports windbob_fit
                       windbob_estimate_stages)
-
-# The whole pipeline on a small synthetic campaign (seven quarter-scale videos
-# rendered, decoded and tracked), then the report.
-add_executable(windbob_reports_campaign_test campaign_report_test.cc)
-target_link_libraries(windbob_reports_campaign_test PRIVATE windbob_reports windbob_campaign_driver
-                      GTest::gtest_main)
-target_compile_definitions(windbob_reports_campaign_test PRIVATE
-  WINDBOB_SYNTH_BIN="$<TARGET_FILE:windbob-synth>"
-  WINDBOB_BIN="$<TARGET_FILE:windbob>")
-add_dependencies(windbob_reports_campaign_test windbob-synth windbob)
-gtest_discover_tests(windbob_reports_campaign_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
