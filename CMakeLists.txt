@@ -69,3 +69,5 @@ foreach(root pipeline stages datasets reports tests)
     endif()
   endforeach()
 endforeach()
+
+include(cmake/packaging.cmake)
