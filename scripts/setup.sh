@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   jq                       # scripts/bench.sh edits a generated manifest
+  clang-format clang-tidy  # scripts/lint.sh
 )
 # The report test opens index.html in a real browser.
 if [[ "${WINDBOB_NO_BROWSER:-0}" != 1 ]]; then
