@@ -60,12 +60,13 @@ const StageCommand* find_stage_command(std::string_view name) {
   args.push_back(nullptr);
   if (have_beside) {
     ::execv(beside.c_str(), args.data());
+    std::cerr << "windbob: cannot run " << beside.string() << ": " << std::strerror(errno) << '\n';
   } else {
     ::execvp(program.c_str(), args.data());
+    std::cerr << "windbob: cannot run " << program << ": " << std::strerror(errno) << " (not in "
+              << (ec ? std::string("this executable's folder") : beside.parent_path().string())
+              << ", nor on PATH)\n";
   }
-  std::cerr << "windbob: cannot run " << program << ": " << std::strerror(errno) << " (looked in "
-            << (ec ? std::string("PATH") : beside.parent_path().string() + " and on PATH")
-            << ")\n";
   std::exit(127);  // the shell's status for a command that cannot be found or run
 }
 
