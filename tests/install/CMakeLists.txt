@@ -1,6 +1,6 @@
-# The install rules (cmake/packaging.cmake) give a prefix whose windbob runs its
-# own stages with nothing of the build tree on PATH. scripts/package.sh checks
-# more, and the .deb.
-set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+# The install rules (cmake/packaging.cmake) give a prefix whose windbob runs
+# every stage it lists from the prefix alone; a stage missing from the install
+# list fails here. scripts/package.sh checks more, and the .deb.
 add_test(NAME windbob_install
-  COMMAND sh -c "rm -rf '${prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${prefix}' >/dev/null && cd / && out=$(PATH=/usr/bin:/bin '${prefix}/bin/windbob' decode --help) && echo \"$out\" | grep -q '${prefix}/bin/windbob-decode' && PATH=/usr/bin:/bin '${prefix}/bin/windbob-synth' --help >/dev/null && test -f '${prefix}/share/windbob/schema/001_core.sql' && test -f '${prefix}/share/doc/windbob/README.md'")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/prefix)
