@@ -15,33 +15,23 @@ fail() { echo "package.sh: $*" >&2; exit 1; }
 
 # shellcheck disable=SC2086  # WINDBOB_CMAKE_ARGS is a list of arguments
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release ${WINDBOB_CMAKE_ARGS:-} >/dev/null
-# Everything, as cpack's install step would build whatever is out of date anyway.
+# Everything: cpack builds the whole project first anyway (its preinstall step).
 cmake --build "$build" -j "$jobs"
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/windbob-package.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
-cmake --install "$build" --prefix "$prefix" >/dev/null
-
-# From the prefix alone: no build tree on PATH, run from an unrelated folder.
+# Every stage windbob lists runs from the prefix alone; the schema and docs are there.
+sh tests/install/check_install.sh cmake "$build" "$prefix" >&2 || fail "the installed prefix is incomplete"
 run() { (cd "$work" && env PATH=/usr/local/bin:/usr/bin:/bin "$@"); }
-help=$(run "$prefix/bin/windbob" --help) || fail "$prefix/bin/windbob --help failed"
 run "$prefix/bin/windbob-synth" --help >/dev/null || fail "$prefix/bin/windbob-synth --help failed"
-stages=$(awk '/^Stages/ { on = 1; next } on && /^  [a-z]/ { print $1 } on && /^$/ { on = 0 }' <<<"$help")
-[[ -n $stages ]] || fail "windbob --help lists no stages:"$'\n'"$help"
-for s in $stages; do
-  out=$(run "$prefix/bin/windbob" "$s" --help 2>&1) || fail "windbob $s --help failed: $out"
-  grep -q "$prefix/bin/windbob-$s" <<<"$out" || fail "windbob $s did not run $prefix/bin/windbob-$s"
-done
-for f in share/windbob/schema/001_core.sql share/windbob/schema/manifest.schema.json \
-         share/doc/windbob/README.md share/doc/windbob/docs/architecture.md; do
-  [[ -f $prefix/$f ]] || fail "not installed: $f"
-done
+stages=$(run "$prefix/bin/windbob" --help |
+         awk '/^Stages/ { on = 1; next } on && /^  [a-z]/ { print $1 } on && /^$/ { on = 0 }')
 # The installed programs create a store (schema embedded) and decode real videos.
-run "$prefix/bin/windbob-synth" --out "$work/c" --scale 0.25 --duration-s 2 --seed 1 >/dev/null 2>&1 ||
-  fail "windbob-synth could not make a small campaign"
+run "$prefix/bin/windbob-synth" --out "$work/c" --scale 0.25 --duration-s 2 --seed 1 \
+  >"$work/run.log" 2>&1 || { cat "$work/run.log" >&2; fail "windbob-synth could not make a campaign"; }
 run "$prefix/bin/windbob" run "$work/c/manifest.json" --store "$work/c.sqlite" --until decode \
-  --plain >/dev/null 2>&1 || fail "windbob run --until decode failed from the prefix"
+  --plain >"$work/run.log" 2>&1 || { cat "$work/run.log" >&2; fail "windbob run --until decode failed"; }
 echo "package.sh: the installed programs run from $prefix" >&2
 
 (cd "$build" && cpack -G DEB >"$work/cpack.log" 2>&1) || { cat "$work/cpack.log" >&2; fail "cpack failed"; }
