@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "pipeline/estimate/anemometer_gap.h"
+#include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/store/estimates.h"
 #include "reports/figures.h"
 

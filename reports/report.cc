@@ -14,7 +14,7 @@
 #include <fcntl.h>
 
 #include "pipeline/core/version.h"
-#include "pipeline/estimate/anemometer_gap.h"
+#include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/report_queries.h"

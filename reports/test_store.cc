@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/estimate/estimate_stage.h"
-#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/fit/fit_stage.h"
 #include "pipeline/model/pendulum.h"
 #include "pipeline/model/simulator.h"

@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "pipeline/diagnose/diagnose_stage.h"
-#include "pipeline/estimate/reestimate_stage.h"
+#include "pipeline/summary/reestimate_stage.h"
 #include "pipeline/estimate/estimate_stage.h"
-#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/fit/fit_stage.h"
 #include "pipeline/kinematics/kinematics_stage.h"
 #include "pipeline/video/decode_stage.h"

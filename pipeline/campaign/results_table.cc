@@ -1,7 +1,7 @@
 #include "pipeline/campaign/results_table.h"
 
-#include "pipeline/estimate/anemometer_gap.h"
-#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/summary/anemometer_gap.h"
+#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/runs.h"

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <spdlog/spdlog.h>
 
-#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/store/runs.h"
 
 int main(int argc, char** argv) {

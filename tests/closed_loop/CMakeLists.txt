@@ -4,7 +4,7 @@
 # model must meet the true wind and the anemometer within their uncertainty.
 # Quarter-scale video, about two minutes on this machine. Label 'accuracy'.
 add_executable(windbob_closed_loop_test closed_loop_test.cc)
-target_link_libraries(windbob_closed_loop_test PRIVATE windbob_store windbob_estimate_stages
+target_link_libraries(windbob_closed_loop_test PRIVATE windbob_store windbob_summary
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(windbob_closed_loop_test windbob windbob-synth)
 target_compile_definitions(windbob_closed_loop_test PRIVATE WINDBOB_BIN_DIR="${WINDBOB_STAGE_BIN_DIR}")

@@ -26,7 +26,7 @@
 #include <sstream>
 #include <string>
 
-#include "pipeline/estimate/anemometer_gap.h"
+#include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/discrepancy.h"
 #include "pipeline/store/estimates.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/estimate/model_uncertainty.h"
+#include "pipeline/summary/model_uncertainty.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/runs.h"

@@ -1,4 +1,4 @@
-#include "pipeline/estimate/model_uncertainty.h"
+#include "pipeline/summary/model_uncertainty.h"
 
 #include <cmath>
 #include <limits>

@@ -1,7 +1,7 @@
 // The wind's uncertainty from the fitted parameters, against closed forms of
 // the base model's equilibrium W = sqrt(m g tan θ / (½ ρ C_d A)).
 
-#include "pipeline/estimate/model_uncertainty.h"
+#include "pipeline/summary/model_uncertainty.h"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 #include "pipeline/core/error.h"
 #include "pipeline/estimate/estimate_stage.h"
 #include "pipeline/estimate/simulated_history.h"
-#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"

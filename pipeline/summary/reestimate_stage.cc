@@ -1,4 +1,4 @@
-#include "pipeline/estimate/reestimate_stage.h"
+#include "pipeline/summary/reestimate_stage.h"
 
 #include <fmt/format.h>
 

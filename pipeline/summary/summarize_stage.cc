@@ -1,4 +1,4 @@
-#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/summary/summarize_stage.h"
 
 #include <cmath>
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include "pipeline/estimate/calibration_line.h"
 #include "pipeline/estimate/window_summary.h"
 #include "pipeline/core/json_reader.h"
-#include "pipeline/estimate/model_uncertainty.h"
+#include "pipeline/summary/model_uncertainty.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/stage_runs.h"

@@ -1,4 +1,4 @@
-#include "pipeline/estimate/anemometer_gap.h"
+#include "pipeline/summary/anemometer_gap.h"
 
 #include <fmt/format.h>
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "pipeline/estimate/estimate_stage.h"
-#include "pipeline/estimate/summarize_stage.h"
+#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/store/database.h"
 
 namespace windbob::estimate {
