@@ -153,8 +153,16 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
       }
     }
 
-    // Outside the write transaction: a minute of refits at most.
-    const ParameterCovariance jackknife = jackknife_of_final_fit(db, *fit, P, time_scale);
+    // Outside the write transaction: a minute of refits at most. Without it the
+    // parameter part rests on the solver's covariance alone, and the log says so.
+    ParameterCovariance jackknife;
+    std::string jackknife_note;
+    try {
+      jackknife = jackknife_of_final_fit(db, *fit, P, time_scale);
+      if (jackknife.matrix.empty()) jackknife_note = "; no leave-one-run-out spread (too few runs)";
+    } catch (const std::exception& e) {
+      jackknife_note = std::string("; no leave-one-run-out refit: ") + e.what();
+    }
 
     store::Transaction tx(db);
     store::delete_non_base_estimates(db);
@@ -184,6 +192,7 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
                               runs.size() - failed, out.model,
                               time_scale != 1.0 ? fmt::format(" (time scale {:.5f})", time_scale) : "",
                               out.summaries.summaries.size(), failed);
+    out.message += jackknife_note;
     std::string full = out.message;
     for (const RunOutcome& r : out.runs)
       if (r.status == RunOutcome::Status::kFailed) full += "; " + r.run_id + ": " + r.message;

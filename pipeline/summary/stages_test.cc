@@ -12,6 +12,8 @@
 #include "pipeline/core/error.h"
 #include "pipeline/estimate/estimate_stage.h"
 #include "pipeline/estimate/simulated_history.h"
+#include "pipeline/store/discrepancy.h"
+#include "pipeline/summary/reestimate_stage.h"
 #include "pipeline/summary/summarize_stage.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
@@ -221,6 +223,84 @@ TEST_F(StagesTest, SingleManifestReadingStandsForTheRun) {
   EXPECT_DOUBLE_EQ(*s.summaries.front().anemometer_mean_m_s, 4.3);
   EXPECT_FALSE(s.summaries.front().anemometer_std_m_s.has_value());
   EXPECT_EQ(s.summaries.front().anemometer_n, 1);
+}
+
+// The reestimate stage uses the diagnosis's final fit: with C_d 10 % higher
+// the equilibrium wind of the base model falls by exactly √1.1 (W ∝ C_d^-½),
+// beside the untouched base rows; a diagnosis that added nothing removes them.
+TEST_F(StagesTest, ReestimateUsesTheFinalFitBesideTheBaseRows) {
+  const store::Database db = store::Database::open(file("s.sqlite"));
+  add_fit(db);
+  for (double thr : {30.0, 50.0, 70.0}) add_wind_run(db, "w" + std::to_string(int(thr)), thr, 25);
+  run_estimate_stage(db, {});
+  run_summarize_stage(db, {});
+  EXPECT_THROW(run_reestimate_stage(db, {}), std::runtime_error);  // no diagnosis yet
+
+  store::FitRecord final_fit;
+  final_fit.model = "diagnose_final";
+  model::ParamsD P;
+  P.drag_coefficient = 0.45 * 1.1;
+  final_fit.params = {{"cd", P.drag_coefficient, 0.001}};
+  final_fit.params_json = model::params_to_json(P).dump();
+  final_fit.covariance_params = {"cd"};
+  final_fit.covariance = {{1e-6}};
+  final_fit.solver_report = "test";
+  final_fit.converged = true;
+  store::DiagnosisRecord d;
+  d.final_model = "base + test_effect";
+  d.summary = "test";
+  {
+    store::Transaction tx(db);
+    d.final_fit_id = store::insert_fit(db, final_fit);
+    store::replace_diagnosis(db, d);
+    tx.commit();
+  }
+  const ReestimateOutcome out = run_reestimate_stage(db, {});
+  EXPECT_EQ(out.model, "base + test_effect");
+  EXPECT_EQ(store::estimate_models(db), (std::vector<std::string>{"base", "base + test_effect"}));
+  const auto base = store::list_summaries(db);
+  const auto diag = store::list_summaries(db, out.model);
+  ASSERT_EQ(diag.size(), base.size());
+  int compared = 0;
+  for (const auto& b : base)
+    for (const auto& x : diag)
+      if (x.run_id == b.run_id && x.method == b.method && b.method == "equilibrium") {
+        EXPECT_NEAR(*x.mean_m_s, *b.mean_m_s / std::sqrt(1.1), 1e-6 * *b.mean_m_s) << b.run_id;
+        ASSERT_TRUE(x.u_m_s && x.u_model_m_s);
+        // σ_Cd 0.001 of 0.495: σ_W = W σ / (2 C_d), at least (the run's N_eff is unknown here).
+        EXPECT_GE(*x.u_model_m_s, 0.999 * *x.mean_m_s * 0.001 / (2 * P.drag_coefficient));
+        ++compared;
+      }
+  EXPECT_EQ(compared, 3);
+  EXPECT_EQ(store::list_calibrations(db, out.model).size(), 4u);  // the methods; the anemometer's is base's
+
+  d.final_model = "base";
+  {
+    store::Transaction tx(db);
+    store::replace_diagnosis(db, d);
+    tx.commit();
+  }
+  const ReestimateOutcome none = run_reestimate_stage(db, {});
+  EXPECT_NE(none.message.find("added nothing"), std::string::npos);
+  EXPECT_EQ(store::estimate_models(db), (std::vector<std::string>{"base"}));
+  EXPECT_EQ(store::list_summaries(db).size(), base.size());
+}
+
+TEST(OnTrueClock, TimesAndRatesFollowTheTimeScale) {
+  AngleHistory h;
+  for (int k = 0; k < 5; ++k) {
+    h.frame.push_back(k);
+    h.t_s.push_back(k / 30.0);
+    h.theta_rad.push_back(0.1 * k);
+    h.theta_dot_rad_s.push_back(3.0);
+    h.theta_ddot_rad_s2.push_back(2.0);
+  }
+  const AngleHistory t = on_true_clock(h, 1.01);
+  EXPECT_DOUBLE_EQ(t.t_s[4], 1.01 * 4 / 30.0);
+  EXPECT_DOUBLE_EQ(t.theta_rad[4], 0.4);
+  EXPECT_DOUBLE_EQ(t.theta_dot_rad_s[2], 3.0 / 1.01);
+  EXPECT_DOUBLE_EQ(t.theta_ddot_rad_s2[2], 2.0 / (1.01 * 1.01));
+  EXPECT_THROW(on_true_clock(h, 0), std::invalid_argument);
 }
 
 }  // namespace
