@@ -10,6 +10,7 @@
 #include "pipeline/core/version.h"
 #include "pipeline/fit/fit_stage.h"
 #include "pipeline/model/params_json.h"
+#include "pipeline/store/estimates.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
@@ -148,6 +149,8 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
     fin.stage_run_id = stage_run;
     rec.final_fit_id = store::insert_fit(db, fin);
     store::replace_diagnosis(db, rec);
+    // Estimates with the previous diagnosis's model no longer stand.
+    store::delete_non_base_estimates(db);
     std::string named;
     for (const auto& e : d.named) named += (named.empty() ? "" : ", ") + e;
     store::finish_stage_run(db, stage_run, "ok",

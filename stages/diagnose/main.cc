@@ -2,7 +2,9 @@
 // in a store, measures where model and data disagree, tries each candidate
 // physical effect, names the one the data supports with its magnitude and the
 // evidence, adds it and repeats until nothing significant is left. Writes the
-// tables discrepancy, discrepancy_run, discrepancy_metric and discrepancy_info.
+// tables discrepancy, discrepancy_run, discrepancy_metric and discrepancy_info,
+// then estimates every wind run again with the diagnosed model (rows beside the
+// base ones in estimate, summary and calibration).
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -10,6 +12,7 @@
 
 #include "pipeline/diagnose/candidates.h"
 #include "pipeline/diagnose/diagnose_stage.h"
+#include "pipeline/summary/reestimate_stage.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -22,8 +25,9 @@ int main(int argc, char** argv) {
       "\n"
       "How it decides, per step (README: \"How the discrepancy workflow decides\"):\n"
       "  - each candidate is refitted with its parameter free; a value outside its\n"
-      "    physical domain (C_a, damping, friction, pivot stiffness >= 0; wake asymmetry\n"
-      "    in (-1, 1); Reynolds exponent in [-1, 1]) is rejected as not physical;\n"
+      "    physical domain (C_a, damping, friction, pivot stiffness, jet curvature\n"
+      "    >= 0; wake asymmetry in (-1, 1); Reynolds exponent in [-1, 1]) is\n"
+      "    rejected as not physical;\n"
       "  - a length offset or frame-rate error beyond 4 sigma of the manifest's\n"
       "    uncertainty (apparatus.string_length_uncertainty_m, default 2 mm;\n"
       "    camera.fps_uncertainty, default 1 %) is rejected as implausible; inside,\n"
@@ -44,6 +48,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-steps", o.max_steps, "most effects to add")->check(CLI::PositiveNumber);
   app.add_option("--threads", o.num_threads, "solver threads")->check(CLI::PositiveNumber);
   app.add_flag("--force", o.force, "diagnose again even when inputs are unchanged");
+  bool no_reestimate = false;
+  app.add_flag("--no-reestimate", no_reestimate,
+               "do not estimate the wind runs again with the diagnosed model");
   CLI11_PARSE(app, argc, argv);
   try {
     const store::Database db = store::Database::open_existing(store_path);
@@ -52,6 +59,11 @@ int main(int argc, char** argv) {
     if (out.skipped) spdlog::info("diagnosis is fresh (inputs unchanged); skipped");
     std::cout << out.record.summary;
     if (out.record.elapsed_s) spdlog::info("diagnosed in {:.1f} s", *out.record.elapsed_s);
+    if (!no_reestimate) {
+      estimate::ReestimateOptions ro;
+      ro.force = o.force;
+      spdlog::info("reestimate: {}", estimate::run_reestimate_stage(db, ro).message);
+    }
   } catch (const std::exception& e) {
     std::cerr << "windbob-diagnose: error: " << e.what() << '\n';
     return 1;
