@@ -10,7 +10,7 @@ target_link_libraries(windbob_summary PUBLIC windbob_estimate_stages windbob_est
                       nlohmann_json::nlohmann_json
                       PRIVATE windbob_fit windbob_anemometer windbob_config windbob_core fmt::fmt)
 
-add_executable(windbob_summary_test stages_test.cc model_uncertainty_test.cc)
+add_executable(windbob_summary_test stages_test.cc model_uncertainty_test.cc anemometer_gap_test.cc)
 target_link_libraries(windbob_summary_test PRIVATE windbob_summary windbob_estimate_testing
                       windbob_fit windbob_store windbob_model GTest::gtest_main)
 gtest_discover_tests(windbob_summary_test DISCOVERY_TIMEOUT 60)
