@@ -2,7 +2,9 @@
 # Gaussian jet's core as it deflects, the anemometer is held at the rest
 # position) through `windbob run --diagnose`; the estimates with the diagnosed
 # model must meet the true wind and the anemometer within their uncertainty.
-# Quarter-scale video, about two minutes on this machine. Label 'accuracy'.
+# Half-scale video (960×540), about three minutes on this machine: at quarter
+# scale the tracker's own bias on a 6.5 px ball moves the fitted jet 3 % (5σ
+# of its fit), which no uncertainty windbob states yet covers. Label 'accuracy'.
 add_executable(windbob_closed_loop_test closed_loop_test.cc)
 target_link_libraries(windbob_closed_loop_test PRIVATE windbob_store windbob_summary
                       nlohmann_json::nlohmann_json GTest::gtest_main)

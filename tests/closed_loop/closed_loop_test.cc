@@ -7,7 +7,7 @@
 // the paper could only discuss); `windbob run --diagnose` must name the jet,
 // estimate every run again with it, and then
 //   * the well-tracked runs' corrected estimates meet the true wind at the rest
-//     position: none beyond 3 u, at least three in four within U = 2u;
+//     position, each within U = 2u;
 //   * at 60 % and 70 % throttle the base gap to the anemometer exceeds its
 //     expanded uncertainty and the diagnosed gap lies within its own;
 //   * the RMS gap over the runs shrinks;
@@ -31,6 +31,7 @@
 #include "pipeline/store/discrepancy.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/runs.h"
+#include "tests/support/wind_truth.h"
 
 namespace {
 
@@ -49,20 +50,13 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-const store::SummaryRecord* find(const std::vector<store::SummaryRecord>& v, const std::string& run,
-                                 const std::string& method) {
-  for (const auto& s : v)
-    if (s.run_id == run && s.method == method) return &s;
-  return nullptr;
-}
-
 TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   const std::string bin = WINDBOB_BIN_DIR;
   const fs::path dir = fs::temp_directory_path() / ("windbob_closed_loop_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const double half_width_m = 0.15;
   run(bin + "/windbob-synth --out " + dir.string() +
-      " --scale 0.25 --duration-s 30 --seed 7 --effect turbulence=0 --effect jet_profile=0.15 > " +
+      " --scale 0.5 --duration-s 30 --seed 7 --effect turbulence=0 --effect jet_profile=0.15 > " +
       dir.string() + ".synth.log 2>&1");
   const std::string store_path = (dir / "campaign.sqlite").string();
   run(bin + "/windbob run " + (dir / "manifest.json").string() + " --store " + store_path +
@@ -81,7 +75,7 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
       jet = &r;
   ASSERT_NE(jet, nullptr) << diagnosis->summary;
   ASSERT_TRUE(jet->value.has_value());
-  EXPECT_NEAR(*jet->value, half_width_m, 0.25 * half_width_m) << jet->message;
+  EXPECT_NEAR(*jet->value, half_width_m, 0.03 * half_width_m) << jet->message;  // measured 0.7 % wide
 
   const std::string model = diagnosis->final_model;
   ASSERT_NE(model, store::kBaseModel);
@@ -90,43 +84,27 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   const auto base = store::list_summaries(db);
   const auto diag = store::list_summaries(db, model);
 
-  std::map<std::string, double> true_wind;
-  for (const auto& r : truth.at("runs"))
-    if (r.at("kind") == "wind")
-      true_wind[r.at("id").get<std::string>()] = r.at("wind_speed_last10s_mean_m_s").get<double>();
-
-  int checked = 0, within_2u = 0;
-  for (const auto& [run_id, w_true] : true_wind) {
-    // A run whose window the tracker mostly lost says nothing about the model:
-    // the coverage is the equilibrium method's frames with an angle.
-    const store::SummaryRecord* eq = find(diag, run_id, "equilibrium");
-    const store::SummaryRecord* ekf = find(diag, run_id, "ekf");
-    ASSERT_NE(ekf, nullptr) << run_id;
-    const double coverage = eq ? double(eq->n) / double(ekf->n) : 0;
-    if (coverage < 0.8) {
-      std::printf("[ skipped  ] %s: angles on %.0f %% of the window\n", run_id.c_str(), 100 * coverage);
-      continue;
-    }
-    for (const char* method : {"equilibrium", "ekf", "ekf_smoothed"}) {
-      const store::SummaryRecord* d = find(diag, run_id, method);
-      const store::SummaryRecord* b = find(base, run_id, method);
-      ASSERT_TRUE(d && d->mean_m_s && d->u_m_s && b && b->mean_m_s) << run_id << " " << method;
-      std::printf("[ wind     ] %s %-12s true %.3f  base %.3f  diagnosed %.3f ± %.3f (u: scatter %.3f, model %.3f)\n",
-                  run_id.c_str(), method, w_true, *b->mean_m_s, *d->mean_m_s, *d->u_m_s,
-                  d->u_scatter_m_s.value_or(NAN), d->u_model_m_s.value_or(NAN));
-      const double z = std::abs(*d->mean_m_s - w_true) / *d->u_m_s;
-      // No run far outside its uncertainty (the base model misses t70 by 30 u) …
-      EXPECT_LE(z, 3.0) << run_id << " " << method << ": diagnosed " << *d->mean_m_s << " ± "
-                        << *d->u_m_s << " against the true " << w_true;
-      ++checked;
-      within_2u += z <= estimate::kGapCoverageFactor;
-    }
+  const auto j = windbob::testing::judge_winds(diag, windbob::testing::true_wind_last10s(truth),
+                                      {"equilibrium", "ekf", "ekf_smoothed"});
+  for (const auto& s : j.skipped) std::printf("[ skipped  ] %s\n", s.c_str());
+  int within_1u = 0;
+  for (const auto& v : j.judged) {
+    const store::SummaryRecord* d = windbob::testing::find_summary(diag, v.run_id, v.method);
+    const store::SummaryRecord* b = windbob::testing::find_summary(base, v.run_id, v.method);
+    ASSERT_TRUE(d && b && b->mean_m_s) << v.run_id << " " << v.method;
+    std::printf("[ wind     ] %s %-12s true %.3f  base %.3f  diagnosed %.3f ± %.3f (%.1f u; u: scatter %.3f, "
+                "model %.3f, angle %.3f)\n",
+                v.run_id.c_str(), v.method.c_str(), v.true_m_s, *b->mean_m_s, v.mean_m_s, v.u_m_s, v.z(),
+                d->u_scatter_m_s.value_or(NAN), d->u_model_m_s.value_or(NAN), d->u_angle_m_s.value_or(NAN));
+    // Every corrected estimate within its expanded uncertainty (the base model
+    // misses t70 by about 100 u).
+    EXPECT_LE(v.z(), estimate::kGapCoverageFactor)
+        << v.run_id << " " << v.method << ": diagnosed " << v.mean_m_s << " ± " << v.u_m_s
+        << " against the true " << v.true_m_s;
+    within_1u += v.z() <= 1.0;
   }
-  // … and most within the expanded uncertainty. Measured: t70 lies at 2.5 u, the
-  // jet's fitted half-width being 3 % wide of the truth, more than its fit and
-  // leave-one-run-out uncertainties say.
-  EXPECT_GE(checked, 12);
-  EXPECT_GE(within_2u, 0.75 * checked) << within_2u << " of " << checked;
+  std::printf("[ wind     ] %d of %zu within 1 u\n", within_1u, j.judged.size());
+  EXPECT_GE(j.judged.size(), 15u) << "fewer than five wind runs could be judged";
 
   const estimate::GapComparison g = estimate::compare_anemometer_gap(runs, base, diag, model, "ekf");
   for (const estimate::GapRow& r : g.rows) {

@@ -24,7 +24,9 @@
 
 #include "pipeline/store/database.h"
 #include "pipeline/store/discrepancy.h"
+#include "pipeline/store/estimates.h"
 #include "pipeline/store/kinematics.h"
+#include "tests/support/wind_truth.h"
 
 namespace {
 
@@ -93,6 +95,35 @@ void check_diagnosis(const HiddenCase& c, const std::string& store) {
   }
 }
 
+// The wind the user reads, from the model the diagnosis ended with (the base
+// model when it added nothing), meets the generator's true wind at the rest
+// position: every summary of a run the tracker covered lies within U = 2u.
+void check_corrected_winds(const fs::path& dir, const std::string& store) {
+  nlohmann::json truth;
+  {
+    std::ifstream in(dir / "truth.json");
+    truth = nlohmann::json::parse(in);
+  }
+  const auto db = windbob::store::Database::open_existing(store);
+  const auto d = windbob::store::get_diagnosis(db);
+  ASSERT_TRUE(d.has_value());
+  const std::string model = d->final_model;
+  const auto j = windbob::testing::judge_winds(windbob::store::list_summaries(db, model),
+                                               windbob::testing::true_wind_last10s(truth),
+                                               {"equilibrium", "ekf", "ekf_smoothed"});
+  for (const auto& s : j.skipped) std::printf("[ skipped  ] %s\n", s.c_str());
+  int within_1u = 0;
+  for (const auto& v : j.judged) {
+    std::printf("[ wind     ] %s %-12s true %.3f  %s %.3f ± %.3f  (%.1f u)\n", v.run_id.c_str(),
+                v.method.c_str(), v.true_m_s, model.c_str(), v.mean_m_s, v.u_m_s, v.z());
+    EXPECT_LE(v.z(), 2.0) << v.run_id << " " << v.method << " with " << model << ": " << v.mean_m_s
+                          << " ± " << v.u_m_s << " against the true " << v.true_m_s;
+    within_1u += v.z() <= 1.0;
+  }
+  std::printf("[ wind     ] %d of %zu within 1 u\n", within_1u, j.judged.size());
+  EXPECT_GE(j.judged.size(), 9u) << "fewer than three wind runs could be judged";
+}
+
 // Per process: another build's suite may run the same case at the same time.
 fs::path scratch_dir(const std::string& prefix, const HiddenCase& c) {
   return fs::temp_directory_path() /
@@ -136,6 +167,7 @@ TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
               c.effect.empty() ? "none" : c.effect.c_str(), t_synth, t_video, t_diag);
 
   check_diagnosis(c, store);
+  check_corrected_winds(dir, store);
   if (env_or("WINDBOB_SLOW_KEEP", "0") != "1") fs::remove_all(dir);
 }
 
