@@ -12,18 +12,12 @@
 
 namespace windbob::reports {
 
-std::string diagnosed_model(const store::Database& db) {
-  for (const std::string& m : store::estimate_models(db))
-    if (m != store::kBaseModel) return m;
-  return "";
-}
-
 PageFigure anemometer_gap_figure(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
   PageFigure fig;
   fig.id = "anemometer_gap";
   fig.title = "The gap to the anemometer per throttle, before and after the diagnosis";
-  const std::string model = diagnosed_model(*ctx.db);
+  const std::string model = store::diagnosed_estimate_model(*ctx.db);
   const auto base = store::list_summaries(*ctx.db);
   const auto diag = model.empty() ? std::vector<store::SummaryRecord>{} : store::list_summaries(*ctx.db, model);
   const estimate::GapComparison g =

@@ -133,7 +133,7 @@ PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target) {
 }
 
 std::optional<PageFigure> fig14_diagnosed(const FigureTarget& target) {
-  const std::string model = diagnosed_model(*target.ctx->db);
+  const std::string model = store::diagnosed_estimate_model(*target.ctx->db);
   if (model.empty()) return std::nullopt;
   PageFigure fig;
   fig.id = "fig14_diagnosed";

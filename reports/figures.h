@@ -62,8 +62,6 @@ std::optional<PageFigure> fig14_diagnosed(const FigureTarget& target);
 // The gap estimate − anemometer per throttle, with the base model and (when
 // there is one) the diagnosed model.
 PageFigure anemometer_gap_figure(const FigureTarget& target);
-// The diagnosed model with estimates in the store, or "" when there is none.
-std::string diagnosed_model(const store::Database& db);
 PageFigure discrepancy_figure(const FigureTarget& target);
 
 }  // namespace windbob::reports

@@ -158,7 +158,7 @@ HtmlTable calibration_table(const store::Database& db) {
 // Base and diagnosed model side by side for the EKF, with the gap to the
 // anemometer and what is left beyond its expanded uncertainty.
 std::optional<HtmlTable> model_comparison_table(const ReportContext& ctx) {
-  const std::string model = diagnosed_model(*ctx.db);
+  const std::string model = store::diagnosed_estimate_model(*ctx.db);
   if (model.empty()) return std::nullopt;
   const estimate::GapComparison g = estimate::compare_anemometer_gap(
       ctx.runs, store::list_summaries(*ctx.db), store::list_summaries(*ctx.db, model), model, "ekf");

@@ -16,12 +16,10 @@ std::string results_table(const std::string& store_path) {
   const auto calibrations = store::list_calibrations(db);
   std::string out = estimate::format_summary_table(runs, summaries, calibrations);
   // The diagnosed model's estimates, when windbob-diagnose added an effect.
-  for (const std::string& model : store::estimate_models(db)) {
-    if (model == store::kBaseModel) continue;
+  if (const std::string model = store::diagnosed_estimate_model(db); !model.empty())
     out += "\n" + estimate::format_model_comparison(runs, summaries, calibrations,
                                                     store::list_summaries(db, model),
                                                     store::list_calibrations(db, model), model);
-  }
   return out;
 }
 

@@ -88,6 +88,12 @@ std::vector<std::string> estimate_models(const Database& db) {
   return out;
 }
 
+std::string diagnosed_estimate_model(const Database& db) {
+  for (const std::string& m : estimate_models(db))
+    if (m != kBaseModel) return m;
+  return "";
+}
+
 void delete_non_base_estimates(const Database& db) {
   for (const char* table : {"estimate", "estimate_info", "summary", "calibration"})
     db.exec(std::string("DELETE FROM ") + table + " WHERE model <> 'base'");

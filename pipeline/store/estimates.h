@@ -47,6 +47,9 @@ std::vector<std::string> estimate_methods(const Database& db, const std::string&
                                           const std::string& model = kBaseModel);
 // The models with estimates or summaries: kBaseModel first, then the others by name.
 std::vector<std::string> estimate_models(const Database& db);
+// The diagnosed model with estimates (there is at most one: a new diagnosis
+// replaces it), or "" when there is none.
+std::string diagnosed_estimate_model(const Database& db);
 // Removes every estimate, summary and calibration row of every model but the
 // base one (a new diagnosis replaces the diagnosed model's rows).
 void delete_non_base_estimates(const Database& db);

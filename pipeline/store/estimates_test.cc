@@ -135,6 +135,7 @@ TEST_F(EstimatesStoreTest, ModelsSitSideBySide) {
   c.slope_m_s_per_pct = 0.08;
   replace_summaries(db, {s}, {c}, diag);
   EXPECT_EQ(estimate_models(db), (std::vector<std::string>{"base", diag}));
+  EXPECT_EQ(diagnosed_estimate_model(db), diag);
   EXPECT_DOUBLE_EQ(*list_summaries(db)[0].mean_m_s, 2.0);
   EXPECT_DOUBLE_EQ(*list_summaries(db, diag)[0].mean_m_s, 2.2);
   EXPECT_EQ(list_summaries(db, diag)[0].model, diag);
@@ -146,6 +147,7 @@ TEST_F(EstimatesStoreTest, ModelsSitSideBySide) {
 
   delete_non_base_estimates(db);
   EXPECT_EQ(estimate_models(db), (std::vector<std::string>{"base"}));
+  EXPECT_EQ(diagnosed_estimate_model(db), "");
   EXPECT_TRUE(get_estimates(db, "w30", "ekf", diag).empty());
   EXPECT_TRUE(list_calibrations(db, diag).empty());
   EXPECT_EQ(get_estimates(db, "w30", "ekf").size(), 1u);

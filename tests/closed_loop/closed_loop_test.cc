@@ -7,7 +7,7 @@
 // the paper could only discuss); `windbob run --diagnose` must name the jet,
 // estimate every run again with it, and then
 //   * the well-tracked runs' corrected estimates meet the true wind at the rest
-//     position, each within U = 2u;
+//     position as their uncertainty says: none beyond 3u, at most one beyond 2u;
 //   * at 60 % and 70 % throttle the base gap to the anemometer exceeds its
 //     expanded uncertainty and the diagnosed gap lies within its own;
 //   * the RMS gap over the runs shrinks;
@@ -87,7 +87,6 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   const auto j = windbob::testing::judge_winds(diag, windbob::testing::true_wind_last10s(truth),
                                       {"equilibrium", "ekf", "ekf_smoothed"});
   for (const auto& s : j.skipped) std::printf("[ skipped  ] %s\n", s.c_str());
-  int within_1u = 0;
   for (const auto& v : j.judged) {
     const store::SummaryRecord* d = windbob::testing::find_summary(diag, v.run_id, v.method);
     const store::SummaryRecord* b = windbob::testing::find_summary(base, v.run_id, v.method);
@@ -96,15 +95,15 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
                 "model %.3f, angle %.3f)\n",
                 v.run_id.c_str(), v.method.c_str(), v.true_m_s, *b->mean_m_s, v.mean_m_s, v.u_m_s, v.z(),
                 d->u_scatter_m_s.value_or(NAN), d->u_model_m_s.value_or(NAN), d->u_angle_m_s.value_or(NAN));
-    // Every corrected estimate within its expanded uncertainty (the base model
-    // misses t70 by about 100 u).
-    EXPECT_LE(v.z(), estimate::kGapCoverageFactor)
-        << v.run_id << " " << v.method << ": diagnosed " << v.mean_m_s << " ± " << v.u_m_s
-        << " against the true " << v.true_m_s;
-    within_1u += v.z() <= 1.0;
   }
-  std::printf("[ wind     ] %d of %zu within 1 u\n", within_1u, j.judged.size());
-  EXPECT_GE(j.judged.size(), 15u) << "fewer than five wind runs could be judged";
+  // The corrected estimates meet the truth as their u says (the base model
+  // misses t70 by about 100 u): none beyond 3u, at most one run beyond 2u.
+  const auto c = windbob::testing::coverage_of(j.judged);
+  std::printf("[ coverage ] %d runs: %d within 1 u, %d within 2 u, %d beyond 3 u\n", c.runs, c.within_1u,
+              c.within_2u, c.beyond_3u);
+  EXPECT_TRUE(windbob::testing::honest_coverage(c))
+      << c.runs - c.within_2u << " runs beyond 2u, " << c.beyond_3u << " beyond 3u";
+  EXPECT_GE(c.runs, 5) << "fewer than five wind runs could be judged";
 
   const estimate::GapComparison g = estimate::compare_anemometer_gap(runs, base, diag, model, "ekf");
   for (const estimate::GapRow& r : g.rows) {

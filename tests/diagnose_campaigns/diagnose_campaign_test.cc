@@ -97,7 +97,8 @@ void check_diagnosis(const HiddenCase& c, const std::string& store) {
 
 // The wind the user reads, from the model the diagnosis ended with (the base
 // model when it added nothing), meets the generator's true wind at the rest
-// position: every summary of a run the tracker covered lies within U = 2u.
+// position as its uncertainty says: no run beyond 3u, at most one beyond
+// U = 2u (windbob::testing::honest_coverage).
 void check_corrected_winds(const fs::path& dir, const std::string& store) {
   nlohmann::json truth;
   {
@@ -112,16 +113,15 @@ void check_corrected_winds(const fs::path& dir, const std::string& store) {
                                                windbob::testing::true_wind_last10s(truth),
                                                {"equilibrium", "ekf", "ekf_smoothed"});
   for (const auto& s : j.skipped) std::printf("[ skipped  ] %s\n", s.c_str());
-  int within_1u = 0;
-  for (const auto& v : j.judged) {
+  for (const auto& v : j.judged)
     std::printf("[ wind     ] %s %-12s true %.3f  %s %.3f ± %.3f  (%.1f u)\n", v.run_id.c_str(),
                 v.method.c_str(), v.true_m_s, model.c_str(), v.mean_m_s, v.u_m_s, v.z());
-    EXPECT_LE(v.z(), 2.0) << v.run_id << " " << v.method << " with " << model << ": " << v.mean_m_s
-                          << " ± " << v.u_m_s << " against the true " << v.true_m_s;
-    within_1u += v.z() <= 1.0;
-  }
-  std::printf("[ wind     ] %d of %zu within 1 u\n", within_1u, j.judged.size());
-  EXPECT_GE(j.judged.size(), 9u) << "fewer than three wind runs could be judged";
+  const auto c = windbob::testing::coverage_of(j.judged);
+  std::printf("[ coverage ] %d runs: %d within 1 u, %d within 2 u, %d beyond 3 u\n", c.runs, c.within_1u,
+              c.within_2u, c.beyond_3u);
+  EXPECT_TRUE(windbob::testing::honest_coverage(c)) << model << ": " << c.runs - c.within_2u
+                                                    << " runs beyond 2u, " << c.beyond_3u << " beyond 3u";
+  EXPECT_GE(c.runs, 3) << "fewer than three wind runs could be judged";
 }
 
 // Per process: another build's suite may run the same case at the same time.

@@ -3,6 +3,7 @@
 // can be judged, and how far each summary mean lies from the truth in units of
 // its own standard uncertainty u. Shared by the campaign tests.
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -68,5 +69,28 @@ inline WindJudgement judge_winds(const std::vector<store::SummaryRecord>& summar
   }
   return out;
 }
+
+// Coverage per run, each run judged by its worst method (the methods share
+// the run's angles, so they are not independent draws).
+struct WindCoverage {
+  int runs = 0, within_1u = 0, within_2u = 0, beyond_3u = 0;
+};
+inline WindCoverage coverage_of(const std::vector<WindVerdict>& judged) {
+  std::map<std::string, double> worst;
+  for (const auto& v : judged) worst[v.run_id] = std::max(worst[v.run_id], v.z());
+  WindCoverage c;
+  for (const auto& [run, z] : worst) {
+    ++c.runs;
+    c.within_1u += z <= 1;
+    c.within_2u += z <= 2;
+    c.beyond_3u += z > 3;
+  }
+  return c;
+}
+
+// What an honest u promises for a handful of runs: about 95 % within U = 2u,
+// so with five or six runs at most one outside it (a u that always covers the
+// truth is too wide), and none beyond 3u (0.3 %).
+inline bool honest_coverage(const WindCoverage& c) { return c.beyond_3u == 0 && c.within_2u >= c.runs - 1; }
 
 }  // namespace windbob::testing
