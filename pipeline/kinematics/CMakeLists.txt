@@ -1,13 +1,15 @@
 add_library(windbob_kinematics
   still_start.cc
   circle_fit.cc
+  pivot_fit.cc
   camera_geometry.cc
+  camera_shift.cc
   perspective.cc
   run_kinematics.cc
   kinematics_stage.cc)
 target_include_directories(windbob_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_kinematics PUBLIC windbob_signal windbob_store windbob_config
-                      Eigen3::Eigen Ceres::ceres)
+                      Eigen3::Eigen Ceres::ceres PRIVATE spdlog::spdlog)
 
 add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.cc perspective_test.cc
                perspective_stage_test.cc)

@@ -99,6 +99,26 @@ double image_angle_rad(const Eigen::Vector2d& pivot, const Eigen::Vector2d& down
   return std::atan2(d.dot(side), d.dot(down));
 }
 
+std::optional<RadiusPrior> radius_prior(const RunTrack& run, const CameraSettings& settings) {
+  if (!(settings.ball_radius_m > 0) || !(settings.length_m > 0)) return std::nullopt;
+  std::vector<double> radii;
+  for (const auto& s : run.samples)
+    if (s.seen && s.radius_px > 0) radii.push_back(s.radius_px);
+  if (radii.size() < 10) return std::nullopt;
+  const double r_px = median(radii);
+  std::vector<double> dev;
+  for (double r : radii) dev.push_back(std::abs(r - r_px));
+  // σ of a median: 1.2533 σ/√n, σ from the MAD.
+  const double median_sigma_px = 1.2533 * 1.4826 * median(dev) / std::sqrt(radii.size());
+  const double rel_r = std::hypot(median_sigma_px, settings.radius_bias_px) / r_px;
+  const double rel_d = settings.ball_radius_sigma_m / settings.ball_radius_m;
+  const double rel_l = settings.length_sigma_m / settings.length_m;
+  RadiusPrior p;
+  p.radius_px = settings.length_m * r_px / settings.ball_radius_m;
+  p.sigma_px = p.radius_px * std::sqrt(rel_r * rel_r + rel_d * rel_d + rel_l * rel_l);
+  return p;
+}
+
 CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSettings& settings) {
   CameraGeometry g;
   // Pivot.
@@ -107,19 +127,26 @@ CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSe
     g.pivot_source = "manifest";
   } else {
     std::vector<Eigen::Vector2d> pts;
+    std::optional<RadiusPrior> prior;
     for (const auto& r : runs)
-      if (r.kind == "free_swing")
+      if (r.kind == "free_swing") {
         for (const auto& p : arc_points(r)) pts.push_back(p);
+        if (!prior) prior = radius_prior(r, settings);
+      }
     if (pts.empty())
       throw std::invalid_argument(
-          "no pivot: the manifest gives no camera pivot and no free swing run has been tracked "
-          "(its wide arc is what locates the pivot)");
+          "no pivot: the manifest gives no camera.pivot_px and no free swing run has been tracked "
+          "(its arc is what locates the pivot)");
     try {
-      g.pivot_fit = fit_circle(pts);
+      g.pivot_fit = fit_pivot(pts, prior);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("pivot from the free swing's arc: ") + e.what());
+      throw std::invalid_argument(
+          std::string("pivot from the free swing's arc: ") + e.what() +
+          (prior ? "; give camera.pivot_px in the manifest, or film a wider swing"
+                 : "; give camera.pivot_px in the manifest, or apparatus.ball_diameter_m (with "
+                   "string_length_m) so that the ball's apparent size fixes the arc's radius"));
     }
-    g.pivot_px = g.pivot_fit->centre_px;
+    g.pivot_px = g.pivot_fit->circle.centre_px;
     g.pivot_source = "fit";
   }
 
@@ -152,6 +179,20 @@ CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSe
           "no vertical: no wind run starts still and no free swing oscillates visibly");
     g.rest_px = g.pivot_px + length * direction(*centre);
     g.vertical_source = "free_swing_centre";
+  }
+
+  // The free swing's own circle and bottom, against which each wind run's still
+  // start is checked (camera_shift.h).
+  for (const auto& r : runs) {
+    if (r.kind != "free_swing") continue;
+    std::vector<double> l;
+    for (const auto& s : r.samples)
+      if (s.seen) l.push_back((Eigen::Vector2d(s.x_px, s.y_px) - g.pivot_px).norm());
+    if (l.empty()) continue;
+    g.free_swing_radius_px = g.pivot_fit ? g.pivot_fit->circle.radius_px : median(l);
+    if (const auto centre = oscillation_centre(r, g.pivot_px))
+      g.free_swing_rest_px = g.pivot_px + g.free_swing_radius_px * direction(*centre);
+    break;
   }
 
   // Downwind: the wind runs' mean deflection from their rest.

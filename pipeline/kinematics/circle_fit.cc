@@ -22,8 +22,10 @@ struct CircleResidual {
   const double x_, y_;
 };
 
+}  // namespace
+
 // Kåsa: x² + y² + D x + E y + F = 0 in linear least squares.
-Eigen::Vector3d kasa_fit(const std::vector<Eigen::Vector2d>& p) {
+Eigen::Vector3d kasa_circle(const std::vector<Eigen::Vector2d>& p) {
   Eigen::MatrixXd a(p.size(), 3);
   Eigen::VectorXd b(p.size());
   for (size_t i = 0; i < p.size(); ++i) {
@@ -34,12 +36,25 @@ Eigen::Vector3d kasa_fit(const std::vector<Eigen::Vector2d>& p) {
   const double cx = -def(0) / 2, cy = -def(1) / 2;
   return {cx, cy, std::sqrt(std::max(0.0, cx * cx + cy * cy - def(2)))};
 }
-}  // namespace
+
+double arc_span_deg(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& centre) {
+  // Angles measured from the mean direction so the span never wraps.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += (p - centre).normalized();
+  const double ref = std::atan2(mean.y(), mean.x());
+  double lo = 1e9, hi = -1e9;
+  for (const auto& p : points) {
+    const Eigen::Vector2d d = p - centre;
+    const double a = std::remainder(std::atan2(d.y(), d.x()) - ref, 2 * std::numbers::pi);
+    lo = std::min(lo, a), hi = std::max(hi, a);
+  }
+  return (hi - lo) * 180 / std::numbers::pi;
+}
 
 CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, double huber_px,
                      double min_arc_deg) {
   if (points.size() < 3) throw std::invalid_argument("circle fit: fewer than 3 points");
-  const Eigen::Vector3d init = kasa_fit(points);
+  const Eigen::Vector3d init = kasa_circle(points);
   double c[2] = {init(0), init(1)};
   double r[1] = {init(2)};
   if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(r[0]))
@@ -65,19 +80,10 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, double huber_px
   fit.radius_px = r[0];
   fit.n_points = static_cast<int>(points.size());
   fit.solver_report = summary.BriefReport();
-  double ss = 0, lo = 1e9, hi = -1e9;
-  // Angles measured from the mean direction so the span never wraps.
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : points) mean += (p - fit.centre_px).normalized();
-  const double ref = std::atan2(mean.y(), mean.x());
-  for (const auto& p : points) {
-    const Eigen::Vector2d d = p - fit.centre_px;
-    ss += std::pow(d.norm() - fit.radius_px, 2);
-    const double a = std::remainder(std::atan2(d.y(), d.x()) - ref, 2 * std::numbers::pi);
-    lo = std::min(lo, a), hi = std::max(hi, a);
-  }
+  double ss = 0;
+  for (const auto& p : points) ss += std::pow((p - fit.centre_px).norm() - fit.radius_px, 2);
   fit.rms_px = std::sqrt(ss / points.size());
-  fit.arc_deg = (hi - lo) * 180 / std::numbers::pi;
+  fit.arc_deg = arc_span_deg(points, fit.centre_px);
   if (fit.arc_deg < min_arc_deg)
     throw std::invalid_argument("circle fit: the arc spans only " + std::to_string(fit.arc_deg) +
                                 "°, too narrow to locate the pivot (need " +

@@ -18,6 +18,11 @@ struct CircleFit {
   std::string solver_report;  // Ceres BriefReport
 };
 
+// Kåsa's algebraic fit (centre x, y and radius); NaN when the points lie on a line.
+Eigen::Vector3d kasa_circle(const std::vector<Eigen::Vector2d>& points_px);
+// Angular span of the points about a centre, in degrees (never wraps).
+double arc_span_deg(const std::vector<Eigen::Vector2d>& points_px, const Eigen::Vector2d& centre_px);
+
 // Throws std::invalid_argument for fewer than 3 points or an arc too narrow to
 // locate a centre (min_arc_deg).
 CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points_px, double huber_px = 1.0,

@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
@@ -73,6 +75,10 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   if (manifest.camera.pivot_px)
     camera.pivot_px = Eigen::Vector2d((*manifest.camera.pivot_px)[0], (*manifest.camera.pivot_px)[1]);
   camera.length_m = manifest.apparatus.length_m();
+  camera.ball_radius_m = 0.5 * manifest.apparatus.ball_diameter_m;
+  camera.ball_radius_sigma_m = 0.5 * manifest.apparatus.ball_diameter_sigma_m();
+  camera.length_sigma_m = std::hypot(manifest.apparatus.string_length_sigma_m(),
+                                     camera.ball_radius_sigma_m);
   camera.still = options.still;
   std::string principal_source;
   if (manifest.camera.focal_px) {
@@ -94,6 +100,9 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   // Inputs: options, camera and length, and every run's newest track.
   nlohmann::json inputs = options_json(options);
   inputs["length_m"] = camera.length_m;
+  inputs["ball_radius_m"] = camera.ball_radius_m;
+  inputs["ball_radius_sigma_m"] = camera.ball_radius_sigma_m;
+  inputs["length_sigma_m"] = camera.length_sigma_m;
   inputs["pivot_px"] = manifest.camera.pivot_px ? nlohmann::json(*manifest.camera.pivot_px)
                                                 : nlohmann::json(nullptr);
   // The focal length as given, the principal point as resolved (null until the
@@ -147,10 +156,22 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     ref.rest_x_px = k.reference.rest_px.x();
     ref.rest_y_px = k.reference.rest_px.y();
     ref.rest_radius_px = k.reference.rest_radius_px;
-    ref.pivot_x_px = geometry.pivot_px.x();
-    ref.pivot_y_px = geometry.pivot_px.y();
+    ref.pivot_x_px = k.reference.pivot_px.x();
+    ref.pivot_y_px = k.reference.pivot_px.y();
     ref.pivot_source = geometry.pivot_source;
-    if (geometry.pivot_fit) ref.pivot_fit_rms_px = geometry.pivot_fit->rms_px;
+    if (geometry.pivot_fit) {
+      const PivotFit& f = *geometry.pivot_fit;
+      ref.pivot_fit_rms_px = f.circle.rms_px;
+      ref.pivot_sigma_x_px = f.pivot_sigma_x_px();
+      ref.pivot_sigma_y_px = f.pivot_sigma_y_px();
+      ref.pivot_cov_xy_px2 = f.pivot_cov_px2(0, 1);
+    }
+    ref.theta_scale_sigma = k.reference.theta_scale_sigma;
+    const auto& check = k.reference.camera_check;
+    if (check && check->moved) {
+      ref.camera_shift_x_px = check->shift_px.x();
+      ref.camera_shift_y_px = check->shift_px.y();
+    }
     ref.length_px = k.reference.length_px;
     ref.downwind_sign = geometry.downwind_sign;
     ref.pixels_per_m = k.reference.pixels_per_m;
@@ -179,12 +200,26 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
       params["perspective"] = nullptr;
     }
     if (geometry.pivot_fit) {
-      params["pivot_fit"] = {{"rms_px", geometry.pivot_fit->rms_px},
-                             {"arc_deg", geometry.pivot_fit->arc_deg},
-                             {"n_points", geometry.pivot_fit->n_points},
-                             {"radius_px", geometry.pivot_fit->radius_px},
-                             {"solver", geometry.pivot_fit->solver_report}};
+      const PivotFit& f = *geometry.pivot_fit;
+      params["pivot_fit"] = {{"rms_px", f.circle.rms_px},
+                             {"arc_deg", f.circle.arc_deg},
+                             {"n_points", f.circle.n_points},
+                             {"radius_px", f.circle.radius_px},
+                             {"radius_sigma_px", f.radius_sigma_px},
+                             {"point_sigma_px", f.point_sigma_px},
+                             {"correlation_inflation", f.correlation_inflation},
+                             {"pivot_cov_px2", {f.pivot_cov_px2(0, 0), f.pivot_cov_px2(0, 1),
+                                                f.pivot_cov_px2(1, 1)}},
+                             {"radius_prior_px", f.prior ? nlohmann::json(f.prior->radius_px)
+                                                         : nlohmann::json(nullptr)},
+                             {"radius_prior_sigma_px", f.prior ? nlohmann::json(f.prior->sigma_px)
+                                                               : nlohmann::json(nullptr)},
+                             {"solver", f.circle.solver_report}};
     }
+    if (check) params["camera_check"] = {{"radial_px", check->radial_px},
+                                         {"tangential_px", check->tangential_px},
+                                         {"tolerance_px", check->tolerance_px},
+                                         {"moved", check->moved}};
     store::KinematicsFilterRecord filter{signal::to_string(options.filter.method),
                                          options.filter.cutoff_hz, 2, params.dump()};
 
@@ -200,6 +235,19 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                   ref.pivot_source.c_str(), k.reference.rest_source.c_str(), ref.downwind_sign,
                   geometry.downwind_source.c_str(), *ref.pixels_per_m);
     out.message = line;
+    if (geometry.pivot_fit) {
+      const PivotFit& f = *geometry.pivot_fit;
+      std::snprintf(line, sizeof line,
+                    " (σ %.2f, %.2f px; arc %.1f°, radius %.1f ± %.1f px%s)",
+                    f.pivot_sigma_x_px(), f.pivot_sigma_y_px(), f.circle.arc_deg,
+                    f.circle.radius_px, f.radius_sigma_px,
+                    f.prior ? ", with the ball's size" : "");
+      out.message += line;
+    }
+    if (check && check->moved) {
+      out.message += "; warning: " + check->message;
+      spdlog::warn("run {}: {}", run_id, check->message);
+    }
     if (camera.intrinsics) {
       std::snprintf(line, sizeof line,
                     "; perspective: f %.1f px, principal (%.1f, %.1f) px from %s, pivot depth "

@@ -6,16 +6,28 @@
 
 namespace windbob::kinematics {
 
-RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& camera,
+RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign_camera,
                              const CameraSettings& settings,
                              const signal::DerivativeOptions& filter) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   RunKinematics out;
   out.filter = filter;
   RunReference& ref = out.reference;
+  CameraGeometry camera = campaign_camera;
   ref.rest_px = camera.rest_px;
   ref.rest_source = "campaign";
-  if (const auto still = find_still_start(run.samples, settings.still)) {
+  const auto still = find_still_start(run.samples, settings.still);
+  if (still && run.kind == "wind") {
+    ref.camera_check = check_camera_shift(camera, *still);
+    if (ref.camera_check && ref.camera_check->moved) {
+      // The camera's translation moves the pivot and the rest alike.
+      camera.pivot_px += ref.camera_check->shift_px;
+      camera.rest_px += ref.camera_check->shift_px;
+      if (camera.free_swing_rest_px) *camera.free_swing_rest_px += ref.camera_check->shift_px;
+    }
+  }
+  ref.pivot_px = camera.pivot_px;
+  if (still) {
     ref.rest_radius_px = still->radius_px;
     const Eigen::Vector2d p(still->x_px, still->y_px);
     const double off_vertical = image_angle_rad(camera.pivot_px, camera.down(), p);
@@ -28,6 +40,11 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& camera,
   }
   ref.length_px = (ref.rest_px - camera.pivot_px).norm();
   ref.pixels_per_m = ref.length_px / settings.length_m;
+  if (camera.pivot_fit && ref.length_px > 0) {
+    const Eigen::Vector2d along = (ref.rest_px - camera.pivot_px).normalized();
+    ref.theta_scale_sigma =
+        std::sqrt(std::max(0.0, along.dot(camera.pivot_fit->pivot_cov_px2 * along))) / ref.length_px;
+  }
 
   const Eigen::Vector2d down = (ref.rest_px - camera.pivot_px).normalized();
   std::optional<PerspectiveSolver> solver;

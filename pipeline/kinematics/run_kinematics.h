@@ -6,6 +6,8 @@
 //   With camera intrinsics (settings.intrinsics): each centre's viewing ray meets
 //   the sphere |p − pivot| = L (perspective.h); θ is the in-plane angle θ_xz
 //   and φ the azimuth out of the camera's plane.
+//   A wind run whose still start is off the free swing's circle was filmed
+//   after the camera moved (camera_shift.h): its pivot is shifted by the offset.
 //   Without: θ is the image angle about the pivot (a ball off the swing plane is
 //   then seen at a perspective-magnified angle) and φ is left empty (NaN).
 
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "pipeline/kinematics/camera_geometry.h"
+#include "pipeline/kinematics/camera_shift.h"
 #include "pipeline/signal/derivatives.h"
 
 namespace windbob::kinematics {
@@ -26,6 +29,11 @@ struct RunReference {
   double length_px = 0;     // pivot to rest
   double pixels_per_m = 0;  // length_px / L
   std::optional<double> pivot_depth_m;  // camera → swing plane, with intrinsics
+  Eigen::Vector2d pivot_px = Eigen::Vector2d::Zero();  // this run's (shifted when moved)
+  std::optional<CameraShiftCheck> camera_check;       // wind runs with a still start
+  // Relative 1σ of θ left by the fitted pivot's σ along the vertical (θ ∝ 1/L
+  // in pixels for small angles); nothing for a manifest pivot.
+  std::optional<double> theta_scale_sigma;
 };
 
 struct AngleSample {

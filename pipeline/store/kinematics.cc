@@ -19,16 +19,22 @@ void put_reference(const Database& db, const std::string& run_id, const Referenc
   Statement st = db.prepare(
       "INSERT OR REPLACE INTO reference (run_id, rest_x_px, rest_y_px, rest_radius_px, "
       "pivot_x_px, pivot_y_px, pivot_source, pivot_fit_rms_px, length_px, downwind_sign, "
-      "pixels_per_m) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "pixels_per_m, pivot_sigma_x_px, pivot_sigma_y_px, pivot_cov_xy_px2, camera_shift_x_px, "
+      "camera_shift_y_px, theta_scale_sigma) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?, ?)");
   st.bind_all(run_id, r.rest_x_px, r.rest_y_px, r.rest_radius_px, r.pivot_x_px, r.pivot_y_px,
-              r.pivot_source, r.pivot_fit_rms_px, r.length_px, r.downwind_sign, r.pixels_per_m);
+              r.pivot_source, r.pivot_fit_rms_px, r.length_px, r.downwind_sign, r.pixels_per_m,
+              r.pivot_sigma_x_px, r.pivot_sigma_y_px, r.pivot_cov_xy_px2, r.camera_shift_x_px,
+              r.camera_shift_y_px, r.theta_scale_sigma);
   st.run();
 }
 
 std::optional<ReferenceRecord> get_reference(const Database& db, const std::string& run_id) {
   Statement st = db.prepare(
       "SELECT rest_x_px, rest_y_px, rest_radius_px, pivot_x_px, pivot_y_px, pivot_source, "
-      "pivot_fit_rms_px, length_px, downwind_sign, pixels_per_m FROM reference WHERE run_id = ?");
+      "pivot_fit_rms_px, length_px, downwind_sign, pixels_per_m, pivot_sigma_x_px, "
+      "pivot_sigma_y_px, pivot_cov_xy_px2, camera_shift_x_px, camera_shift_y_px, "
+      "theta_scale_sigma FROM reference WHERE run_id = ?");
   st.bind_all(run_id);
   if (!st.step()) return std::nullopt;
   ReferenceRecord r;
@@ -42,6 +48,12 @@ std::optional<ReferenceRecord> get_reference(const Database& db, const std::stri
   r.length_px = st.column_optional_double(7);
   r.downwind_sign = static_cast<int>(st.column_int(8));
   r.pixels_per_m = st.column_optional_double(9);
+  r.pivot_sigma_x_px = st.column_optional_double(10);
+  r.pivot_sigma_y_px = st.column_optional_double(11);
+  r.pivot_cov_xy_px2 = st.column_optional_double(12);
+  r.camera_shift_x_px = st.column_optional_double(13);
+  r.camera_shift_y_px = st.column_optional_double(14);
+  r.theta_scale_sigma = st.column_optional_double(15);
   return r;
 }
 

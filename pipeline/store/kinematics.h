@@ -31,6 +31,11 @@ struct ReferenceRecord {
   std::optional<double> length_px;
   int downwind_sign = 1;
   std::optional<double> pixels_per_m;
+  // A fitted pivot's 1σ and covariance (px, px²); nothing for a manifest pivot.
+  std::optional<double> pivot_sigma_x_px, pivot_sigma_y_px, pivot_cov_xy_px2;
+  // The camera moved before this run: the shift applied to the campaign's pivot.
+  std::optional<double> camera_shift_x_px, camera_shift_y_px;
+  std::optional<double> theta_scale_sigma;  // relative 1σ of θ from the pivot's σ
 };
 void put_reference(const Database& db, const std::string& run_id, const ReferenceRecord& r);
 std::optional<ReferenceRecord> get_reference(const Database& db, const std::string& run_id);

@@ -1,0 +1,52 @@
+#pragma once
+// The pivot and the image scale together: the circle the ball's centre traces
+// about the pivot has radius L·(pixels per metre), and the ball's apparent size
+// gives the pixels per metre (its known diameter). With that radius as a prior,
+// a short arc (a ±10° swing filmed with the pivot above the frame) fixes the
+// centre; a wide arc fixes it alone and the prior only confirms it.
+//
+// Weighted least squares with Ceres: the geometric residuals |p − c| − R in units
+// of the points' scatter (Huber beyond 3σ against stray detections) and, when
+// given, (R − R_prior)/σ_prior. The pivot's covariance comes from the fit
+// (ceres::Covariance), inflated for the time correlation of the track's errors.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/kinematics/circle_fit.h"
+
+namespace windbob::kinematics {
+
+struct RadiusPrior {
+  double radius_px = 0;  // L · pixels per metre
+  double sigma_px = 0;   // 1σ
+};
+
+struct PivotFit {
+  CircleFit circle;                       // centre, radius, RMS, arc span, points
+  Eigen::Matrix2d pivot_cov_px2 = Eigen::Matrix2d::Zero();
+  double radius_sigma_px = 0;
+  double point_sigma_px = 0;              // robust scatter of the points about the circle
+  double correlation_inflation = 1;       // factor applied to the covariance
+  std::optional<RadiusPrior> prior;
+  double pivot_sigma_x_px() const;
+  double pivot_sigma_y_px() const;
+  double pivot_sigma_max_px() const;      // along the worst direction
+};
+
+struct PivotFitOptions {
+  double huber_sigmas = 3;
+  // Undetermined when the pivot's σ along its worst direction exceeds this
+  // fraction of the radius (a free fit of a few degrees of arc).
+  double max_sigma_fraction = 0.02;
+};
+
+// points_px in time order (the correlation of successive residuals inflates the
+// covariance). Throws std::invalid_argument when the pivot is undetermined; the
+// message says what is missing, the caller says which manifest key settles it.
+PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points_px,
+                   const std::optional<RadiusPrior>& prior, const PivotFitOptions& options = {});
+
+}  // namespace windbob::kinematics
