@@ -12,6 +12,7 @@ add_library(windbob_datasets
   frame_renderer.cc
   anemometer_log.cc
   generate.cc
+  profiles.cc
   reference_physics.cc)
 target_include_directories(windbob_datasets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_datasets

@@ -45,15 +45,31 @@ nlohmann::json PinholeCamera::to_json() const {
           {"pixels_per_m", pixels_per_m_at_swing_plane()}};
 }
 
-PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg) {
+CameraFraming framing_from_json(const JsonReader& in) {
+  in.require_object();
+  for (const auto& [key, value] : in.node().items())
+    if (key != "distance_m" && key != "pivot_row_px")
+      in.fail(key, "unknown key (expected distance_m or pivot_row_px)");
+  CameraFraming f;
+  f.distance_m = in.positive_or("distance_m", f.distance_m);
+  f.pivot_row_px = in.number_or("pivot_row_px", f.pivot_row_px);
+  return f;
+}
+
+nlohmann::json framing_to_json(const CameraFraming& f) {
+  return {{"distance_m", f.distance_m}, {"pivot_row_px", f.pivot_row_px}};
+}
+
+PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg,
+                                   const CameraFraming& framing) {
   PinholeCamera cam;
   const double s = width_px / 1920.0;
   cam.width_px = width_px;
   cam.height_px = height_px;
   cam.focal_px = 1664.0 * s;
   cam.principal_px = {width_px / 2.0, height_px / 2.0};
-  const double distance_m = 1.28;
-  const double pivot_v_px = 92.0 * s;
+  const double distance_m = framing.distance_m;
+  const double pivot_v_px = framing.pivot_row_px * s;
   // v = c_y + f (z_c − z)/d for a point of the swing plane at height z.
   const double zc = (pivot_v_px - cam.principal_px.y()) * distance_m / cam.focal_px;
   cam.centre_m = {0.0, -distance_m, zc};

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "pipeline/core/json_reader.h"
+
 namespace windbob::synth {
 
 struct PinholeCamera {
@@ -36,9 +38,20 @@ struct PinholeCamera {
   nlohmann::json to_json() const;
 };
 
-// The campaign's camera at a scale (1 → 1920×1080): distance 1.28 m from the
+// Where the camera stands: its distance from the swing plane, and the image row
+// of the pivot at 1920×1080 (scaled with the resolution; negative: above the
+// frame, as when a long pendulum is filmed from close enough to see the ball).
+struct CameraFraming {
+  double distance_m = 1.28;
+  double pivot_row_px = 92;
+};
+CameraFraming framing_from_json(const JsonReader& in);  // keys distance_m, pivot_row_px
+nlohmann::json framing_to_json(const CameraFraming& framing);
+
+// The campaign's camera at a scale (1 → 1920×1080): by default 1.28 m from the
 // swing plane, horizontal optical axis below the pivot so that the pivot sits at
 // (960, 92)·scale and the ball at rest near (960, 872)·scale before any roll.
-PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg);
+PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg,
+                                   const CameraFraming& framing = {});
 
 }  // namespace windbob::synth

@@ -9,7 +9,8 @@
 // A spec file (windbob-synth SPEC.json) holds the same fields; every key is
 // optional and keeps the default when absent:
 //   {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
-//    "ramp_s", "release_s", "camera_roll_deg", "write_pivot_px", "sensor_noise", "flicker",
+//    "ramp_s", "release_s", "camera_roll_deg", "framing": {"distance_m",
+//    "pivot_row_px"}, "write_pivot_px", "sensor_noise", "flicker",
 //    "video_start_clock", "apparatus": {"ball_mass_kg", "ball_diameter_m",
 //    "string_length_m", "drag_coefficient", "air_density_kg_m3",
 //    "air_viscosity_pa_s", "gravity_m_s2"}, "effects": {"ID": value, ...},
@@ -23,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "datasets/camera.h"
 #include "datasets/effects.h"
 #include "datasets/video_encoder.h"
 #include "pipeline/config/manifest.h"
@@ -55,6 +57,7 @@ struct CampaignSpec {
   double ramp_s = 1;           // blower ramp-up
   double release_s = 0.5;      // free swing: held still at θ0 until released
   double camera_roll_deg = 0;  // visible option; angle_offset adds to it
+  CameraFraming framing;       // camera distance and the pivot's row
   bool write_pivot_px = true;  // put the true pivot pixel in the manifest
   double sensor_noise = 2.0;   // σ of the sensor noise in Y, 8-bit levels (U, V: 0.6×)
   double flicker = 0.01;       // relative amplitude of the lighting flicker

@@ -71,7 +71,8 @@ model::ParamsD true_params(const CampaignSpec& spec) {
 
 PinholeCamera campaign_camera(const CampaignSpec& spec) {
   return make_campaign_camera(spec.width_px(), spec.height_px(),
-                              spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"));
+                              spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"),
+                              spec.framing);
 }
 
 uint64_t run_seed(const CampaignSpec& spec, size_t run_index) {

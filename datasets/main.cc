@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "datasets/generate.h"
+#include "datasets/profiles.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
   int jobs = 0;
   std::vector<std::string> effects;
   bool list_effects = false;
-  std::string codec, container, preset;
+  std::string codec, container, preset, profile;
   int rotation_cw_deg = -1;
   double trim_lead_s = -1, trim_tail_s = -1;
   app.add_option("spec", spec_path, "campaign spec JSON (see README '## windbob-synth')")
@@ -47,6 +48,9 @@ int main(int argc, char** argv) {
   app.add_option("--trim-lead-s", trim_lead_s,
                  "record this much before each run and hide it with an MP4 edit list, as an editor's trim");
   app.add_option("--trim-tail-s", trim_tail_s, "the same after each run");
+  app.add_option("--profile", profile,
+                 "a named setup on top of the spec: long_pendulum (a 50 g, 65 mm bob on 1.7 m, "
+                 "a +-10 deg free swing, the pivot above the frame)");
   app.add_flag("--list-effects", list_effects, "print the hidden effects and exit");
   CLI11_PARSE(app, argc, argv);
 
@@ -64,6 +68,7 @@ int main(int argc, char** argv) {
     synth::CampaignSpec spec;
     if (!spec_path.empty())
       spec = synth::spec_from_json(JsonReader(JsonReader::parse_file(spec_path), spec_path));
+    if (!profile.empty()) synth::apply_profile(spec, profile);
     if (scale > 0) spec.scale = scale;
     if (duration_s > 0) {
       spec.duration_s = duration_s;

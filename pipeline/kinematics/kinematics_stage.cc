@@ -207,7 +207,7 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                              {"radius_px", f.circle.radius_px},
                              {"radius_sigma_px", f.radius_sigma_px},
                              {"point_sigma_px", f.point_sigma_px},
-                             {"correlation_inflation", f.correlation_inflation},
+                             {"weight_sigma_px", f.weight_sigma_px},
                              {"pivot_cov_px2", {f.pivot_cov_px2(0, 0), f.pivot_cov_px2(0, 1),
                                                 f.pivot_cov_px2(1, 1)}},
                              {"radius_prior_px", f.prior ? nlohmann::json(f.prior->radius_px)

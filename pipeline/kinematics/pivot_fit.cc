@@ -88,20 +88,6 @@ Solution solve(const std::vector<Eigen::Vector2d>& points, const std::optional<R
   return s;
 }
 
-// Lag-1 autocorrelation of the residuals in time order, for the usual
-// (1 + ρ)/(1 − ρ) variance inflation of correlated samples.
-double lag1_correlation(const std::vector<double>& e) {
-  if (e.size() < 3) return 0;
-  double mean = 0;
-  for (double v : e) mean += v;
-  mean /= e.size();
-  double num = 0, den = 0;
-  for (size_t i = 0; i < e.size(); ++i) {
-    den += (e[i] - mean) * (e[i] - mean);
-    if (i > 0) num += (e[i] - mean) * (e[i - 1] - mean);
-  }
-  return den > 0 ? num / den : 0;
-}
 }  // namespace
 
 double PivotFit::pivot_sigma_x_px() const { return std::sqrt(pivot_cov_px2(0, 0)); }
@@ -149,24 +135,24 @@ PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points,
     return best;
   };
   const Solution first = best_of(1.0, starts);
-  std::vector<double> residuals, abs_residuals;
-  for (const auto& p : points) {
-    residuals.push_back((p - first.centre).norm() - first.radius);
-    abs_residuals.push_back(std::abs(residuals.back()));
-  }
+  std::vector<double> abs_residuals;
+  for (const auto& p : points) abs_residuals.push_back(std::abs((p - first.centre).norm() - first.radius));
   const double point_sigma = std::max(1e-3, 1.4826 * median(abs_residuals));
+  const double spans = std::min<double>(options.independent_spans, points.size());
+  const double weight_sigma =
+      std::sqrt(point_sigma * point_sigma +
+                points.size() / spans * options.systematic_px * options.systematic_px);
   Eigen::Matrix3d cov;
-  const Solution fit = solve(points, prior, point_sigma, options.huber_sigmas, first.centre,
-                             first.radius, &cov);
+  const Solution fit = solve(points, prior, weight_sigma, options.huber_sigmas * point_sigma /
+                             weight_sigma, first.centre, first.radius, &cov);
   if (!fit.usable) throw std::invalid_argument("the circle fit did not converge");
 
   PivotFit out;
   out.prior = prior;
   out.point_sigma_px = point_sigma;
-  const double rho = std::clamp(lag1_correlation(residuals), 0.0, 0.95);
-  out.correlation_inflation = (1 + rho) / (1 - rho);
-  out.pivot_cov_px2 = cov.topLeftCorner<2, 2>() * out.correlation_inflation;
-  out.radius_sigma_px = std::sqrt(cov(2, 2) * out.correlation_inflation);
+  out.weight_sigma_px = weight_sigma;
+  out.pivot_cov_px2 = cov.topLeftCorner<2, 2>();
+  out.radius_sigma_px = std::sqrt(cov(2, 2));
   out.circle.centre_px = fit.centre;
   out.circle.radius_px = fit.radius;
   out.circle.n_points = static_cast<int>(points.size());

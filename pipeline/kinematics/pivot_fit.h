@@ -8,7 +8,8 @@
 // Weighted least squares with Ceres: the geometric residuals |p − c| − R in units
 // of the points' scatter (Huber beyond 3σ against stray detections) and, when
 // given, (R − R_prior)/σ_prior. The pivot's covariance comes from the fit
-// (ceres::Covariance), inflated for the time correlation of the track's errors.
+// (ceres::Covariance), with each point's σ raised for the tracker's systematic,
+// position-dependent error (PivotFitOptions).
 
 #include <Eigen/Core>
 #include <optional>
@@ -29,7 +30,7 @@ struct PivotFit {
   Eigen::Matrix2d pivot_cov_px2 = Eigen::Matrix2d::Zero();
   double radius_sigma_px = 0;
   double point_sigma_px = 0;              // robust scatter of the points about the circle
-  double correlation_inflation = 1;       // factor applied to the covariance
+  double weight_sigma_px = 0;             // σ each point was weighted with (scatter and systematic)
   std::optional<RadiusPrior> prior;
   double pivot_sigma_x_px() const;
   double pivot_sigma_y_px() const;
@@ -40,11 +41,15 @@ struct PivotFitOptions {
   double huber_sigmas = 3;
   // Undetermined when the pivot's σ along its worst direction exceeds this
   // fraction of the radius (a free fit of a few degrees of arc).
-  double max_sigma_fraction = 0.02;
+  double max_sigma_fraction = 0.10;
+  // The tracker's errors depend on where the ball is (the background behind it,
+  // its blur), so they do not average out along the arc: the arc's shape is
+  // known only to about this much, as if it held `independent_spans` points.
+  double systematic_px = 0.2;
+  int independent_spans = 10;
 };
 
-// points_px in time order (the correlation of successive residuals inflates the
-// covariance). Throws std::invalid_argument when the pivot is undetermined; the
+// Throws std::invalid_argument when the pivot is undetermined; the
 // message says what is missing, the caller says which manifest key settles it.
 PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points_px,
                    const std::optional<RadiusPrior>& prior, const PivotFitOptions& options = {});
