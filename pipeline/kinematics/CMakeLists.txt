@@ -12,6 +12,7 @@ target_link_libraries(windbob_kinematics PUBLIC windbob_signal windbob_store win
                       Eigen3::Eigen Ceres::ceres PRIVATE spdlog::spdlog)
 
 add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.cc perspective_test.cc
+               pivot_fit_test.cc
                perspective_stage_test.cc)
 # windbob_datasets: its pinhole camera is the independent projection the solve is
 # checked against, its physics and manifest the out-of-plane campaign.

@@ -17,10 +17,7 @@ std::optional<CameraShiftCheck> check_camera_shift(const CameraGeometry& g, cons
       g.downwind_sign * image_angle_rad(g.pivot_px, down, p) * g.free_swing_radius_px;
   const double n = static_cast<double>(std::max<size_t>(1, still.end - still.begin));
   double var = still.noise_px * still.noise_px / n;
-  if (g.pivot_fit) {
-    var += g.pivot_fit->radius_sigma_px * g.pivot_fit->radius_sigma_px;
-    var += std::pow(g.pivot_fit->pivot_sigma_max_px(), 2);
-  }
+  if (g.pivot_fit) var += std::pow(g.pivot_fit->radial_sigma_px(down), 2);
   c.tolerance_px = std::max(options.k_sigma * std::sqrt(var), options.floor_px);
   c.moved = std::abs(c.radial_px) > c.tolerance_px || c.tangential_px < -c.tolerance_px;
   if (c.moved) c.shift_px = p - bottom;

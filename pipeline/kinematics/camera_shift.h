@@ -6,8 +6,8 @@
 // means the camera moved. The whole offset is then taken as the camera's
 // translation, and the run gets the campaign's pivot shifted by it.
 //
-// Conservative: the tolerance is the larger of k·σ (the still start's mean, the
-// fitted radius and pivot) and a floor in pixels for what the σ leave out (the
+// Conservative: the tolerance is the larger of k·σ (the still start's mean and
+// the fitted circle's position at its bottom) and a floor in pixels for what the σ leave out (the
 // free swing's centre, the tracker's systematic error on a still ball).
 
 #include <Eigen/Core>

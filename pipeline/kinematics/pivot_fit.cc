@@ -97,6 +97,13 @@ double PivotFit::pivot_sigma_max_px() const {
   return std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
 }
 
+double PivotFit::radial_sigma_px(const Eigen::Vector2d& unit) const {
+  // The circle's point along `unit` is c + R·unit; along `unit` it moves by
+  // unit·δc + δR (a centre moved down with a radius shorter by as much leaves it).
+  const Eigen::Vector3d j(unit.x(), unit.y(), 1);
+  return std::sqrt(std::max(0.0, j.dot(cov * j)));
+}
+
 PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points,
                    const std::optional<RadiusPrior>& prior, const PivotFitOptions& options) {
   if (points.size() < 3) throw std::invalid_argument("fewer than 3 ball centres on the arc");
@@ -151,6 +158,7 @@ PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points,
   out.prior = prior;
   out.point_sigma_px = point_sigma;
   out.weight_sigma_px = weight_sigma;
+  out.cov = cov;
   out.pivot_cov_px2 = cov.topLeftCorner<2, 2>();
   out.radius_sigma_px = std::sqrt(cov(2, 2));
   out.circle.centre_px = fit.centre;

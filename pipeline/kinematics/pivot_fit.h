@@ -28,6 +28,7 @@ struct RadiusPrior {
 struct PivotFit {
   CircleFit circle;                       // centre, radius, RMS, arc span, points
   Eigen::Matrix2d pivot_cov_px2 = Eigen::Matrix2d::Zero();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();  // of (centre x, centre y, radius), px²
   double radius_sigma_px = 0;
   double point_sigma_px = 0;              // robust scatter of the points about the circle
   double weight_sigma_px = 0;             // σ each point was weighted with (scatter and systematic)
@@ -35,6 +36,9 @@ struct PivotFit {
   double pivot_sigma_x_px() const;
   double pivot_sigma_y_px() const;
   double pivot_sigma_max_px() const;      // along the worst direction
+  // 1σ of the circle's distance from the pivot along the direction `unit`:
+  // small where the arc was measured, whatever the pivot's own σ (they correlate).
+  double radial_sigma_px(const Eigen::Vector2d& unit) const;
 };
 
 struct PivotFitOptions {
