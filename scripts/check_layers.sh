@@ -18,6 +18,7 @@ layers=(
   pipeline/signal
   pipeline/anemometer
   pipeline/video
+  pipeline/init      # windbob init: a starting manifest from a folder of videos and logs
   pipeline/vision
   pipeline/kinematics
   pipeline/estimate

@@ -17,10 +17,11 @@ namespace fs = std::filesystem;
 namespace {
 
 // Unknown keys are errors: a misspelt optional key would otherwise be ignored.
+// "_comment" (any value) is a note for people, allowed in every object.
 void only_keys(const JsonReader& in, std::initializer_list<const char*> known) {
   in.require_object();
   for (const auto& [key, value] : in.node().items()) {
-    bool ok = false;
+    bool ok = key == "_comment";
     for (const char* k : known) ok = ok || key == k;
     if (!ok) {
       std::string list;

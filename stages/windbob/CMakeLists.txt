@@ -7,11 +7,11 @@ set(windbob $<TARGET_FILE:windbob>)
 add_test(NAME windbob_stage_help
   COMMAND sh -c "out=$('${windbob}' decode --help) && echo \"$out\" | grep -q windbob-decode && echo \"$out\" | grep -q -- --image-fps")
 add_test(NAME windbob_help_lists_stages
-  COMMAND sh -c "out=$('${windbob}' --help) || exit 1; for s in run decode track kinematics fit estimate summarize diagnose report simulate synth; do echo \"$out\" | grep -Eq \"^  $s \" || { echo \"--help lacks $s\"; exit 1; }; done")
+  COMMAND sh -c "out=$('${windbob}' --help) || exit 1; for s in run init decode track kinematics fit estimate summarize diagnose report simulate synth; do echo \"$out\" | grep -Eq \"^  $s \" || { echo \"--help lacks $s\"; exit 1; }; done")
 add_test(NAME windbob_stage_exit_status
   COMMAND sh -c "out=$('${windbob}' estimate --store /nonexistent/windbob.sqlite 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 1 ] && echo \"$out\" | grep -q 'no such store'")
 windbob_add_failure_test(NAME windbob_unknown_command
-  REGEX "'decdoe' is not a windbob command; the commands are run, decode"
+  REGEX "'decdoe' is not a windbob command; the commands are run, init, decode"
   COMMAND windbob decdoe --store S)
 add_test(NAME windbob_unknown_command_status
   COMMAND sh -c "'${windbob}' decdoe 2>/dev/null; [ $? -eq 2 ]")

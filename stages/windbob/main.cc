@@ -27,6 +27,7 @@ struct StageCommand {
   const char* summary;
 };
 constexpr StageCommand kStageCommands[] = {
+    {"init", "write a starting manifest from a folder of videos and anemometer logs"},
     {"decode", "read each run's frame timeline from its video into the store"},
     {"track", "find the ball in every frame of each decoded run"},
     {"kinematics", "turn the ball centres into θ, θ̇, θ̈ (and φ) per frame"},
