@@ -189,7 +189,9 @@ InitResult init_campaign(const std::string& folder, const InitOptions& options) 
                    "apparatus.ball_mass_kg and apparatus.ball_diameter_m: weigh and measure the "
                    "ball (the values written are a 40 mm ping-pong ball's); the diameter also "
                    "sets the image scale that places the pivot"});
-  std::string name = fs::absolute(dir).lexically_normal().filename().string();
+  fs::path abs = fs::absolute(dir).lexically_normal();
+  if (abs.filename().empty()) abs = abs.parent_path();  // "folder/" and "."
+  std::string name = abs.filename().string();
   if (name.empty()) name = "campaign";
   json doc = {
       {"_comment",

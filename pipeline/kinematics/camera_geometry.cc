@@ -65,7 +65,11 @@ std::optional<double> oscillation_centre(const RunTrack& run, const Eigen::Vecto
 // arc). A ball moving fast is a blur streak whose centre the tracker places
 // slightly inside the arc (tens of px per frame at the bottom); near the
 // turning points it is sharp, and those points span the widest arc anyway.
-// Falls back to every centre when too few slow ones remain.
+// Falls back to every centre when too few slow ones remain. A swing narrower
+// than kNarrowSwingDeg is slow everywhere (its blur is a fraction of a pixel)
+// and keeps every centre: its slowest third is two clusters at the turning
+// points, whose shape says little about the radius.
+constexpr double kNarrowSwingDeg = 45;
 std::vector<Eigen::Vector2d> arc_points(const RunTrack& run) {
   std::vector<Eigen::Vector2d> all, slow;
   std::vector<double> speed;
@@ -83,6 +87,8 @@ std::vector<Eigen::Vector2d> arc_points(const RunTrack& run) {
   for (double v : speed)
     if (std::isfinite(v) && v > 0.5) moving.push_back(v);
   if (moving.size() < 60) return all;
+  const Eigen::Vector3d kasa = kasa_circle(all);
+  if (kasa.allFinite() && arc_span_deg(all, kasa.head<2>()) < kNarrowSwingDeg) return all;
   const auto third = moving.begin() + static_cast<long>(moving.size() / 3);
   std::nth_element(moving.begin(), third, moving.end());
   const double threshold = *third;

@@ -214,6 +214,11 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                                                          : nlohmann::json(nullptr)},
                              {"radius_prior_sigma_px", f.prior ? nlohmann::json(f.prior->sigma_px)
                                                                : nlohmann::json(nullptr)},
+                             {"arc_radius_px", f.arc_radius_px ? nlohmann::json(*f.arc_radius_px)
+                                                               : nlohmann::json(nullptr)},
+                             {"arc_radius_sigma_px", f.arc_radius_sigma_px
+                                                         ? nlohmann::json(*f.arc_radius_sigma_px)
+                                                         : nlohmann::json(nullptr)},
                              {"solver", f.circle.solver_report}};
     }
     if (check) params["camera_check"] = {{"radial_px", check->radial_px},
@@ -243,6 +248,17 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                     f.circle.radius_px, f.radius_sigma_px,
                     f.prior ? ", with the ball's size" : "");
       out.message += line;
+    }
+    if (geometry.pivot_fit && geometry.pivot_fit->prior_tension_sigmas() > 3) {
+      const PivotFit& f = *geometry.pivot_fit;
+      std::snprintf(line, sizeof line,
+                    "the arc alone gives a radius of %.1f ± %.1f px, the ball's size %.1f ± %.1f "
+                    "px (%.1fσ apart): check apparatus.ball_diameter_m and string_length_m, or "
+                    "give camera.pivot_px",
+                    *f.arc_radius_px, *f.arc_radius_sigma_px, f.prior->radius_px,
+                    f.prior->sigma_px, f.prior_tension_sigmas());
+      out.message += std::string("; warning: ") + line;
+      spdlog::warn("run {}: {}", run_id, line);
     }
     if (check && check->moved) {
       out.message += "; warning: " + check->message;

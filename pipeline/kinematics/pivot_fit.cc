@@ -97,6 +97,12 @@ double PivotFit::pivot_sigma_max_px() const {
   return std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
 }
 
+double PivotFit::prior_tension_sigmas() const {
+  if (!prior || !arc_radius_px || !arc_radius_sigma_px) return 0;
+  return std::abs(*arc_radius_px - prior->radius_px) /
+         std::hypot(*arc_radius_sigma_px, prior->sigma_px);
+}
+
 double PivotFit::radial_sigma_px(const Eigen::Vector2d& unit) const {
   // The circle's point along `unit` is c + R·unit; along `unit` it moves by
   // unit·δc + δR (a centre moved down with a radius shorter by as much leaves it).
@@ -169,6 +175,18 @@ PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points,
   for (const auto& p : points) ss += std::pow((p - fit.centre).norm() - fit.radius, 2);
   out.circle.rms_px = std::sqrt(ss / points.size());
   out.circle.arc_deg = arc_span_deg(points, fit.centre);
+
+  if (prior) {
+    Eigen::Matrix3d arc_cov;
+    const Solution arc_only = solve(points, std::nullopt, weight_sigma,
+                                    options.huber_sigmas * point_sigma / weight_sigma, fit.centre,
+                                    fit.radius, &arc_cov);
+    if (arc_only.usable && std::isfinite(arc_cov(2, 2)) &&
+        std::sqrt(arc_cov(2, 2)) < options.max_sigma_fraction * fit.radius) {
+      out.arc_radius_px = arc_only.radius;
+      out.arc_radius_sigma_px = std::sqrt(arc_cov(2, 2));
+    }
+  }
 
   const double worst = out.pivot_sigma_max_px();
   if (!std::isfinite(worst) || worst > options.max_sigma_fraction * fit.radius) {

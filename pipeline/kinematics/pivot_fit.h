@@ -33,6 +33,11 @@ struct PivotFit {
   double point_sigma_px = 0;              // robust scatter of the points about the circle
   double weight_sigma_px = 0;             // σ each point was weighted with (scatter and systematic)
   std::optional<RadiusPrior> prior;
+  // With a prior, the arc's own radius (fitted without it), when the arc fixes
+  // one: far from the prior, the ball's size or L is wrong, or the track's
+  // shape is (prior_tension_sigmas()).
+  std::optional<double> arc_radius_px, arc_radius_sigma_px;
+  double prior_tension_sigmas() const;  // |arc − prior| / combined σ; 0 without both
   double pivot_sigma_x_px() const;
   double pivot_sigma_y_px() const;
   double pivot_sigma_max_px() const;      // along the worst direction
