@@ -227,6 +227,23 @@ TEST_F(ManifestTest, BadSyntaxAndMissingFileNameTheFile) {
   EXPECT_THROW(read_manifest((dir_ / "absent.json").string()), InputError);
 }
 
+// "_comment" is a note in any object; other unknown keys stay errors.
+TEST_F(ManifestTest, NotesAreAllowedEverywhere) {
+  json doc = good();
+  doc["_comment"] = json::array({"TODO: measure the string"});
+  doc["apparatus"]["_comment"] = "placeholders";
+  doc["runs"][0]["_comment"] = json::object({{"any", 1}});
+  const Manifest m = read_manifest(write(doc));
+  EXPECT_EQ(m.runs.size(), doc["runs"].size());
+  doc["runs"][0]["comment"] = "x";
+  try {
+    read_manifest(write(doc));
+    FAIL() << "an unknown key other than _comment must be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/runs/0/comment"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ManifestTest, FilesNeedNotExistWhenTheCallerSaysSo) {
   json doc = good();
   doc["runs"][1]["video"] = "later.mp4";
@@ -248,9 +265,11 @@ TEST_F(ManifestTest, SchemaListsEveryKey) {
   const nlohmann::json schema =
       JsonReader::parse_file(std::string(WINDBOB_SOURCE_DIR) + "/schema/manifest.schema.json");
   const auto& top = schema["properties"];
+  // "_comment" is allowed everywhere and written nowhere (NotesAreAllowedEverywhere).
   auto keys = [](const nlohmann::json& props) {
     std::set<std::string> k;
-    for (const auto& [key, v] : props.items()) k.insert(key);
+    for (const auto& [key, v] : props.items())
+      if (key != "_comment") k.insert(key);
     return k;
   };
   std::ofstream(dir_ / "cal.yml") << "x";
