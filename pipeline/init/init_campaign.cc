@@ -96,7 +96,8 @@ std::string describe(const VideoSurvey& v) {
   } else {
     s += "; no motion in the frames scanned";
   }
-  std::snprintf(line, sizeof line, "; %.2f %% of the picture moves per frame", 100 * v.motion_fraction);
+  std::snprintf(line, sizeof line, "; %.2f %% of the picture moves per frame",
+                100 * v.motion_fraction);
   return s + line;
 }
 
@@ -114,8 +115,10 @@ InitResult init_campaign(const std::string& folder, const InitOptions& options) 
   std::vector<fs::path> videos, logs;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
-    if (is_video(e.path())) videos.push_back(e.path());
-    else if (is_log_candidate(e.path())) logs.push_back(e.path());
+    if (is_video(e.path()))
+      videos.push_back(e.path());
+    else if (is_log_candidate(e.path()))
+      logs.push_back(e.path());
   }
   std::sort(videos.begin(), videos.end());
   std::sort(logs.begin(), logs.end());
@@ -193,18 +196,18 @@ InitResult init_campaign(const std::string& folder, const InitOptions& options) 
   if (abs.filename().empty()) abs = abs.parent_path();  // "folder/" and "."
   std::string name = abs.filename().string();
   if (name.empty()) name = "campaign";
-  json doc = {
-      {"_comment",
-       json::array({"Written by windbob init from the files in this folder: check every value "
+  json doc = {{"_comment",
+               json::array(
+                   {"Written by windbob init from the files in this folder: check every value "
                     "and fill in each TODO (see docs/manifest.md).",
                     "TODO: " + out.todo[0], "TODO: " + out.todo[1]})},
-      {"campaign", name},
-      {"apparatus",
-       {{"_comment", "TODO: placeholders; measure the string, weigh and measure the ball"},
-        {"string_length_m", defaults.string_length_m},
-        {"ball_mass_kg", defaults.ball_mass_kg},
-        {"ball_diameter_m", defaults.ball_diameter_m}}},
-      {"runs", runs}};
+              {"campaign", name},
+              {"apparatus",
+               {{"_comment", "TODO: placeholders; measure the string, weigh and measure the ball"},
+                {"string_length_m", defaults.string_length_m},
+                {"ball_mass_kg", defaults.ball_mass_kg},
+                {"ball_diameter_m", defaults.ball_diameter_m}}},
+              {"runs", runs}};
   for (size_t k = 2; k < out.todo.size(); ++k) doc["_comment"].push_back("TODO: " + out.todo[k]);
 
   // The reader validates what was written, with the files checked.
@@ -218,7 +221,9 @@ InitResult init_campaign(const std::string& folder, const InitOptions& options) 
   }
   std::error_code ec;
   fs::rename(tmp, out.manifest_path, ec);
-  if (ec) throw InputError(out.manifest_path, "", "cannot move the finished file into place: " + ec.message());
+  if (ec)
+    throw InputError(out.manifest_path, "",
+                     "cannot move the finished file into place: " + ec.message());
   out.manifest = std::move(doc);
   return out;
 }

@@ -64,7 +64,8 @@ TEST(Init, ManifestFromAFolderOfVideosAndALog) {
     EXPECT_NEAR(v.info.fps, truth.nominal_fps, 1e-6);
     EXPECT_EQ(v.info.n_frames, static_cast<std::int64_t>(truth.frames.size()));
     // Duration as the timeline has it: from the first frame to the last.
-    EXPECT_NEAR(v.info.duration_s, (truth.frames.size() - 1) / truth.nominal_fps, 1.5 / truth.nominal_fps);
+    EXPECT_NEAR(v.info.duration_s, (truth.frames.size() - 1) / truth.nominal_fps,
+                1.5 / truth.nominal_fps);
   }
   // The free swing moves from its release; the wind run once the blower is up.
   ASSERT_TRUE(r.videos[0].first_motion_s && r.videos[1].first_motion_s);
@@ -93,7 +94,8 @@ TEST(Init, ManifestFromAFolderOfVideosAndALog) {
 }
 
 TEST(Init, ClearErrors) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_init_empty_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("windbob_init_empty_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   EXPECT_THROW(init_campaign(dir.string()), InputError);  // no such folder
   fs::create_directories(dir);

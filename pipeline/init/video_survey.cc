@@ -69,7 +69,8 @@ VideoSurvey survey_video(const std::string& path, const SurveyOptions& options) 
   if (n > 1) s.motion_fraction = moving_sum / (n - 1);
   if (centroid_x.size() >= 10)
     s.horizontal_swing_px = quantile(centroid_x, 0.95) - quantile(centroid_x, 0.05);
-  if (s.first_motion_frame && *s.first_motion_frame < static_cast<std::int64_t>(timeline.frames.size()))
+  if (s.first_motion_frame &&
+      *s.first_motion_frame < static_cast<std::int64_t>(timeline.frames.size()))
     s.first_motion_s = timeline.frames[*s.first_motion_frame].t_s;
   return s;
 }

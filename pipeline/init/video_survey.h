@@ -26,7 +26,7 @@ struct VideoSurvey {
 };
 
 struct SurveyOptions {
-  double scan_s = 30;       // only the first seconds are decoded
+  double scan_s = 30;  // only the first seconds are decoded
   int analysis_width_px = 160;
 };
 

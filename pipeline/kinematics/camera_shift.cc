@@ -13,8 +13,7 @@ std::optional<CameraShiftCheck> check_camera_shift(const CameraGeometry& g, cons
   const Eigen::Vector2d down = (bottom - g.pivot_px).normalized();
   CameraShiftCheck c;
   c.radial_px = (p - g.pivot_px).norm() - g.free_swing_radius_px;
-  c.tangential_px =
-      g.downwind_sign * image_angle_rad(g.pivot_px, down, p) * g.free_swing_radius_px;
+  c.tangential_px = g.downwind_sign * image_angle_rad(g.pivot_px, down, p) * g.free_swing_radius_px;
   const double n = static_cast<double>(std::max<size_t>(1, still.end - still.begin));
   double var = still.noise_px * still.noise_px / n;
   if (g.pivot_fit) var += std::pow(g.pivot_fit->radial_sigma_px(down), 2);
@@ -25,8 +24,7 @@ std::optional<CameraShiftCheck> check_camera_shift(const CameraGeometry& g, cons
   std::snprintf(line, sizeof line,
                 "still start %.2f px off the free swing's circle and %.2f px along it from its "
                 "bottom (downwind > 0; tolerance %.2f px)%s",
-                c.radial_px, c.tangential_px, c.tolerance_px,
-                c.moved ? ": the camera moved" : "");
+                c.radial_px, c.tangential_px, c.tolerance_px, c.moved ? ": the camera moved" : "");
   c.message = line;
   if (c.moved) {
     std::snprintf(line, sizeof line, "; this run's pivot is shifted by (%+.2f, %+.2f) px",

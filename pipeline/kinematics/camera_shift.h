@@ -30,7 +30,7 @@ struct CameraShiftCheck {
   double tolerance_px = 0;
   bool moved = false;
   Eigen::Vector2d shift_px = Eigen::Vector2d::Zero();  // still − free swing's bottom, when moved
-  std::string message;       // one line: the numbers and the decision
+  std::string message;                                 // one line: the numbers and the decision
 };
 
 // Nothing when the geometry has no free swing bottom to compare with.

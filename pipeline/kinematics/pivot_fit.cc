@@ -149,15 +149,17 @@ PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points,
   };
   const Solution first = best_of(1.0, starts);
   std::vector<double> abs_residuals;
-  for (const auto& p : points) abs_residuals.push_back(std::abs((p - first.centre).norm() - first.radius));
+  for (const auto& p : points)
+    abs_residuals.push_back(std::abs((p - first.centre).norm() - first.radius));
   const double point_sigma = std::max(1e-3, 1.4826 * median(abs_residuals));
   const double spans = std::min<double>(options.independent_spans, points.size());
   const double weight_sigma =
       std::sqrt(point_sigma * point_sigma +
                 points.size() / spans * options.systematic_px * options.systematic_px);
   Eigen::Matrix3d cov;
-  const Solution fit = solve(points, prior, weight_sigma, options.huber_sigmas * point_sigma /
-                             weight_sigma, first.centre, first.radius, &cov);
+  const Solution fit =
+      solve(points, prior, weight_sigma, options.huber_sigmas * point_sigma / weight_sigma,
+            first.centre, first.radius, &cov);
   if (!fit.usable) throw std::invalid_argument("the circle fit did not converge");
 
   PivotFit out;
@@ -178,9 +180,9 @@ PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points,
 
   if (prior) {
     Eigen::Matrix3d arc_cov;
-    const Solution arc_only = solve(points, std::nullopt, weight_sigma,
-                                    options.huber_sigmas * point_sigma / weight_sigma, fit.centre,
-                                    fit.radius, &arc_cov);
+    const Solution arc_only =
+        solve(points, std::nullopt, weight_sigma, options.huber_sigmas * point_sigma / weight_sigma,
+              fit.centre, fit.radius, &arc_cov);
     if (arc_only.usable && std::isfinite(arc_cov(2, 2)) &&
         std::sqrt(arc_cov(2, 2)) < options.max_sigma_fraction * fit.radius) {
       out.arc_radius_px = arc_only.radius;

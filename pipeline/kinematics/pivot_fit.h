@@ -26,12 +26,12 @@ struct RadiusPrior {
 };
 
 struct PivotFit {
-  CircleFit circle;                       // centre, radius, RMS, arc span, points
+  CircleFit circle;  // centre, radius, RMS, arc span, points
   Eigen::Matrix2d pivot_cov_px2 = Eigen::Matrix2d::Zero();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();  // of (centre x, centre y, radius), px²
   double radius_sigma_px = 0;
-  double point_sigma_px = 0;              // robust scatter of the points about the circle
-  double weight_sigma_px = 0;             // σ each point was weighted with (scatter and systematic)
+  double point_sigma_px = 0;   // robust scatter of the points about the circle
+  double weight_sigma_px = 0;  // σ each point was weighted with (scatter and systematic)
   std::optional<RadiusPrior> prior;
   // With a prior, the arc's own radius (fitted without it), when the arc fixes
   // one: far from the prior, the ball's size or L is wrong, or the track's
@@ -40,7 +40,7 @@ struct PivotFit {
   double prior_tension_sigmas() const;  // |arc − prior| / combined σ; 0 without both
   double pivot_sigma_x_px() const;
   double pivot_sigma_y_px() const;
-  double pivot_sigma_max_px() const;      // along the worst direction
+  double pivot_sigma_max_px() const;  // along the worst direction
   // 1σ of the circle's distance from the pivot along the direction `unit`:
   // small where the arc was measured, whatever the pivot's own σ (they correlate).
   double radial_sigma_px(const Eigen::Vector2d& unit) const;

@@ -156,16 +156,18 @@ TEST(CameraShift, WindAlongTheCircleIsNoBump) {
   const double a = 4 * kDeg;  // downstream
   const Eigen::Vector2d down = (*g.free_swing_rest_px - g.pivot_px).normalized();
   const Eigen::Vector2d side(down.y(), -down.x());
-  const Eigen::Vector2d p = g.pivot_px + g.free_swing_radius_px * (std::cos(a) * down +
-                                                                   g.downwind_sign * std::sin(a) * side);
+  const Eigen::Vector2d p =
+      g.pivot_px +
+      g.free_swing_radius_px * (std::cos(a) * down + g.downwind_sign * std::sin(a) * side);
   still.x_px = p.x(), still.y_px = p.y(), still.noise_px = 0.1, still.begin = 0, still.end = 60;
   const auto check = check_camera_shift(g, still);
   ASSERT_TRUE(check.has_value());
   EXPECT_FALSE(check->moved) << check->message;
   EXPECT_NEAR(check->tangential_px, g.free_swing_radius_px * a, 0.5);
   // The same offset upstream is no wind.
-  const Eigen::Vector2d q = g.pivot_px + g.free_swing_radius_px * (std::cos(a) * down -
-                                                                   g.downwind_sign * std::sin(a) * side);
+  const Eigen::Vector2d q =
+      g.pivot_px +
+      g.free_swing_radius_px * (std::cos(a) * down - g.downwind_sign * std::sin(a) * side);
   still.x_px = q.x(), still.y_px = q.y();
   EXPECT_TRUE(check_camera_shift(g, still)->moved);
 }

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
       "string length, ball mass and diameter, throttle per run. Refuses to overwrite an\n"
       "existing manifest unless --force.\n\n"
       "Example:\n"
-      "  windbob init campaign/ && $EDITOR campaign/manifest.json && windbob run campaign/manifest.json"};
+      "  windbob init campaign/ && $EDITOR campaign/manifest.json && windbob run "
+      "campaign/manifest.json"};
   std::string folder;
   init::InitOptions options;
   app.add_option("folder", folder, "the folder of videos and logs")->required();

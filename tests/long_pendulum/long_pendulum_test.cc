@@ -71,9 +71,10 @@ TEST(LongPendulum, PivotAboveTheFrameFromTheArcAndTheBallsSize) {
   ASSERT_EQ(ref->pivot_source, "fit");
   ASSERT_TRUE(ref->pivot_sigma_x_px && ref->pivot_sigma_y_px && ref->theta_scale_sigma);
   const double dx = ref->pivot_x_px - pivot_true.x(), dy = ref->pivot_y_px - pivot_true.y();
-  std::printf("pivot (%.2f, %.2f) px, true (%.2f, %.2f): error (%+.2f, %+.2f) px, σ (%.2f, %.2f) px\n",
-              ref->pivot_x_px, ref->pivot_y_px, pivot_true.x(), pivot_true.y(), dx, dy,
-              *ref->pivot_sigma_x_px, *ref->pivot_sigma_y_px);
+  std::printf(
+      "pivot (%.2f, %.2f) px, true (%.2f, %.2f): error (%+.2f, %+.2f) px, σ (%.2f, %.2f) px\n",
+      ref->pivot_x_px, ref->pivot_y_px, pivot_true.x(), pivot_true.y(), dx, dy,
+      *ref->pivot_sigma_x_px, *ref->pivot_sigma_y_px);
   // Across the swing the arc places the pivot; along the string the ball's
   // apparent radius does, and the tracker's radius (a thresholded disc of
   // about 10 px) is 2–3 % large: measured (+0.1, −14.3) px with σ (0.4, 15.5).
