@@ -62,6 +62,12 @@ if part "default campaign (windbob-synth)" "$build/bin/windbob-synth" --out "$wo
   part "every target, pivot fitted to the free swing" fitted_pivot_campaign
 fi
 
+# Truth × verdict of the discrepancy workflow over single effects, pairs and the
+# null case, two seeds, half and full scale (a long part: a day on 2 cores;
+# WINDBOB_CONFUSION_ARGS="--quick" or e.g. "--scales 0.5 --pairs some" for less).
+# shellcheck disable=SC2086
+part "discrepancy: truth x verdict" scripts/confusion.sh --build "$build" --jobs "$(nproc)" ${WINDBOB_CONFUSION_ARGS:-}
+
 # The slow suites (hidden-effect diagnosis on full campaigns) are labelled 'slow'.
 part "ctest -L slow" ctest --test-dir "$build" --output-on-failure -L slow
 
