@@ -21,6 +21,11 @@ packages=(
 if [[ "${WINDBOB_NO_BROWSER:-0}" != 1 ]]; then
   packages+=(chromium)
 fi
+# The student simulator (scripts/web.sh) compiles the model to WebAssembly;
+# emcc's JS optimiser needs acorn.
+if [[ "${WINDBOB_NO_WEB:-0}" != 1 ]]; then
+  packages+=(emscripten node-acorn)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

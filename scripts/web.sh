@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Builds the student simulator: BUILD_DIR/web/index.html (default build/), one
+# static file with the page, its script and the model compiled to WebAssembly
+# (base64 inside), so it opens from file:// with no server and no network.
+# The C++ is the pipeline's own (pipeline/model, the estimators, the signal
+# filters) plus the bindings in web/bindings; needs emcc (scripts/setup.sh
+# installs Debian's emscripten).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+out="$build/web"
+if ! command -v emcc >/dev/null 2>&1; then
+  echo "web.sh: emcc not found (scripts/setup.sh installs emscripten and node-acorn)" >&2
+  exit 1
+fi
+mkdir -p "$out/include" "$out/obj"
+# emcc's JS optimiser needs acorn; Debian's node-acorn puts it where a node not
+# from Debian does not look.
+[[ -d /usr/share/nodejs/acorn ]] && export NODE_PATH=/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}
+
+# Only the header libraries the sources need, not all of /usr/include (its C
+# library headers would shadow emscripten's).
+for lib in eigen3/Eigen:Eigen nlohmann:nlohmann boost:boost; do
+  src=/usr/include/${lib%%:*}
+  [[ -d $src ]] || { echo "web.sh: $src missing (scripts/setup.sh installs it)" >&2; exit 1; }
+  ln -sfn "$src" "$out/include/${lib##*:}"
+done
+
+sources=(
+  pipeline/core/json_reader.cc
+  pipeline/model/simulator.cc pipeline/model/derived.cc pipeline/model/scenario.cc
+  pipeline/model/params_json.cc
+  pipeline/signal/butterworth.cc pipeline/signal/iir_filter.cc pipeline/signal/derivatives.cc
+  pipeline/estimate/angle_history.cc pipeline/estimate/still_noise.cc
+  pipeline/estimate/planar_partials.cc pipeline/estimate/equilibrium_estimator.cc
+  pipeline/estimate/ekf.cc pipeline/estimate/window_summary.cc
+  web/bindings/spherical_rk4.cc web/bindings/window_dynamic.cc
+  web/bindings/free_swing_cd_fit.cc web/bindings/web_api.cc
+)
+flags=(-std=c++20 -O2 -fexceptions -DEIGEN_DONT_PARALLELIZE -I. -I"$out/include"
+       -include web/bindings/libcxx_special_math.h)
+objects=()
+for s in "${sources[@]}"; do
+  o="$out/obj/$(echo "${s%.cc}" | tr / _).o"
+  objects+=("$o")
+  # Rebuild an object only when its source or any header here is newer.
+  if [[ ! -f $o || $s -nt $o ]] || [[ -n $(find pipeline web/bindings -name '*.h' -newer "$o" -print -quit) ]]; then
+    echo "web.sh: emcc $s" >&2
+    nice -n 10 emcc "${flags[@]}" -c "$s" -o "$o"
+  fi
+done
+nice -n 10 emcc -O2 -fexceptions --bind "${objects[@]}" -o "$out/windbob_model.js" \
+  -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=createWindbobModel -sALLOW_MEMORY_GROWTH=1 \
+  -sENVIRONMENT=web
+
+# The page: the template with its style, the module and the app inlined.
+page=web/page
+awk -v css="$page/style.css" -v mod="$out/windbob_model.js" -v app="$page/app.js" '
+  function cat(f,   line) { while ((getline line < f) > 0) print line; close(f) }
+  /<!-- INLINE style.css -->/ { print "<style>"; cat(css); print "</style>"; next }
+  /<!-- INLINE model -->/ { print "<script>"; cat(mod); print "</script>"; next }
+  /<!-- INLINE app.js -->/ { print "<script>"; cat(app); print "</script>"; next }
+  { print }' "$page/index.html" >"$out/index.html.tmp"
+mv "$out/index.html.tmp" "$out/index.html"
+echo "web.sh: wrote $out/index.html ($(du -k "$out/index.html" | cut -f1) kB)" >&2
