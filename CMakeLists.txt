@@ -56,7 +56,7 @@ endfunction()
 # module never needs an edit here. Targets may refer to each other in any order.
 set(WINDBOB_STAGE_BIN_DIR ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${WINDBOB_STAGE_BIN_DIR})
-foreach(root pipeline stages datasets reports tests)
+foreach(root pipeline stages datasets reports tests web)
   file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}/${root}
        ${CMAKE_SOURCE_DIR}/${root}/*)
   list(SORT children)

@@ -39,6 +39,8 @@ sources=(
 )
 flags=(-std=c++20 -O2 -fexceptions -DEIGEN_DONT_PARALLELIZE -I. -I"$out/include"
        -include web/bindings/libcxx_special_math.h)
+# ccache serves emcc's compiles too (its clang), as it does the native build's.
+command -v ccache >/dev/null && export EM_COMPILER_WRAPPER=ccache
 objects=()
 for s in "${sources[@]}"; do
   o="$out/obj/$(echo "${s%.cc}" | tr / _).o"
@@ -53,13 +55,16 @@ nice -n 10 emcc -O2 -fexceptions --bind "${objects[@]}" -o "$out/windbob_model.j
   -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=createWindbobModel -sALLOW_MEMORY_GROWTH=1 \
   -sENVIRONMENT=web
 
-# The page: the template with its style, the module and the app inlined.
+# The page: the template with its style, the module and its scripts inlined.
 page=web/page
-awk -v css="$page/style.css" -v mod="$out/windbob_model.js" -v app="$page/app.js" '
-  function cat(f,   line) { while ((getline line < f) > 0) print line; close(f) }
-  /<!-- INLINE style.css -->/ { print "<style>"; cat(css); print "</style>"; next }
+awk -v page="$page" -v mod="$out/windbob_model.js" '
+  function cat(f,   line) {
+    while ((getline line < f) > 0) print line
+    if (close(f) != 0) { print "web.sh: cannot read " f > "/dev/stderr"; exit 1 }
+  }
+  /<!-- INLINE css / { print "<style>"; cat(page "/" $4); print "</style>"; next }
   /<!-- INLINE model -->/ { print "<script>"; cat(mod); print "</script>"; next }
-  /<!-- INLINE app.js -->/ { print "<script>"; cat(app); print "</script>"; next }
+  /<!-- INLINE js / { print "<script>"; cat(page "/" $4); print "</script>"; next }
   { print }' "$page/index.html" >"$out/index.html.tmp"
 mv "$out/index.html.tmp" "$out/index.html"
 echo "web.sh: wrote $out/index.html ($(du -k "$out/index.html" | cut -f1) kB)" >&2

@@ -1,0 +1,24 @@
+# The student simulator page (scripts/web.sh compiles the model with emcc) and
+# its test in headless Chromium. Nothing else in the build uses it.
+find_program(WINDBOB_EMCC emcc)
+if(WINDBOB_EMCC)
+  # `cmake --build build --target web` builds build/web/index.html.
+  add_custom_target(web
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/web.sh ${CMAKE_BINARY_DIR}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "Building the simulator page ${CMAKE_BINARY_DIR}/web/index.html"
+    USES_TERMINAL)
+endif()
+
+# The fixture builds the page first, so scripts/test.sh (ctest) tests the page
+# of these sources. Both skip (exit 77) only with WINDBOB_NO_WEB=1; a missing
+# emcc or chromium fails and says what to install.
+add_test(NAME windbob_web_page_build
+         COMMAND ${PROJECT_SOURCE_DIR}/web/test/build_page.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(windbob_web_page_build PROPERTIES
+  FIXTURES_SETUP windbob_web_page SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS web)
+add_test(NAME windbob_web
+         COMMAND ${PROJECT_SOURCE_DIR}/web/test/web_test.sh ${CMAKE_BINARY_DIR}
+                 $<TARGET_FILE:windbob-simulate>)
+set_tests_properties(windbob_web PROPERTIES
+  FIXTURES_REQUIRED windbob_web_page SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS web)
