@@ -28,6 +28,12 @@ for b in "$build"/bin/*_bench; do
   part "$(basename "$b")" "$b" --benchmark_min_time=0.2
 done
 
+# The simulator page's frame time in headless Chromium (web/test/web_bench.sh).
+if [[ "${WINDBOB_NO_WEB:-0}" != 1 ]]; then
+  part "simulator page: build" scripts/web.sh "$build" &&
+    part "simulator page: frame time" web/test/web_bench.sh "$build"
+fi
+
 # Video → angles on the default 1080p campaign (60 s runs; shorter ones with
 # WINDBOB_BENCH_DURATION_S): `windbob run --until kinematics` beside
 # `ffmpeg -f null` over the same videos, θ and detections against truth with the

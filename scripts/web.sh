@@ -51,9 +51,13 @@ for s in "${sources[@]}"; do
     nice -n 10 emcc "${flags[@]}" -c "$s" -o "$o"
   fi
 done
+# Compiled synchronously (180 kB of wasm; Chromium allows it), so the model is
+# ready before the load event: headless Chromium's --dump-dom then sees what
+# the test hooks wrote without --virtual-time-budget, which would freeze
+# performance.now() for the frame-time benchmark.
 nice -n 10 emcc -O2 -fexceptions --bind "${objects[@]}" -o "$out/windbob_model.js" \
   -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=createWindbobModel -sALLOW_MEMORY_GROWTH=1 \
-  -sENVIRONMENT=web
+  -sENVIRONMENT=web -sWASM_ASYNC_COMPILATION=0
 
 # The page: the template with its style, the module and its scripts inlined.
 page=web/page

@@ -79,6 +79,14 @@ function recompute() {
   recomputeEstimators();
 }
 
+// A dragged slider fires many input events per frame: recompute once per frame.
+let recomputePending = false;
+function scheduleRecompute() {
+  if (recomputePending) return;
+  recomputePending = true;
+  requestAnimationFrame(() => { recomputePending = false; recompute(); if (!playing) drawFrame(); });
+}
+
 function updateFormNote() {
   if (!spherical()) {
     $("form-note").textContent = "The Cartesian form p̈ = (I − n nᵀ) F/m − |ṗ|²/L n has no special point; the pipeline simulates with it.";
@@ -250,6 +258,13 @@ function testScenarios() {
   const run = parseThetaCsv(rows.join("\n") + "\n", "kinematics.csv").runs.get("t50");
   const r = check(M.estimatorsOnData(cfg, run.t_s, run.theta_rad));
   writeTestOutput("test-data", { "equilibrium-mean": r.equilibrium_window.mean_m_s, "ekf-mean": r.ekf_window.mean_m_s, n: run.t_s.length }, "");
+  // C_d from the first 15 s of the free swing (large_swing, C_d 0.45) at 30 fps.
+  applyPreset("large_swing");
+  const f = check(M.simulate({ ...cfg, spherical: false }));
+  const t = [], th = [];
+  for (let i = 0; i < f.t_s.length && f.t_s[i] <= 15; i += 3) { t.push(f.t_s[i]); th.push(Math.atan2(f.x_m[i], -f.z_m[i])); }
+  const fit = check(M.fitCd({ ...cfg, drag_coefficient: 1.0 }, t, th));
+  writeTestOutput("test-cd-fit", { cd: fit.drag_coefficient, "rms-rad": fit.rms_rad, evaluations: fit.evaluations }, "");
 }
 
 // Frame time: N replayed frames (the animated canvases) and full recomputes.
@@ -276,6 +291,7 @@ async function main() {
   const params = new URLSearchParams(location.search);
   const test = params.get("test");
   sel.value = params.get("preset") || "out_of_plane_wind";
+  if (params.get("form") === "spherical") $("form-spherical").checked = true;
   applyPreset(sel.value);
   if (test === "scenario") { testScenarios(); document.body.setAttribute("data-test-done", "1"); return; }
 
@@ -284,7 +300,7 @@ async function main() {
       const [key, toCfg] = MODEL_SLIDERS[id];
       cfg[key] = toCfg(parseFloat(e.target.value));
       showSlider(id, e.target.value);
-      recompute();
+      scheduleRecompute();
     });
   }
   for (const id of Object.keys(ESTIMATOR_SLIDERS)) {

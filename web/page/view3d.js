@@ -24,13 +24,20 @@ function drawView3d(canvas, sim, index, windDirDeg) {
   const [a0, b0] = P(-1.2 * L * Math.cos(d), -1.2 * L * Math.sin(d), -L), [a1, b1] = P(-0.7 * L * Math.cos(d), -0.7 * L * Math.sin(d), -L);
   ctx.strokeStyle = "#0b63c5"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(a0, b0); ctx.lineTo(a1, b1); ctx.stroke();
   ctx.beginPath(); ctx.arc(a1, b1, 3, 0, 2 * Math.PI); ctx.fill();
-  // The path so far, fading with age.
+  // The path so far, fading with age: a few strokes of one shade each, as one
+  // stroke per segment costs most of a frame.
   ctx.lineWidth = 1.2;
-  const start = Math.max(0, index - 600);
-  for (let i = start + 1; i <= index; i++) {
-    ctx.strokeStyle = `rgba(200,80,0,${0.15 + 0.85 * (i - start) / (index - start + 1)})`;
-    const [p, q] = P(sim.x_m[i - 1], sim.y_m[i - 1], sim.z_m[i - 1]), [r, s] = P(sim.x_m[i], sim.y_m[i], sim.z_m[i]);
-    ctx.beginPath(); ctx.moveTo(p, q); ctx.lineTo(r, s); ctx.stroke();
+  const start = Math.max(0, index - 600), chunks = 12;
+  for (let c = 0; c < chunks; c++) {
+    const i0 = start + Math.floor((index - start) * c / chunks), i1 = start + Math.floor((index - start) * (c + 1) / chunks);
+    if (i1 <= i0) continue;
+    ctx.strokeStyle = `rgba(200,80,0,${0.15 + 0.85 * (c + 1) / chunks})`;
+    ctx.beginPath();
+    for (let i = i0; i <= i1; i++) {
+      const [p, q] = P(sim.x_m[i], sim.y_m[i], sim.z_m[i]);
+      if (i === i0) ctx.moveTo(p, q); else ctx.lineTo(p, q);
+    }
+    ctx.stroke();
   }
   const [bx, by] = P(sim.x_m[index], sim.y_m[index], sim.z_m[index]);
   ctx.strokeStyle = "#333"; ctx.lineWidth = 1; ctx.beginPath(); ctx.moveTo(u0, v0); ctx.lineTo(bx, by); ctx.stroke();

@@ -51,6 +51,15 @@ else {
   }
 }
 
+// The C_d fit on a simulated free swing whose C_d is known (0.45).
+const c = /<pre id="test-cd-fit"[^>]*data-cd="([^"]+)"[^>]*data-rms-rad="([^"]+)"/.exec(dom);
+if (!c) fail("the page wrote no test-cd-fit result");
+else {
+  const ok = Math.abs(+c[1] - 0.45) < 1e-3;
+  console.log(`${ok ? "ok  " : "FAIL"} C_d fitted to the large_swing free swing: ${c[1]} (true 0.45, RMS ${(+c[2]).toExponential(2)} rad)`);
+  if (!ok) failures++;
+}
+
 // Accessibility: every input and select has a <label for> (the file input too).
 const ids = [...dom.matchAll(/<(?:input|select)\b[^>]*\bid="([^"]+)"/g)].map((m) => m[1]);
 const ranges = [...dom.matchAll(/<input\b[^>]*type="range"[^>]*>/g)].length;
