@@ -292,6 +292,14 @@ async function main() {
   const test = params.get("test");
   sel.value = params.get("preset") || "out_of_plane_wind";
   if (params.get("form") === "spherical") $("form-spherical").checked = true;
+  // Any slider by its id, e.g. ?preset=fig7&wind_m_s=2&noise_deg=0.3: a link
+  // that opens the page on one set-up (for a worksheet).
+  const fromQuery = () => {
+    for (const [id, [key, toCfg]] of Object.entries(MODEL_SLIDERS))
+      if (params.has(id)) cfg[key] = toCfg(parseFloat(params.get(id)));
+    for (const id of Object.keys(ESTIMATOR_SLIDERS)) if (params.has(id)) est[id] = parseFloat(params.get(id));
+    syncSliders();
+  };
   applyPreset(sel.value);
   if (test === "scenario") { testScenarios(); document.body.setAttribute("data-test-done", "1"); return; }
 
@@ -324,6 +332,7 @@ async function main() {
   $("fit-cd").addEventListener("click", fitCdToData);
   window.addEventListener("resize", () => { drawEquilibrium(); recomputeEstimators(); drawFrame(); });
 
+  fromQuery();
   recompute();
   if (test === "bench") { testBench(); document.body.setAttribute("data-test-done", "1"); return; }
   if (params.has("t")) { cursor = Math.round(parseFloat(params.get("t")) * cfg.sample_rate_hz); setPlaying(false); }
