@@ -6,8 +6,8 @@
 function drawView3d(canvas, sim, index, windDirDeg) {
   const { ctx, w, h } = setupCanvas(canvas);
   const L = sim.length_m;
-  const scale = Math.min(w, h) / (2.6 * L);
-  const cx = w / 2, cy = h * 0.18;
+  const scale = Math.min(w / (2.4 * L), h / (1.35 * L));
+  const cx = w / 2, cy = h * 0.06;
   const k = 0.45, a = Math.PI / 6;  // depth foreshortening and angle
   const P = (x, y, z) => [cx + scale * (x + k * y * Math.cos(a)), cy - scale * (z + k * y * Math.sin(a))];
   // The floor circle at the rest height and the vertical, for depth cues.
@@ -27,7 +27,7 @@ function drawView3d(canvas, sim, index, windDirDeg) {
   // The path so far, fading with age: a few strokes of one shade each, as one
   // stroke per segment costs most of a frame.
   ctx.lineWidth = 1.2;
-  const start = Math.max(0, index - 600), chunks = 12;
+  const start = Math.max(0, index - 2000), chunks = 12;
   for (let c = 0; c < chunks; c++) {
     const i0 = start + Math.floor((index - start) * c / chunks), i1 = start + Math.floor((index - start) * (c + 1) / chunks);
     if (i1 <= i0) continue;
