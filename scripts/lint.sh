@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Checks the C++ formatting (.clang-format) of every source in pipeline/ stages/
-# reports/ datasets/ tests/ and exits 1 naming each file clang-format would
+# reports/ datasets/ tests/ web/ and exits 1 naming each file clang-format would
 # change. With --tidy, also runs clang-tidy (.clang-tidy) over the build's
 # compile_commands.json (WINDBOB_BUILD_DIR, default build), or over FILE... only.
 #
@@ -22,7 +22,7 @@ for tool in clang-format clang-tidy; do
   command -v "$tool" >/dev/null || bash scripts/setup.sh
 done
 
-roots=(pipeline stages reports datasets tests)
+roots=(pipeline stages reports datasets tests web)
 mapfile -t sources < <(git ls-files -- "${roots[@]/%//*.cc}" "${roots[@]/%//*.h}")
 unformatted=()
 for f in "${sources[@]}"; do

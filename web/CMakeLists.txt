@@ -22,3 +22,8 @@ add_test(NAME windbob_web
                  $<TARGET_FILE:windbob-simulate>)
 set_tests_properties(windbob_web PROPERTIES
   FIXTURES_REQUIRED windbob_web_page SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS web)
+
+# The page's CSV reader in node (node comes with emscripten).
+add_test(NAME windbob_web_csv
+         COMMAND bash -c "if [[ \"\${WINDBOB_NO_WEB:-0}\" == 1 ]]; then exit 77; fi; exec node '${PROJECT_SOURCE_DIR}/web/test/csv_test.js'")
+set_tests_properties(windbob_web_csv PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS web)

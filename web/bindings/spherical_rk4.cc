@@ -13,16 +13,14 @@ using State = Eigen::Vector4d;  // θ, φ, θ̇, φ̇
 
 State rate(const model::ParamsD& P, const model::WindFunction& wind, double t, const State& s) {
   double theta_ddot = 0, phi_ddot = 0;
-  model::spherical_acceleration<double>(P, s(0), s(1), s(2), s(3), wind(t), &theta_ddot,
-                                        &phi_ddot);
+  model::spherical_acceleration<double>(P, s(0), s(1), s(2), s(3), wind(t), &theta_ddot, &phi_ddot);
   return {s(2), s(3), theta_ddot, phi_ddot};
 }
 }  // namespace
 
 SphericalTrajectory simulate_spherical(const model::ParamsD& P, const model::WindFunction& wind,
-                                       double theta0_rad, double phi0_rad,
-                                       double theta_dot0_rad_s, double phi_dot0_rad_s,
-                                       double duration_s, double sample_dt_s,
+                                       double theta0_rad, double phi0_rad, double theta_dot0_rad_s,
+                                       double phi_dot0_rad_s, double duration_s, double sample_dt_s,
                                        double max_step_s) {
   SphericalTrajectory out;
   State s(theta0_rad, phi0_rad, theta_dot0_rad_s, phi_dot0_rad_s);

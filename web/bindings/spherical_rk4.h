@@ -22,7 +22,7 @@ struct SphericalTrajectory {
 SphericalTrajectory simulate_spherical(const model::ParamsD& params,
                                        const model::WindFunction& wind, double theta0_rad,
                                        double phi0_rad, double theta_dot0_rad_s,
-                                       double phi_dot0_rad_s, double duration_s,
-                                       double sample_dt_s, double max_step_s);
+                                       double phi_dot0_rad_s, double duration_s, double sample_dt_s,
+                                       double max_step_s);
 
 }  // namespace windbob::web

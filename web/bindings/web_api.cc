@@ -46,8 +46,9 @@ std::vector<double> from_js(const val& array) {
 
 double number(const val& cfg, const char* key) {
   const val v = cfg[key];
-  if (!v.isNumber()) throw std::invalid_argument(std::string("configuration: '") + key +
-                                                 "' is missing or not a number");
+  if (!v.isNumber())
+    throw std::invalid_argument(std::string("configuration: '") + key +
+                                "' is missing or not a number");
   return v.as<double>();
 }
 
@@ -100,14 +101,15 @@ val simulate(const val& cfg) {
   const model::ParamsD p = params_of(cfg);
   const Eigen::Vector2d wind = wind_of(cfg);
   const double theta0 = number(cfg, "theta0_deg") * kDeg, phi0 = number(cfg, "phi0_deg") * kDeg;
-  const double theta_dot0 = number(cfg, "theta_dot0_rad_s"), phi_dot0 = number(cfg, "phi_dot0_rad_s");
+  const double theta_dot0 = number(cfg, "theta_dot0_rad_s"),
+               phi_dot0 = number(cfg, "phi_dot0_rad_s");
   const double duration = number(cfg, "duration_s"), dt = 1.0 / number(cfg, "sample_rate_hz");
   const double max_step = number(cfg, "max_step_s");
   model::SlackReport slack;
-  const auto samples = model::simulate(
-      p, model::constant_wind(wind),
-      model::state_from_spherical(p.length_m, theta0, phi0, theta_dot0, phi_dot0), duration, dt,
-      max_step, &slack);
+  const auto samples =
+      model::simulate(p, model::constant_wind(wind),
+                      model::state_from_spherical(p.length_m, theta0, phi0, theta_dot0, phi_dot0),
+                      duration, dt, max_step, &slack);
   std::vector<double> t, th, ph, x, y, z, tension;
   for (const auto& s : samples) {
     t.push_back(s.t_s);
@@ -130,8 +132,9 @@ val simulate(const val& cfg) {
   out.set("slack_steps", static_cast<double>(slack.slack_steps));
   out.set("first_slack_t_s", slack.first_slack_t_s);
   if (cfg["spherical"].isTrue()) {
-    const SphericalTrajectory sph = simulate_spherical(p, model::constant_wind(wind), theta0, phi0,
-                                                       theta_dot0, phi_dot0, duration, dt, max_step);
+    const SphericalTrajectory sph =
+        simulate_spherical(p, model::constant_wind(wind), theta0, phi0, theta_dot0, phi_dot0,
+                           duration, dt, max_step);
     out.set("spherical_theta_rad", to_js(sph.theta_rad));
     out.set("spherical_phi_rad", to_js(sph.phi_rad));
     out.set("spherical_non_finite_t_s", sph.first_non_finite_t_s);
@@ -151,9 +154,9 @@ val derived(const val& cfg, double wind_m_s) {
   out.set("omega_d_rad_s", so.omega_d_rad_s);
   out.set("omega_still_rad_s", std::sqrt(p.gravity_m_s2 / p.length_m));
   out.set("reynolds", model::reynolds_number(p, wind_m_s));
-  out.set("cd_correlation",
-          wind_m_s > 0 ? model::sphere_cd_correlation(model::reynolds_number(p, wind_m_s))
-                       : std::nan(""));
+  out.set("cd_correlation", wind_m_s > 0
+                                ? model::sphere_cd_correlation(model::reynolds_number(p, wind_m_s))
+                                : std::nan(""));
   out.set("length_m", p.length_m);
   return out;
 }
@@ -219,12 +222,13 @@ val run_estimators(const model::ParamsD& p, estimate::AngleHistory h, double noi
 val estimators_on_simulation(const val& cfg, double noise_deg, double fps, unsigned seed) {
   const model::ParamsD p = params_of(cfg);
   const Eigen::Vector2d wind = wind_of(cfg);
-  const auto samples = model::simulate(
-      p, model::constant_wind(wind),
-      model::state_from_spherical(p.length_m, number(cfg, "theta0_deg") * kDeg,
-                                  number(cfg, "phi0_deg") * kDeg, number(cfg, "theta_dot0_rad_s"),
-                                  number(cfg, "phi_dot0_rad_s")),
-      number(cfg, "duration_s"), 1.0 / fps, number(cfg, "max_step_s"));
+  const auto samples =
+      model::simulate(p, model::constant_wind(wind),
+                      model::state_from_spherical(p.length_m, number(cfg, "theta0_deg") * kDeg,
+                                                  number(cfg, "phi0_deg") * kDeg,
+                                                  number(cfg, "theta_dot0_rad_s"),
+                                                  number(cfg, "phi_dot0_rad_s")),
+                      number(cfg, "duration_s"), 1.0 / fps, number(cfg, "max_step_s"));
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, noise_deg * kDeg);
   estimate::AngleHistory h;
@@ -280,17 +284,22 @@ EMSCRIPTEN_BINDINGS(windbob_web) {
   using namespace windbob::web;
   using emscripten::val;
   emscripten::function("presetNames", &preset_names);
-  emscripten::function("presetConfig", +[](std::string n) { return guarded([&] { return preset_config(n); }); });
-  emscripten::function("simulate", +[](val c) { return guarded([&] { return simulate(c); }); });
-  emscripten::function("derived", +[](val c, double w) { return guarded([&] { return derived(c, w); }); });
-  emscripten::function("equilibriumCurve", +[](val c, double w, int n) {
-    return guarded([&] { return equilibrium_curve(c, w, n); });
-  });
-  emscripten::function("estimatorsOnSimulation", +[](val c, double noise, double fps, unsigned seed) {
-    return guarded([&] { return estimators_on_simulation(c, noise, fps, seed); });
-  });
-  emscripten::function("estimatorsOnData", +[](val c, val t, val th) {
-    return guarded([&] { return estimators_on_data(c, t, th); });
-  });
-  emscripten::function("fitCd", +[](val c, val t, val th) { return guarded([&] { return fit_cd(c, t, th); }); });
+  emscripten::function(
+      "presetConfig", +[](std::string n) { return guarded([&] { return preset_config(n); }); });
+  emscripten::function(
+      "simulate", +[](val c) { return guarded([&] { return simulate(c); }); });
+  emscripten::function(
+      "derived", +[](val c, double w) { return guarded([&] { return derived(c, w); }); });
+  emscripten::function(
+      "equilibriumCurve",
+      +[](val c, double w, int n) { return guarded([&] { return equilibrium_curve(c, w, n); }); });
+  emscripten::function(
+      "estimatorsOnSimulation", +[](val c, double noise, double fps, unsigned seed) {
+        return guarded([&] { return estimators_on_simulation(c, noise, fps, seed); });
+      });
+  emscripten::function(
+      "estimatorsOnData",
+      +[](val c, val t, val th) { return guarded([&] { return estimators_on_data(c, t, th); }); });
+  emscripten::function(
+      "fitCd", +[](val c, val t, val th) { return guarded([&] { return fit_cd(c, t, th); }); });
 }
