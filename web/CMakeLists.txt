@@ -27,3 +27,14 @@ set_tests_properties(windbob_web PROPERTIES
 add_test(NAME windbob_web_csv
          COMMAND bash -c "if [[ \"\${WINDBOB_NO_WEB:-0}\" == 1 ]]; then exit 77; fi; exec node '${PROJECT_SOURCE_DIR}/web/test/csv_test.js'")
 set_tests_properties(windbob_web_csv PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS web)
+
+# The bindings' own algorithms, natively, against a second method.
+add_executable(windbob_web_bindings_test
+  test/bindings_test.cc
+  bindings/window_dynamic.cc
+  bindings/spherical_rk4.cc
+  bindings/free_swing_cd_fit.cc)
+target_include_directories(windbob_web_bindings_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(windbob_web_bindings_test PRIVATE windbob_estimate windbob_estimate_testing
+                      windbob_model GTest::gtest_main)
+gtest_discover_tests(windbob_web_bindings_test DISCOVERY_TIMEOUT 60)

@@ -23,12 +23,21 @@ estimate::WindSeries estimate_dynamic_gauss_newton(const model::ParamsD& P,
   for (long k = 0; k < n; ++k) {
     if (!usable(k)) continue;
     const long lo = std::max(0L, k - half_width), hi = std::min(n - 1, k + half_width);
-    // Start from the equilibrium reading: right when the ball is still, and on
-    // the right branch of the quadratic drag otherwise.
-    double W = model::wind_from_equilibrium_m_s(P, h.theta_rad[k]);
+    // Start as the pipeline does: from the equilibrium reading of the window's
+    // mean angle, kept off W = 0 where ∂θ̈/∂W vanishes.
+    double mean_theta = 0;
+    int count = 0;
+    for (long j = lo; j <= hi; ++j)
+      if (usable(j)) {
+        mean_theta += h.theta_rad[j];
+        ++count;
+      }
+    mean_theta /= count;
+    double W = model::wind_from_equilibrium_m_s(P, mean_theta);
+    if (std::abs(W) < 0.5) W = mean_theta < 0 ? -0.5 : 0.5;
     double sum_r2 = 0, sum_d2 = 0;
     int m = 0;
-    for (int iter = 0; iter < 20; ++iter) {
+    for (int iter = 0; iter < 50; ++iter) {
       double jr = 0, jj = 0;
       sum_r2 = 0;
       m = 0;
@@ -46,7 +55,7 @@ estimate::WindSeries estimate_dynamic_gauss_newton(const model::ParamsD& P,
       if (!(jj > 0)) break;
       const double step = jr / jj;
       W += step;
-      if (std::abs(step) < 1e-10 * (1 + std::abs(W))) break;
+      if (std::abs(step) < 1e-13 * (1 + std::abs(W))) break;
     }
     if (m == 0 || !std::isfinite(W)) continue;
     out.wind_m_s[k] = W;
