@@ -42,13 +42,22 @@ flags=(-std=c++20 -O2 -fexceptions -DEIGEN_DONT_PARALLELIZE -I. -I"$out/include"
 # ccache serves emcc's compiles too (its clang), as it does the native build's.
 command -v ccache >/dev/null && export EM_COMPILER_WRAPPER=ccache
 objects=()
+# An object is stale when it, or the dependency list emcc wrote beside it
+# (-MMD), is missing, or when its source or any header it read is newer.
+stale() {
+  local o=$1 d=${1%.o}.d f
+  [[ -f $o && -f $d ]] || return 0
+  for f in $(sed -e 's/^[^:]*://' -e 's/\\$//' "$d"); do
+    [[ $f -nt $o ]] && return 0
+  done
+  return 1
+}
 for s in "${sources[@]}"; do
   o="$out/obj/$(echo "${s%.cc}" | tr / _).o"
   objects+=("$o")
-  # Rebuild an object only when its source or any header here is newer.
-  if [[ ! -f $o || $s -nt $o ]] || [[ -n $(find pipeline web/bindings -name '*.h' -newer "$o" -print -quit) ]]; then
+  if stale "$o"; then
     echo "web.sh: emcc $s" >&2
-    nice -n 10 emcc "${flags[@]}" -c "$s" -o "$o"
+    nice -n 10 emcc "${flags[@]}" -MMD -MF "${o%.o}.d" -c "$s" -o "$o"
   fi
 done
 # Compiled synchronously (180 kB of wasm; Chromium allows it), so the model is

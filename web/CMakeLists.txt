@@ -11,12 +11,13 @@ if(WINDBOB_EMCC)
 endif()
 
 # The fixture builds the page first, so scripts/test.sh (ctest) tests the page
-# of these sources. Both skip (exit 77) only with WINDBOB_NO_WEB=1; a missing
-# emcc or chromium fails and says what to install.
+# of these sources (from scratch 5-14 min of emcc on a busy two-core machine;
+# after that only what changed is compiled). Both skip (exit 77) only with
+# WINDBOB_NO_WEB=1; a missing emcc or chromium fails and says what to install.
 add_test(NAME windbob_web_page_build
          COMMAND ${PROJECT_SOURCE_DIR}/web/test/build_page.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(windbob_web_page_build PROPERTIES
-  FIXTURES_SETUP windbob_web_page SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS web)
+  FIXTURES_SETUP windbob_web_page SKIP_RETURN_CODE 77 TIMEOUT 1800 LABELS web)
 add_test(NAME windbob_web
          COMMAND ${PROJECT_SOURCE_DIR}/web/test/web_test.sh ${CMAKE_BINARY_DIR}
                  $<TARGET_FILE:windbob-simulate>)
