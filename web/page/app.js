@@ -193,7 +193,7 @@ function setPlaying(p) {
 // --- Bring your own data ---------------------------------------------------
 function loadCsv(file) {
   $("data-error").textContent = "";
-  file.text().then((text) => {
+  return file.text().then((text) => {
     try {
       dataRuns = parseThetaCsv(text, file.name).runs;
       dataName = file.name;
@@ -258,6 +258,11 @@ function testScenarios() {
   const run = parseThetaCsv(rows.join("\n") + "\n", "kinematics.csv").runs.get("t50");
   const r = check(M.estimatorsOnData(cfg, run.t_s, run.theta_rad));
   writeTestOutput("test-data", { "equilibrium-mean": r.equilibrium_window.mean_m_s, "ekf-mean": r.ekf_window.mean_m_s, n: run.t_s.length }, "");
+  // The same file through the page's own drop handler (the run chosen second).
+  const dropped = loadCsv(new File([rows.join("\n") + "\n"], "kinematics.csv")).then(() => {
+    $("run-select").value = "t50";
+    analyseData();
+  });
   // C_d from the first 15 s of the free swing (large_swing, C_d 0.45) at 30 fps.
   applyPreset("large_swing");
   const f = check(M.simulate({ ...cfg, spherical: false }));
@@ -265,6 +270,7 @@ function testScenarios() {
   for (let i = 0; i < f.t_s.length && f.t_s[i] <= 15; i += 3) { t.push(f.t_s[i]); th.push(Math.atan2(f.x_m[i], -f.z_m[i])); }
   const fit = check(M.fitCd({ ...cfg, drag_coefficient: 1.0 }, t, th));
   writeTestOutput("test-cd-fit", { cd: fit.drag_coefficient, "rms-rad": fit.rms_rad, evaluations: fit.evaluations }, "");
+  return dropped;
 }
 
 // Frame time: N replayed frames (the animated canvases) and full recomputes.
@@ -301,7 +307,7 @@ async function main() {
     syncSliders();
   };
   applyPreset(sel.value);
-  if (test === "scenario") { testScenarios(); document.body.setAttribute("data-test-done", "1"); return; }
+  if (test === "scenario") { await testScenarios(); document.body.setAttribute("data-test-done", "1"); return; }
 
   for (const id of Object.keys(MODEL_SLIDERS)) {
     $(id).addEventListener("input", (e) => {

@@ -51,6 +51,12 @@ else {
   }
 }
 
+// The same file dropped on the page: the text it shows the user.
+const shown = /id="data-summary"[^>]*>([^<]*)</.exec(dom);
+const okShown = shown && /Mean ± std over the last 10 s: equilibrium 4\.350 ± [0-9.]+ m\/s, dynamic 4\.35\d ± [0-9.]+ m\/s, EKF 4\.350 ±/.test(shown[1]);
+console.log(`${okShown ? "ok  " : "FAIL"} the dropped CSV shows: ${shown ? shown[1] : "nothing"}`);
+if (!okShown) failures++;
+
 // The C_d fit on a simulated free swing whose C_d is known (0.45).
 const c = /<pre id="test-cd-fit"[^>]*data-cd="([^"]+)"[^>]*data-rms-rad="([^"]+)"/.exec(dom);
 if (!c) fail("the page wrote no test-cd-fit result");
