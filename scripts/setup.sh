@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  ccache                   # scripts/test.sh compiles through it when present
   libopencv-dev            # image processing, OpenCV video I/O fallback
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # fast YUV decode
   ffmpeg                   # encoding synthetic videos, decode benchmark

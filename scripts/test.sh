@@ -5,7 +5,10 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 build=${WINDBOB_BUILD_DIR:-build}
 jobs=${WINDBOB_JOBS:-$(nproc)}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# ccache (installed by setup.sh) makes a rebuild, or a second clone's build, fast.
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "$jobs"
 # The slow hidden-effect suite is labelled 'slow' and runs from scripts/bench.sh.
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE slow "$@"
