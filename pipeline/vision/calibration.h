@@ -20,6 +20,16 @@ struct ColourCalibration {
   int n_pixels = 0;                         // ball pixels the range was fitted to
 };
 
+// The HSV range of an object's own pixels (OpenCV HSV): hue about their
+// circular mean, wide enough for the shading, saturation and value from
+// below; glare (far less saturated than the rest) is left out. nullopt with
+// fewer than 10 pixels.
+struct HsvFit {
+  HsvRange range;
+  int n_pixels = 0;  // the pixels it was fitted to (glare left out)
+};
+std::optional<HsvFit> fit_hsv_range(const std::vector<cv::Vec3b>& hsv_pixels);
+
 // frames: the first few frames (their planes valid). nullopt when no ball-like
 // pink blob is found.
 std::optional<ColourCalibration> calibrate_colour(const std::vector<video::YuvFrame>& frames,
