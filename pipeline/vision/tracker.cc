@@ -314,7 +314,10 @@ BallTracker::Found BallTracker::judge(const Blob& b, const video::YuvFrame& fram
     f.kind = Found::kPartial;
     return f;
   }
-  if (!blurred && radial_spread_px(b) > std::max(0.6, params_.max_radial_spread_radii * r)) {
+  // (Less than blur_elongation of blur still makes the outline an ellipse,
+  // whose radial spread is about 0.35 of its axes' difference.)
+  if (!blurred && radial_spread_px(b) > std::max(0.6, params_.max_radial_spread_radii * r) +
+                                            0.35 * (b.r_major_px - b.r_minor_px)) {
     f.kind = Found::kPartial;  // the outline is not a circle: partly hidden
     return f;
   }
@@ -568,17 +571,32 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
   const auto scene = [&](int x, int y) { return cv::Vec2d(g * w_bl_.at<float>(y, x), g * w_ba_.at<float>(y, x)); };
   for (int pass = 0; pass < 2; ++pass) {
     double s_lb = 0, s_bb = 0;
-    int n = 0, n_ring = 0;
+    int n = 0, n_ring = 0, n_benign = 0;
     for_each_ring_pixel(w_dist_, band, ring, [&](int x, int y) {
       ++n_ring;
       const double l = w_luma_.at<float>(y, x), b = w_bl_.at<float>(y, x);
       const cv::Vec2d p = scene(x, y);
-      if (std::abs(l - p[0]) > lim_l || std::abs(A.at<float>(y, x) - p[1]) > lim_a) return;
+      const double dl = l - p[0], da = A.at<float>(y, x) - p[1];
+      if (std::abs(dl) > lim_l || std::abs(da) > lim_a) {
+        // Unlike the scene, but not something else beside the ball: a mix of
+        // ball and scene (its blur's tail, the codec's chroma bleeding past
+        // the mask), with the luma of that mix at the coverage c its chroma
+        // gives and no other hue — a hand's skin has neither; or the scene
+        // darker with its chroma unchanged (the ball's shadow on the wall).
+        const double dperp = w_perp_.at<float>(y, x) - g * w_bp_.at<float>(y, x);
+        const double c = da / std::max(0.3, 1 - p[1]);
+        const double mix_luma = p[0] - c * (p[0] - chroma_.luma_per_alpha);
+        const bool ball_spill = chroma_.luma_per_alpha > 0 && c > 0 && c <= 1 && std::abs(l - mix_luma) <= lim_l &&
+                                std::abs(dperp) <= chroma_.perp_tolerance;
+        const bool shadow = std::abs(da) <= lim_a && dl < 0 && l > 0.4 * p[0] && std::abs(dperp) <= 3;
+        n_benign += ball_spill || shadow;
+        return;
+      }
       s_lb += l * b;
       s_bb += b * b;
       ++n;
     });
-    if (pass == 1 && n < 0.8 * n_ring) {
+    if (pass == 1 && n + n_benign < 0.8 * n_ring) {
       // A fifth of the ring unlike the still scene: something is beside the
       // ball that was not there (a hand), and may hide part of it.
       ring_disturbed_ = true;
