@@ -2,6 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/vision/temporal_median.h"
+
 namespace windbob::vision {
 
 namespace {
@@ -35,7 +37,53 @@ void StaticBackground::init(const std::vector<video::YuvFrame>& frames, const Ch
   const cv::Point ball(cvRound(ball_px.x), cvRound(ball_px.y));
   cv::circle(known_, ball, static_cast<int>(std::ceil(exclude_px)), cv::Scalar(0), cv::FILLED);
   if (pivot_px) cv::line(known_, cv::Point(cvRound(pivot_px->x), cvRound(pivot_px->y)), ball, cv::Scalar(0), 9);
-  // The mean's chroma coverage and perp at full resolution, once, in 16-bit
+  finish(chroma, siting);
+}
+
+void StaticBackground::init_moving(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma,
+                                   ChromaSiting siting, const std::vector<std::optional<cv::Point2d>>& ball_px,
+                                   double exclude_px, const std::optional<cv::Point2d>& pivot_px) {
+  known_.release();
+  tinted_.release();
+  if (frames.empty() || ball_px.size() != frames.size()) return;
+  const video::YuvFrame& first = frames.front();
+  for (const auto& f : frames)
+    if (f.y.size() != first.y.size() || f.u.size() != first.u.size()) return;
+  // Each frame's ball (and string) left out, at luma and at chroma resolution;
+  // a frame whose ball was not found is left out whole (it may be anywhere).
+  std::vector<cv::Mat> y, u, v, ex_y, ex_c;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    if (!ball_px[k]) continue;
+    const video::YuvFrame& f = frames[k];
+    y.push_back(f.y);
+    u.push_back(f.u);
+    v.push_back(f.v);
+    cv::Mat ey(f.y.size(), CV_8U, cv::Scalar(0));
+    const cv::Point ball(cvRound(ball_px[k]->x), cvRound(ball_px[k]->y));
+    cv::circle(ey, ball, static_cast<int>(std::ceil(exclude_px)), cv::Scalar(255), cv::FILLED);
+    if (pivot_px) cv::line(ey, cv::Point(cvRound(pivot_px->x), cvRound(pivot_px->y)), ball, cv::Scalar(255), 9);
+    cv::Mat ec;
+    cv::resize(ey, ec, f.u.size(), 0, 0, cv::INTER_AREA);
+    ex_c.push_back(ec > 0);
+    ex_y.push_back(std::move(ey));
+  }
+  // Seen without the ball in a third of the frames (and at least 3): its
+  // median is the scene's, even where the ball hangs still much of the time.
+  const int min_samples = std::max(3, static_cast<int>(y.size()) / 3);
+  if (static_cast<int>(y.size()) < min_samples) return;
+  cv::Mat known_y, known_c;
+  mean_ = first;
+  mean_.y = temporal_median(y, ex_y, min_samples, &known_y);
+  mean_.u = temporal_median(u, ex_c, min_samples, &known_c);
+  mean_.v = temporal_median(v, ex_c, min_samples, nullptr);
+  cv::Mat known_c_full;
+  cv::resize(known_c, known_c_full, known_y.size(), 0, 0, cv::INTER_NEAREST);
+  known_ = known_y & known_c_full;
+  finish(chroma, siting);
+}
+
+void StaticBackground::finish(const ChromaModel& chroma, ChromaSiting siting) {
+  // The scene's chroma coverage and perp at full resolution, once, in 16-bit
   // fixed point (a tenth of the memory of float planes, whose page faults
   // would cost more than the whole run's tracking), in strips for the same
   // reason.

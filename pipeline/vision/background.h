@@ -9,7 +9,9 @@
 // centre — stays unbiased, and the ball's mask does not spread onto a
 // background of similar chroma. Kept as the still frames' mean YUV frame (a
 // few MB at 1080p); its luma and chroma coverage are made for a region when
-// asked, like a frame's.
+// asked, like a frame's. A run with no still stretch learns it instead from
+// frames spread over the whole run (init_moving: a temporal median with each
+// frame's ball left out).
 
 #include <optional>
 #include <vector>
@@ -26,6 +28,13 @@ class StaticBackground {
   // ball and, when the pivot is known, the string (a band along pivot → ball).
   void init(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma, ChromaSiting siting,
             cv::Point2d ball_px, double exclude_px, const std::optional<cv::Point2d>& pivot_px);
+  // From frames spread over a run whose ball moves (no still stretch): the
+  // per-pixel median of the frames, each without the disc of radius
+  // exclude_px around its ball (ball_px, one per frame; nullopt = not found,
+  // the frame is not used) and its string; known where enough frames saw it.
+  void init_moving(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma, ChromaSiting siting,
+                   const std::vector<std::optional<cv::Point2d>>& ball_px, double exclude_px,
+                   const std::optional<cv::Point2d>& pivot_px);
   bool empty() const { return known_.empty(); }
   // Whether every pixel of r (image coordinates, inside the frame) is known.
   bool known(const cv::Rect& r) const;
@@ -40,6 +49,7 @@ class StaticBackground {
              cv::Mat& mask) const;
 
  private:
+  void finish(const ChromaModel& chroma, ChromaSiting siting);  // the coverage planes of mean_
   video::YuvFrame mean_;  // owns its planes
   cv::Mat known_;         // CV_8U, 255 where seen
   cv::Mat tinted_;        // CV_8U, 255 where seen and of a chroma that shifts the ball's

@@ -782,6 +782,14 @@ bool BallTracker::learn_background(const std::vector<video::YuvFrame>& frames) {
   return !background_.empty();
 }
 
+bool BallTracker::learn_background_moving(const std::vector<video::YuvFrame>& frames,
+                                          const std::vector<std::optional<cv::Point2d>>& ball_px) {
+  if (!params_.static_background || radius_px_ <= 0) return false;
+  // A wider margin than for a still ball: a moving one is blurred along its path.
+  background_.init_moving(frames, chroma_, params_.siting, ball_px, 2 * radius_px_ + 6, params_.pivot_px);
+  return !background_.empty();
+}
+
 store::Detection BallTracker::accept(std::int64_t frame, const Blob& b) {
   store::Detection d;
   d.status = "ok";

@@ -62,6 +62,10 @@ class BallTracker {
   // Learns the scene behind the ball (TrackerParams::static_background) from
   // still frames of the ball at the seeded place; returns whether it could.
   bool learn_background(const std::vector<video::YuvFrame>& still_frames);
+  // The same with no still stretch: from frames spread over the run and where
+  // the ball was in each (nullopt: not found), as a temporal median.
+  bool learn_background_moving(const std::vector<video::YuvFrame>& frames,
+                               const std::vector<std::optional<cv::Point2d>>& ball_px);
 
   // The frame's detection (frame and t_s left for the caller to set).
   store::Detection process(const video::YuvFrame& frame);
