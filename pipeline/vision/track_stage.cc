@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <spdlog/spdlog.h>
 
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
@@ -14,7 +16,10 @@
 #include "pipeline/store/stage_runs.h"
 #include "pipeline/video/decode_stage.h"
 #include "pipeline/video/timeline.h"
+#include "pipeline/vision/blobs.h"
 #include "pipeline/vision/calibration.h"
+#include "pipeline/vision/motion_search.h"
+#include "pipeline/vision/run_sample.h"
 #include "pipeline/vision/tracker.h"
 
 namespace windbob::vision {
@@ -42,6 +47,54 @@ std::optional<nlohmann::json> stored_manifest(const store::Database& db) {
   auto j = nlohmann::json::parse(campaign->manifest_json, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return std::nullopt;
   return j;
+}
+
+// Whether the ball stays put over the first frames: the centroid of the
+// range's mask around where it starts moves less than still_max_motion_px.
+bool first_frames_still(const std::vector<video::YuvFrame>& first, const HsvRange& range, cv::Point2d start_px,
+                        double radius_px, const TrackerParams& p) {
+  if (first.size() < 2 || radius_px <= 0) return false;
+  const double half = 2 * radius_px + 4;
+  const cv::Rect roi = cv::Rect(static_cast<int>(start_px.x - half), static_cast<int>(start_px.y - half),
+                                static_cast<int>(2 * half) + 1, static_cast<int>(2 * half) + 1) &
+                       cv::Rect(0, 0, first.front().width(), first.front().height());
+  if (roi.empty()) return false;
+  std::optional<cv::Point2d> c0;
+  cv::Mat bgr, hsv, mask;
+  for (const auto& f : first) {
+    yuv_roi_to_bgr(f, roi, bgr, p.siting);
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    hsv_mask(hsv, range, mask);
+    const cv::Moments m = cv::moments(mask, true);
+    if (m.m00 < 0.3 * CV_PI * radius_px * radius_px) return false;  // left the region: moving
+    const cv::Point2d c(m.m10 / m.m00, m.m01 / m.m00);
+    if (!c0) c0 = c;
+    if (std::hypot(c.x - c0->x, c.y - c0->y) > p.still_max_motion_px) return false;
+  }
+  return true;
+}
+
+// sqrt(area / π) of the chroma mask's blob nearest to centre_px, in a box of
+// a few radii around it.
+std::optional<double> mask_radius_px(const video::YuvFrame& frame, cv::Point2d centre_px, double radius_px,
+                                     const ChromaModel& chroma, ChromaSiting siting) {
+  const double half = 2 * radius_px + 6;
+  const cv::Rect roi = cv::Rect(static_cast<int>(centre_px.x - half), static_cast<int>(centre_px.y - half),
+                                static_cast<int>(2 * half) + 1, static_cast<int>(2 * half) + 1) &
+                       cv::Rect(0, 0, frame.width(), frame.height());
+  cv::Mat alpha, mask;
+  chroma_alpha(frame, roi, chroma, alpha, mask, siting);
+  std::optional<double> r;
+  double nearest = 1e9;
+  for (const Blob& b : find_blobs(mask, 0.25 * CV_PI * radius_px * radius_px,
+                                  {static_cast<double>(roi.x), static_cast<double>(roi.y)}, 1)) {
+    const double d = std::hypot(b.centre_px.x - centre_px.x, b.centre_px.y - centre_px.y);
+    if (d < nearest && !b.touches_edge) {
+      nearest = d;
+      r = std::sqrt(b.mask_area_px / CV_PI);
+    }
+  }
+  return r;
 }
 
 }  // namespace
@@ -99,35 +152,105 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
 
   store::TrackingSettings settings;
   settings.decoder = source->name();
+  TrackerParams params = opt.params;
   HsvRange range;
   ChromaModel chroma;
-  BallTracker* tracker_ptr = nullptr;
   std::optional<BallTracker> tracker;
+  // Frames spread over the run, decoded only when needed: no pink ball in the
+  // first frames, or first frames that are not still.
+  std::vector<video::YuvFrame> samples;
+  const auto run_samples = [&]() -> const std::vector<video::YuvFrame>& {
+    if (samples.empty()) samples = sample_run_frames(video_path, n, params.run_sample_frames, opt.source);
+    return samples;
+  };
+  std::optional<SwingingObject> swinging;
+  std::string colour_method = given ? "manifest" : "pink";  // how the range was found
+  std::optional<cv::Point2d> seed_px;
   if (given) {
     range = *given;
     settings.colour_source = "manifest";
-    const auto acq = acquire_ball(first.front(), range, opt.params);
-    chroma = acq ? fit_chroma_model(first, acq->ball.centre_px, acq->ball.r_area_px(), opt.params.siting)
+    const auto acq = acquire_ball(first.front(), range, params);
+    chroma = acq ? fit_chroma_model(first, acq->ball.centre_px, acq->ball.r_area_px(), params.siting)
                  : chroma_model_from_hsv(range);
-    chroma.alpha_threshold = opt.params.alpha_threshold;
-    tracker.emplace(range, chroma, opt.params);
-    if (acq) tracker->seed(first.front().index, acq->ball.centre_px, acq->ball.r_area_px(), acq->others_px);
-  } else {
-    const auto cal = calibrate_colour(first, opt.params);
-    if (!cal)
-      throw InputError(video_path, "first frames",
-                       "no round pink ball found to calibrate the colour range; give "
-                       "tracking.hsv_low and tracking.hsv_high in the manifest");
+    chroma.alpha_threshold = params.alpha_threshold;
+    tracker.emplace(range, chroma, params);
+    if (acq) {
+      tracker->seed(first.front().index, acq->ball.centre_px, acq->ball.r_area_px(), acq->others_px);
+      seed_px = acq->ball.centre_px;
+    }
+  } else if (const auto cal = calibrate_colour(first, params)) {
+    // The fast path: a round pink ball in the first frames.
     range = cal->range;
     settings.colour_source = "auto";
-    chroma = fit_chroma_model(first, cal->centre_px, cal->radius_px, opt.params.siting);
-    chroma.alpha_threshold = opt.params.alpha_threshold;
-    tracker.emplace(range, chroma, opt.params);
+    chroma = fit_chroma_model(first, cal->centre_px, cal->radius_px, params.siting);
+    chroma.alpha_threshold = params.alpha_threshold;
+    tracker.emplace(range, chroma, params);
     tracker->seed(first.front().index, cal->centre_px, cal->radius_px, cal->distractors_px);
+    seed_px = cal->centre_px;
+  } else {
+    swinging = find_swinging_object(run_samples(), params);
+    if (!swinging)
+      throw InputError(video_path, "tracking",
+                       "no round pink ball in the first frames and no object swinging over the run (is the "
+                       "ball still, or out of the picture?); give tracking.hsv_low and tracking.hsv_high in "
+                       "the manifest");
+    range = swinging->range;
+    const video::YuvFrame& sharp = samples[static_cast<size_t>(swinging->sharpest)];
+    chroma = fit_chroma_model({sharp}, *swinging->centres_px[static_cast<size_t>(swinging->sharpest)],
+                              swinging->radius_px, params.siting);
+    chroma.alpha_threshold = params.alpha_threshold;
+    if (!swinging->round) {
+      // Only part of the bob is coloured: its outline is not the coloured
+      // part's, so the tracked point is that part's centroid (the mask's).
+      params.calibrated_centre = false;
+    }
+    settings.colour_source = "auto";
+    colour_method = swinging->round ? "motion" : "motion, coloured part's centroid";
+    spdlog::info("{}: no pink ball in the first frames; the swinging object, seen in {} of {} frames over the "
+                 "run, is {} (radius {:.1f} px, H {:.0f}-{:.0f}){}",
+                 video_path, swinging->n_seen, samples.size(), swinging->round ? "round" : "partly coloured",
+                 swinging->radius_px, range.low[0], range.high[0],
+                 swinging->round ? "" : ": tracking its coloured part's centroid");
+    tracker.emplace(range, chroma, params);
+    const auto acq = acquire_ball(first.front(), range, params);
+    if (acq) seed_px = acq->ball.centre_px;
+    else if (swinging->centres_px.front()) seed_px = *swinging->centres_px.front();  // samples start at frame 0
+    // The radius where the track starts, as the tracker measures it (its
+    // chroma mask at full resolution), not as the search's coarser
+    // difference mask does (perspective changes it along the swing).
+    std::optional<double> radius_px;
+    if (seed_px) radius_px = mask_radius_px(first.front(), *seed_px, swinging->radius_px, chroma, params.siting);
+    if (!radius_px)
+      radius_px = mask_radius_px(sharp, *swinging->centres_px[static_cast<size_t>(swinging->sharpest)],
+                                 swinging->radius_px, chroma, params.siting);
+    if (seed_px)
+      tracker->seed(first.front().index, *seed_px, radius_px.value_or(swinging->radius_px),
+                    acq ? acq->others_px : std::vector<cv::Point2d>{});
   }
-  tracker_ptr = &*tracker;
-  tracker->calibrate_centre(first);
-  tracker->learn_background(first);
+  // Still first frames show the scene behind the ball and calibrate the
+  // centre; a run that starts in motion learns the scene from frames spread
+  // over it, and the centre at the swing's turning points.
+  const bool still = seed_px && first_frames_still(first, range, *seed_px, tracker->radius_px(), params);
+  if (still) {
+    tracker->calibrate_centre(first);
+    tracker->learn_background(first);
+  } else {
+    const auto& frames = run_samples();
+    std::vector<std::optional<cv::Point2d>> ball_px;
+    if (swinging) {
+      ball_px = swinging->centres_px;
+    } else {
+      for (const auto& s : frames) {
+        const auto acq = acquire_ball(s, range, params);
+        ball_px.push_back(acq ? std::optional<cv::Point2d>(acq->ball.centre_px) : std::nullopt);
+      }
+    }
+    const bool learnt = tracker->learn_background_moving(frames, ball_px);
+    spdlog::info("{}: the first frames are not still; the scene {} learnt from {} frames over the run", video_path,
+                 learnt ? "is" : "could not be", frames.size());
+  }
+  samples.clear();
+  BallTracker* tracker_ptr = &*tracker;
 
   // Decode and timeline must agree frame for frame: a decoded frame is placed by
   // its pts, and one whose pts the timeline lacks means the two read the file
@@ -170,6 +293,8 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   res.detections = std::move(dets);
   res.settings = settings;
   res.range = range;
+  res.colour_method = colour_method;
+  res.still_start = still;
   res.chroma = chroma;
   res.frames_decoded = done;
   res.full_searches = tracker->full_searches();
@@ -228,10 +353,11 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
     sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sum.frames_per_s = sum.seconds > 0 ? done / sum.seconds : 0;
     sum.message = fmt::format("{} frames: {} ok ({:.2f}%), {} occluded, {} lost, {} rejected; "
-                              "{} full-frame searches; {:.0f} frames/s; colour {} H {:.0f}-{:.0f}",
+                              "{} full-frame searches; {:.0f} frames/s; colour {} H {:.0f}-{:.0f}; {}",
                               n, n_ok, n ? 100.0 * n_ok / n : 0.0, n_occluded, n_lost, n_rejected,
-                              res.full_searches, sum.frames_per_s, settings.colour_source,
-                              range.low[0], range.high[0]);
+                              res.full_searches, sum.frames_per_s, res.colour_method,
+                              range.low[0], range.high[0],
+                              res.still_start ? "still start" : "in motion from the start (scene from the run)");
     settings.hsv_low = {range.low[0], range.low[1], range.low[2]};
     settings.hsv_high = {range.high[0], range.high[1], range.high[2]};
     nlohmann::json pj = to_json(options.params);
@@ -239,6 +365,8 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
                           {"alpha_threshold", res.chroma.alpha_threshold},
                           {"perp_tolerance", res.chroma.perp_tolerance},
                           {"luma_per_alpha", res.chroma.luma_per_alpha}};
+    pj["colour_method"] = res.colour_method;
+    pj["still_start"] = res.still_start;
     pj["centre_bias_px"] = res.centre_bias_px ? nlohmann::json{res.centre_bias_px->x, res.centre_bias_px->y}
                                               : nlohmann::json();
     pj["alpha_bias_px"] = res.alpha_bias_px ? nlohmann::json{res.alpha_bias_px->x, res.alpha_bias_px->y}

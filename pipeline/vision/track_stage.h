@@ -1,8 +1,9 @@
 #pragma once
 // windbob-track for one run: decodes the run's video once (libav YUV planes, or
 // OpenCV for image sequences), takes the colour range from the options, else the
-// manifest (tracking.hsv_low / hsv_high), else calibrates it from the still
-// first frames, tracks the ball in every frame of the decode timeline and stores
+// manifest (tracking.hsv_low / hsv_high), else calibrates it from a round pink
+// ball in the first frames, else from the object that swings over the run
+// (motion_search.h), tracks the ball in every frame of the decode timeline and stores
 // one detection per frame plus the settings used — in one transaction with its
 // stage_run 'ok', so a failure leaves the previous complete detections.
 //
@@ -36,6 +37,11 @@ struct TrackResult {
   std::vector<store::Detection> detections;  // one per timeline frame
   store::TrackingSettings settings;          // colour_source, range, decoder (params_json empty)
   HsvRange range;
+  // How the range was found: "manifest", "pink" (a round pink ball in the
+  // first frames), "motion" (the swinging object, motion_search.h) or
+  // "motion, coloured part's centroid" (a bob only partly coloured).
+  std::string colour_method;
+  bool still_start = false;  // the first frames were still (else the scene came from the whole run)
   ChromaModel chroma;
   std::int64_t frames_decoded = 0, full_searches = 0;
   // The weighted centres' calibrated offsets (coverage, chroma alone) (TrackerParams::calibrated_centre), if any.

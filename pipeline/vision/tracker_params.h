@@ -76,6 +76,19 @@ struct TrackerParams {
   HsvRange prior{{140, 50, 50}, {179, 255, 255}};
   double prior_hue = 165;  // hot pink; breaks ties between round candidates
   int calibration_frames = 5;
+  // The first frames are still when the ball in them moves less than this
+  // (px): then they calibrate the centre and show the scene; else both come
+  // from frames spread over the run (run_sample_frames of them).
+  double still_max_motion_px = 1.0;
+  int run_sample_frames = 32;
+  // No pink ball and no range given: the swinging object (motion_search.h) is
+  // what differs from the scene by more than this in |ΔCb| + |ΔCr| (8-bit
+  // levels), at least this solid, at most this elongated (its coloured half,
+  // or blurred); round below motion_round_elongation when sharpest.
+  double motion_chroma_threshold = 12;
+  double motion_min_solidity = 0.8;
+  double motion_max_elongation = 2.5;
+  double motion_round_elongation = 1.3;
   // Where the string hangs from (manifest camera.pivot_px), when known: the
   // ball starts at rest below it, which tells it from a pink ball elsewhere.
   std::optional<cv::Point2d> pivot_px;
@@ -120,6 +133,12 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"prior_high", {p.prior.high[0], p.prior.high[1], p.prior.high[2]}},
           {"prior_hue", p.prior_hue},
           {"calibration_frames", p.calibration_frames},
+          {"still_max_motion_px", p.still_max_motion_px},
+          {"run_sample_frames", p.run_sample_frames},
+          {"motion_chroma_threshold", p.motion_chroma_threshold},
+          {"motion_min_solidity", p.motion_min_solidity},
+          {"motion_max_elongation", p.motion_max_elongation},
+          {"motion_round_elongation", p.motion_round_elongation},
           {"pivot_px", p.pivot_px ? nlohmann::json{p.pivot_px->x, p.pivot_px->y} : nlohmann::json()},
           {"length_in_ball_radii",
            p.length_in_ball_radii ? nlohmann::json(*p.length_in_ball_radii) : nlohmann::json()},
