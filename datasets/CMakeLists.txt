@@ -6,6 +6,7 @@ target_link_libraries(windbob_video_encoder PUBLIC opencv_core PRIVATE PkgConfig
 add_library(windbob_datasets
   effects.cc
   campaign_spec.cc
+  look.cc
   camera.cc
   blower_wind.cc
   scene.cc

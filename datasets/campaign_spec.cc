@@ -56,6 +56,7 @@ void validate(const CampaignSpec& s) {
   if (!(s.duration_s > 0)) bad("duration_s must be > 0");
   if (!(s.fps > 0 && s.fps <= 240)) bad("fps must be in (0, 240]");
   if (!(s.exposure_frames >= 0 && s.exposure_frames <= 1)) bad("exposure_frames must be in [0, 1]");
+  ball_bgr(s.look.ball_colour);  // throws naming a colour it does not know
   if (!(s.still_s >= 0 && s.ramp_s >= 0 && s.release_s >= 0)) bad("still_s, ramp_s, release_s must be >= 0");
   if (!(s.drag_coefficient >= 0)) bad("drag_coefficient must be >= 0");
   if (!(s.sensor_noise >= 0 && s.sensor_noise <= 20)) bad("sensor_noise must be in [0, 20]");
@@ -95,7 +96,8 @@ void validate(const CampaignSpec& s) {
 CampaignSpec spec_from_json(const JsonReader& in) {
   only_keys(in, {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
                  "ramp_s", "release_s", "camera_roll_deg", "write_pivot_px",
-                 "sensor_noise", "flicker", "video_start_clock", "apparatus", "effects", "encoder", "runs"});
+                 "sensor_noise", "flicker", "video_start_clock", "apparatus", "effects", "encoder", "runs",
+                 "look"});
   CampaignSpec s;
   s.name = in.string_or("name", s.name);
   if (in.has("seed")) {
@@ -115,6 +117,7 @@ CampaignSpec spec_from_json(const JsonReader& in) {
   s.sensor_noise = in.number_or("sensor_noise", s.sensor_noise);
   s.flicker = in.number_or("flicker", s.flicker);
   s.video_start_clock = in.string_or("video_start_clock", s.video_start_clock);
+  if (in.has("look")) s.look = look_from_json(in.child("look"));
   if (in.has("apparatus")) {
     const JsonReader a = in.child("apparatus");
     only_keys(a, {"ball_mass_kg", "ball_diameter_m", "string_length_m", "drag_coefficient",
@@ -242,6 +245,7 @@ nlohmann::json spec_to_json(const CampaignSpec& s) {
             {"container", s.container},
             {"trim_lead_s", s.trim_lead_s},
             {"trim_tail_s", s.trim_tail_s}}},
+          {"look", look_to_json(s.look)},
           {"runs", runs}};
 }
 

@@ -14,7 +14,7 @@
 //    "string_length_m", "drag_coefficient", "air_density_kg_m3",
 //    "air_viscosity_pa_s", "gravity_m_s2"}, "effects": {"ID": value, ...},
 //    "encoder": {"crf", "preset", "codec", "rotation_cw_deg", "container",
-//    "trim_lead_s", "trim_tail_s"}, "runs": [{"id", "kind", "throttle_pct",
+//    "trim_lead_s", "trim_tail_s"}, "look": {see look.h}, "runs": [{"id", "kind", "throttle_pct",
 //    "wind_m_s", "theta0_deg", "duration_s", "occlusion", "distractor",
 //    "anemometer_unit", "anemometer_clock", "anemometer_noise"}]}
 // ("effects" replaces the default set: {} switches turbulence off too.)
@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "datasets/effects.h"
+#include "datasets/look.h"
 #include "datasets/video_encoder.h"
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/json_reader.h"
@@ -73,6 +74,7 @@ struct CampaignSpec {
   // presented video is the run exactly and the truth is unchanged.
   std::string container = "mp4";
   double trim_lead_s = 0, trim_tail_s = 0;
+  Look look;  // the ball's colour, a two-coloured ball, a plain wall
   std::vector<RunSpec> runs = default_runs();
 
   static std::vector<RunSpec> default_runs();

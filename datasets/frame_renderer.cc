@@ -54,7 +54,7 @@ cv::Rect hand_box(const FrameContent& c, const cv::Size& size) {
 }  // namespace
 
 FrameRenderer::FrameRenderer(cv::Mat3b background_bgr, const SensorOptions& sensor)
-    : background_bgr_(std::move(background_bgr)), rng_(sensor.seed), sensor_(sensor) {
+    : background_bgr_(std::move(background_bgr)), rng_(sensor.seed), sensor_(sensor), ball_bgr_(kBallPinkBgr) {
   frame_bgr_ = background_bgr_.clone();
   cv::cvtColor(background_bgr_, background_i420_, cv::COLOR_BGR2YUV_I420);
   clean_i420_ = background_i420_.clone();
@@ -73,6 +73,20 @@ FrameRenderer::FrameRenderer(cv::Mat3b background_bgr, const SensorOptions& sens
   }
   std::uniform_real_distribution<double> phase(0, 2 * std::numbers::pi);
   flicker_phase_ = phase(rng_);
+}
+
+void FrameRenderer::set_ball_colour(const cv::Vec3f& bgr, bool two_tone) {
+  ball_bgr_ = bgr;
+  two_tone_ = two_tone;
+}
+
+cv::Vec3f FrameRenderer::ball_colour_at(double dx, double dy, const Eigen::Vector2d& away) const {
+  if (!two_tone_) return ball_bgr_;
+  // The coloured half is the one hanging away from the pivot, with a pixel-wide
+  // edge; the other is nearly white.
+  const float k = static_cast<float>(std::clamp(0.5 + dx * away.x() + dy * away.y(), 0.0, 1.0));
+  const cv::Vec3f white{236, 238, 240};
+  return k * ball_bgr_ + (1 - k) * white;
 }
 
 const cv::Mat& FrameRenderer::render(const FrameContent& c) {
@@ -150,6 +164,7 @@ void FrameRenderer::draw_ball(const FrameContent& c) {
       const double f = u - static_cast<double>(i);
       p = (1 - f) * centres[i] + f * centres[i + 1];
     }
+    const Eigen::Vector2d away = (p - c.pivot_px).normalized();
     const int x0 = std::max(box.x, static_cast<int>(std::floor(p.x() - r - 1)));
     const int x1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(p.x() + r + 1)));
     const int y0 = std::max(box.y, static_cast<int>(std::floor(p.y() - r - 1)));
@@ -175,9 +190,10 @@ void FrameRenderer::draw_ball(const FrameContent& c) {
         const double shade = 0.45 + 0.6 * diffuse;  // room light fills the shadow side
         const float k = static_cast<float>(cov) * w;
         const int xi = x - box.x;
+        const cv::Vec3f colour = ball_colour_at(dx, dy, away);
         a[xi] += k;
         for (int ch = 0; ch < 3; ++ch)
-          col[xi][ch] += k * static_cast<float>(std::min(255.0, kBallPinkBgr[ch] * shade + 240.0 * spec));
+          col[xi][ch] += k * static_cast<float>(std::min(255.0, colour[ch] * shade + 240.0 * spec));
       }
     }
   }

@@ -48,6 +48,10 @@ class FrameRenderer {
  public:
   FrameRenderer(cv::Mat3b background_bgr, const SensorOptions& sensor);
 
+  // The ball's colour (BGR, 0..255; pink by default) and whether only its half
+  // away from the pivot has it (the other half nearly white).
+  void set_ball_colour(const cv::Vec3f& bgr, bool two_tone);
+
   // Renders the frame; the returned I420 image (with noise) stays valid until
   // the next call.
   const cv::Mat& render(const FrameContent& content);
@@ -74,6 +78,10 @@ class FrameRenderer {
   BallLayer ball_;
   double occluded_fraction_ = 0;
   double flicker_phase_ = 0;
+  cv::Vec3f ball_bgr_;
+  bool two_tone_ = false;
+  // The ball's colour at a point (dx, dy) from its centre, away from the pivot along `away`.
+  cv::Vec3f ball_colour_at(double dx, double dy, const Eigen::Vector2d& away) const;
 };
 
 // Centroid of an alpha layer in image coordinates (x right, y down).

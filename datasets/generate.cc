@@ -260,6 +260,7 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
   const PinholeCamera camera = campaign_camera(spec);
   SceneOptions scene;
   scene.distractor = run.distractor;
+  scene.plain_wall = spec.look.plain_wall;
   scene.seed = spec.seed;  // one room for the whole campaign
   SensorOptions sensor;
   sensor.seed = run_seed(spec, run_index) ^ 0x5e;
@@ -267,6 +268,7 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
   sensor.noise_uv = 0.6 * spec.sensor_noise;
   sensor.flicker = spec.flicker;
   FrameRenderer renderer(paint_background(camera, scene), sensor);
+  renderer.set_ball_colour(ball_bgr(spec.look.ball_colour), spec.look.two_tone_ball);
   const auto [num, den] = fps_rational(spec.fps);
   const int rot = spec.encoder.display_rotation_cw_deg;
   const bool quarter = rot == 90 || rot == 270;

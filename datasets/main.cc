@@ -48,6 +48,17 @@ int main(int argc, char** argv) {
                  "record this much before each run and hide it with an MP4 edit list, as an editor's trim");
   app.add_option("--trim-tail-s", trim_tail_s, "the same after each run");
   app.add_flag("--list-effects", list_effects, "print the hidden effects and exit");
+  // Recorded-style looks and starts.
+  std::string ball_colour;
+  bool two_tone_ball = false, plain_wall = false, no_still_start = false;
+  app.add_option("--ball-colour", ball_colour,
+                 "the ball's colour: pink (default), red, orange, yellow, green, blue, purple or R,G,B");
+  app.add_flag("--two-tone-ball", two_tone_ball,
+               "only the ball's half away from the pivot coloured, the other nearly white");
+  app.add_flag("--plain-wall", plain_wall, "a bare wall behind the ball (no posters, shelf or desk)");
+  app.add_flag("--no-still-start", no_still_start,
+               "every run in motion from its first frame: the free swing not held before its release, "
+               "the blower starting with the video");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -76,6 +87,10 @@ int main(int argc, char** argv) {
     if (rotation_cw_deg >= 0) spec.encoder.display_rotation_cw_deg = rotation_cw_deg;
     if (trim_lead_s >= 0) spec.trim_lead_s = trim_lead_s;
     if (trim_tail_s >= 0) spec.trim_tail_s = trim_tail_s;
+    if (!ball_colour.empty()) spec.look.ball_colour = ball_colour;
+    if (two_tone_ball) spec.look.two_tone_ball = true;
+    if (plain_wall) spec.look.plain_wall = true;
+    if (no_still_start) spec.release_s = spec.still_s = 0;
     for (const std::string& e : effects) {
       const auto eq = e.find('=');
       const std::string id = e.substr(0, eq);

@@ -71,6 +71,26 @@ void shaded_ball(cv::Mat3b& img, double cx, double cy, double r) {
   }
 }
 
+// Low-frequency blotches, then vignetting.
+void texture_wall(cv::Mat3b& img, uint64_t seed, double s) {
+  const int W = img.cols, H = img.rows;
+  cv::Mat1f blot(H, W);
+  cv::RNG texture(seed * 131 + 7);  // seeded, not the global RNG
+  texture.fill(blot, cv::RNG::NORMAL, 0, 1);
+  cv::GaussianBlur(blot, blot, cv::Size(0, 0), 6 * s + 1);
+  cv::Mat3f f;
+  img.convertTo(f, CV_32F);
+  const double cx = W / 2.0, cy = H / 2.0, r2 = cx * cx + cy * cy;
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const double d2 = ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / r2;
+      const float g = static_cast<float>((1.0 - 0.22 * d2) * (1.0 + 0.25 * blot(y, x)));
+      f(y, x) *= g;
+    }
+  }
+  f.convertTo(img, CV_8U);
+}
+
 }  // namespace
 
 cv::Mat3b paint_background(const PinholeCamera& camera, const SceneOptions& options) {
@@ -82,6 +102,10 @@ cv::Mat3b paint_background(const PinholeCamera& camera, const SceneOptions& opti
   for (int y = 0; y < H; ++y) {
     const double f = 1.0 - 0.12 * y / H;
     img.row(y).setTo(cv::Scalar(188 * f, 204 * f, 214 * f));
+  }
+  if (options.plain_wall) {
+    texture_wall(img, options.seed, s);
+    return img;  // (turning a bare wall by the roll would change next to nothing)
   }
   Painter p(img, s);
   // Poster A (left): title, a salmon disc (off-pink), text.
@@ -154,22 +178,7 @@ cv::Mat3b paint_background(const PinholeCamera& camera, const SceneOptions& opti
     shaded_ball(img, 700 * s, 936 * s, 26 * s);
     p.rect(430, 230, 492, 292, bgr(kBallPinkBgr) * 0.95);  // a pink sticky note
   }
-  // Wall texture: low-frequency blotches, then vignetting.
-  cv::Mat1f blot(H, W);
-  cv::RNG texture(options.seed * 131 + 7);  // seeded, not the global RNG
-  texture.fill(blot, cv::RNG::NORMAL, 0, 1);
-  cv::GaussianBlur(blot, blot, cv::Size(0, 0), 6 * s + 1);
-  cv::Mat3f f;
-  img.convertTo(f, CV_32F);
-  const double cx = W / 2.0, cy = H / 2.0, r2 = cx * cx + cy * cy;
-  for (int y = 0; y < H; ++y) {
-    for (int x = 0; x < W; ++x) {
-      const double d2 = ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / r2;
-      const float g = static_cast<float>((1.0 - 0.22 * d2) * (1.0 + 0.25 * blot(y, x)));
-      f(y, x) *= g;
-    }
-  }
-  f.convertTo(img, CV_8U);
+  texture_wall(img, options.seed, s);
   if (camera.roll_deg != 0) {
     cv::Mat m(2, 3, CV_64F);
     const auto a = camera.roll_affine();

@@ -22,6 +22,7 @@ inline const cv::Vec3f kSkinBgr{140, 170, 225};
 
 struct SceneOptions {
   bool distractor = false;
+  bool plain_wall = false;  // only the wall (its gradient, texture and vignetting)
   uint64_t seed = 1;
 };
 
