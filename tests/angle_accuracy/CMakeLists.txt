@@ -18,4 +18,9 @@ if(TARGET windbob_datasets AND TARGET windbob_vision)
   target_link_libraries(windbob_track_eval PRIVATE windbob_angle_accuracy windbob_vision)
   # Fast (about 2 s: 4 s quarter-scale runs), so it runs with the rest.
   gtest_discover_tests(windbob_video_to_angles_test DISCOVERY_TIMEOUT 60)
+  # A bob of any colour, two-coloured, with no still start (640x360, 4 s runs).
+  add_executable(windbob_any_colour_bob_test any_colour_bob_test.cc)
+  target_link_libraries(windbob_any_colour_bob_test PRIVATE windbob_angle_accuracy
+    windbob_campaign_driver windbob_datasets windbob_vision GTest::gtest_main)
+  gtest_discover_tests(windbob_any_colour_bob_test DISCOVERY_TIMEOUT 60)
 endif()
