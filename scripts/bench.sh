@@ -62,6 +62,14 @@ if part "default campaign (windbob-synth)" "$build/bin/windbob-synth" --out "$wo
   part "every target, pivot fitted to the free swing" fitted_pivot_campaign
 fi
 
+# A real recording, when one is named: WINDBOB_REAL_MANIFEST (a free swing's
+# manifest) and WINDBOB_REAL_PERIOD_S (its period measured by hand).
+if [[ -n ${WINDBOB_REAL_MANIFEST:-} && -f ${WINDBOB_REAL_MANIFEST} ]]; then
+  part "real recording" scripts/real_swing_check.sh "$WINDBOB_REAL_MANIFEST" "${WINDBOB_REAL_PERIOD_S:-}"
+else
+  echo "== real recording: skipped (set WINDBOB_REAL_MANIFEST to a free swing's manifest; '${WINDBOB_REAL_MANIFEST:-}' is absent)"
+fi
+
 # The slow suites (hidden-effect diagnosis on full campaigns) are labelled 'slow'.
 part "ctest -L slow" ctest --test-dir "$build" --output-on-failure -L slow
 
