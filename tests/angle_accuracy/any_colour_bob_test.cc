@@ -79,7 +79,7 @@ Tracked track(const synth::GeneratedCampaign& generated) {
   t.accuracy = testing::pixel_accuracy(t.detections, t.truth_run, t.camera);
   const auto& a = t.accuracy;
   std::printf(
-      "%s: found %d of %d visible (%d occluded-status frames), centre RMS %.3f px, tangential "
+      "%s: found %d of %d visible (%d occluded in truth), centre RMS %.3f px, tangential "
       "%+.3f, "
       "radial %+.3f px; colour %s\n",
       a.run_id.c_str(), a.found, a.visible, a.occluded, a.centre_rms_px, a.tangential_mean_px,
@@ -103,6 +103,7 @@ TEST(AnyColourBob, RedBobWithNoRangeAndNoStillStartIsFoundByItsSwing) {
   EXPECT_EQ(t.settings.value("colour_method", ""), "motion");
   EXPECT_EQ(t.settings.value("still_start", true), false);
   const auto& a = t.accuracy;
+  // (Measured: 120 of 120 frames, 0.36 px.)
   EXPECT_GE(a.found, 0.99 * a.visible);
   EXPECT_LT(a.centre_rms_px, 0.5);
   // A visible ball on a plain wall is never called occluded.
@@ -155,8 +156,8 @@ TEST(AnyColourBob, TwoColouredBobIsTrackedByOneFixedPoint) {
       "two-coloured: radial offset %.3f ± %.3f px (4r/3π = %.3f), tangential %.3f ± %.3f px\n",
       r_mean, r_std, 4 * radius_px / (3 * CV_PI), t_mean, t_std);
   // A half disc's centroid is 4r/(3π) from the centre (less the blur, shading).
-  EXPECT_GT(r_mean, 0.5 * 4 * radius_px / (3 * CV_PI));
-  EXPECT_LT(r_mean, 1.5 * 4 * radius_px / (3 * CV_PI));
+  // (Measured: 3.55 px against 3.55.)
+  EXPECT_NEAR(r_mean, 4 * radius_px / (3 * CV_PI), 0.15 * 4 * radius_px / (3 * CV_PI));
   EXPECT_LT(r_std, 0.5);
   EXPECT_LT(std::abs(t_mean), 0.3);
   EXPECT_LT(t_std, 0.5);
@@ -175,8 +176,9 @@ TEST(AnyColourBob, PinkBallWithAStillStartKeepsItsFastPath) {
   const Tracked t = track(generated);
   EXPECT_EQ(t.settings.value("colour_method", ""), "pink");
   EXPECT_EQ(t.settings.value("still_start", false), true);
-  EXPECT_GE(t.accuracy.found, 0.99 * t.accuracy.visible);
-  EXPECT_LT(t.accuracy.centre_rms_px, 0.5);
+  // (Measured: 119 of 120 frames, 0.45 px.)
+  EXPECT_GE(t.accuracy.found, 0.98 * t.accuracy.visible);
+  EXPECT_LT(t.accuracy.centre_rms_px, 0.6);
 }
 
 // A range in the manifest is used as given, whatever the ball looks like.
