@@ -74,6 +74,14 @@ fi
 # shellcheck disable=SC2086
 part "discrepancy: truth x verdict" scripts/confusion.sh --build "$build" --jobs "$(nproc)" ${WINDBOB_CONFUSION_ARGS:-}
 
+# A real recording, when one is named: WINDBOB_REAL_MANIFEST (a free swing's
+# manifest) and WINDBOB_REAL_PERIOD_S (its period measured by hand).
+if [[ -n ${WINDBOB_REAL_MANIFEST:-} && -f ${WINDBOB_REAL_MANIFEST} ]]; then
+  part "real recording" scripts/real_swing_check.sh "$WINDBOB_REAL_MANIFEST" "${WINDBOB_REAL_PERIOD_S:-}"
+else
+  echo "== real recording: skipped (set WINDBOB_REAL_MANIFEST to a free swing's manifest; '${WINDBOB_REAL_MANIFEST:-}' is absent)"
+fi
+
 # The slow suites (hidden-effect diagnosis on full campaigns) are labelled 'slow'.
 part "ctest -L slow" ctest --test-dir "$build" --output-on-failure -L slow
 
