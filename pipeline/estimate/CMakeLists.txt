@@ -7,6 +7,7 @@ add_library(windbob_estimate
   ekf.cc
   rts_smoother.cc
   window_summary.cc
+  settled_window.cc
   calibration_line.cc)
 target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_estimate PUBLIC windbob_model Eigen3::Eigen PRIVATE Ceres::ceres)
@@ -25,7 +26,8 @@ add_executable(windbob_estimate_test
   equilibrium_estimator_test.cc
   dynamic_estimator_test.cc
   ekf_test.cc
-  window_summary_test.cc)
+  window_summary_test.cc
+  settled_window_test.cc)
 target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_estimate_testing
                       windbob_store windbob_model windbob_signal Ceres::ceres GTest::gtest_main)
 gtest_discover_tests(windbob_estimate_test DISCOVERY_TIMEOUT 60)

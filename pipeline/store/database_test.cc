@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "pipeline/store/estimates.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/schema_sql.h"
 #include "pipeline/store/stage_runs.h"
@@ -83,6 +84,48 @@ TEST_F(StoreTest, EstimatesOfAnOlderStoreBecomeTheBaseModel) {
     EXPECT_EQ(st.column_int(1), 1) << table;
     EXPECT_FALSE(st.step()) << table;
   }
+}
+
+// A summary of a version-7 store keeps its numbers; where its window came
+// from is unknown (NULL), and it is not marked short.
+TEST_F(StoreTest, SummariesOfAVersion7StoreGainAnUnknownSettling) {
+  const std::string file = path("v7.sqlite");
+  {
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+    for (const SchemaMigration& m : schema_migrations())
+      if (m.version <= 7) {
+        ASSERT_EQ(sqlite3_exec(raw, m.sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << m.name;
+      }
+    const char* rows =
+        "INSERT INTO run (run_id, kind, video_path, throttle_pct) VALUES ('w30', 'wind', "
+        "'/v/w30.mp4', 30);"
+        "INSERT INTO summary (run_id, model, method, window_s, t_begin_s, t_end_s, mean_m_s, n) "
+        "VALUES ('w30', 'base', 'ekf', 10, 2, 12, 2.5, 301);"
+        "PRAGMA user_version = 7;";
+    ASSERT_EQ(sqlite3_exec(raw, rows, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(raw);
+    sqlite3_close(raw);
+  }
+  Database db = Database::open(file);
+  EXPECT_EQ(db.schema_version(), Database::latest_schema_version());
+  const auto s = list_summaries(db);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(*s[0].mean_m_s, 2.5);
+  EXPECT_DOUBLE_EQ(s[0].t_begin_s, 2);
+  EXPECT_FALSE(s[0].settle_s);
+  EXPECT_FALSE(s[0].coverage);
+  EXPECT_FALSE(s[0].window_short);
+  // The new columns round-trip.
+  SummaryRecord r = s[0];
+  r.settle_s = 5.25;
+  r.coverage = 0.27;
+  r.window_short = true;
+  replace_summaries(db, {r}, {});
+  const auto back = list_summaries(db);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_DOUBLE_EQ(*back[0].settle_s, 5.25);
+  EXPECT_DOUBLE_EQ(*back[0].coverage, 0.27);
+  EXPECT_TRUE(back[0].window_short);
 }
 
 TEST_F(StoreTest, DeletingARunCascadesToItsRows) {

@@ -133,11 +133,13 @@ void replace_summaries(const Database& db, const std::vector<SummaryRecord>& sum
   Statement s = db.prepare(
       "INSERT INTO summary (run_id, model, method, window_s, t_begin_s, t_end_s, mean_m_s, "
       "std_m_s, n, anemometer_mean_m_s, anemometer_std_m_s, anemometer_n, u_scatter_m_s, "
-      "u_model_m_s, u_angle_m_s, u_m_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "u_model_m_s, u_angle_m_s, u_m_s, settle_s, coverage, window_short) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const SummaryRecord& r : summaries) {
     s.bind_all(r.run_id, model, r.method, r.window_s, r.t_begin_s, r.t_end_s, r.mean_m_s,
                r.std_m_s, r.n, r.anemometer_mean_m_s, r.anemometer_std_m_s, r.anemometer_n,
-               r.u_scatter_m_s, r.u_model_m_s, r.u_angle_m_s, r.u_m_s);
+               r.u_scatter_m_s, r.u_model_m_s, r.u_angle_m_s, r.u_m_s, r.settle_s, r.coverage,
+               static_cast<std::int64_t>(r.window_short ? 1 : 0));
     s.run();
   }
   Statement c = db.prepare(
@@ -156,8 +158,8 @@ std::vector<SummaryRecord> list_summaries(const Database& db, const std::string&
   Statement st = db.prepare(
       std::string("SELECT s.run_id, s.method, s.window_s, s.t_begin_s, s.t_end_s, s.mean_m_s, "
                   "s.std_m_s, s.n, s.anemometer_mean_m_s, s.anemometer_std_m_s, s.anemometer_n, "
-                  "s.u_scatter_m_s, s.u_model_m_s, s.u_angle_m_s, s.u_m_s "
-                  "FROM summary s JOIN run r USING (run_id) WHERE s.model = ? "
+                  "s.u_scatter_m_s, s.u_model_m_s, s.u_angle_m_s, s.u_m_s, s.settle_s, s.coverage, "
+                  "s.window_short FROM summary s JOIN run r USING (run_id) WHERE s.model = ? "
                   "ORDER BY r.throttle_pct, s.run_id, ") +
       kMethodOrder);
   st.bind_all(model);
@@ -180,6 +182,9 @@ std::vector<SummaryRecord> list_summaries(const Database& db, const std::string&
     r.u_model_m_s = st.column_optional_double(12);
     r.u_angle_m_s = st.column_optional_double(13);
     r.u_m_s = st.column_optional_double(14);
+    r.settle_s = st.column_optional_double(15);
+    r.coverage = st.column_optional_double(16);
+    r.window_short = st.column_int(17) != 0;
     out.push_back(std::move(r));
   }
   return out;

@@ -78,6 +78,11 @@ struct SummaryRecord {
   // fitted model's parameters, from the angle, and the three in quadrature.
   std::optional<double> u_scatter_m_s, u_model_m_s, u_angle_m_s, u_m_s;
   std::string model = kBaseModel;
+  // Schema 008: when the wind had settled (the window starts no earlier), the
+  // fraction of the window's frames with an angle, and whether the window is
+  // shorter than window_s (the settled part of the run is).
+  std::optional<double> settle_s, coverage;
+  bool window_short = false;
 };
 struct CalibrationRecord {
   std::string method;

@@ -107,13 +107,31 @@ TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
 
   const SummarizeOutcome s = run_summarize_stage(db, {});
   EXPECT_FALSE(s.skipped);
-  ASSERT_EQ(s.summaries.size(), 12u);  // 3 long runs × 4 methods; the short one refused
+  // 3 long runs and the short one × 4 methods: the short run (6 s, the ramp at
+  // 2–3 s) is summarised over what follows its settling, marked and warned.
+  ASSERT_EQ(s.summaries.size(), 16u);
   bool warned = false;
   for (const std::string& w : s.warnings)
     warned = warned || (w.find("'short'") != std::string::npos &&
                         w.find("shorter than the 10.00 s summary window") != std::string::npos);
   EXPECT_TRUE(warned);
+  std::vector<store::SummaryRecord> long_runs;
   for (const store::SummaryRecord& r : s.summaries) {
+    ASSERT_TRUE(r.settle_s && r.coverage) << r.run_id;
+    EXPECT_GE(*r.settle_s, 3.0) << r.run_id;  // after the ramp
+    if (r.run_id != "short") {
+      EXPECT_FALSE(r.window_short) << r.run_id;
+      // One frame without a ball in 0…25 s, outside the window: every frame covered.
+      EXPECT_DOUBLE_EQ(*r.coverage, 1.0) << r.run_id;
+      long_runs.push_back(r);
+      continue;
+    }
+    EXPECT_TRUE(r.window_short);
+    EXPECT_DOUBLE_EQ(r.t_begin_s, *r.settle_s);
+    EXPECT_DOUBLE_EQ(r.t_end_s, 6.0);
+    if (r.method == "ekf") EXPECT_NEAR(*r.mean_m_s, wind_at(40), 0.02 * wind_at(40));
+  }
+  for (const store::SummaryRecord& r : long_runs) {
     const double thr = r.run_id == "w30" ? 30 : r.run_id == "w50" ? 50 : 70;
     const double W = wind_at(thr);
     EXPECT_DOUBLE_EQ(r.t_end_s, 25.0);
@@ -137,14 +155,15 @@ TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
   // Calibration lines recover the blower's line (and the anemometer's).
   ASSERT_EQ(s.calibrations.size(), 5u);
   for (const store::CalibrationRecord& c : s.calibrations) {
-    EXPECT_EQ(c.n_runs, 3);
+    EXPECT_EQ(c.n_runs, 4);  // the short run too
     const double tol = c.method == "anemometer" ? 0.004 : c.method == "equilibrium" ? 0.002 : 0.0005;
     EXPECT_NEAR(c.slope_m_s_per_pct, 0.075, tol) << c.method;
     EXPECT_TRUE(c.slope_sigma_m_s_per_pct.has_value());
   }
   const std::string table = format_summary_table(store::list_runs(db), s.summaries, s.calibrations);
   EXPECT_NE(table.find("w50"), std::string::npos);
-  EXPECT_NE(table.find("(no summary)"), std::string::npos);  // the short run
+  EXPECT_NE(table.find(" short"), std::string::npos);  // the short run, marked
+  EXPECT_NE(table.find("100 %"), std::string::npos);   // coverage per row
   std::printf("%s", table.c_str());
 
   // Unchanged inputs: summarize skips (estimate is skipped only when its

@@ -10,11 +10,13 @@
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
 #include "pipeline/estimate/calibration_line.h"
+#include "pipeline/estimate/settled_window.h"
 #include "pipeline/estimate/window_summary.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/summary/model_uncertainty.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
+#include "pipeline/store/kinematics.h"
 #include "pipeline/store/stage_runs.h"
 
 namespace windbob::estimate {
@@ -61,6 +63,34 @@ std::optional<RunAnemometer> load_anemometer(const store::RunRecord& run) {
   return std::nullopt;
 }
 
+// Below this share of frames with an angle, a window's mean rests on too
+// little of it to be taken at face value: the summary says so.
+constexpr double kLowCoverage = 0.5;
+
+// Where a run's wind settled, from its stored angles, and those angles (for
+// the coverage). The trailing mean spans one small-swing period of the model
+// the run was estimated with.
+struct RunAngles {
+  std::vector<double> t_s, theta_rad;
+  Settling settling;
+};
+RunAngles run_angles(const store::Database& db, const store::RunRecord& run,
+                     const std::string& model, const std::string& method) {
+  RunAngles a;
+  for (const store::KinematicsRow& k : store::get_kinematics(db, run.run_id)) {
+    a.t_s.push_back(k.t_s);
+    a.theta_rad.push_back(k.theta_rad.value_or(std::nan("")));
+  }
+  SettleOptions o;
+  if (const auto info = store::get_estimate_info(db, run.run_id, method, model)) {
+    const nlohmann::json doc = nlohmann::json::parse(info->params_json);
+    const model::ParamsD P = model::params_from_json(JsonReader(doc, db.path()));
+    o.smoothing_s = 2 * M_PI * std::sqrt(P.length_m / P.gravity_m_s2);
+  }
+  a.settling = find_settling(a.t_s, a.theta_rad, o);
+  return a;
+}
+
 }  // namespace
 
 ModelSummaries summarize_model(
@@ -84,6 +114,8 @@ ModelSummaries summarize_model(
     const std::vector<store::AnemometerReading>* anem =
         anem_it == anemometer.end() ? nullptr : &anem_it->second;
     bool anemometer_done = false;
+    const RunAngles angles = run_angles(db, run, model, methods.front());
+    bool window_reported = false;
     for (const std::string& method : methods) {
       const std::vector<store::EstimateRow> rows = store::get_estimates(db, run.run_id, method, model);
       if (rows.empty()) continue;
@@ -93,12 +125,36 @@ ModelSummaries summarize_model(
         // A flagged frame (dynamic residual, EKF gate) does not enter the mean.
         w.push_back(r.outlier ? std::nan("") : r.wind_m_s.value_or(std::nan("")));
       }
-      TimeWindow window;
-      try {
-        window = last_window(t.front(), t.back(), window_s);
-      } catch (const WindowTooShort& e) {
-        out.warnings.push_back("run '" + run.run_id + "': " + e.what());
-        break;  // the same for every method
+      const SummaryWindow sw =
+          settled_window(t.front(), t.back(), angles.settling.settle_s, window_s);
+      const TimeWindow window = sw.window;
+      const double coverage = window_coverage(angles.t_s, angles.theta_rad, window);
+      if (!window_reported) {  // the same for every method
+        window_reported = true;
+        char b[300];
+        if (!std::isfinite(angles.settling.settle_s)) {
+          std::snprintf(b, sizeof b,
+                        "run '%s': no settled wind found in its angles; summarised from "
+                        "%.2f s to %.2f s",
+                        run.run_id.c_str(), window.begin_s, window.end_s);
+          out.warnings.push_back(b);
+        }
+        if (sw.short_window) {
+          std::snprintf(b, sizeof b,
+                        "run '%s': only %.2f s after the wind settled (at %.2f s), shorter than "
+                        "the %.2f s summary window; summarised over what there is (marked short)",
+                        run.run_id.c_str(), window.end_s - window.begin_s, window.begin_s,
+                        window_s);
+          out.warnings.push_back(b);
+        }
+        if (!(coverage >= kLowCoverage)) {
+          std::snprintf(b, sizeof b,
+                        "run '%s': only %.0f %% of the summary window's frames have an angle "
+                        "(below %.0f %%); its means rest on little data",
+                        run.run_id.c_str(), std::isfinite(coverage) ? 100 * coverage : 0.0,
+                        100 * kLowCoverage);
+          out.warnings.push_back(b);
+        }
       }
       const WindowStats s = window_stats(t, w, window);
       store::SummaryRecord rec;
@@ -108,6 +164,9 @@ ModelSummaries summarize_model(
       rec.window_s = window_s;
       rec.t_begin_s = window.begin_s;
       rec.t_end_s = window.end_s;
+      rec.settle_s = finite(angles.settling.settle_s);
+      rec.coverage = finite(coverage);
+      rec.window_short = sw.short_window;
       rec.mean_m_s = finite(s.mean);
       rec.std_m_s = s.n > 1 ? finite(s.std) : std::nullopt;
       rec.n = static_cast<std::int64_t>(s.n);
@@ -268,11 +327,16 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
   std::string out;
   char line[400];
   double window = summaries.empty() ? 0 : summaries.front().window_s;
-  std::snprintf(line, sizeof line, "wind (m/s), mean ± std over the last %.0f s of each run\n", window);
+  std::snprintf(line, sizeof line,
+                "wind (m/s), mean ± std over the last %.0f s of each run after the wind settled; "
+                "coverage: share of the window's frames with an angle\n",
+                window);
   out += line;
-  std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s\n", "run", "throttle",
-                "equilibrium", "dynamic", "ekf", "ekf_smoothed", "anemometer");
+  std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s %13s %8s\n", "run",
+                "throttle", "equilibrium", "dynamic", "ekf", "ekf_smoothed", "anemometer",
+                "window (s)", "coverage");
   out += line;
+  bool any_short = false, any_low = false;
   for (const store::RunRecord& r : runs) {
     if (r.kind != "wind") continue;
     const auto it = by_run.find(r.run_id);
@@ -288,11 +352,41 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
       if (s) any = s;
     }
     cols[4] = any ? cell(any->anemometer_mean_m_s, any->anemometer_std_m_s) : "—";
-    char thr[16] = "—";
+    char thr[16] = "—", span[32] = "—", cov[16] = "—";
     if (r.throttle_pct) std::snprintf(thr, sizeof thr, "%.0f %%", *r.throttle_pct);
-    std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s%s\n", r.run_id.c_str(), thr,
-                  cols[0].c_str(), cols[1].c_str(), cols[2].c_str(), cols[3].c_str(),
-                  cols[4].c_str(), any ? "" : "   (no summary)");
+    std::string marks;
+    if (any) {
+      std::snprintf(span, sizeof span, "%.1f–%.1f", any->t_begin_s, any->t_end_s);
+      if (any->coverage) std::snprintf(cov, sizeof cov, "%.0f %%", 100 * *any->coverage);
+      if (any->window_short) {
+        marks += " short";
+        any_short = true;
+      }
+      if (!any->coverage || *any->coverage < kLowCoverage) {
+        marks += " low-coverage";
+        any_low = true;
+      }
+      if (!any->settle_s) marks += " unsettled";
+    } else {
+      marks = " (no summary)";
+    }
+    // Columns padded by display width: "–" and "—" are one column, three bytes.
+    std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s %15s %8s%s\n",
+                  r.run_id.c_str(), thr, cols[0].c_str(), cols[1].c_str(), cols[2].c_str(),
+                  cols[3].c_str(), cols[4].c_str(), span, cov, marks.c_str());
+    out += line;
+  }
+  if (any_short) {
+    std::snprintf(line, sizeof line,
+                  "short: less than %.0f s after the wind settled; the mean is over what there "
+                  "is\n",
+                  window);
+    out += line;
+  }
+  if (any_low) {
+    std::snprintf(line, sizeof line,
+                  "low-coverage: angles on fewer than %.0f %% of the window's frames\n",
+                  100 * kLowCoverage);
     out += line;
   }
   if (!calibrations.empty()) out += "calibration: wind = intercept + slope · throttle\n";
