@@ -6,6 +6,7 @@
 
 #include "reports/figures.h"
 #include "reports/run_simulation.h"
+#include "reports/summary_window_marks.h"
 
 namespace windbob::reports {
 
@@ -58,6 +59,11 @@ PageFigure fig11_angles(const FigureTarget& target) {
                   "swing's simulation is in Fig. 9.",
                   run_id.c_str(), run.kind.c_str(), filter_text.c_str());
   fig.caption = buf;
+  const SummarySpan span = wind_run ? summary_span(*ctx.db, run_id) : SummarySpan{};
+  if (span.found) {
+    fig.caption += " In every panel, ";
+    fig.caption += span_caption(span, ctx.options.summary_window_s);
+  }
 
   const auto th = degrees(track.theta_rad), thd = degrees(track.theta_dot_rad_s),
              thdd = degrees(track.theta_ddot_rad_s2);
@@ -76,10 +82,11 @@ PageFigure fig11_angles(const FigureTarget& target) {
   const std::string sim_title = wind_run ? "simulated" : "";
   std::string body = "set multiplot layout 3,1 margins 0.1,0.97,0.07,0.94 spacing 0,0.04\n"
                      "set title " + gnuplot_string("Angle history of run " + run_id) + "\n"
-                     "set grid\nset key top right box opaque\nset format x \"\"\n";
+                     "set grid\nset key top right box opaque\nset format x \"\"\n" +
+                     shade_window(span);
   const char* labels[] = {"angle θ (deg)", "rate dθ/dt (deg/s)", "acceleration d²θ/dt² (deg/s²)"};
   for (int k = 0; k < 3; ++k) {
-    if (k == 1) body += "unset title\nset key off\n";
+    if (k == 1) body += "unset title\nset key off\nunset label 1\n";
     if (k == 2) body += "set format x \"%g\"\nset xlabel \"time t (s)\"\n";
     body += std::string("set ylabel \"") + labels[k] + "\"\n";
     body += "plot DATA index 0 using 1:" + std::to_string(k + 2) +

@@ -1,11 +1,12 @@
 // Fig. 13 of the paper: the wind estimators over time for one run, with the
-// anemometer and the last-window the per-throttle numbers average over.
+// anemometer and the summary window the per-throttle numbers average over.
 
 #include <cmath>
 #include <cstdio>
 
 #include "pipeline/store/estimates.h"
 #include "reports/figures.h"
+#include "reports/summary_window_marks.h"
 
 namespace windbob::reports {
 
@@ -112,28 +113,38 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
                   *single, *single);
     plots += b;
   }
-  const double window_start = t_end - ctx.options.summary_window_s;
+  // The stored summary window (after the wind settled), shaded; without a
+  // summary yet, the last window of the run as a dotted line.
+  const SummarySpan span = summary_span(*ctx.db, run_id);
+  std::string window_marks;
+  if (span.found) {
+    window_marks = shade_window(span);
+  } else {
+    const double window_start = t_end - ctx.options.summary_window_s;
+    std::snprintf(b, sizeof b,
+                  "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dt 3 lc rgb \"#777777\"\n"
+                  "set label \"last %.0f s\" at %.6g, graph 0.97 offset 0.5,0 tc rgb \"#555555\"\n",
+                  window_start, window_start, ctx.options.summary_window_s, window_start);
+    window_marks = b;
+  }
   std::snprintf(b, sizeof b,
                 "set title %s\nset xlabel \"time t (s)\"\nset ylabel \"wind speed W (m/s)\"\n"
-                "set grid\nset key outside right top box\nset yrange [0:*]\n"
-                "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dt 3 lc rgb \"#777777\"\n"
-                "set label \"last %.0f s\" at %.6g, graph 0.97 offset 0.5,0 tc rgb \"#555555\"\n",
+                "set grid\nset key outside right top box\nset yrange [0:*]\n",
                 gnuplot_string("Wind estimates over time, run " + run_id +
                                (run.throttle_pct ? " (throttle " +
                                                        std::to_string(static_cast<int>(
                                                            std::lround(*run.throttle_pct))) +
                                                        " %)"
                                                  : ""))
-                    .c_str(),
-                window_start, window_start, ctx.options.summary_window_s, window_start);
-  spec.body = std::string(b) + plots + "\n";
+                    .c_str());
+  spec.body = std::string(b) + window_marks + plots + "\n";
 
   std::snprintf(b, sizeof b,
                 "Run %s: %s estimates of the wind at every frame (windbob-estimate with %s), "
                 "%zu dynamic-estimate frames flagged as outliers by their equation residual; "
-                "the dotted line marks the start of the last %.0f s, the window of Fig. 14.",
+                "%s",
                 run_id.c_str(), present.c_str(), ctx.params_source.c_str(), outliers,
-                ctx.options.summary_window_s);
+                span_caption(span, ctx.options.summary_window_s).c_str());
   fig.caption = b;
   return draw(fig, spec, target);
 }

@@ -14,6 +14,7 @@
 #include <fcntl.h>
 
 #include "pipeline/core/version.h"
+#include "pipeline/estimate/settled_window.h"
 #include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/store/estimates.h"
@@ -96,9 +97,15 @@ HtmlTable summary_table(const ReportContext& ctx) {
   double window_s = ctx.options.summary_window_s;
   for (const auto& s : summaries) window_s = s.window_s;
   t.caption = "Per-throttle summary (table summary): wind over each run's last " +
-              fmt("%.0f", window_s) + " s, mean ± std (m/s), per method and the anemometer";
-  t.header = {"run", "throttle (%)", "anemometer", "equilibrium", "dynamic", "EKF",
-              "EKF smoothed", "EKF − anemometer"};
+              fmt("%.0f", window_s) +
+              " s after the wind settled, mean ± std (m/s), per method and the anemometer; "
+              "the window, when θ settled, and its coverage (share of the window's frames "
+              "with an angle). Marked: short (less than " + fmt("%.0f", window_s) +
+              " s after settling) and low coverage (below " + fmt("%.0f", 100 * estimate::kLowCoverage) +
+              " %)";
+  t.header = {"run",          "throttle (%)",     "anemometer", "equilibrium",
+              "dynamic",      "EKF",              "EKF smoothed", "EKF − anemometer",
+              "window (s)",   "settled at (s)",   "coverage (%)", "marks"};
   const auto pm = [](const std::optional<double>& m, const std::optional<double>& sd) {
     return m ? fmt("%.3f", *m) + (sd ? " ± " + fmt("%.3f", *sd) : "") : std::string();
   };
@@ -107,6 +114,7 @@ HtmlTable summary_table(const ReportContext& ctx) {
                                     run->throttle_pct ? fmt("%.0f", *run->throttle_pct) : ""};
     std::optional<double> an_mean, an_std, ekf;
     std::vector<std::string> cells;
+    const store::SummaryRecord* window = nullptr;  // the same for every method
     bool any = false;
     for (const char* m : kMethods) {
       std::string cell;
@@ -114,6 +122,7 @@ HtmlTable summary_table(const ReportContext& ctx) {
         if (s.run_id == run->run_id && s.method == m) {
           cell = pm(s.mean_m_s, s.std_m_s);
           any = true;
+          window = &s;
           if (s.anemometer_mean_m_s) {
             an_mean = s.anemometer_mean_m_s;
             an_std = s.anemometer_std_m_s;
@@ -126,11 +135,19 @@ HtmlTable summary_table(const ReportContext& ctx) {
     row.push_back(pm(an_mean, an_std));
     row.insert(row.end(), cells.begin(), cells.end());
     row.push_back(ekf && an_mean ? fmt("%+.3f", *ekf - *an_mean) : "");
+    row.push_back(fmt("%.2f", window->t_begin_s) + "–" + fmt("%.2f", window->t_end_s));
+    row.push_back(window->settle_s ? fmt("%.2f", *window->settle_s) : "not found");
+    row.push_back(window->coverage ? fmt("%.0f", 100 * *window->coverage) : "");
+    std::string marks;
+    if (window->window_short) marks = "short";
+    if (!window->coverage || *window->coverage < estimate::kLowCoverage)
+      marks += std::string(marks.empty() ? "" : ", ") + "low coverage";
+    row.push_back(marks);
     t.rows.push_back(std::move(row));
   }
   if (t.rows.empty())
     t.rows.push_back({"(no summaries yet: windbob-summarize has not run)", "", "", "", "", "", "",
-                      ""});
+                      "", "", "", "", ""});
   return t;
 }
 

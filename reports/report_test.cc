@@ -287,6 +287,20 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
     char cell[64];
     std::snprintf(cell, sizeof cell, "<td>%.3f ± %.3f</td>", *want[1].mean_m_s, *want[1].std_m_s);
     EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
+    // The stored summary window of the featured run is shaded on its θ(t)
+    // and wind plots, and the page lists each row's window and coverage.
+    const store::SummaryRecord* t40 = nullptr;
+    for (const auto& s : want)
+      if (s.run_id == "t40") t40 = &s;
+    ASSERT_TRUE(t40 && t40->coverage && t40->settle_s);
+    char rect[96];
+    std::snprintf(rect, sizeof rect, "rect from %.6g, graph 0 to %.6g, graph 1", t40->t_begin_s,
+                  t40->t_end_s);
+    for (const char* gp : {"fig11_angles.gp", "fig13_run_estimators.gp"})
+      EXPECT_NE(read_text(figs / gp).find(rect), std::string::npos) << gp << " lacks " << rect;
+    std::snprintf(cell, sizeof cell, "<td>%.2f–%.2f</td><td>%.2f</td><td>%.0f</td>",
+                  t40->t_begin_s, t40->t_end_s, *t40->settle_s, 100 * *t40->coverage);
+    EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
   }
 
   // Fig. 10: pixel centres as the store holds them.

@@ -71,7 +71,10 @@ StageReport summarize(const StageContext& c) {
   estimate::SummarizeOptions o;
   o.force = c.force;
   const auto out = estimate::run_summarize_stage(c.db, o);
-  return {out.skipped, 0, 0, out.message};
+  // The log names each warning (a short or sparse window), not only their count.
+  std::string message = out.message;
+  for (const std::string& w : out.warnings) message += "; warning: " + w;
+  return {out.skipped, 0, 0, message};
 }
 
 // The discrepancy workflow (windbob-diagnose): minutes of refits, so only on request.

@@ -43,6 +43,10 @@ struct SummaryWindow {
 SummaryWindow settled_window(double run_begin_s, double run_end_s, double settle_s,
                              double window_s);
 
+// Below this share of frames with an angle, a window's mean rests on too
+// little of the window to be taken at face value: the summary marks it.
+inline constexpr double kLowCoverage = 0.5;
+
 // Fraction of the frames with t in the window that have a finite value (an
 // angle); NaN when no frame lies in it.
 double window_coverage(const std::vector<double>& t_s, const std::vector<double>& values,

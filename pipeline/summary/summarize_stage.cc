@@ -63,10 +63,6 @@ std::optional<RunAnemometer> load_anemometer(const store::RunRecord& run) {
   return std::nullopt;
 }
 
-// Below this share of frames with an angle, a window's mean rests on too
-// little of it to be taken at face value: the summary says so.
-constexpr double kLowCoverage = 0.5;
-
 // Where a run's wind settled, from its stored angles, and those angles (for
 // the coverage). The trailing mean spans one small-swing period of the model
 // the run was estimated with.
@@ -287,7 +283,7 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     out.warnings = std::move(m.warnings);
 
     char msg[200];
-    std::snprintf(msg, sizeof msg, "%zu summaries over the last %.1f s, %zu calibration lines, %zu warning(s)",
+    std::snprintf(msg, sizeof msg, "%zu summaries over the last %.1f s after settling, %zu calibration lines, %zu warning(s)",
                   out.summaries.size(), o.window_s, out.calibrations.size(), out.warnings.size());
     out.message = msg;
     std::string full = out.message;

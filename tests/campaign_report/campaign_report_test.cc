@@ -63,8 +63,10 @@ TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
       EXPECT_GT(fs::file_size(p), 100u) << p;
     }
 
-  // The numbers the figures show against the generator's truth (loose: the
-  // summary window of a 12 s run includes the blower's ramp, as truth's does).
+  // The numbers the figures show against the generator's truth: the summary
+  // window starts after the wind settled, so it is held to the steady wind
+  // (truth's own last 10 s of a 12 s run reach back into the still start and
+  // the ramp); loose, at quarter scale and with 3 % gusts over 7 s.
   const nlohmann::json truth = [&] {
     std::ifstream f(dir / "c" / "truth.json");
     return nlohmann::json::parse(f);
@@ -79,8 +81,7 @@ TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
     if (s.method != "ekf" || !s.mean_m_s) continue;
     for (const auto& run : truth["runs"])
       if (run["id"] == s.run_id) {
-        EXPECT_NEAR(*s.mean_m_s, run["wind_speed_last10s_mean_m_s"].get<double>(), 0.25)
-            << s.run_id;
+        EXPECT_NEAR(*s.mean_m_s, run["wind_speed_m_s"].get<double>(), 0.25) << s.run_id;
         ++compared;
       }
   }
