@@ -20,6 +20,7 @@
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/report_queries.h"
 #include "pipeline/store/stage_runs.h"
+#include "pipeline/store/summary_budget.h"
 #include "reports/csv_export.h"
 #include "reports/figures.h"
 #include "reports/html_page.h"
@@ -148,6 +149,55 @@ HtmlTable summary_table(const ReportContext& ctx) {
   if (t.rows.empty())
     t.rows.push_back({"(no summaries yet: windbob-summarize has not run)", "", "", "", "", "", "",
                       "", "", "", "", ""});
+  return t;
+}
+
+// The uncertainty budget of each wind run's EKF mean (table summary_budget),
+// in the form of GUM (JCGM 100) §7.2.6: source, input, sensitivity, part.
+HtmlTable budget_table(const ReportContext& ctx) {
+  static const std::map<std::string, std::string> kSources = {
+      {"turbulence", "turbulence of the wind (batch-means scatter of the window)"},
+      {"tracking", "tracking (angle error: the fit's residual RMS)"},
+      {"pivot", "pivot pixel"},
+      {"drag_coefficient", "drag coefficient C_d (fit)"},
+      {"fitted_other", "other fitted parameters, correlations, leave-one-run-out"},
+      {"string_length", "string length (manifest)"},
+      {"frame_rate", "frame rate (manifest, fractional)"}};
+  HtmlTable t;
+  t.caption = "Uncertainty budget of each wind run's EKF mean (table summary_budget; every "
+              "method's in the CSV): per source the standard uncertainty u(x) of its input, the "
+              "sensitivity |∂W/∂x| at the measured angle and its part |∂W/∂x|·u(x); combined in "
+              "quadrature (sources uncorrelated). docs/physics.md §6.5";
+  t.header = {"run", "source", "u(x)", "|∂W/∂x|", "part (m/s)", "share of u² (%)"};
+  const auto rows = store::list_summary_budget(*ctx.db);
+  const auto summaries = store::list_summaries(*ctx.db);
+  for (const store::RunRecord* run : ctx.wind_runs()) {
+    std::optional<double> combined;
+    for (const auto& s : summaries)
+      if (s.run_id == run->run_id && s.method == "ekf") combined = s.u_m_s;
+    bool any = false;
+    for (const auto& b : rows) {
+      if (b.run_id != run->run_id || b.method != "ekf") continue;
+      any = true;
+      const auto name = kSources.find(b.source);
+      const std::string unit = b.input_unit == "1" ? "" : " " + b.input_unit;
+      const std::string per = b.input_unit == "1" ? "m/s" : "m/s per " + b.input_unit;
+      t.rows.push_back(
+          {run->run_id, name == kSources.end() ? b.source : name->second,
+           b.input_sigma ? fmt("%.3g", *b.input_sigma) + unit : "",
+           b.sensitivity ? fmt("%.3g", *b.sensitivity) + " " + per : "",
+           b.u_m_s ? fmt("%.4f", *b.u_m_s) : "unknown",
+           b.u_m_s && combined && *combined > 0
+               ? fmt("%.1f", 100 * *b.u_m_s * *b.u_m_s / (*combined * *combined))
+               : ""});
+    }
+    if (any)
+      t.rows.push_back({run->run_id, "combined standard uncertainty u", "", "",
+                        combined ? fmt("%.4f", *combined) : "", "100"});
+  }
+  if (t.rows.empty())
+    t.rows.push_back({"(no budget yet: windbob-summarize has not run with a fit)", "", "", "", "",
+                      ""});
   return t;
 }
 
@@ -355,6 +405,7 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
     }
 
     page.tables.push_back(summary_table(ctx));
+    page.tables.push_back(budget_table(ctx));
     if (auto t = model_comparison_table(ctx)) page.tables.push_back(std::move(*t));
     page.tables.push_back(calibration_table(db));
     page.tables.push_back(fit_table(ctx));

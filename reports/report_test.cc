@@ -301,6 +301,13 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
     std::snprintf(cell, sizeof cell, "<td>%.2f–%.2f</td><td>%.2f</td><td>%.0f</td>",
                   t40->t_begin_s, t40->t_end_s, *t40->settle_s, 100 * *t40->coverage);
     EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
+    // The budget table closes each run with the summary's combined uncertainty.
+    ASSERT_TRUE(t40->u_m_s);
+    std::snprintf(cell, sizeof cell,
+                  "<td>t40</td><td>combined standard uncertainty u</td><td></td><td></td>"
+                  "<td>%.4f</td>",
+                  *t40->u_m_s);
+    EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
   }
 
   // Fig. 10: pixel centres as the store holds them.

@@ -115,6 +115,25 @@ TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
     warned = warned || (w.find("'short'") != std::string::npos &&
                         w.find("shorter than the 10.00 s summary window") != std::string::npos);
   EXPECT_TRUE(warned);
+  // Each mean's uncertainty is its stored budget in quadrature (seven sources;
+  // no camera geometry in this store, so no pivot part).
+  const auto budget = store::list_summary_budget(db);
+  EXPECT_EQ(budget.size(), 7 * s.summaries.size());
+  for (const store::SummaryRecord& r : s.summaries) {
+    double u2 = 0;
+    int lines = 0;
+    for (const store::BudgetRow& b : budget)
+      if (b.run_id == r.run_id && b.method == r.method) {
+        ++lines;
+        if (b.u_m_s) u2 += *b.u_m_s * *b.u_m_s;
+        if (b.source == "pivot") EXPECT_FALSE(b.u_m_s);
+        if (b.source == "turbulence") EXPECT_EQ(b.u_m_s, r.u_scatter_m_s);
+        if (b.source == "tracking") EXPECT_NEAR(*b.u_m_s, *r.u_angle_m_s, 1e-12);
+      }
+    EXPECT_EQ(lines, 7) << r.run_id << " " << r.method;
+    ASSERT_TRUE(r.u_m_s);
+    EXPECT_NEAR(*r.u_m_s, std::sqrt(u2), 1e-12) << r.run_id << " " << r.method;
+  }
   std::vector<store::SummaryRecord> long_runs;
   for (const store::SummaryRecord& r : s.summaries) {
     ASSERT_TRUE(r.settle_s && r.coverage) << r.run_id;

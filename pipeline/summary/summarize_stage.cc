@@ -14,9 +14,13 @@
 #include "pipeline/estimate/window_summary.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/summary/model_uncertainty.h"
+#include "pipeline/summary/uncertainty_budget.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/kinematics.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/store/summary_budget.h"
 #include "pipeline/store/stage_runs.h"
 
 namespace windbob::estimate {
@@ -96,6 +100,15 @@ ModelSummaries summarize_model(
     const ParameterCovariance* jackknife) {
   ModelSummaries out;
   const bool base = model == store::kBaseModel;
+  // What the user measured by hand and how well (the manifest's defaults when absent).
+  double length_sigma_m = campaign::Apparatus::kDefaultStringLengthUncertaintyM;
+  double fps_sigma = campaign::Camera::kDefaultFpsUncertainty;
+  if (const auto c = store::get_campaign(db)) {
+    const campaign::ApparatusAndCamera m =
+        campaign::apparatus_and_camera_from_text(c->manifest_json, c->manifest_path);
+    length_sigma_m = m.apparatus.string_length_sigma_m();
+    fps_sigma = m.camera.fps_sigma();
+  }
   std::map<std::int64_t, std::optional<store::FitRecord>> fits;  // by fit_id, read once
   // Per method: (throttle, mean) of each summarised run, for the calibration.
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> points;
@@ -167,6 +180,8 @@ ModelSummaries summarize_model(
       rec.std_m_s = s.n > 1 ? finite(s.std) : std::nullopt;
       rec.n = static_cast<std::int64_t>(s.n);
       rec.u_scatter_m_s = finite(batch_mean_sigma(t, w, window));
+      const store::FitRecord* fit_used = nullptr;  // with the parameters it gave
+      model::ParamsD P_used;
       if (const auto info = store::get_estimate_info(db, run.run_id, method, model);
           info && info->fit_id && rec.mean_m_s) {
         auto [it, fresh] = fits.try_emplace(*info->fit_id);
@@ -174,6 +189,8 @@ ModelSummaries summarize_model(
         if (it->second) {
           const nlohmann::json doc = nlohmann::json::parse(info->params_json);
           const model::ParamsD P = model::params_from_json(JsonReader(doc, db.path()));
+          fit_used = &*it->second;
+          P_used = P;
           double u_model = std::sqrt(covariance_scale) *
                            wind_sigma_from_fit(P, *rec.mean_m_s, it->second->covariance_params,
                                                it->second->covariance);
@@ -187,7 +204,37 @@ ModelSummaries summarize_model(
               finite(std::abs(wind_per_angle(P, *rec.mean_m_s)) * it->second->residual_rms_rad);
         }
       }
-      if (rec.u_scatter_m_s || rec.u_model_m_s || rec.u_angle_m_s) {
+      if (fit_used && rec.mean_m_s && rec.u_model_m_s) {
+        // The budget: every source in quadrature is the mean's uncertainty.
+        BudgetInputs in;
+        in.wind_m_s = *rec.mean_m_s;
+        in.u_scatter_m_s = rec.u_scatter_m_s.value_or(std::nan(""));
+        in.u_fitted_m_s = *rec.u_model_m_s;
+        const store::FitRecord& fit = *fit_used;
+        in.cd_sigma = std::nan("");
+        bool length_fitted = false;
+        for (const store::FitParam& p : fit.params) {
+          if (p.param == "cd" && p.sigma) in.cd_sigma = std::sqrt(covariance_scale) * *p.sigma;
+          length_fitted = length_fitted || p.param == "length_m";
+        }
+        in.theta_tracking_rad = fit.residual_rms_rad;
+        in.pivot_sigma_px = in.pivot_to_rest_px = std::nan("");
+        if (const auto ref = store::get_reference(db, run.run_id)) {
+          in.pivot_sigma_px = ref->pivot_source == "fit" && ref->pivot_fit_rms_px
+                                  ? *ref->pivot_fit_rms_px
+                                  : kManifestPivotSigmaPx;
+          in.pivot_to_rest_px = ref->length_px.value_or(std::nan(""));
+        }
+        in.string_length_sigma_m = length_sigma_m;
+        in.length_fitted = length_fitted;
+        in.fps_sigma = fps_sigma;
+        const UncertaintyBudget budget = uncertainty_budget(P_used, in);
+        for (const BudgetLine& l : budget.lines) {
+          out.budget.push_back({run.run_id, method, l.source, finite(l.input_sigma), l.input_unit,
+                                finite(l.sensitivity), finite(l.u_m_s), model});
+        }
+        rec.u_m_s = budget.combined_m_s;
+      } else if (rec.u_scatter_m_s || rec.u_model_m_s || rec.u_angle_m_s) {
         const double a = rec.u_scatter_m_s.value_or(0), b = rec.u_model_m_s.value_or(0),
                      c = rec.u_angle_m_s.value_or(0);
         rec.u_m_s = std::sqrt(a * a + b * b + c * c);
@@ -247,6 +294,13 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     if (r.kind == "wind") runs.push_back(r);
 
   nlohmann::json inputs = {{"window_s", o.window_s}};
+  // The budget's hand-measured uncertainties (the rest comes in with the estimates).
+  if (const auto c = store::get_campaign(db)) {
+    const campaign::ApparatusAndCamera m =
+        campaign::apparatus_and_camera_from_text(c->manifest_json, c->manifest_path);
+    inputs["string_length_sigma_m"] = m.apparatus.string_length_sigma_m();
+    inputs["fps_sigma"] = m.camera.fps_sigma();
+  }
   bool traceable = true;
   for (const store::RunRecord& r : runs) {
     const auto est = store::latest_ok_stage_run(db, "estimate", r.run_id);
@@ -264,6 +318,7 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     out.skipped = true;
     out.summaries = store::list_summaries(db);
     out.calibrations = store::list_calibrations(db);
+    out.budget = store::list_summary_budget(db);
     out.message = "summaries are fresh (inputs unchanged); skipped";
     return out;
   }
@@ -281,6 +336,7 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     out.summaries = std::move(m.summaries);
     out.calibrations = std::move(m.calibrations);
     out.warnings = std::move(m.warnings);
+    out.budget = std::move(m.budget);
 
     char msg[200];
     std::snprintf(msg, sizeof msg, "%zu summaries over the last %.1f s after settling, %zu calibration lines, %zu warning(s)",
@@ -293,11 +349,13 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     for (const auto& [run_id, a] : anemometers)
       store::replace_anemometer(db, run_id, a.source, a.readings);
     store::replace_summaries(db, out.summaries, out.calibrations);
+    store::replace_summary_budget(db, out.budget);
     store::finish_stage_run(db, stage_run, "ok", full);
     tx.commit();
     // Read back in the store's order (by throttle).
     out.summaries = store::list_summaries(db);
     out.calibrations = store::list_calibrations(db);
+    out.budget = store::list_summary_budget(db);
     return out;
   } catch (const std::exception& e) {
     store::finish_stage_run(db, stage_run, "failed", e.what());

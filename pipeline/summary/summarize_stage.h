@@ -12,6 +12,7 @@
 #include "pipeline/summary/model_uncertainty.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
+#include "pipeline/store/summary_budget.h"
 #include "pipeline/store/runs.h"
 
 namespace windbob::estimate {
@@ -24,6 +25,7 @@ struct SummarizeOptions {
 struct SummarizeOutcome {
   bool skipped = false;
   std::vector<store::SummaryRecord> summaries;
+  std::vector<store::BudgetRow> budget;
   std::vector<store::CalibrationRecord> calibrations;
   std::vector<std::string> warnings;  // e.g. a run too short for the window
   std::string message;
@@ -38,10 +40,14 @@ struct SummarizeOutcome {
 // by dW/dθ (model_uncertainty.h). With a `jackknife` covariance of the same
 // globals, the parameter part is the larger of the two. Reads the store;
 // writes nothing.
+// Each summary's u_m_s is its uncertainty budget in quadrature
+// (uncertainty_budget.h: also the pivot, the string length and the frame
+// rate), whose rows come in `budget`.
 struct ModelSummaries {
   std::vector<store::SummaryRecord> summaries;
   std::vector<store::CalibrationRecord> calibrations;
   std::vector<std::string> warnings;
+  std::vector<store::BudgetRow> budget;
 };
 ModelSummaries summarize_model(
     const store::Database& db, const std::vector<store::RunRecord>& runs,
