@@ -5,7 +5,7 @@ add_library(windbob_diagnose
   disagreement.cc
   turbulence.cc)
 target_include_directories(windbob_diagnose PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_diagnose PUBLIC windbob_fit windbob_config PRIVATE spdlog::spdlog)
+target_link_libraries(windbob_diagnose PUBLIC windbob_fit windbob_config windbob_signal PRIVATE spdlog::spdlog)
 
 add_executable(windbob_diagnose_test
   diagnose_stage_test.cc

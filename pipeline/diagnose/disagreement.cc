@@ -7,19 +7,12 @@
 #include <cstdio>
 #include <numbers>
 
+#include "pipeline/signal/noise_floor.h"
+
 namespace windbob::diagnose {
 
 double residual_noise_rad(const std::vector<double>& r) {
-  // Fourth differences: blind to a smooth model error (a 2° swing at 30 fps
-  // leaves < 1e-5 rad), while white noise keeps 1 + 16 + 36 + 16 + 1 = 70 times
-  // its variance.
-  if (r.size() < 5) return 0;
-  double s = 0;
-  for (size_t i = 4; i < r.size(); ++i) {
-    const double d = r[i] - 4 * r[i - 1] + 6 * r[i - 2] - 4 * r[i - 3] + r[i - 4];
-    s += d * d;
-  }
-  return std::sqrt(s / static_cast<double>(r.size() - 4) / 70.0);
+  return signal::fourth_difference_sigma(r);
 }
 
 double correlation_length(const std::vector<double>& r) {

@@ -48,7 +48,8 @@ struct Disagreement {
 Disagreement measure_disagreement(const fit::FitResult& fit, const std::vector<fit::RunSamples>& runs,
                                   const std::vector<std::vector<double>>& phi_rad);
 
-// Residual noise floor and autocorrelation length of one residual series.
+// Residual noise floor (fourth differences: signal/noise_floor.h) and
+// autocorrelation length of one residual series.
 double residual_noise_rad(const std::vector<double>& r);
 double correlation_length(const std::vector<double>& r);
 

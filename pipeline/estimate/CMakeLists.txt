@@ -10,7 +10,7 @@ add_library(windbob_estimate
   settled_window.cc
   calibration_line.cc)
 target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_estimate PUBLIC windbob_model Eigen3::Eigen PRIVATE Ceres::ceres)
+target_link_libraries(windbob_estimate PUBLIC windbob_model windbob_signal Eigen3::Eigen PRIVATE Ceres::ceres)
 
 # The estimate stage over the store (windbob-estimate).
 add_library(windbob_estimate_stages estimate_stage.cc)

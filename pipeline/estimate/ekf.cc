@@ -74,6 +74,8 @@ EkfPass run_ekf(const model::ParamsD& params, const AngleHistory& h, const EkfOp
   const double r = noise.sigma_rad;
   pass.measurement_noise_rad = r;
   pass.measurement_noise_source = noise.source;
+  pass.measurement_noise_still_rad = noise.still_rad;
+  pass.measurement_noise_moving_rad = noise.moving_rad;
   const double R = r * r;
 
   Matrix3 Q = Matrix3::Zero();

@@ -59,7 +59,8 @@ struct EkfStep {
 struct EkfPass {
   std::vector<EkfStep> steps;  // one per history frame
   double measurement_noise_rad = 0;
-  std::string measurement_noise_source;  // given | still start | whole run | floor
+  std::string measurement_noise_source;  // given | still start | whole run | moving ball | floor
+  double measurement_noise_still_rad = 0, measurement_noise_moving_rad = 0;  // the candidates
   EkfOptions options;
 };
 

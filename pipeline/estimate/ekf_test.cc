@@ -12,6 +12,8 @@
 #include <numbers>
 #include <random>
 
+#include <boost/math/distributions/chi_squared.hpp>
+
 #include "pipeline/estimate/rts_smoother.h"
 #include "pipeline/estimate/simulated_history.h"
 #include "pipeline/estimate/still_noise.h"
@@ -285,6 +287,61 @@ TEST(Ekf, NoMeasuredFrameIsAnError) {
   h.t_s = {0, 0.1};
   h.theta_rad = {std::nan(""), std::nan("")};
   EXPECT_THROW(run_ekf(model::ParamsD{}, h), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace windbob::estimate
+
+namespace windbob::estimate {
+namespace {
+
+// The tracker's error on the still ball is far below its error once the ball
+// moves (quarter-scale video: 0.0006° against ≈ 0.03°). A filter told the
+// still ball's noise is overconfident: its mean NIS lies far above the χ² band
+// of a consistent filter. Measured on the moving ball, R puts it inside.
+TEST(Ekf, NoiseOfTheMovingBallMakesTheFilterConsistent) {
+  const double still_noise = 1e-5, moving_noise = 5e-4;  // rad
+  // The mean of N NIS values of a consistent filter is χ²_N / N.
+  const auto band = [](const EkfPass& pass) {
+    int n = 0;
+    for (std::size_t k = pass.steps.size() / 2; k < pass.steps.size(); ++k)
+      n += pass.steps[k].measured ? 1 : 0;
+    const boost::math::chi_squared chi2(n);
+    return std::pair{boost::math::quantile(chi2, 0.025) / n, boost::math::quantile(chi2, 0.975) / n};
+  };
+  int inside = 0;
+  const int seeds = 8;
+  for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
+    // Still for 3 s, a 1 s ramp to 3.3 m/s with 3 % gusts.
+    const reference::WindFn gusts = turbulent_wind(3.3, 0.03, seed);
+    const reference::WindFn ramp = reference::ramped_wind({1.0, 0}, 3.0, 1.0);
+    SimulationSpec spec;
+    spec.wind = [gusts, ramp](double t) -> Eigen::Vector2d { return gusts(t) * ramp(t).x(); };
+    spec.duration_s = 12;
+    SimulatedRun run = simulate_history(spec);
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> unit(0, 1);
+    for (std::size_t k = 0; k < run.history.size(); ++k)
+      run.history.theta_rad[k] +=
+          (run.history.t_s[k] < 3.0 ? still_noise : moving_noise) * unit(rng);
+
+    EkfOptions told_still;
+    told_still.measurement_noise_rad = still_theta_noise_rad(run.history, 1.5);
+    ASSERT_NEAR(told_still.measurement_noise_rad, still_noise, 0.3 * still_noise);
+    const EkfPass before = run_ekf(spec.params, run.history, told_still);
+    const EkfPass after = run_ekf(spec.params, run.history);
+    const auto [lo, hi] = band(after);
+    std::printf("seed %u: mean NIS told the still ball's noise %.1f, the moving ball's %.2f "
+                "(%s, %.3g rad); 95 %% band [%.2f, %.2f]\n",
+                seed, mean_nis(before), mean_nis(after), after.measurement_noise_source.c_str(),
+                after.measurement_noise_rad, lo, hi);
+    EXPECT_GT(mean_nis(before), hi) << seed;
+    EXPECT_EQ(after.measurement_noise_source, "moving ball") << seed;
+    EXPECT_NEAR(after.measurement_noise_rad, moving_noise, 0.2 * moving_noise) << seed;
+    EXPECT_NEAR(after.measurement_noise_still_rad, still_noise, 0.3 * still_noise) << seed;
+    inside += mean_nis(after) >= lo && mean_nis(after) <= hi ? 1 : 0;
+  }
+  EXPECT_GE(inside, seeds - 1);  // a 95 % band: one seed in eight may fall outside
 }
 
 }  // namespace

@@ -92,6 +92,8 @@ RunEstimates estimate_run(const model::ParamsD& P, const AngleHistory& h,
   const EkfPass pass = run_ekf(P, h, o.ekf);
   r.measurement_noise_rad = pass.measurement_noise_rad;
   r.measurement_noise_source = pass.measurement_noise_source;
+  r.measurement_noise_still_rad = pass.measurement_noise_still_rad;
+  r.measurement_noise_moving_rad = pass.measurement_noise_moving_rad;
   r.ekf_mean_nis = mean_nis(pass);
   r.ekf = ekf_wind(h, pass);
   r.ekf_smoothed = smoothed_wind(h, rts_smooth(pass));
@@ -116,6 +118,10 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
     if (s->method == "ekf" || s->method == "ekf_smoothed") {
       opts["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
       opts["ekf"]["measurement_noise_source"] = est.measurement_noise_source;
+      // The candidates it was chosen from: the still ball's, the moving ball's.
+      for (const auto& [key, v] : {std::pair{"measurement_noise_still_rad", est.measurement_noise_still_rad},
+                                   std::pair{"measurement_noise_moving_rad", est.measurement_noise_moving_rad}})
+        opts["ekf"][key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
       opts["ekf"]["mean_nis"] =
           std::isfinite(est.ekf_mean_nis) ? nlohmann::json(est.ekf_mean_nis) : nlohmann::json();
     }

@@ -38,6 +38,7 @@ struct RunEstimates {
   WindSeries equilibrium, dynamic, ekf, ekf_smoothed;
   double measurement_noise_rad = 0;  // what the EKF used
   std::string measurement_noise_source;
+  double measurement_noise_still_rad = 0, measurement_noise_moving_rad = 0;
   double ekf_mean_nis = 0;           // mean_nis of its pass
 };
 

@@ -4,10 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include "pipeline/estimate/settled_window.h"
+#include "pipeline/signal/noise_floor.h"
+
 namespace windbob::estimate {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMadToSigma = 1.482602218505602;  // 1 / Φ⁻¹(3/4)
+constexpr double kMovingExcess = 1.25;
 
 double median(std::vector<double>& v) {
   const std::size_t mid = v.size() / 2;
@@ -16,18 +20,10 @@ double median(std::vector<double>& v) {
   if (v.size() % 2 == 1) return hi;
   return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<long>(mid)));
 }
-// σ of white noise from its second differences (var = 6σ²): the RMS of the
-// smallest 95 % in magnitude (the rest is swing or glitches), corrected for
-// that trimming of a Gaussian (its RMS is 0.871σ). Unlike the MAD it is not
-// fooled into 0 by trackers that repeat the same centre on most frames.
+// σ of white noise from its second differences (var = 6σ²), trimmed of the
+// swing and glitches (signal::trimmed_rms_sigma).
 double second_difference_sigma(std::vector<double> d2) {
-  if (d2.size() < 5) return kNaN;
-  for (double& x : d2) x = std::abs(x);
-  std::sort(d2.begin(), d2.end());
-  const std::size_t keep = std::max<std::size_t>(4, static_cast<std::size_t>(0.95 * d2.size()));
-  double ss = 0;
-  for (std::size_t i = 0; i < keep; ++i) ss += d2[i] * d2[i];
-  return std::sqrt(ss / static_cast<double>(keep)) / 0.871 / std::sqrt(6.0);
+  return signal::trimmed_rms_sigma(std::move(d2)) / std::sqrt(6.0);
 }
 
 }  // namespace
@@ -93,6 +89,19 @@ double run_theta_noise_rad(const AngleHistory& h) {
   return second_difference_sigma(std::move(d2));
 }
 
+double moving_theta_noise_rad(const AngleHistory& h, double still_duration_s) {
+  if (h.size() == 0) return kNaN;
+  // Once the wind has settled; the still start (which may outlast
+  // still_duration_s) would pull the median towards the still ball's noise.
+  const double settle_s = find_settling(h.t_s, h.theta_rad).settle_s;
+  const double from_s =
+      std::isfinite(settle_s) ? settle_s : h.t_s.front() + still_duration_s;
+  std::vector<double> theta;
+  for (std::size_t k = 0; k < h.size(); ++k)
+    if (h.t_s[k] > from_s) theta.push_back(h.has_theta(k) ? h.theta_rad[k] : kNaN);
+  return signal::robust_fourth_difference_sigma(theta);
+}
+
 NoiseEstimate theta_noise(const AngleHistory& h, double given_rad, double still_duration_s,
                           double floor_rad) {
   NoiseEstimate e{given_rad, "given"};
@@ -105,8 +114,20 @@ NoiseEstimate theta_noise(const AngleHistory& h, double given_rad, double still_
       e = {still, "still start"};
     else
       e = {run, "whole run"};
+    e.still_rad = e.sigma_rad;
+    // What the data say once the ball moves; the noise is not smaller than
+    // that. Only a clear excess counts: on white noise both estimate the same
+    // σ, each within ≈ 10 % on a few hundred frames.
+    e.moving_rad = moving_theta_noise_rad(h, still_duration_s);
+    if (std::isfinite(e.moving_rad) && !(e.moving_rad <= kMovingExcess * e.sigma_rad)) {
+      e.sigma_rad = e.moving_rad;
+      e.source = "moving ball";
+    }
   }
-  if (!std::isfinite(e.sigma_rad) || e.sigma_rad < floor_rad) e = {floor_rad, "floor"};
+  if (!std::isfinite(e.sigma_rad) || e.sigma_rad < floor_rad) {
+    e.sigma_rad = floor_rad;
+    e.source = "floor";
+  }
   return e;
 }
 

@@ -3,6 +3,7 @@
 // the first seconds before the blower ramps up), so that the filters are told
 // how noisy this video's angles are instead of guessing.
 
+#include <cmath>
 #include <string>
 
 #include "pipeline/estimate/angle_history.h"
@@ -24,14 +25,27 @@ double still_theta_noise_rad(const AngleHistory& h, double still_duration_s);
 // still start has no angles. NaN when fewer than 5 such triples exist.
 double run_theta_noise_rad(const AngleHistory& h);
 
+// σ of θ while the ball moves: the robust fourth-difference noise
+// (signal/noise_floor.h) of the angles after the wind has settled
+// (settled_window.h; when no settling is found, after the first
+// `still_duration_s`).
+// The tracker's frame-to-frame error on a moving, blurred ball is many times
+// its error on the still ball (≈ 40× at quarter scale), and fourth differences
+// do not mistake the swing for it. NaN when fewer than 5 runs of five
+// consecutive angles exist.
+double moving_theta_noise_rad(const AngleHistory& h, double still_duration_s);
+
 // The angle noise the estimators use and where it came from.
 struct NoiseEstimate {
   double sigma_rad = 0;
-  std::string source;  // "given" | "still start" | "whole run" | "floor"
+  std::string source;  // "given" | "still start" | "whole run" | "moving ball" | "floor"
+  double still_rad = std::nan("");   // the still-start (or whole-run) estimate
+  double moving_rad = std::nan("");  // moving_theta_noise_rad
 };
 // `given` > 0 wins; else the smaller of the still-start and whole-run
-// estimates (both only over-estimate, when the ball moves); never below
-// `floor_rad`.
+// estimates (both only over-estimate, when the ball moves), or the moving
+// ball's noise when that is clearly larger (by over 25 %: the still ball
+// understates the error of a moving one); never below `floor_rad`.
 NoiseEstimate theta_noise(const AngleHistory& h, double given_rad, double still_duration_s,
                           double floor_rad);
 
