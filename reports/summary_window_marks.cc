@@ -38,8 +38,7 @@ std::string span_caption(const SummarySpan& span, double window_s) {
   char b[400];
   if (!span.found) {
     std::snprintf(b, sizeof b,
-                  "the dotted line marks the start of the last %.0f s (no summary yet).",
-                  window_s);
+                  "the dotted line marks the start of the last %.0f s (no summary yet).", window_s);
     return b;
   }
   std::string settled = span.settle_s ? "" : " (no settling found in θ)";

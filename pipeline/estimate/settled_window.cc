@@ -53,11 +53,10 @@ Settling find_settling(const std::vector<double>& t_s, const std::vector<double>
     if (t_s[k] >= t_final && std::isfinite(smooth[k])) tail.push_back(smooth[k]);
   if (tail.size() < 5) return s;
   s.final_theta_rad = median(tail);
-  const double step = std::isfinite(s.start_theta_rad)
-                          ? std::abs(s.final_theta_rad - s.start_theta_rad)
-                          : 0.0;
-  s.band_rad = std::max({o.band_sigmas * robust_sigma(tail), o.min_band_fraction * step,
-                         o.min_band_rad});
+  const double step =
+      std::isfinite(s.start_theta_rad) ? std::abs(s.final_theta_rad - s.start_theta_rad) : 0.0;
+  s.band_rad =
+      std::max({o.band_sigmas * robust_sigma(tail), o.min_band_fraction * step, o.min_band_rad});
   for (std::size_t k = 0; k < n; ++k)
     if (std::isfinite(smooth[k]) && std::abs(smooth[k] - s.final_theta_rad) <= s.band_rad) {
       s.settle_s = t_s[k];

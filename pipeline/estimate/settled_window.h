@@ -17,9 +17,9 @@ struct SettleOptions {
   // The last part of the run (after the smoothing span) whose median is the
   // final level and whose robust scatter sets the band.
   double final_fraction = 0.3;
-  double band_sigmas = 3;          // band = band_sigmas × that scatter, but at least
-  double min_band_fraction = 0.02; // this share of the step from the start to the final level
-  double min_band_rad = 2e-4;      // and this (≈ 0.01°)
+  double band_sigmas = 3;           // band = band_sigmas × that scatter, but at least
+  double min_band_fraction = 0.02;  // this share of the step from the start to the final level
+  double min_band_rad = 2e-4;       // and this (≈ 0.01°)
 };
 
 struct Settling {

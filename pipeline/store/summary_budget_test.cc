@@ -35,7 +35,8 @@ TEST(SummaryBudgetStore, RoundTripsAndGoesWithItsSummary) {
     EXPECT_DOUBLE_EQ(*rows[2].u_m_s, 0.0);
     // An unknown source, or a row without its summary, is refused.
     EXPECT_ANY_THROW(replace_summary_budget(db, {{"w30", "ekf", "luck", 1.0, "1", 1.0, 1.0}}));
-    EXPECT_ANY_THROW(replace_summary_budget(db, {{"w30", "dynamic", "pivot", 1.0, "px", 1.0, 1.0}}));
+    EXPECT_ANY_THROW(
+        replace_summary_budget(db, {{"w30", "dynamic", "pivot", 1.0, "px", 1.0, 1.0}}));
     // New summaries of the model remove the old budget with the old rows.
     replace_summary_budget(db, {{"w30", "ekf", "pivot", 1.0, "px", 0.002, 0.002}});
     replace_summaries(db, {s}, {});

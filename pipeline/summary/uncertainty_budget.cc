@@ -27,8 +27,8 @@ UncertaintyBudget uncertainty_budget(const model::ParamsD& P, const BudgetInputs
   const double theta = model::equilibrium_theta_rad(P, W);
 
   b.lines.push_back({"turbulence", in.u_scatter_m_s, "m/s", 1.0, in.u_scatter_m_s});
-  b.lines.push_back({"tracking", in.theta_tracking_rad, "rad", dw_dtheta,
-                     dw_dtheta * in.theta_tracking_rad});
+  b.lines.push_back(
+      {"tracking", in.theta_tracking_rad, "rad", dw_dtheta, dw_dtheta * in.theta_tracking_rad});
   const double dtheta_dpx = 2 * std::sin(0.5 * std::abs(theta)) / in.pivot_to_rest_px;
   b.lines.push_back({"pivot", in.pivot_sigma_px, "px", dw_dtheta * dtheta_dpx,
                      dw_dtheta * dtheta_dpx * in.pivot_sigma_px});
@@ -38,8 +38,8 @@ UncertaintyBudget uncertainty_budget(const model::ParamsD& P, const BudgetInputs
   // What the fit's uncertainty holds beyond C_d alone (other fitted terms,
   // their correlations, a leave-one-run-out refit's larger spread).
   const double fitted = std::isfinite(in.u_fitted_m_s) ? in.u_fitted_m_s : 0.0;
-  b.lines.push_back({"fitted_other", kNaN, "", kNaN,
-                     std::sqrt(std::max(0.0, fitted * fitted - u_cd * u_cd))});
+  b.lines.push_back(
+      {"fitted_other", kNaN, "", kNaN, std::sqrt(std::max(0.0, fitted * fitted - u_cd * u_cd))});
   const double dw_dl = sensitivity(P, W, "length_m", in.string_length_sigma_m);
   b.lines.push_back({"string_length", in.string_length_sigma_m, "m", dw_dl,
                      in.length_fitted ? 0.0 : dw_dl * in.string_length_sigma_m});

@@ -42,8 +42,8 @@ TEST(UncertaintyBudget, BaseModelAgainstTheClosedForm) {
   const double c = P.drag_constant_kg_m(), mg = P.ball_mass_kg * P.gravity_m_s2;
   const double theta = std::atan(c * W * W / mg);
   // W = √(m g tan θ / c): dW/dθ = √(m g / c) sec²θ / (2 √tan θ).
-  const double dw_dtheta = std::sqrt(mg / c) / (std::cos(theta) * std::cos(theta)) /
-                           (2 * std::sqrt(std::tan(theta)));
+  const double dw_dtheta =
+      std::sqrt(mg / c) / (std::cos(theta) * std::cos(theta)) / (2 * std::sqrt(std::tan(theta)));
   EXPECT_NEAR(line(b, "tracking").sensitivity, dw_dtheta, 1e-4 * dw_dtheta);
   EXPECT_NEAR(line(b, "tracking").u_m_s, dw_dtheta * 2e-4, 1e-4 * dw_dtheta * 2e-4);
   // Pivot: δθ = δ · 2 sin(θ/2) / ℓ.
@@ -90,8 +90,7 @@ TEST(UncertaintyBudget, FittedRemainderBeyondTheDragCoefficient) {
   BudgetInputs in = inputs(2.3);
   const double u_cd = line(uncertainty_budget(P, in), "drag_coefficient").u_m_s;
   in.u_fitted_m_s = 2 * u_cd;
-  EXPECT_NEAR(line(uncertainty_budget(P, in), "fitted_other").u_m_s, std::sqrt(3.0) * u_cd,
-              1e-12);
+  EXPECT_NEAR(line(uncertainty_budget(P, in), "fitted_other").u_m_s, std::sqrt(3.0) * u_cd, 1e-12);
 }
 
 }  // namespace

@@ -87,10 +87,11 @@ TEST(SummaryWindow, ShortRunsAreSummarisedAfterTheRampMarkedAndCovered) {
       ASSERT_GT(frames, 0) << s.run_id;
       EXPECT_NEAR(*s.coverage, static_cast<double>(found) / frames, 0.02) << s.run_id;
       if (s.method == "ekf")
-        std::printf("%s: settled at %.2f s (ramp ends %.2f s), window %.2f–%.2f s, coverage "
-                    "%.0f %%, EKF %.3f m/s, true wind %.3f m/s\n",
-                    s.run_id.c_str(), *s.settle_s, ramp_end_s, s.t_begin_s, s.t_end_s,
-                    100 * *s.coverage, s.mean_m_s.value_or(NAN), run.wind_m_s.norm());
+        std::printf(
+            "%s: settled at %.2f s (ramp ends %.2f s), window %.2f–%.2f s, coverage "
+            "%.0f %%, EKF %.3f m/s, true wind %.3f m/s\n",
+            s.run_id.c_str(), *s.settle_s, ramp_end_s, s.t_begin_s, s.t_end_s, 100 * *s.coverage,
+            s.mean_m_s.value_or(NAN), run.wind_m_s.norm());
     }
     EXPECT_EQ(methods, 4) << run.spec.id;
     // The table's row shows the coverage and the mark; the log warns by name.
