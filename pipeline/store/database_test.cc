@@ -86,15 +86,15 @@ TEST_F(StoreTest, EstimatesOfAnOlderStoreBecomeTheBaseModel) {
   }
 }
 
-// A summary of a version-7 store keeps its numbers; where its window came
+// A summary of a version-8 store keeps its numbers; where its window came
 // from is unknown (NULL), and it is not marked short.
-TEST_F(StoreTest, SummariesOfAVersion7StoreGainAnUnknownSettling) {
-  const std::string file = path("v7.sqlite");
+TEST_F(StoreTest, SummariesOfAVersion8StoreGainAnUnknownSettling) {
+  const std::string file = path("v8.sqlite");
   {
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
     for (const SchemaMigration& m : schema_migrations())
-      if (m.version <= 7) {
+      if (m.version <= 8) {
         ASSERT_EQ(sqlite3_exec(raw, m.sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << m.name;
       }
     const char* rows =
@@ -102,7 +102,7 @@ TEST_F(StoreTest, SummariesOfAVersion7StoreGainAnUnknownSettling) {
         "'/v/w30.mp4', 30);"
         "INSERT INTO summary (run_id, model, method, window_s, t_begin_s, t_end_s, mean_m_s, n) "
         "VALUES ('w30', 'base', 'ekf', 10, 2, 12, 2.5, 301);"
-        "PRAGMA user_version = 7;";
+        "PRAGMA user_version = 8;";
     ASSERT_EQ(sqlite3_exec(raw, rows, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(raw);
     sqlite3_close(raw);
   }

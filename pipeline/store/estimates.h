@@ -47,6 +47,9 @@ std::vector<std::string> estimate_methods(const Database& db, const std::string&
                                           const std::string& model = kBaseModel);
 // The models with estimates or summaries: kBaseModel first, then the others by name.
 std::vector<std::string> estimate_models(const Database& db);
+// The diagnosed model with estimates (there is at most one: a new diagnosis
+// replaces it), or "" when there is none.
+std::string diagnosed_estimate_model(const Database& db);
 // Removes every estimate, summary and calibration row of every model but the
 // base one (a new diagnosis replaces the diagnosed model's rows).
 void delete_non_base_estimates(const Database& db);
@@ -78,7 +81,7 @@ struct SummaryRecord {
   // fitted model's parameters, from the angle, and the three in quadrature.
   std::optional<double> u_scatter_m_s, u_model_m_s, u_angle_m_s, u_m_s;
   std::string model = kBaseModel;
-  // Schema 008: when the wind had settled (the window starts no earlier), the
+  // Schema 009: when the wind had settled (the window starts no earlier), the
   // fraction of the window's frames with an angle, and whether the window is
   // shorter than window_s (the settled part of the run is).
   std::optional<double> settle_s, coverage;

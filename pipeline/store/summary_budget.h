@@ -1,5 +1,5 @@
 #pragma once
-// Typed access to the uncertainty budget of each summary (schema 009): one row
+// Typed access to the uncertainty budget of each summary (schema 010): one row
 // per summary and source. Rows are deleted with their summary.
 
 #include <optional>

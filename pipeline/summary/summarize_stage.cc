@@ -220,9 +220,15 @@ ModelSummaries summarize_model(
         in.theta_tracking_rad = fit.residual_rms_rad;
         in.pivot_sigma_px = in.pivot_to_rest_px = std::nan("");
         if (const auto ref = store::get_reference(db, run.run_id)) {
-          in.pivot_sigma_px = ref->pivot_source == "fit" && ref->pivot_fit_rms_px
-                                  ? *ref->pivot_fit_rms_px
-                                  : kManifestPivotSigmaPx;
+          // A fitted pivot's own σ (the RMS of its two axes: the budget takes the
+          // error as isotropic), else its circle fit's RMS, else a hand-read one.
+          if (ref->pivot_sigma_x_px && ref->pivot_sigma_y_px)
+            in.pivot_sigma_px = std::sqrt(0.5 * (*ref->pivot_sigma_x_px * *ref->pivot_sigma_x_px +
+                                                 *ref->pivot_sigma_y_px * *ref->pivot_sigma_y_px));
+          else if (ref->pivot_source == "fit" && ref->pivot_fit_rms_px)
+            in.pivot_sigma_px = *ref->pivot_fit_rms_px;
+          else
+            in.pivot_sigma_px = kManifestPivotSigmaPx;
           in.pivot_to_rest_px = ref->length_px.value_or(std::nan(""));
         }
         in.string_length_sigma_m = length_sigma_m;

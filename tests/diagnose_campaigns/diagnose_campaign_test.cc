@@ -24,7 +24,9 @@
 
 #include "pipeline/store/database.h"
 #include "pipeline/store/discrepancy.h"
+#include "pipeline/store/estimates.h"
 #include "pipeline/store/kinematics.h"
+#include "tests/support/wind_truth.h"
 
 namespace {
 
@@ -93,6 +95,35 @@ void check_diagnosis(const HiddenCase& c, const std::string& store) {
   }
 }
 
+// The wind the user reads, from the model the diagnosis ended with (the base
+// model when it added nothing), meets the generator's true wind at the rest
+// position as its uncertainty says: no run beyond 3u, at most one beyond
+// U = 2u (windbob::testing::honest_coverage).
+void check_corrected_winds(const fs::path& dir, const std::string& store) {
+  nlohmann::json truth;
+  {
+    std::ifstream in(dir / "truth.json");
+    truth = nlohmann::json::parse(in);
+  }
+  const auto db = windbob::store::Database::open_existing(store);
+  const auto d = windbob::store::get_diagnosis(db);
+  ASSERT_TRUE(d.has_value());
+  const std::string model = d->final_model;
+  const auto j = windbob::testing::judge_winds(windbob::store::list_summaries(db, model),
+                                               windbob::testing::true_wind_last10s(truth),
+                                               {"equilibrium", "ekf", "ekf_smoothed"});
+  for (const auto& s : j.skipped) std::printf("[ skipped  ] %s\n", s.c_str());
+  for (const auto& v : j.judged)
+    std::printf("[ wind     ] %s %-12s true %.3f  %s %.3f ± %.3f  (%.1f u)\n", v.run_id.c_str(),
+                v.method.c_str(), v.true_m_s, model.c_str(), v.mean_m_s, v.u_m_s, v.z());
+  const auto c = windbob::testing::coverage_of(j.judged);
+  std::printf("[ coverage ] %d runs: %d within 1 u, %d within 2 u, %d beyond 3 u\n", c.runs, c.within_1u,
+              c.within_2u, c.beyond_3u);
+  EXPECT_TRUE(windbob::testing::honest_coverage(c)) << model << ": " << c.runs - c.within_2u
+                                                    << " runs beyond 2u, " << c.beyond_3u << " beyond 3u";
+  EXPECT_GE(c.runs, 3) << "fewer than three wind runs could be judged";
+}
+
 // Per process: another build's suite may run the same case at the same time.
 fs::path scratch_dir(const std::string& prefix, const HiddenCase& c) {
   return fs::temp_directory_path() /
@@ -136,6 +167,7 @@ TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
               c.effect.empty() ? "none" : c.effect.c_str(), t_synth, t_video, t_diag);
 
   check_diagnosis(c, store);
+  check_corrected_winds(dir, store);
   if (env_or("WINDBOB_SLOW_KEEP", "0") != "1") fs::remove_all(dir);
 }
 

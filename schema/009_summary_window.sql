@@ -1,4 +1,4 @@
--- windbob store, version 8: where each summary window comes from. The window
+-- windbob store, version 9: where each summary window comes from. The window
 -- is the last window_s seconds after the wind has settled (found from the
 -- run's angles, not assumed), so it may be shorter than window_s: such a row
 -- is marked. Coverage says how much of the window had an angle to estimate from.

@@ -1,4 +1,4 @@
--- windbob store, version 9: the uncertainty budget of each summary's mean
+-- windbob store, version 10: the uncertainty budget of each summary's mean
 -- (GUM, JCGM 100): per source the standard uncertainty of its input, the
 -- sensitivity of the wind to it and its part in m/s. The summary's u_m_s is
 -- these parts in quadrature. Rows go with their summary.
