@@ -14,11 +14,13 @@
 #include <fcntl.h>
 
 #include "pipeline/core/version.h"
+#include "pipeline/estimate/settled_window.h"
 #include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/report_queries.h"
 #include "pipeline/store/stage_runs.h"
+#include "pipeline/store/summary_budget.h"
 #include "reports/csv_export.h"
 #include "reports/figures.h"
 #include "reports/html_page.h"
@@ -96,9 +98,15 @@ HtmlTable summary_table(const ReportContext& ctx) {
   double window_s = ctx.options.summary_window_s;
   for (const auto& s : summaries) window_s = s.window_s;
   t.caption = "Per-throttle summary (table summary): wind over each run's last " +
-              fmt("%.0f", window_s) + " s, mean ± std (m/s), per method and the anemometer";
-  t.header = {"run", "throttle (%)", "anemometer", "equilibrium", "dynamic", "EKF",
-              "EKF smoothed", "EKF − anemometer"};
+              fmt("%.0f", window_s) +
+              " s after the wind settled, mean ± std (m/s), per method and the anemometer; "
+              "the window, when θ settled, and its coverage (share of the window's frames "
+              "with an angle). Marked: short (less than " + fmt("%.0f", window_s) +
+              " s after settling) and low coverage (below " + fmt("%.0f", 100 * estimate::kLowCoverage) +
+              " %)";
+  t.header = {"run",          "throttle (%)",     "anemometer", "equilibrium",
+              "dynamic",      "EKF",              "EKF smoothed", "EKF − anemometer",
+              "window (s)",   "settled at (s)",   "coverage (%)", "marks"};
   const auto pm = [](const std::optional<double>& m, const std::optional<double>& sd) {
     return m ? fmt("%.3f", *m) + (sd ? " ± " + fmt("%.3f", *sd) : "") : std::string();
   };
@@ -107,6 +115,7 @@ HtmlTable summary_table(const ReportContext& ctx) {
                                     run->throttle_pct ? fmt("%.0f", *run->throttle_pct) : ""};
     std::optional<double> an_mean, an_std, ekf;
     std::vector<std::string> cells;
+    const store::SummaryRecord* window = nullptr;  // the same for every method
     bool any = false;
     for (const char* m : kMethods) {
       std::string cell;
@@ -114,6 +123,7 @@ HtmlTable summary_table(const ReportContext& ctx) {
         if (s.run_id == run->run_id && s.method == m) {
           cell = pm(s.mean_m_s, s.std_m_s);
           any = true;
+          window = &s;
           if (s.anemometer_mean_m_s) {
             an_mean = s.anemometer_mean_m_s;
             an_std = s.anemometer_std_m_s;
@@ -126,10 +136,67 @@ HtmlTable summary_table(const ReportContext& ctx) {
     row.push_back(pm(an_mean, an_std));
     row.insert(row.end(), cells.begin(), cells.end());
     row.push_back(ekf && an_mean ? fmt("%+.3f", *ekf - *an_mean) : "");
+    row.push_back(fmt("%.2f", window->t_begin_s) + "–" + fmt("%.2f", window->t_end_s));
+    row.push_back(window->settle_s ? fmt("%.2f", *window->settle_s) : "not found");
+    row.push_back(window->coverage ? fmt("%.0f", 100 * *window->coverage) : "");
+    std::string marks;
+    if (window->window_short) marks = "short";
+    if (!window->coverage || *window->coverage < estimate::kLowCoverage)
+      marks += std::string(marks.empty() ? "" : ", ") + "low coverage";
+    row.push_back(marks);
     t.rows.push_back(std::move(row));
   }
   if (t.rows.empty())
     t.rows.push_back({"(no summaries yet: windbob-summarize has not run)", "", "", "", "", "", "",
+                      "", "", "", "", ""});
+  return t;
+}
+
+// The uncertainty budget of each wind run's EKF mean (table summary_budget),
+// in the form of GUM (JCGM 100) §7.2.6: source, input, sensitivity, part.
+HtmlTable budget_table(const ReportContext& ctx) {
+  static const std::map<std::string, std::string> kSources = {
+      {"turbulence", "turbulence of the wind (batch-means scatter of the window)"},
+      {"tracking", "tracking (angle error: the fit's residual RMS)"},
+      {"pivot", "pivot pixel"},
+      {"drag_coefficient", "drag coefficient C_d (fit)"},
+      {"fitted_other", "other fitted parameters, correlations, leave-one-run-out"},
+      {"string_length", "string length (manifest)"},
+      {"frame_rate", "frame rate (manifest, fractional)"}};
+  HtmlTable t;
+  t.caption = "Uncertainty budget of each wind run's EKF mean (table summary_budget; every "
+              "method's in the CSV): per source the standard uncertainty u(x) of its input, the "
+              "sensitivity |∂W/∂x| at the measured angle and its part |∂W/∂x|·u(x); combined in "
+              "quadrature (sources uncorrelated). docs/physics.md §6.5";
+  t.header = {"run", "source", "u(x)", "|∂W/∂x|", "part (m/s)", "share of u² (%)"};
+  const auto rows = store::list_summary_budget(*ctx.db);
+  const auto summaries = store::list_summaries(*ctx.db);
+  for (const store::RunRecord* run : ctx.wind_runs()) {
+    std::optional<double> combined;
+    for (const auto& s : summaries)
+      if (s.run_id == run->run_id && s.method == "ekf") combined = s.u_m_s;
+    bool any = false;
+    for (const auto& b : rows) {
+      if (b.run_id != run->run_id || b.method != "ekf") continue;
+      any = true;
+      const auto name = kSources.find(b.source);
+      const std::string unit = b.input_unit == "1" ? "" : " " + b.input_unit;
+      const std::string per = b.input_unit == "1" ? "m/s" : "m/s per " + b.input_unit;
+      t.rows.push_back(
+          {run->run_id, name == kSources.end() ? b.source : name->second,
+           b.input_sigma ? fmt("%.3g", *b.input_sigma) + unit : "",
+           b.sensitivity ? fmt("%.3g", *b.sensitivity) + " " + per : "",
+           b.u_m_s ? fmt("%.4f", *b.u_m_s) : "unknown",
+           b.u_m_s && combined && *combined > 0
+               ? fmt("%.1f", 100 * *b.u_m_s * *b.u_m_s / (*combined * *combined))
+               : ""});
+    }
+    if (any)
+      t.rows.push_back({run->run_id, "combined standard uncertainty u", "", "",
+                        combined ? fmt("%.4f", *combined) : "", "100"});
+  }
+  if (t.rows.empty())
+    t.rows.push_back({"(no budget yet: windbob-summarize has not run with a fit)", "", "", "", "",
                       ""});
   return t;
 }
@@ -338,6 +405,7 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
     }
 
     page.tables.push_back(summary_table(ctx));
+    page.tables.push_back(budget_table(ctx));
     if (auto t = model_comparison_table(ctx)) page.tables.push_back(std::move(*t));
     page.tables.push_back(calibration_table(db));
     page.tables.push_back(fit_table(ctx));

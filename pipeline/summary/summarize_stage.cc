@@ -10,11 +10,17 @@
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
 #include "pipeline/estimate/calibration_line.h"
+#include "pipeline/estimate/settled_window.h"
 #include "pipeline/estimate/window_summary.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/summary/model_uncertainty.h"
+#include "pipeline/summary/uncertainty_budget.h"
+#include "pipeline/config/manifest.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
+#include "pipeline/store/kinematics.h"
+#include "pipeline/store/runs.h"
+#include "pipeline/store/summary_budget.h"
 #include "pipeline/store/stage_runs.h"
 
 namespace windbob::estimate {
@@ -61,6 +67,30 @@ std::optional<RunAnemometer> load_anemometer(const store::RunRecord& run) {
   return std::nullopt;
 }
 
+// Where a run's wind settled, from its stored angles, and those angles (for
+// the coverage). The trailing mean spans one small-swing period of the model
+// the run was estimated with.
+struct RunAngles {
+  std::vector<double> t_s, theta_rad;
+  Settling settling;
+};
+RunAngles run_angles(const store::Database& db, const store::RunRecord& run,
+                     const std::string& model, const std::string& method) {
+  RunAngles a;
+  for (const store::KinematicsRow& k : store::get_kinematics(db, run.run_id)) {
+    a.t_s.push_back(k.t_s);
+    a.theta_rad.push_back(k.theta_rad.value_or(std::nan("")));
+  }
+  SettleOptions o;
+  if (const auto info = store::get_estimate_info(db, run.run_id, method, model)) {
+    const nlohmann::json doc = nlohmann::json::parse(info->params_json);
+    const model::ParamsD P = model::params_from_json(JsonReader(doc, db.path()));
+    o.smoothing_s = 2 * M_PI * std::sqrt(P.length_m / P.gravity_m_s2);
+  }
+  a.settling = find_settling(a.t_s, a.theta_rad, o);
+  return a;
+}
+
 }  // namespace
 
 ModelSummaries summarize_model(
@@ -70,6 +100,15 @@ ModelSummaries summarize_model(
     const ParameterCovariance* jackknife) {
   ModelSummaries out;
   const bool base = model == store::kBaseModel;
+  // What the user measured by hand and how well (the manifest's defaults when absent).
+  double length_sigma_m = campaign::Apparatus::kDefaultStringLengthUncertaintyM;
+  double fps_sigma = campaign::Camera::kDefaultFpsUncertainty;
+  if (const auto c = store::get_campaign(db)) {
+    const campaign::ApparatusAndCamera m =
+        campaign::apparatus_and_camera_from_text(c->manifest_json, c->manifest_path);
+    length_sigma_m = m.apparatus.string_length_sigma_m();
+    fps_sigma = m.camera.fps_sigma();
+  }
   std::map<std::int64_t, std::optional<store::FitRecord>> fits;  // by fit_id, read once
   // Per method: (throttle, mean) of each summarised run, for the calibration.
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> points;
@@ -84,6 +123,8 @@ ModelSummaries summarize_model(
     const std::vector<store::AnemometerReading>* anem =
         anem_it == anemometer.end() ? nullptr : &anem_it->second;
     bool anemometer_done = false;
+    const RunAngles angles = run_angles(db, run, model, methods.front());
+    bool window_reported = false;
     for (const std::string& method : methods) {
       const std::vector<store::EstimateRow> rows = store::get_estimates(db, run.run_id, method, model);
       if (rows.empty()) continue;
@@ -93,12 +134,36 @@ ModelSummaries summarize_model(
         // A flagged frame (dynamic residual, EKF gate) does not enter the mean.
         w.push_back(r.outlier ? std::nan("") : r.wind_m_s.value_or(std::nan("")));
       }
-      TimeWindow window;
-      try {
-        window = last_window(t.front(), t.back(), window_s);
-      } catch (const WindowTooShort& e) {
-        out.warnings.push_back("run '" + run.run_id + "': " + e.what());
-        break;  // the same for every method
+      const SummaryWindow sw =
+          settled_window(t.front(), t.back(), angles.settling.settle_s, window_s);
+      const TimeWindow window = sw.window;
+      const double coverage = window_coverage(angles.t_s, angles.theta_rad, window);
+      if (!window_reported) {  // the same for every method
+        window_reported = true;
+        char b[300];
+        if (!std::isfinite(angles.settling.settle_s)) {
+          std::snprintf(b, sizeof b,
+                        "run '%s': no settled wind found in its angles; summarised from "
+                        "%.2f s to %.2f s",
+                        run.run_id.c_str(), window.begin_s, window.end_s);
+          out.warnings.push_back(b);
+        }
+        if (sw.short_window) {
+          std::snprintf(b, sizeof b,
+                        "run '%s': only %.2f s after the wind settled (at %.2f s), shorter than "
+                        "the %.2f s summary window; summarised over what there is (marked short)",
+                        run.run_id.c_str(), window.end_s - window.begin_s, window.begin_s,
+                        window_s);
+          out.warnings.push_back(b);
+        }
+        if (!(coverage >= kLowCoverage)) {
+          std::snprintf(b, sizeof b,
+                        "run '%s': only %.0f %% of the summary window's frames have an angle "
+                        "(below %.0f %%); its means rest on little data",
+                        run.run_id.c_str(), std::isfinite(coverage) ? 100 * coverage : 0.0,
+                        100 * kLowCoverage);
+          out.warnings.push_back(b);
+        }
       }
       const WindowStats s = window_stats(t, w, window);
       store::SummaryRecord rec;
@@ -108,10 +173,15 @@ ModelSummaries summarize_model(
       rec.window_s = window_s;
       rec.t_begin_s = window.begin_s;
       rec.t_end_s = window.end_s;
+      rec.settle_s = finite(angles.settling.settle_s);
+      rec.coverage = finite(coverage);
+      rec.window_short = sw.short_window;
       rec.mean_m_s = finite(s.mean);
       rec.std_m_s = s.n > 1 ? finite(s.std) : std::nullopt;
       rec.n = static_cast<std::int64_t>(s.n);
       rec.u_scatter_m_s = finite(batch_mean_sigma(t, w, window));
+      const store::FitRecord* fit_used = nullptr;  // with the parameters it gave
+      model::ParamsD P_used;
       if (const auto info = store::get_estimate_info(db, run.run_id, method, model);
           info && info->fit_id && rec.mean_m_s) {
         auto [it, fresh] = fits.try_emplace(*info->fit_id);
@@ -119,6 +189,8 @@ ModelSummaries summarize_model(
         if (it->second) {
           const nlohmann::json doc = nlohmann::json::parse(info->params_json);
           const model::ParamsD P = model::params_from_json(JsonReader(doc, db.path()));
+          fit_used = &*it->second;
+          P_used = P;
           double u_model = std::sqrt(covariance_scale) *
                            wind_sigma_from_fit(P, *rec.mean_m_s, it->second->covariance_params,
                                                it->second->covariance);
@@ -132,7 +204,43 @@ ModelSummaries summarize_model(
               finite(std::abs(wind_per_angle(P, *rec.mean_m_s)) * it->second->residual_rms_rad);
         }
       }
-      if (rec.u_scatter_m_s || rec.u_model_m_s || rec.u_angle_m_s) {
+      if (fit_used && rec.mean_m_s && rec.u_model_m_s) {
+        // The budget: every source in quadrature is the mean's uncertainty.
+        BudgetInputs in;
+        in.wind_m_s = *rec.mean_m_s;
+        in.u_scatter_m_s = rec.u_scatter_m_s.value_or(std::nan(""));
+        in.u_fitted_m_s = *rec.u_model_m_s;
+        const store::FitRecord& fit = *fit_used;
+        in.cd_sigma = std::nan("");
+        bool length_fitted = false;
+        for (const store::FitParam& p : fit.params) {
+          if (p.param == "cd" && p.sigma) in.cd_sigma = std::sqrt(covariance_scale) * *p.sigma;
+          length_fitted = length_fitted || p.param == "length_m";
+        }
+        in.theta_tracking_rad = fit.residual_rms_rad;
+        in.pivot_sigma_px = in.pivot_to_rest_px = std::nan("");
+        if (const auto ref = store::get_reference(db, run.run_id)) {
+          // A fitted pivot's own σ (the RMS of its two axes: the budget takes the
+          // error as isotropic), else its circle fit's RMS, else a hand-read one.
+          if (ref->pivot_sigma_x_px && ref->pivot_sigma_y_px)
+            in.pivot_sigma_px = std::sqrt(0.5 * (*ref->pivot_sigma_x_px * *ref->pivot_sigma_x_px +
+                                                 *ref->pivot_sigma_y_px * *ref->pivot_sigma_y_px));
+          else if (ref->pivot_source == "fit" && ref->pivot_fit_rms_px)
+            in.pivot_sigma_px = *ref->pivot_fit_rms_px;
+          else
+            in.pivot_sigma_px = kManifestPivotSigmaPx;
+          in.pivot_to_rest_px = ref->length_px.value_or(std::nan(""));
+        }
+        in.string_length_sigma_m = length_sigma_m;
+        in.length_fitted = length_fitted;
+        in.fps_sigma = fps_sigma;
+        const UncertaintyBudget budget = uncertainty_budget(P_used, in);
+        for (const BudgetLine& l : budget.lines) {
+          out.budget.push_back({run.run_id, method, l.source, finite(l.input_sigma), l.input_unit,
+                                finite(l.sensitivity), finite(l.u_m_s), model});
+        }
+        rec.u_m_s = budget.combined_m_s;
+      } else if (rec.u_scatter_m_s || rec.u_model_m_s || rec.u_angle_m_s) {
         const double a = rec.u_scatter_m_s.value_or(0), b = rec.u_model_m_s.value_or(0),
                      c = rec.u_angle_m_s.value_or(0);
         rec.u_m_s = std::sqrt(a * a + b * b + c * c);
@@ -192,6 +300,13 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     if (r.kind == "wind") runs.push_back(r);
 
   nlohmann::json inputs = {{"window_s", o.window_s}};
+  // The budget's hand-measured uncertainties (the rest comes in with the estimates).
+  if (const auto c = store::get_campaign(db)) {
+    const campaign::ApparatusAndCamera m =
+        campaign::apparatus_and_camera_from_text(c->manifest_json, c->manifest_path);
+    inputs["string_length_sigma_m"] = m.apparatus.string_length_sigma_m();
+    inputs["fps_sigma"] = m.camera.fps_sigma();
+  }
   bool traceable = true;
   for (const store::RunRecord& r : runs) {
     const auto est = store::latest_ok_stage_run(db, "estimate", r.run_id);
@@ -209,6 +324,7 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     out.skipped = true;
     out.summaries = store::list_summaries(db);
     out.calibrations = store::list_calibrations(db);
+    out.budget = store::list_summary_budget(db);
     out.message = "summaries are fresh (inputs unchanged); skipped";
     return out;
   }
@@ -226,9 +342,10 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     out.summaries = std::move(m.summaries);
     out.calibrations = std::move(m.calibrations);
     out.warnings = std::move(m.warnings);
+    out.budget = std::move(m.budget);
 
     char msg[200];
-    std::snprintf(msg, sizeof msg, "%zu summaries over the last %.1f s, %zu calibration lines, %zu warning(s)",
+    std::snprintf(msg, sizeof msg, "%zu summaries over the last %.1f s after settling, %zu calibration lines, %zu warning(s)",
                   out.summaries.size(), o.window_s, out.calibrations.size(), out.warnings.size());
     out.message = msg;
     std::string full = out.message;
@@ -238,11 +355,13 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     for (const auto& [run_id, a] : anemometers)
       store::replace_anemometer(db, run_id, a.source, a.readings);
     store::replace_summaries(db, out.summaries, out.calibrations);
+    store::replace_summary_budget(db, out.budget);
     store::finish_stage_run(db, stage_run, "ok", full);
     tx.commit();
     // Read back in the store's order (by throttle).
     out.summaries = store::list_summaries(db);
     out.calibrations = store::list_calibrations(db);
+    out.budget = store::list_summary_budget(db);
     return out;
   } catch (const std::exception& e) {
     store::finish_stage_run(db, stage_run, "failed", e.what());
@@ -268,11 +387,16 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
   std::string out;
   char line[400];
   double window = summaries.empty() ? 0 : summaries.front().window_s;
-  std::snprintf(line, sizeof line, "wind (m/s), mean ± std over the last %.0f s of each run\n", window);
+  std::snprintf(line, sizeof line,
+                "wind (m/s), mean ± std over the last %.0f s of each run after the wind settled; "
+                "coverage: share of the window's frames with an angle\n",
+                window);
   out += line;
-  std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s\n", "run", "throttle",
-                "equilibrium", "dynamic", "ekf", "ekf_smoothed", "anemometer");
+  std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s %13s %8s\n", "run",
+                "throttle", "equilibrium", "dynamic", "ekf", "ekf_smoothed", "anemometer",
+                "window (s)", "coverage");
   out += line;
+  bool any_short = false, any_low = false;
   for (const store::RunRecord& r : runs) {
     if (r.kind != "wind") continue;
     const auto it = by_run.find(r.run_id);
@@ -288,11 +412,41 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
       if (s) any = s;
     }
     cols[4] = any ? cell(any->anemometer_mean_m_s, any->anemometer_std_m_s) : "—";
-    char thr[16] = "—";
+    char thr[16] = "—", span[32] = "—", cov[16] = "—";
     if (r.throttle_pct) std::snprintf(thr, sizeof thr, "%.0f %%", *r.throttle_pct);
-    std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s%s\n", r.run_id.c_str(), thr,
-                  cols[0].c_str(), cols[1].c_str(), cols[2].c_str(), cols[3].c_str(),
-                  cols[4].c_str(), any ? "" : "   (no summary)");
+    std::string marks;
+    if (any) {
+      std::snprintf(span, sizeof span, "%.1f–%.1f", any->t_begin_s, any->t_end_s);
+      if (any->coverage) std::snprintf(cov, sizeof cov, "%.0f %%", 100 * *any->coverage);
+      if (any->window_short) {
+        marks += " short";
+        any_short = true;
+      }
+      if (!any->coverage || *any->coverage < kLowCoverage) {
+        marks += " low-coverage";
+        any_low = true;
+      }
+      if (!any->settle_s) marks += " unsettled";
+    } else {
+      marks = " (no summary)";
+    }
+    // Columns padded by display width: "–" and "—" are one column, three bytes.
+    std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s %15s %8s%s\n",
+                  r.run_id.c_str(), thr, cols[0].c_str(), cols[1].c_str(), cols[2].c_str(),
+                  cols[3].c_str(), cols[4].c_str(), span, cov, marks.c_str());
+    out += line;
+  }
+  if (any_short) {
+    std::snprintf(line, sizeof line,
+                  "short: less than %.0f s after the wind settled; the mean is over what there "
+                  "is\n",
+                  window);
+    out += line;
+  }
+  if (any_low) {
+    std::snprintf(line, sizeof line,
+                  "low-coverage: angles on fewer than %.0f %% of the window's frames\n",
+                  100 * kLowCoverage);
     out += line;
   }
   if (!calibrations.empty()) out += "calibration: wind = intercept + slope · throttle\n";
