@@ -31,6 +31,7 @@ sources=(
   pipeline/model/simulator.cc pipeline/model/derived.cc pipeline/model/scenario.cc
   pipeline/model/params_json.cc
   pipeline/signal/butterworth.cc pipeline/signal/iir_filter.cc pipeline/signal/derivatives.cc
+  pipeline/signal/noise_floor.cc pipeline/estimate/settled_window.cc
   pipeline/estimate/angle_history.cc pipeline/estimate/still_noise.cc
   pipeline/estimate/planar_partials.cc pipeline/estimate/equilibrium_estimator.cc
   pipeline/estimate/ekf.cc pipeline/estimate/window_summary.cc

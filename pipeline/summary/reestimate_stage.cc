@@ -18,6 +18,7 @@
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
+#include "pipeline/store/summary_budget.h"
 
 namespace windbob::estimate {
 namespace {
@@ -186,6 +187,7 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
     out.summaries =
         summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale, &jackknife);
     store::replace_summaries(db, out.summaries.summaries, out.summaries.calibrations, out.model);
+    store::replace_summary_budget(db, out.summaries.budget, out.model);
     std::size_t failed = 0;
     for (const RunOutcome& r : out.runs) failed += r.status == RunOutcome::Status::kFailed;
     out.message = fmt::format("{} wind run(s) estimated again with {}{}, {} summaries, {} failed",

@@ -19,6 +19,7 @@
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
+#include "pipeline/store/summary_budget.h"
 
 namespace windbob::estimate {
 namespace {
@@ -126,9 +127,15 @@ TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
       if (b.run_id == r.run_id && b.method == r.method) {
         ++lines;
         if (b.u_m_s) u2 += *b.u_m_s * *b.u_m_s;
-        if (b.source == "pivot") EXPECT_FALSE(b.u_m_s);
-        if (b.source == "turbulence") EXPECT_EQ(b.u_m_s, r.u_scatter_m_s);
-        if (b.source == "tracking") EXPECT_NEAR(*b.u_m_s, *r.u_angle_m_s, 1e-12);
+        if (b.source == "pivot") {
+          EXPECT_FALSE(b.u_m_s);
+        }
+        if (b.source == "turbulence") {
+          EXPECT_EQ(b.u_m_s, r.u_scatter_m_s);
+        }
+        if (b.source == "tracking") {
+          EXPECT_NEAR(*b.u_m_s, *r.u_angle_m_s, 1e-12);
+        }
       }
     EXPECT_EQ(lines, 7) << r.run_id << " " << r.method;
     ASSERT_TRUE(r.u_m_s);
@@ -148,7 +155,9 @@ TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
     EXPECT_TRUE(r.window_short);
     EXPECT_DOUBLE_EQ(r.t_begin_s, *r.settle_s);
     EXPECT_DOUBLE_EQ(r.t_end_s, 6.0);
-    if (r.method == "ekf") EXPECT_NEAR(*r.mean_m_s, wind_at(40), 0.02 * wind_at(40));
+    if (r.method == "ekf") {
+      EXPECT_NEAR(*r.mean_m_s, wind_at(40), 0.02 * wind_at(40));
+    }
   }
   for (const store::SummaryRecord& r : long_runs) {
     const double thr = r.run_id == "w30" ? 30 : r.run_id == "w50" ? 50 : 70;
@@ -311,6 +320,17 @@ TEST_F(StagesTest, ReestimateUsesTheFinalFitBesideTheBaseRows) {
       }
   EXPECT_EQ(compared, 3);
   EXPECT_EQ(store::list_calibrations(db, out.model).size(), 4u);  // the methods; the anemometer's is base's
+  // Each diagnosed summary keeps its budget, and the budget is its u.
+  const auto budget = store::list_summary_budget(db, out.model);
+  ASSERT_FALSE(budget.empty());
+  for (const auto& x : diag) {
+    double u2 = 0;
+    for (const auto& row : budget)
+      if (row.run_id == x.run_id && row.method == x.method && row.u_m_s) u2 += *row.u_m_s * *row.u_m_s;
+    if (x.u_m_s) {
+      EXPECT_NEAR(std::sqrt(u2), *x.u_m_s, 1e-9 + 1e-6 * *x.u_m_s) << x.run_id << " " << x.method;
+    }
+  }
 
   d.final_model = "base";
   {
