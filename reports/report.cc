@@ -162,7 +162,8 @@ HtmlTable budget_table(const ReportContext& ctx) {
       {"drag_coefficient", "drag coefficient C_d (fit)"},
       {"fitted_other", "other fitted parameters, correlations, leave-one-run-out"},
       {"string_length", "string length (manifest)"},
-      {"frame_rate", "frame rate (manifest, fractional)"}};
+      {"frame_rate", "frame rate (manifest, fractional)"},
+      {"model_choice", "choice among look-alike effects the diagnosis could not tell apart"}};
   HtmlTable t;
   t.caption = "Uncertainty budget of each wind run's EKF mean (table summary_budget; every "
               "method's in the CSV): per source the standard uncertainty u(x) of its input, the "

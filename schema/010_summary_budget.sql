@@ -9,7 +9,7 @@ CREATE TABLE summary_budget (
   method      TEXT NOT NULL,
   source      TEXT NOT NULL CHECK (source IN ('turbulence', 'tracking', 'pivot',
                                               'drag_coefficient', 'fitted_other',
-                                              'string_length', 'frame_rate')),
+                                              'string_length', 'frame_rate', 'model_choice')),
   input_sigma REAL,           -- standard uncertainty of the input, in input_unit; NULL: none
   input_unit  TEXT NOT NULL,  -- m/s, rad, px, m, 1 (a ratio), '' without an input
   sensitivity REAL,           -- |∂W/∂input|, m/s per input_unit; NULL: not one input

@@ -373,6 +373,11 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       out.named.push_back(c->effect);
       for (const Refit* g : group)
         if (g != best) added.insert(g->row.effect);  // look-alikes are not tried again
+      if (group.size() > 1)
+        for (const Refit* g : group)
+          for (const fit::RunFitResult& rr : g->fit.runs)
+            st.look_alike_winds_m_s[g->row.effect][rr.run_id] =
+                rr.values[static_cast<int>(fit::RunParam::wind)];
       current = best->fit;
       heldout_current = best->row.heldout_rms_after_rad;
       model_changed = true;

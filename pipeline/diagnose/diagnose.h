@@ -9,6 +9,7 @@
 // what is left unexplained. The rule is written out in README.md ("How the
 // discrepancy workflow decides").
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,9 @@ struct DiagnoseStep {
   Disagreement before;  // the current model's disagreement at the start of the step
   std::vector<CandidateOutcome> candidates;
   std::vector<std::string> added;  // effect(s) added to the model in this step
+  // When the step was ambiguous: each look-alike's fitted wind per run (m/s),
+  // effect → run id → wind; what the choice among them does to the estimates.
+  std::map<std::string, std::map<std::string, double>> look_alike_winds_m_s;
 };
 
 struct Diagnosis {

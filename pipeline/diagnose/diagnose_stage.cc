@@ -66,6 +66,9 @@ store::DiagnosisRecord diagnosis_record(const Diagnosis& d) {
   rec.summary = d.summary;
   for (const DiagnoseStep& st : d.steps) {
     add_metrics(rec.metrics, st.step, st.before);
+    for (const auto& [effect, winds] : st.look_alike_winds_m_s)
+      for (const auto& [run, w] : winds)
+        rec.metrics.push_back({st.step, run, std::string(store::kLookAlikeWindMetric) + effect, w});
     for (const CandidateOutcome& c : st.candidates) {
       store::DiscrepancyRow r;
       r.step = c.step;

@@ -29,6 +29,10 @@ struct DiscrepancyRow {
   std::vector<DiscrepancyRunGap> runs;
 };
 
+// Metric name prefix of a look-alike's fitted wind per run at an ambiguous
+// step: "wind_m_s@" + the effect.
+inline constexpr const char* kLookAlikeWindMetric = "wind_m_s@";
+
 struct DiscrepancyMetric {
   int step = 0;
   std::string run_id;  // "" for campaign-wide numbers

@@ -26,7 +26,7 @@ std::vector<BudgetRow> list_summary_budget(const Database& db, const std::string
       "WHEN 'ekf_smoothed' THEN 3 ELSE 4 END, "
       "CASE b.source WHEN 'turbulence' THEN 0 WHEN 'tracking' THEN 1 WHEN 'pivot' THEN 2 "
       "WHEN 'drag_coefficient' THEN 3 WHEN 'fitted_other' THEN 4 WHEN 'string_length' THEN 5 "
-      "ELSE 6 END");
+      "WHEN 'frame_rate' THEN 6 ELSE 7 END");
   st.bind_all(model);
   std::vector<BudgetRow> out;
   while (st.step()) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 
 #include "pipeline/core/json_reader.h"
@@ -64,6 +65,40 @@ ParameterCovariance jackknife_of_final_fit(const store::Database& db, const stor
   return {c.names, c.matrix};
 }
 }  // namespace
+
+std::map<std::string, double> model_choice_uncertainty(const store::DiagnosisRecord& d) {
+  std::set<std::string> terms;
+  std::string rest = d.final_model;  // "base + a + b"
+  for (std::size_t pos; (pos = rest.find(" + ")) != std::string::npos; rest.erase(0, pos + 3))
+    terms.insert(rest.substr(0, pos));
+  terms.insert(rest);
+  // step → effect → run → wind
+  std::map<int, std::map<std::string, std::map<std::string, double>>> winds;
+  const std::string prefix = store::kLookAlikeWindMetric;
+  for (const store::DiscrepancyMetric& m : d.metrics)
+    if (m.value && m.metric.rfind(prefix, 0) == 0)
+      winds[m.step][m.metric.substr(prefix.size())][m.run_id] = *m.value;
+  std::map<std::string, double> u2;
+  for (const auto& [step, group] : winds) {
+    const std::map<std::string, double>* chosen = nullptr;
+    for (const auto& [effect, runs] : group)
+      if (terms.count(effect)) chosen = &runs;
+    if (!chosen) continue;
+    for (const auto& [run, w_chosen] : *chosen) {
+      double sum2 = 0;
+      int n = 0;
+      for (const auto& [effect, runs] : group)
+        if (const auto it = runs.find(run); it != runs.end()) {
+          sum2 += (it->second - w_chosen) * (it->second - w_chosen);
+          ++n;
+        }
+      if (n > 1) u2[run] += sum2 / n;
+    }
+  }
+  std::map<std::string, double> out;
+  for (const auto& [run, v] : u2) out[run] = std::sqrt(v);
+  return out;
+}
 
 AngleHistory on_true_clock(const AngleHistory& h, double time_scale) {
   if (!(time_scale > 0)) throw std::invalid_argument("time scale must be > 0");
@@ -178,6 +213,7 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
     }
     // The fit's covariance treats every sample as independent; the diagnosis
     // measured how many effectively are (its last step's pooled N_eff).
+    const std::map<std::string, double> model_choice = model_choice_uncertainty(*diagnosis);
     double covariance_scale = 1;
     int last_step = 0;
     for (const store::DiscrepancyMetric& m : diagnosis->metrics) last_step = std::max(last_step, m.step);
@@ -185,7 +221,7 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
       if (m.step == last_step && m.run_id.empty() && m.metric == "n_eff" && m.value && *m.value > 0)
         covariance_scale = std::max(1.0, static_cast<double>(fit->n_samples) / *m.value);
     out.summaries =
-        summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale, &jackknife);
+        summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale, &jackknife, &model_choice);
     store::replace_summaries(db, out.summaries.summaries, out.summaries.calibrations, out.model);
     store::replace_summary_budget(db, out.summaries.budget, out.model);
     std::size_t failed = 0;

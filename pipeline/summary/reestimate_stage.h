@@ -11,12 +11,14 @@
 // position (w(z) = w (1 + s (z + L)) is w at z = −L), where the anemometer is
 // held. An instrument effect (frame rate, length) corrects every estimate alike.
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "pipeline/estimate/estimate_stage.h"
 #include "pipeline/summary/summarize_stage.h"
 #include "pipeline/store/database.h"
+#include "pipeline/store/discrepancy.h"
 
 namespace windbob::estimate {
 
@@ -37,6 +39,15 @@ struct ReestimateOutcome {
 // Pure: the history on the true clock, t_true = time_scale · t_stated (the
 // fit's time scale is f_stated / f_true), its rates rescaled to match.
 AngleHistory on_true_clock(const AngleHistory& history, double time_scale);
+
+// When the diagnosis chose one effect of an ambiguous group, the data could
+// not tell it from its look-alikes, and each would give its own winds (the
+// diagnosis stores each one's fitted wind per run). They are taken as equally
+// likely about the chosen one: the choice's standard uncertainty per run is the
+// RMS over the group of each wind's difference from the chosen one's (the
+// chosen counting 0), summed in quadrature over ambiguous steps. Run id → m/s;
+// empty when no step of the final model was ambiguous.
+std::map<std::string, double> model_choice_uncertainty(const store::DiagnosisRecord& diagnosis);
 
 // Throws std::runtime_error when the store holds no diagnosis (run
 // windbob-diagnose first) or its final fit is missing.

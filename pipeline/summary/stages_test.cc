@@ -361,5 +361,26 @@ TEST(OnTrueClock, TimesAndRatesFollowTheTimeScale) {
   EXPECT_THROW(on_true_clock(h, 0), std::invalid_argument);
 }
 
+
+// Three look-alikes the diagnosis could not tell apart at step 1; the final
+// model kept the first. Winds 5.0 / 5.3 / 4.7 m/s on one run: the choice's u is
+// √((0² + 0.3² + 0.3²) / 3). A second, unambiguous step adds nothing; a run the
+// chosen effect has no wind for gets no part.
+TEST(ModelChoice, IsTheRmsOfTheLookAlikesWindsAboutTheChosenOne) {
+  store::DiagnosisRecord d;
+  d.final_model = "base + added_mass + wind_shear";
+  const std::string p = store::kLookAlikeWindMetric;
+  d.metrics = {{1, "t30", p + "added_mass", 5.0},    {1, "t30", p + "length_offset", 5.3},
+               {1, "t30", p + "frame_rate", 4.7},    {1, "t40", p + "length_offset", 6.0},
+               {1, "", "rms_rad", 0.001},            {2, "t30", "wind_m_s", 5.0}};
+  const auto u = model_choice_uncertainty(d);
+  ASSERT_EQ(u.size(), 1u);
+  EXPECT_NEAR(u.at("t30"), std::sqrt((0.09 + 0.09) / 3), 1e-12);
+
+  // A group none of whose members the final model kept says nothing about it.
+  d.final_model = "base + wind_shear";
+  EXPECT_TRUE(model_choice_uncertainty(d).empty());
+}
+
 }  // namespace
 }  // namespace windbob::estimate

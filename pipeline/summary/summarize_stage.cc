@@ -97,7 +97,7 @@ ModelSummaries summarize_model(
     const store::Database& db, const std::vector<store::RunRecord>& runs,
     const std::map<std::string, std::vector<store::AnemometerReading>>& anemometer,
     const std::string& model, double window_s, double covariance_scale,
-    const ParameterCovariance* jackknife) {
+    const ParameterCovariance* jackknife, const std::map<std::string, double>* model_choice_m_s) {
   ModelSummaries out;
   const bool base = model == store::kBaseModel;
   // What the user measured by hand and how well (the manifest's defaults when absent).
@@ -234,6 +234,9 @@ ModelSummaries summarize_model(
         in.string_length_sigma_m = length_sigma_m;
         in.length_fitted = length_fitted;
         in.fps_sigma = fps_sigma;
+        if (model_choice_m_s)
+          if (const auto c = model_choice_m_s->find(run.run_id); c != model_choice_m_s->end())
+            in.model_choice_m_s = c->second;
         const UncertaintyBudget budget = uncertainty_budget(P_used, in);
         for (const BudgetLine& l : budget.lines) {
           out.budget.push_back({run.run_id, method, l.source, finite(l.input_sigma), l.input_unit,

@@ -53,7 +53,8 @@ ModelSummaries summarize_model(
     const store::Database& db, const std::vector<store::RunRecord>& runs,
     const std::map<std::string, std::vector<store::AnemometerReading>>& anemometer,
     const std::string& model, double window_s, double covariance_scale = 1.0,
-    const ParameterCovariance* jackknife = nullptr);
+    const ParameterCovariance* jackknife = nullptr,
+    const std::map<std::string, double>* model_choice_m_s = nullptr);  // by run id
 
 // Throws windbob::InputError for a bad anemometer log (nothing is written).
 SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeOptions& options);

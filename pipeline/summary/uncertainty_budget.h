@@ -26,11 +26,14 @@ struct BudgetInputs {
   double string_length_sigma_m = 0;  // the manifest's
   bool length_fitted = false;        // the fit already carries L (its part is in u_fitted)
   double fps_sigma = 0;              // fractional σ of the frame rate (the manifest's)
+  // The diagnosis could not tell its chosen effect from look-alikes: how far
+  // their winds lie from the chosen one's (0: no ambiguity; see reestimate_stage.h).
+  double model_choice_m_s = 0;
 };
 
 struct BudgetLine {
   std::string source;      // turbulence | tracking | pivot | drag_coefficient | fitted_other |
-                           // string_length | frame_rate
+                           // string_length | frame_rate | model_choice
   double input_sigma = 0;  // standard uncertainty of the input, in input_unit (NaN: none)
   std::string input_unit;
   double sensitivity = 0;  // |∂W/∂input| in m/s per input_unit (NaN: not one input)
