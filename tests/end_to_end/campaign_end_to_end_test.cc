@@ -22,6 +22,7 @@
 #include "pipeline/store/detections.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
+#include "tests/support/run_command.h"
 
 namespace windbob {
 namespace {
@@ -61,13 +62,8 @@ void run_steady_campaign(bool recorded) {
   const fs::path store_path = dir / "e2e.sqlite";
   const std::string cmd = std::string(WINDBOB_BIN) + " run " + generated.manifest + " --store " +
                           store_path.string() + " --plain 2>" + (dir / "log").string();
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string table;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) table.append(buf, n);
-  const int status = pclose(pipe);
-  ASSERT_EQ(WEXITSTATUS(status), 0) << read_text(dir / "log");
+  const auto [status, table] = windbob::testing::run_capturing_stdout(cmd);
+  ASSERT_EQ(status, 0) << read_text(dir / "log");
   std::printf("%s", table.c_str());
 
   const auto db = store::Database::open_existing(store_path);

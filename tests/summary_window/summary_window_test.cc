@@ -19,6 +19,7 @@
 #include "pipeline/store/detections.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/kinematics.h"
+#include "tests/support/run_command.h"
 
 namespace windbob {
 namespace {
@@ -49,14 +50,9 @@ TEST(SummaryWindow, ShortRunsAreSummarisedAfterTheRampMarkedAndCovered) {
   const fs::path store_path = dir / "w.sqlite";
   const std::string cmd = std::string(WINDBOB_BIN) + " run " + generated.manifest + " --store " +
                           store_path.string() + " --jobs 2 --plain 2>" + (dir / "log").string();
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string table;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) table.append(buf, n);
-  const int status = pclose(pipe);
+  const auto [status, table] = windbob::testing::run_capturing_stdout(cmd);
   const std::string log = read_text(dir / "log");
-  ASSERT_EQ(WEXITSTATUS(status), 0) << log;
+  ASSERT_EQ(status, 0) << log;
   std::printf("%s", table.c_str());
 
   const auto db = store::Database::open_existing(store_path);

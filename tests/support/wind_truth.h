@@ -43,16 +43,15 @@ struct WindJudgement {
 };
 
 // Every summary of `methods` whose run the tracker covered: a run whose window
-// it mostly lost says nothing about the model. The coverage is the equilibrium
-// method's samples (frames with an angle) over the EKF's (every frame).
+// it mostly lost says nothing about the model. The coverage is the one the
+// summary stores (share of the window's frames with an angle).
 inline WindJudgement judge_winds(const std::vector<store::SummaryRecord>& summaries,
                                  const std::map<std::string, double>& true_wind,
                                  const std::vector<std::string>& methods, double min_coverage = 0.8) {
   WindJudgement out;
   for (const auto& [run_id, w_true] : true_wind) {
-    const store::SummaryRecord* eq = find_summary(summaries, run_id, "equilibrium");
     const store::SummaryRecord* ekf = find_summary(summaries, run_id, "ekf");
-    const double coverage = eq && ekf && ekf->n > 0 ? double(eq->n) / double(ekf->n) : 0;
+    const double coverage = ekf && ekf->coverage ? *ekf->coverage : 0;
     if (coverage < min_coverage) {
       out.skipped.push_back(run_id + ": angles on " + std::to_string(int(std::lround(100 * coverage))) +
                             " % of the window");
