@@ -164,8 +164,7 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
 
   std::vector<store::RunRecord> runs;
   if (o.run_ids.empty()) {
-    for (const store::RunRecord& r : store::list_runs(db))
-      if (r.kind == "wind") runs.push_back(r);
+    runs = store::list_wind_runs(db);
   } else {
     for (const std::string& id : o.run_ids) {
       const auto r = store::get_run(db, id);

@@ -148,6 +148,17 @@ TEST_F(StoreTest, ReopeningKeepsDataAndDoesNotRemigrate) {
   EXPECT_EQ(*r->anemometer_m_s, 4.1);
 }
 
+TEST_F(StoreTest, WindRunsAreListedByThrottleWithoutTheFreeSwing) {
+  Database db = Database::open(path("a.sqlite"));
+  put_run(db, {"t60", "wind", 60.0, "/v/t60.mp4", {}, {}, {}, {}});
+  put_run(db, {"free", "free_swing", std::nullopt, "/v/free.mp4", {}, {}, {}, {}});
+  put_run(db, {"t20", "wind", 20.0, "/v/t20.mp4", {}, {}, {}, {}});
+  std::vector<std::string> ids;
+  for (const RunRecord& r : list_wind_runs(db)) ids.push_back(r.run_id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"t20", "t60"}));
+  EXPECT_EQ(list_runs(db).size(), 3u);
+}
+
 TEST_F(StoreTest, StoreFromANewerWindbobIsRefused) {
   {
     Database db = Database::open(path("a.sqlite"));

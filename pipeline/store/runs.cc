@@ -83,6 +83,14 @@ std::vector<RunRecord> list_runs(const Database& db) {
   return out;
 }
 
+std::vector<RunRecord> list_wind_runs(const Database& db) {
+  Statement st = db.prepare(std::string("SELECT ") + kRunColumns +
+                            " FROM run WHERE kind = 'wind' ORDER BY throttle_pct, run_id");
+  std::vector<RunRecord> out;
+  while (st.step()) out.push_back(read_run(st));
+  return out;
+}
+
 void set_video_info(const Database& db, const std::string& run_id, const VideoInfo& v) {
   Statement st = db.prepare(
       "UPDATE run SET fps = ?, width = ?, height = ?, n_frames = ?, duration_s = ?, codec = ?, "

@@ -122,9 +122,7 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
     throw std::runtime_error(db.path() + ": the diagnosis's final fit " +
                              std::to_string(*diagnosis->final_fit_id) + " is missing; run windbob-diagnose again");
 
-  std::vector<store::RunRecord> runs;
-  for (const store::RunRecord& r : store::list_runs(db))
-    if (r.kind == "wind") runs.push_back(r);
+  const std::vector<store::RunRecord> runs = store::list_wind_runs(db);
 
   const nlohmann::json options_json = options_to_json(o.methods);
   nlohmann::json inputs = {{"diagnosis", diagnosis->stage_run_id.value_or(-1)},

@@ -298,9 +298,7 @@ ModelSummaries summarize_model(
 }
 
 SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeOptions& o) {
-  std::vector<store::RunRecord> runs;
-  for (const store::RunRecord& r : store::list_runs(db))
-    if (r.kind == "wind") runs.push_back(r);
+  const std::vector<store::RunRecord> runs = store::list_wind_runs(db);
 
   nlohmann::json inputs = {{"window_s", o.window_s}};
   // The budget's hand-measured uncertainties (the rest comes in with the estimates).
