@@ -31,8 +31,10 @@
 //   out_of_plane      wind azimuth in degrees from x towards y    5.0       generator (wind)
 //   turbulence        gust RMS as a fraction of the mean wind     0.03      generator (wind)
 //
-// drag_curve and string_drag have no pipeline candidate: they test what the
-// pipeline does with a shape it cannot fit.
+// The model's effects and their descriptions come from its registry
+// (pipeline/model/effect_registry.h); the reference simulator implements each
+// on its own. Effects here that the registry lacks (drag_curve, string_drag)
+// test what the pipeline does with a shape it cannot fit.
 //
 // Why these magnitudes: each changes the motion by roughly 1–5 % in the quantity
 // it acts on, as a real set-up would — C_a = 0.5 is the potential-flow value for a
@@ -73,8 +75,8 @@ double effect_or(const EffectValues& effects, const std::string& id, double off_
 
 // The pipeline-facing parameters: `nominal` (what the manifest describes, with
 // the true drag coefficient) with every physics effect the pipeline's model also
-// has applied (ExtraTerms, length). drag_curve and string_drag have no such term
-// and are left out; truth's motion does not come from these.
+// has applied (the registry's coefficients, length); the others are left out.
+// Truth's motion does not come from these.
 model::ParamsD apply_physics_effects(const model::ParamsD& nominal, const EffectValues& effects);
 
 }  // namespace windbob::synth

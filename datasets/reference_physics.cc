@@ -1,5 +1,8 @@
 #include "datasets/reference_physics.h"
 
+#include <set>
+#include <string>
+
 #include <stdexcept>
 
 namespace windbob::synth {
@@ -18,7 +21,19 @@ reference::Physics physics_for(const CampaignSpec& spec) {
 }
 
 reference::Physics with_physics_effects(reference::Physics P, const EffectValues& fx) {
-  for (const auto& [id, value] : fx) require_known_effect(id);
+  // What this simulator implements on its own. An effect registered in the
+  // model but not here would leave the truth without it: refuse it.
+  static const std::set<std::string> implemented = {
+      "added_mass",  "linear_damping", "coulomb_friction", "pivot_stiffness", "length_offset",
+      "reynolds_cd", "wind_shear",     "wake_asymmetry",   "drag_curve",      "jet_profile",
+      "string_drag", "frame_rate",     "angle_offset",     "out_of_plane",    "turbulence"};
+  for (const auto& [id, value] : fx) {
+    require_known_effect(id);
+    if (!implemented.count(id))
+      throw std::invalid_argument("effect '" + id +
+                                  "' has no implementation in the reference simulator "
+                                  "(datasets/reference) to make its truth with");
+  }
   P.length_m += effect_or(fx, "length_offset", 0);
   if (!(P.length_m > 0)) throw std::invalid_argument("length_offset makes the pendulum length <= 0");
   const double re_ref = reference::reynolds_number(P, kReferenceWindSpeed_m_s);

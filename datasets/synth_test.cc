@@ -477,7 +477,7 @@ TEST(SynthSpec, ReadsAFileAndNamesTheBadKey) {
   EXPECT_EQ(s.effects.size(), 1u);
   EXPECT_DOUBLE_EQ(s.runs[0].theta0_deg, 60);
   EXPECT_EQ(s.runs[1].anemometer_unit, "knots");
-  EXPECT_EQ(true_params(s).terms.linear_damping_kg_s, 1e-4);
+  EXPECT_EQ(true_params(s).terms.of<model::LinearDamping>(), 1e-4);
   nlohmann::json bad = good;
   bad["effects"]["added_mas"] = 0.5;
   try {

@@ -20,7 +20,7 @@ mkdir -p "$out/include" "$out/obj"
 
 # Only the header libraries the sources need, not all of /usr/include (its C
 # library headers would shadow emscripten's).
-for lib in eigen3/Eigen:Eigen nlohmann:nlohmann boost:boost; do
+for lib in eigen3/Eigen:Eigen nlohmann:nlohmann boost:boost ceres:ceres; do
   src=/usr/include/${lib%%:*}
   [[ -d $src ]] || { echo "web.sh: $src missing (scripts/setup.sh installs it)" >&2; exit 1; }
   ln -sfn "$src" "$out/include/${lib##*:}"

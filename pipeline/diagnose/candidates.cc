@@ -10,41 +10,29 @@ using fit::GlobalParam;
 
 const std::vector<Candidate>& candidate_library() {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  static const std::vector<Candidate> all = {
-      {"added_mass", "C_a", CandidateKind::refit, GlobalParam::added_mass_coeff,
-       "inertia and weight (period, with buoyancy)",
-       {0, inf, false, "a negative added mass does not exist"}},
-      {"linear_damping", "b_kg_s", CandidateKind::refit, GlobalParam::linear_damping,
-       "decay at low speed (exponential tail)",
-       {0, inf, false, "negative damping would feed the swing"}},
-      {"coulomb_friction", "torque_n_m", CandidateKind::refit, GlobalParam::coulomb_friction,
-       "decay at small amplitude (linear tail)",
-       {0, inf, false, "friction only takes energy out"}},
-      {"pivot_stiffness", "k_n_m_rad", CandidateKind::refit, GlobalParam::pivot_stiffness,
-       "restoring torque (shorter period, smaller deflection)",
-       {0, inf, false, "a bent string or tape resists rotation, it does not push the ball away from rest"}},
-      {"length_offset", "delta_length_m", CandidateKind::refit, GlobalParam::length,
-       "pendulum length (period)", {}, PriorKind::length},
-      {"reynolds_cd", "beta", CandidateKind::refit, GlobalParam::reynolds_cd,
-       "drag at different speeds (decay vs amplitude and wind)",
-       {-1, 1, false, "no sphere's drag falls faster than Stokes' C_d ∝ Re^-1 or rises as fast as Re^1"}},
-      {"wind_shear", "s_per_m", CandidateKind::refit, GlobalParam::wind_shear,
-       "wind felt at large deflection", {}},
-      {"jet_profile", "half_width_m", CandidateKind::refit, GlobalParam::jet_curvature,
-       "wind felt at large deflection, falling off faster the further out (a jet's core)",
-       {0, inf, false, "a jet is fastest on its axis: a wind that grows away from the rest position is not a jet"},
-       PriorKind::none, true},
-      {"wake_asymmetry", "a", CandidateKind::refit, GlobalParam::wake_asymmetry,
-       "drag swinging with vs against the wind",
-       {-1, 1, true, "the drag's difference with and against the wind cannot exceed the drag"}},
-      {"frame_rate", "fps_fraction", CandidateKind::refit, GlobalParam::time_scale,
-       "every time scale (period and decay alike)",
-       {-1, inf, true, "a frame rate is positive"}, PriorKind::frame_rate},
-      {"out_of_plane", "wind_azimuth_deg", CandidateKind::out_of_plane, GlobalParam::cd,
-       "the ball's azimuth φ (apparent size, horizontal track)", {}},
-      {"turbulence", "intensity", CandidateKind::turbulence, GlobalParam::cd,
-       "unmodelled low-frequency motion in steady wind", {0, inf, false, "an RMS is not negative"}},
-  };
+  static const std::vector<Candidate> all = [] {
+    std::vector<Candidate> out;
+    // Every registered effect: a term of the model, refitted.
+    for (int e = 0; e < model::kNumEffects; ++e) {
+      const model::EffectInfo& info = model::effect_infos()[e];
+      out.push_back({info.id, info.magnitude, CandidateKind::refit, GlobalParam::effect(e),
+                     info.acts_on,
+                     {info.domain_min, info.domain_max, info.domain_open, info.domain_reason},
+                     PriorKind::none, info.domain_on_fitted});
+    }
+    // Errors of what the user measured, and what the planar model cannot fit.
+    out.push_back({"length_offset", "delta_length_m", CandidateKind::refit, GlobalParam::length,
+                   "pendulum length (period)", {}, PriorKind::length});
+    out.push_back({"frame_rate", "fps_fraction", CandidateKind::refit, GlobalParam::time_scale,
+                   "every time scale (period and decay alike)",
+                   {-1, inf, true, "a frame rate is positive"}, PriorKind::frame_rate});
+    out.push_back({"out_of_plane", "wind_azimuth_deg", CandidateKind::out_of_plane, GlobalParam::cd,
+                   "the ball's azimuth φ (apparent size, horizontal track)", {}});
+    out.push_back({"turbulence", "intensity", CandidateKind::turbulence, GlobalParam::cd,
+                   "unmodelled low-frequency motion in steady wind",
+                   {0, inf, false, "an RMS is not negative"}});
+    return out;
+  }();
   return all;
 }
 
@@ -55,23 +43,18 @@ const Candidate* find_candidate(const std::string& effect) {
 }
 
 double effect_magnitude(const Candidate& c, double v, const model::ParamsD& manifest) {
-  switch (c.global) {
-    case GlobalParam::length: return v - manifest.length_m;
-    case GlobalParam::time_scale: return 1.0 / v - 1.0;  // true fps = stated (1 + ε)
-    // Half-width σ of w exp(−h² / (2σ²)); a uniform wind (κ ≤ 0) has none.
-    case GlobalParam::jet_curvature:
-      return v > 0 ? 1.0 / std::sqrt(2 * v) : std::numeric_limits<double>::infinity();
-    default: return v;
-  }
+  if (c.global == GlobalParam::length) return v - manifest.length_m;
+  if (c.global == GlobalParam::time_scale) return 1.0 / v - 1.0;  // true fps = stated (1 + ε)
+  if (const auto e = c.global.effect_index())
+    return model::effect_magnitude_of(model::effect_infos()[*e], v);
+  return v;
 }
 
 double effect_magnitude_slope(const Candidate& c, double v) {
-  switch (c.global) {
-    case GlobalParam::time_scale: return -1.0 / (v * v);
-    case GlobalParam::jet_curvature:
-      return v > 0 ? -std::pow(2 * v, -1.5) : std::numeric_limits<double>::quiet_NaN();
-    default: return 1.0;
-  }
+  if (c.global == GlobalParam::time_scale) return -1.0 / (v * v);
+  if (const auto e = c.global.effect_index())
+    return model::effect_magnitude_slope(model::effect_infos()[*e], v);
+  return 1.0;
 }
 
 MeasurementPriors::MeasurementPriors(const campaign::Apparatus& a, const campaign::Camera& c)
@@ -148,7 +131,7 @@ std::pair<double, double> fit_bounds(const Candidate& c, const model::ParamsD& m
 }
 
 double systematic_sigma(const Candidate& c, double v, const model::ParamsD& m, const MeasurementPriors& p) {
-  if (c.global != GlobalParam::added_mass_coeff) return 0;
+  if (c.global != GlobalParam::of<model::AddedMass>()) return 0;
   // Period and weight fix (1 + C_a)·ρV/m, so C_a carries the relative errors of
   // m and of V ∝ D³.
   return std::abs(1 + v) * std::hypot(p.ball_mass_sigma_kg / m.ball_mass_kg,

@@ -20,7 +20,7 @@ struct ModelSpec {
   // The terms already added: held inside their domain and prior in refits.
   std::set<GlobalParam> bounded;
   std::vector<std::string> effects;
-  bool buoyancy() const { return free.count(GlobalParam::added_mass_coeff) > 0; }
+  bool buoyancy() const { return free.count(GlobalParam::of<model::AddedMass>()) > 0; }
 };
 
 class Workflow {

@@ -10,13 +10,6 @@
 namespace windbob::estimate {
 namespace {
 
-bool base_model(const model::ExtraTerms<double>& X) {
-  return X.added_mass_coeff == 0 && !X.buoyancy && X.linear_damping_kg_s == 0 &&
-         X.coulomb_torque_n_m == 0 && X.pivot_stiffness_n_m_rad == 0 &&
-         X.reynolds_cd_exponent == 0 && X.wind_shear_per_m == 0 && X.wake_asymmetry == 0 &&
-         X.jet_curvature_per_m2 == 0;
-}
-
 // W with θ̈(θ, 0, W) = 0 in the full planar model, by bisection on W between 0
 // and 100 m/s on θ's side (θ̈ grows with the wind pushing towards θ).
 double wind_from_equilibrium_full(const model::ParamsD& P, double theta) {
@@ -35,7 +28,7 @@ double wind_from_equilibrium_full(const model::ParamsD& P, double theta) {
 }  // namespace
 
 double wind_from_equilibrium(const model::ParamsD& P, double theta_rad) {
-  return base_model(P.terms) ? model::wind_from_equilibrium_m_s(P, theta_rad)
+  return P.terms.base() ? model::wind_from_equilibrium_m_s(P, theta_rad)
                              : wind_from_equilibrium_full(P, theta_rad);
 }
 

@@ -47,11 +47,11 @@ TEST(EquilibriumEstimator, WithExtraTermsInvertsTheReferenceEquilibrium) {
   // The same physics told to both: the model's extra terms, and the reference
   // simulator's own force balance for where the ball hangs (the oracle).
   model::ParamsD P;
-  P.terms.added_mass_coeff = 0.5;
+  P.terms.of<model::AddedMass>() = 0.5;
   P.terms.buoyancy = true;
-  P.terms.pivot_stiffness_n_m_rad = 3e-4;
-  P.terms.wind_shear_per_m = 0.8;
-  P.terms.reynolds_cd_exponent = -0.1;
+  P.terms.of<model::PivotStiffness>() = 3e-4;
+  P.terms.of<model::WindShear>() = 0.8;
+  P.terms.of<model::ReynoldsCd>() = -0.1;
   reference::Physics truth;
   truth.added_mass_coeff = 0.5;
   truth.buoyancy = true;

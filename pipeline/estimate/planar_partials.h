@@ -1,10 +1,9 @@
 #pragma once
-// Analytic partial derivatives of the model's planar equation
+// Partial derivatives of the model's planar equation
 // θ̈ = model::planar_theta_ddot(P, θ, θ̇, W) with respect to θ, θ̇ and W, every
-// extra term included: the EKF's Jacobian F and the dynamic estimator's ∂θ̈/∂W.
-// It differentiates pendulum.h line by line; planar_partials_test.cc checks it
-// against Ceres automatic differentiation of planar_theta_ddot itself, so a
-// change to the model that is not mirrored here fails the test.
+// effect included: the EKF's Jacobian F and the dynamic estimator's ∂θ̈/∂W.
+// Automatic differentiation (Ceres Jets) of the model itself, so a new effect
+// needs no derivative of its own.
 
 #include "pipeline/model/parameters.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // The quantities a trajectory fit can free: model parameters shared by every run
-// of a campaign (drag coefficient, each extra term, length, the camera's time
-// scale) and nuisance terms of one run (initial state, time and angle offsets,
+// of a campaign (drag coefficient, each effect's coefficient, length, the
+// camera's time scale) and nuisance terms of one run (initial state, time and angle offsets,
 // wind). Names are the `param` column of the `fit` table.
 
 #include <array>
@@ -9,25 +9,35 @@
 #include <string>
 #include <string_view>
 
+#include "pipeline/model/effect_registry.h"
 #include "pipeline/model/parameters.h"
 
 namespace windbob::fit {
 
-// Shared by all runs. The order is the layout of the global parameter block.
-enum class GlobalParam {
-  cd,                 // drag coefficient C_d
-  added_mass_coeff,   // added_mass: C_a (buoyancy switched on with it)
-  linear_damping,     // linear_damping: b in kg/s
-  coulomb_friction,   // coulomb_friction: pivot torque in N·m
-  pivot_stiffness,    // pivot_stiffness: k in N·m/rad
-  reynolds_cd,        // reynolds_cd: exponent β of C_d ∝ Re^β
-  wind_shear,         // wind_shear: s in 1/m
-  wake_asymmetry,     // wake_asymmetry: a
-  length,             // length_offset: pivot-to-centre length L in m
-  time_scale,         // frame_rate: true time per stated time (f_stated / f_true)
-  jet_curvature,      // jet_profile: κ in 1/m² of w exp(−κ h²)
+// Shared by all runs: the drag coefficient, one coefficient per registered
+// effect (model/effect_registry.h, in its order), the pendulum length and the
+// camera's time scale (true time per stated time, f_stated / f_true). The index
+// is the position in the global parameter block.
+struct GlobalParam {
+  int index = 0;
+
+  static const GlobalParam cd, length, time_scale;
+  static constexpr GlobalParam effect(int effect_index) { return {1 + effect_index}; }
+  template <typename E>
+  static constexpr GlobalParam of() {
+    return effect(model::effect_index<E>());
+  }
+  // The registry index when this is an effect's coefficient.
+  std::optional<int> effect_index() const {
+    if (index >= 1 && index <= model::kNumEffects) return index - 1;
+    return std::nullopt;
+  }
+  auto operator<=>(const GlobalParam&) const = default;
 };
-inline constexpr int kNumGlobalParams = 11;
+inline constexpr int kNumGlobalParams = model::kNumEffects + 3;
+inline constexpr GlobalParam GlobalParam::cd{0};
+inline constexpr GlobalParam GlobalParam::length{model::kNumEffects + 1};
+inline constexpr GlobalParam GlobalParam::time_scale{model::kNumEffects + 2};
 
 // Per run. The order is the layout of each run's nuisance block.
 enum class RunParam {
@@ -53,16 +63,9 @@ GlobalVector global_vector(const model::ParamsD& params, double time_scale = 1.0
 template <typename T>
 model::Params<T> params_from_global(const model::ParamsD& base, const T* g) {
   model::Params<T> P = base.template cast<T>();
-  P.drag_coefficient = g[0];
-  P.terms.added_mass_coeff = g[1];
-  P.terms.linear_damping_kg_s = g[2];
-  P.terms.coulomb_torque_n_m = g[3];
-  P.terms.pivot_stiffness_n_m_rad = g[4];
-  P.terms.reynolds_cd_exponent = g[5];
-  P.terms.wind_shear_per_m = g[6];
-  P.terms.wake_asymmetry = g[7];
-  P.length_m = g[8];
-  P.terms.jet_curvature_per_m2 = g[10];
+  P.drag_coefficient = g[GlobalParam::cd.index];
+  for (int e = 0; e < model::kNumEffects; ++e) P.terms[e] = g[GlobalParam::effect(e).index];
+  P.length_m = g[GlobalParam::length.index];
   return P;
 }
 

@@ -148,7 +148,7 @@ FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& 
     if (!p) throw std::invalid_argument("unknown fit parameter '" + n + "'");
     fo.free_global.insert(*p);
   }
-  if (fo.free_global.count(GlobalParam::added_mass_coeff)) fo.base.terms.buoyancy = true;
+  if (fo.free_global.count(GlobalParam::of<model::AddedMass>())) fo.base.terms.buoyancy = true;
 
   const std::vector<RunSamples> runs = load_fit_runs(db, true, o.include_wind_runs, o.run_ids);
   bool has_free = false;

@@ -29,7 +29,7 @@ struct RunTrajectoryCost {
     const T* g = blocks[0];
     const T* r = blocks[1];
     const model::Params<T> P = params_from_global<T>(base, g);
-    const T& scale = g[static_cast<int>(GlobalParam::time_scale)];
+    const T& scale = g[GlobalParam::time_scale.index];
     const T& wind = r[static_cast<int>(RunParam::wind)];
     const T& offset_s = r[static_cast<int>(RunParam::time_offset)];
     const T& angle_offset = r[static_cast<int>(RunParam::angle_offset)];

@@ -15,7 +15,7 @@ namespace windbob::fit {
 
 namespace {
 
-constexpr int kStride = 16;  // ≥ kNumGlobalParams + kNumRunParams: one pass
+constexpr int kStride = kNumGlobalParams + kNumRunParams;  // every derivative in one pass
 using RunCostFunction = ceres::DynamicAutoDiffCostFunction<RunTrajectoryCost, kStride>;
 
 void check_runs(const std::vector<RunSamples>& runs) {
@@ -34,21 +34,12 @@ void check_runs(const std::vector<RunSamples>& runs) {
   }
 }
 
-// Free extra terms must start off zero: the model skips a term whose value is
-// exactly 0, and with it the term's derivative.
+// A free effect must not start at exactly zero: some effects skip themselves
+// there, and with them their derivative. Each effect says where to start.
 double nonzero_start(GlobalParam p, double v) {
   if (v != 0.0) return v;
-  switch (p) {
-    case GlobalParam::added_mass_coeff: return 1e-3;
-    case GlobalParam::linear_damping: return 1e-8;
-    case GlobalParam::coulomb_friction: return 1e-9;
-    case GlobalParam::pivot_stiffness: return 1e-7;
-    case GlobalParam::reynolds_cd: return 1e-4;
-    case GlobalParam::wind_shear: return 1e-4;
-    case GlobalParam::wake_asymmetry: return 1e-4;
-    case GlobalParam::jet_curvature: return 1e-4;
-    default: return v;
-  }
+  const std::optional<int> e = p.effect_index();
+  return e ? model::effect_infos()[*e].fit_start : v;
 }
 
 struct Problem {
@@ -88,7 +79,7 @@ std::unique_ptr<Problem> build(const std::vector<RunSamples>& runs, const FitOpt
                                std::vector<std::array<double, kNumRunParams>>& r) {
   auto P = std::make_unique<Problem>();
   for (int i = 0; i < kNumGlobalParams; ++i)
-    if (o.free_global.count(static_cast<GlobalParam>(i))) P->free_global_idx.push_back(i);
+    if (o.free_global.count(GlobalParam{i})) P->free_global_idx.push_back(i);
   P->problem.AddParameterBlock(g.data(), kNumGlobalParams);
   for (size_t k = 0; k < runs.size(); ++k) {
     const RunSamples& run = runs[k];
@@ -111,16 +102,20 @@ std::unique_ptr<Problem> build(const std::vector<RunSamples>& runs, const FitOpt
   set_free(P->problem, g.data(), kNumGlobalParams, P->free_global_idx);
   auto bound = [&](GlobalParam p, double lo, double hi) {
     if (!o.free_global.count(p)) return;
-    P->problem.SetParameterLowerBound(g.data(), static_cast<int>(p), lo);
-    P->problem.SetParameterUpperBound(g.data(), static_cast<int>(p), hi);
+    P->problem.SetParameterLowerBound(g.data(), p.index, lo);
+    P->problem.SetParameterUpperBound(g.data(), p.index, hi);
   };
   bound(GlobalParam::cd, 0.01, 5.0);
   bound(GlobalParam::length, 0.05, 10.0);
   bound(GlobalParam::time_scale, 0.5, 2.0);
-  bound(GlobalParam::added_mass_coeff, -20.0, 20.0);
+  for (int e = 0; e < model::kNumEffects; ++e) {
+    const model::EffectInfo& info = model::effect_infos()[e];
+    if (std::isfinite(info.fit_min) || std::isfinite(info.fit_max))
+      bound(GlobalParam::effect(e), info.fit_min, info.fit_max);
+  }
   for (const auto& [p, b] : o.bounds) {
     if (!o.free_global.count(p)) continue;
-    const int i = static_cast<int>(p);
+    const int i = p.index;
     if (std::isfinite(b.first)) P->problem.SetParameterLowerBound(g.data(), i, b.first);
     else P->problem.SetParameterLowerBound(g.data(), i, -std::numeric_limits<double>::max());
     if (std::isfinite(b.second)) P->problem.SetParameterUpperBound(g.data(), i, b.second);
@@ -173,9 +168,9 @@ std::vector<double> simulate_run(const model::ParamsD& params, double time_scale
 FitResult fit_trajectories(const std::vector<RunSamples>& runs, const FitOptions& o) {
   check_runs(runs);
   GlobalVector g = global_vector(o.base, o.time_scale);
-  for (GlobalParam p : o.free_global) g[static_cast<int>(p)] = nonzero_start(p, g[static_cast<int>(p)]);
+  for (GlobalParam p : o.free_global) g[p.index] = nonzero_start(p, g[p.index]);
   for (const auto& [p, b] : o.bounds)
-    if (o.free_global.count(p)) g[static_cast<int>(p)] = std::clamp(g[static_cast<int>(p)], b.first, b.second);
+    if (o.free_global.count(p)) g[p.index] = std::clamp(g[p.index], b.first, b.second);
   std::vector<std::array<double, kNumRunParams>> r;
   double longest_s = 0;
   if (!o.initial_runs.empty() && o.initial_runs.size() != runs.size())
@@ -210,7 +205,7 @@ FitResult fit_trajectories(const std::vector<RunSamples>& runs, const FitOptions
 
   // Residuals at the solution.
   res.params = params_from_global<double>(o.base, g.data());
-  res.time_scale = g[static_cast<int>(GlobalParam::time_scale)];
+  res.time_scale = g[GlobalParam::time_scale.index];
   double sum_sq = 0;
   for (size_t k = 0; k < runs.size(); ++k) {
     RunFitResult rr;
@@ -233,7 +228,7 @@ FitResult fit_trajectories(const std::vector<RunSamples>& runs, const FitOptions
 
   // Estimates and their covariance (Ceres), scaled by the residual variance.
   for (int i : P->free_global_idx) {
-    res.estimates.push_back({std::string(name(static_cast<GlobalParam>(i))), "", g[i], NAN});
+    res.estimates.push_back({std::string(name(GlobalParam{i})), "", g[i], NAN});
   }
   for (size_t k = 0; k < runs.size(); ++k)
     for (int i : P->free_run_idx[k]) {

@@ -65,10 +65,10 @@ TEST(TrajectoryFit, FitsAFrameRateErrorAndAnExtraTerm) {
   FitOptions o;
   o.base = testing::base_params_of(truth);
   o.base.drag_coefficient = 0.45;
-  o.free_global = {GlobalParam::cd, GlobalParam::linear_damping, GlobalParam::time_scale};
+  o.free_global = {GlobalParam::cd, GlobalParam::of<model::LinearDamping>(), GlobalParam::time_scale};
   const FitResult f = fit_trajectories({run}, o);
   EXPECT_NEAR(f.time_scale, 1.0 / 1.01, 1e-4) << f.brief_report;
-  EXPECT_NEAR(f.params.terms.linear_damping_kg_s, 2e-5, 0.1 * 2e-5);
+  EXPECT_NEAR(f.params.terms.of<model::LinearDamping>(), 2e-5, 0.1 * 2e-5);
   EXPECT_NEAR(f.params.drag_coefficient, 0.44, 0.01 * 0.44);
 }
 

@@ -24,7 +24,7 @@ TEST(Derived, EquilibriumEstimatorInvertsTheEquilibrium) {
 TEST(Derived, StiffnessAndBuoyancyMoveTheEquilibriumTheRightWay) {
   ParamsD P;
   const double base = equilibrium_theta_rad(P, 4.0);
-  P.terms.pivot_stiffness_n_m_rad = 5e-4;  // a spring towards the vertical: less deflection
+  P.terms.of<model::PivotStiffness>() = 5e-4;  // a spring towards the vertical: less deflection
   EXPECT_LT(equilibrium_theta_rad(P, 4.0), base);
   P = ParamsD{};
   P.terms.buoyancy = true;  // lighter in air: more deflection

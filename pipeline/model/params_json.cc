@@ -4,39 +4,18 @@ namespace windbob::model {
 
 ExtraTerms<double> terms_from_json(const JsonReader& in) {
   in.require_object();
-  static const char* known[] = {"added_mass_coeff",      "buoyancy",
-                                "linear_damping_kg_s",   "coulomb_torque_n_m",
-                                "pivot_stiffness_n_m_rad", "reynolds_cd_exponent",
-                                "wind_shear_per_m",      "wake_asymmetry",
-                                "jet_curvature_per_m2"};
-  for (const auto& [key, value] : in.node().items()) {
-    bool ok = false;
-    for (const char* k : known) ok = ok || key == k;
-    if (!ok) in.fail(key, "unknown model term");
-  }
+  for (const auto& [key, value] : in.node().items())
+    if (key != "buoyancy" && find_effect_param(key) < 0) in.fail(key, "unknown model term");
   ExtraTerms<double> t;
-  t.added_mass_coeff = in.number_or("added_mass_coeff", 0);
+  for (int i = 0; i < kNumEffects; ++i) t[i] = in.number_or(effect_infos()[i].param, 0);
   t.buoyancy = in.boolean_or("buoyancy", false);
-  t.linear_damping_kg_s = in.number_or("linear_damping_kg_s", 0);
-  t.coulomb_torque_n_m = in.number_or("coulomb_torque_n_m", 0);
-  t.pivot_stiffness_n_m_rad = in.number_or("pivot_stiffness_n_m_rad", 0);
-  t.reynolds_cd_exponent = in.number_or("reynolds_cd_exponent", 0);
-  t.wind_shear_per_m = in.number_or("wind_shear_per_m", 0);
-  t.jet_curvature_per_m2 = in.number_or("jet_curvature_per_m2", 0);
-  t.wake_asymmetry = in.number_or("wake_asymmetry", 0);
   return t;
 }
 
 nlohmann::json terms_to_json(const ExtraTerms<double>& t) {
-  return {{"added_mass_coeff", t.added_mass_coeff},
-          {"buoyancy", t.buoyancy},
-          {"linear_damping_kg_s", t.linear_damping_kg_s},
-          {"coulomb_torque_n_m", t.coulomb_torque_n_m},
-          {"pivot_stiffness_n_m_rad", t.pivot_stiffness_n_m_rad},
-          {"reynolds_cd_exponent", t.reynolds_cd_exponent},
-          {"wind_shear_per_m", t.wind_shear_per_m},
-          {"jet_curvature_per_m2", t.jet_curvature_per_m2},
-          {"wake_asymmetry", t.wake_asymmetry}};
+  nlohmann::json j = {{"buoyancy", t.buoyancy}};
+  for (int i = 0; i < kNumEffects; ++i) j[effect_infos()[i].param] = t[i];
+  return j;
 }
 
 ParamsD params_from_json(const JsonReader& in, ParamsD p) {

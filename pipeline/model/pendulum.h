@@ -12,28 +12,18 @@
 
 namespace windbob::model {
 
-template <typename T>
-using Vec3 = Eigen::Matrix<T, 3, 1>;
-template <typename T>
-using Vec2 = Eigen::Matrix<T, 2, 1>;
-
 // The wind profile: the wind at height h above the rest position over the wind
-// at rest (where the anemometer is held): linear shear, times a Gaussian jet
-// whose axis is at the rest height.
+// at rest (where the anemometer is held), from the effects that shape it.
 template <typename T>
-T wind_profile_factor(const ExtraTerms<T>& X, const T& height_above_rest_m) {
-  using std::exp;
-  const T& h = height_above_rest_m;
-  T f = T(1) + X.wind_shear_per_m * h;
-  if (value_of(X.jet_curvature_per_m2) != 0.0) f = f * exp(-X.jet_curvature_per_m2 * h * h);
-  return f;
+T wind_profile_factor(const Params<T>& P, const T& height_above_rest_m) {
+  return effects_wind_factor(P, height_above_rest_m);
 }
 
 // Wind felt by the ball: the wind at the rest height, scaled by the profile at
 // the ball's height above rest (z + L).
 template <typename T>
 Vec3<T> wind_at_ball(const Params<T>& P, const Vec3<T>& p, const Vec2<T>& wind) {
-  const T scale = wind_profile_factor(P.terms, T(p.z() + P.length_m));
+  const T scale = wind_profile_factor(P, T(p.z() + P.length_m));
   return Vec3<T>(wind.x() * scale, wind.y() * scale, T(0));
 }
 
@@ -43,10 +33,7 @@ Vec3<T> wind_at_ball(const Params<T>& P, const Vec3<T>& p, const Vec2<T>& wind) 
 template <typename T>
 Vec3<T> external_force(const Params<T>& P, const Vec3<T>& p, const Vec3<T>& v,
                        const Vec2<T>& wind) {
-  using std::pow;
   using std::sqrt;
-  using std::tanh;
-  const ExtraTerms<T>& X = P.terms;
   Vec3<T> F(T(0), T(0), -P.gravitational_mass_kg() * P.gravity_m_s2);
 
   const Vec3<T> w = wind_at_ball(P, p, wind);
@@ -54,39 +41,13 @@ Vec3<T> external_force(const Params<T>& P, const Vec3<T>& p, const Vec3<T>& v,
   // Guarded |u|: the free swing starts from rest in still air, where |u| has no
   // derivative; ε keeps autodiff finite and is invisible physically.
   const T speed = sqrt(u.squaredNorm() + T(kSpeedGuard_m_s * kSpeedGuard_m_s));
-  T cd = P.drag_coefficient;
-  if (value_of(X.reynolds_cd_exponent) != 0.0) {
-    const T reynolds = P.air_density_kg_m3 * speed * P.ball_diameter_m / P.air_viscosity_pa_s;
-    cd = cd * pow(reynolds / T(kReynoldsRef), X.reynolds_cd_exponent);
-  }
-  if (value_of(X.wake_asymmetry) != 0.0) {
-    // Swinging downwind the ball runs into its own wake and feels less drag.
-    const T wind_speed = sqrt(w.squaredNorm() + T(kSpeedGuard_m_s * kSpeedGuard_m_s));
-    const T along = v.dot(w) / wind_speed;
-    cd = cd * (T(1) - X.wake_asymmetry * tanh(along / T(kWakeSpeed_m_s)));
-  }
+  const auto along = [&] {
+    return T(v.dot(w) / sqrt(w.squaredNorm() + T(kSpeedGuard_m_s * kSpeedGuard_m_s)));
+  };
+  const T cd = effects_drag_coefficient(P, speed, along);
   const T c = T(0.5) * P.air_density_kg_m3 * cd * P.area_m2();
   F -= c * speed * u;
-
-  F -= X.linear_damping_kg_s * v;
-
-  if (value_of(X.coulomb_torque_n_m) != 0.0) {
-    const T vs = sqrt(v.squaredNorm() + T(kCoulombSpeed_m_s * kCoulombSpeed_m_s));
-    F -= (X.coulomb_torque_n_m / P.length_m) * v / vs;
-  }
-
-  if (value_of(X.pivot_stiffness_n_m_rad) != 0.0) {
-    // Torque −kθ about the pivot is a force kθ/L along the tangent towards the
-    // downward vertical; that tangent, (I − n nᵀ)(−ẑ), has length sin θ.
-    const T len = p.norm();
-    const Vec3<T> n = p / len;
-    const T horiz = sqrt(n.x() * n.x() + n.y() * n.y() + T(1e-24));
-    const T theta = atan2(horiz, -n.z());
-    const T theta_over_sin = value_of(horiz) < 1e-6 ? T(1) : theta / horiz;
-    const Vec3<T> down(T(0), T(0), T(-1));
-    const Vec3<T> tangent_down = down - n * n.dot(down);
-    F += (X.pivot_stiffness_n_m_rad * theta_over_sin / P.length_m) * tangent_down;
-  }
+  add_effect_forces(P, p, v, wind, &F);
   return F;
 }
 
@@ -133,37 +94,24 @@ void spherical_acceleration(const Params<T>& P, const T& theta, const T& phi,
 }
 
 // Planar reduction (φ = 0, w_y = 0, W = w_x): what one side-on camera sees.
-// θ̈ from θ, θ̇ and the wind W at the rest height, with every extra term.
+// θ̈ from θ, θ̇ and the wind W at the rest height, with every effect.
 template <typename T>
 T planar_theta_ddot(const Params<T>& P, const T& theta, const T& theta_dot, const T& W) {
   using std::cos;
-  using std::pow;
   using std::sin;
   using std::sqrt;
-  using std::tanh;
-  const ExtraTerms<T>& X = P.terms;
   const T st = sin(theta), ct = cos(theta);
   const T L = P.length_m;
-  const T Wb = W * wind_profile_factor(X, T(L * (T(1) - ct)));
+  const T Wb = W * wind_profile_factor(P, T(L * (T(1) - ct)));
   const T s = L * theta_dot - Wb * ct;  // u·e_θ
   const T speed = sqrt(s * s + Wb * Wb * st * st + T(kSpeedGuard_m_s * kSpeedGuard_m_s));
-  T cd = P.drag_coefficient;
-  if (value_of(X.reynolds_cd_exponent) != 0.0) {
-    const T reynolds = P.air_density_kg_m3 * speed * P.ball_diameter_m / P.air_viscosity_pa_s;
-    cd = cd * pow(reynolds / T(kReynoldsRef), X.reynolds_cd_exponent);
-  }
-  if (value_of(X.wake_asymmetry) != 0.0) {
-    const T along = L * theta_dot * ct * Wb / sqrt(Wb * Wb + T(kSpeedGuard_m_s * kSpeedGuard_m_s));
-    cd = cd * (T(1) - X.wake_asymmetry * tanh(along / T(kWakeSpeed_m_s)));
-  }
+  const auto along = [&] {
+    return T(L * theta_dot * ct * Wb / sqrt(Wb * Wb + T(kSpeedGuard_m_s * kSpeedGuard_m_s)));
+  };
+  const T cd = effects_drag_coefficient(P, speed, along);
   const T c = T(0.5) * P.air_density_kg_m3 * cd * P.area_m2();
   T force = -P.gravitational_mass_kg() * P.gravity_m_s2 * st - c * speed * s;
-  force -= X.linear_damping_kg_s * L * theta_dot;
-  if (value_of(X.coulomb_torque_n_m) != 0.0) {
-    const T v = L * theta_dot;
-    force -= (X.coulomb_torque_n_m / L) * v / sqrt(v * v + T(kCoulombSpeed_m_s * kCoulombSpeed_m_s));
-  }
-  force -= X.pivot_stiffness_n_m_rad * theta / L;
+  add_effect_planar_forces(P, theta, theta_dot, W, &force);
   return force / (P.inertial_mass_kg() * L);
 }
 

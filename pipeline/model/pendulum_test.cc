@@ -16,14 +16,14 @@ namespace {
 
 ParamsD params_with_all_terms() {
   ParamsD P;
-  P.terms.added_mass_coeff = 0.5;
+  P.terms.of<model::AddedMass>() = 0.5;
   P.terms.buoyancy = true;
-  P.terms.linear_damping_kg_s = 2e-4;
-  P.terms.coulomb_torque_n_m = 2e-6;
-  P.terms.pivot_stiffness_n_m_rad = 3e-4;
-  P.terms.reynolds_cd_exponent = -0.1;
-  P.terms.wind_shear_per_m = 0.8;
-  P.terms.wake_asymmetry = 0.1;
+  P.terms.of<model::LinearDamping>() = 2e-4;
+  P.terms.of<model::CoulombFriction>() = 2e-6;
+  P.terms.of<model::PivotStiffness>() = 3e-4;
+  P.terms.of<model::ReynoldsCd>() = -0.1;
+  P.terms.of<model::WindShear>() = 0.8;
+  P.terms.of<model::WakeAsymmetry>() = 0.1;
   return P;
 }
 
@@ -98,7 +98,7 @@ TEST(Pendulum, AutodiffIsFiniteStartingFromRestInStillAir) {
   // ∂θ̈/∂θ at the bottom in still air: −(m_g g + k/L)/(m_i L) (buoyancy, stiffness).
   const ParamsD Pd = params_with_all_terms();
   const double expected = -(Pd.gravitational_mass_kg() * Pd.gravity_m_s2 +
-                            Pd.terms.pivot_stiffness_n_m_rad / Pd.length_m) /
+                            Pd.terms.of<model::PivotStiffness>() / Pd.length_m) /
                           (Pd.inertial_mass_kg() * Pd.length_m);
   EXPECT_NEAR(acc.v[0], expected, 1e-9 * std::abs(expected));
 }

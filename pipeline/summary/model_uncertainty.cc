@@ -23,7 +23,7 @@ double wind_sigma_from_fit(const model::ParamsD& P, double wind_m_s,
     if (!p || *p == fit::GlobalParam::time_scale || i >= C.size() || i >= C[i].size()) continue;
     const double var = C[i][i];
     if (!(var > 0)) continue;
-    const int j = static_cast<int>(*p);
+    const int j = p->index;
     const double h = 0.1 * std::sqrt(var);
     fit::GlobalVector up = g0, down = g0;
     up[j] += h;

@@ -32,7 +32,7 @@ TEST(ModelUncertainty, WindPerAngleOfTheBaseModel) {
 
 TEST(ModelUncertainty, CorrelationsAndIgnoredTermsCount) {
   model::ParamsD P;
-  P.terms.wind_shear_per_m = 0.5;
+  P.terms.of<model::WindShear>() = 0.5;
   const double w = 5.5;
   const double s_cd = 0.005, s_shear = 0.05, rho = -0.7;
   const double theta = model::equilibrium_theta_rad(P, w);
@@ -41,7 +41,7 @@ TEST(ModelUncertainty, CorrelationsAndIgnoredTermsCount) {
   auto wind_at = [&](double dcd, double ds) {
     model::ParamsD Q = P;
     Q.drag_coefficient += dcd;
-    Q.terms.wind_shear_per_m += ds;
+    Q.terms.of<model::WindShear>() += ds;
     return wind_from_equilibrium(Q, theta);
   };
   const double j_cd = (wind_at(s_cd, 0) - wind_at(-s_cd, 0)) / (2 * s_cd);

@@ -65,7 +65,7 @@ TEST(UncertaintyBudget, BaseModelAgainstTheClosedForm) {
 // With a pivot stiffness the length enters: 2 W ∂W/∂L = −k θ / (c L² cos θ).
 TEST(UncertaintyBudget, StringLengthPartIsTheHandSensitivity) {
   model::ParamsD P;
-  P.terms.pivot_stiffness_n_m_rad = 3e-4;
+  P.terms.of<model::PivotStiffness>() = 3e-4;
   for (double W : {1.35, 4.35}) {
     const double theta = model::equilibrium_theta_rad(P, W);
     const double c = P.drag_constant_kg_m(), L = P.length_m;

@@ -97,25 +97,25 @@ struct EffectCase {
 
 const EffectCase kEffects[] = {
     {"added mass + buoyancy (steady wind)",
-     [](model::ParamsD& P) { P.terms.added_mass_coeff = 0.5, P.terms.buoyancy = true; },
+     [](model::ParamsD& P) { P.terms.of<model::AddedMass>() = 0.5, P.terms.buoyancy = true; },
      [](reference::Physics& R) { R.added_mass_coeff = 0.5, R.buoyancy = true; }, 1e-7},
-    {"linear damping", [](model::ParamsD& P) { P.terms.linear_damping_kg_s = 5e-5; },
+    {"linear damping", [](model::ParamsD& P) { P.terms.of<model::LinearDamping>() = 5e-5; },
      [](reference::Physics& R) { R.linear_damping_kg_s = 5e-5; }, 1e-7},
-    {"pivot stiffness", [](model::ParamsD& P) { P.terms.pivot_stiffness_n_m_rad = 3e-4; },
+    {"pivot stiffness", [](model::ParamsD& P) { P.terms.of<model::PivotStiffness>() = 3e-4; },
      [](reference::Physics& R) { R.pivot_stiffness_n_m_rad = 3e-4; }, 1e-7},
-    {"linear wind shear", [](model::ParamsD& P) { P.terms.wind_shear_per_m = 0.5; },
+    {"linear wind shear", [](model::ParamsD& P) { P.terms.of<model::WindShear>() = 0.5; },
      [](reference::Physics& R) {
        R.wind_profile.kind = reference::WindProfile::Kind::kLinear;
        R.wind_profile.shear_per_m = 0.5;
      },
      1e-7},
-    {"Gaussian jet", [](model::ParamsD& P) { P.terms.jet_curvature_per_m2 = 1 / (2 * 0.15 * 0.15); },
+    {"Gaussian jet", [](model::ParamsD& P) { P.terms.of<model::JetProfile>() = 1 / (2 * 0.15 * 0.15); },
      [](reference::Physics& R) {
        R.wind_profile.kind = reference::WindProfile::Kind::kGaussian;
        R.wind_profile.half_width_m = 0.15;
      },
      1e-7},
-    {"power-law C_d", [](model::ParamsD& P) { P.terms.reynolds_cd_exponent = 0.1; },
+    {"power-law C_d", [](model::ParamsD& P) { P.terms.of<model::ReynoldsCd>() = 0.1; },
      [](reference::Physics& R) {
        R.drag_law.kind = reference::DragLaw::Kind::kPowerLaw;
        R.drag_law.exponent = 0.1;
@@ -153,7 +153,7 @@ TEST(ReferenceAgreement, CoulombFrictionAgreesToTheRegularisations) {
   // 1e-3 rad/s of angular speed (0.6 mm/s): they differ only near turning
   // points, by an amount set by those scales.
   model::ParamsD P;
-  P.terms.coulomb_torque_n_m = 3e-5;
+  P.terms.of<model::CoulombFriction>() = 3e-5;
   reference::Physics R = physics_of(model::ParamsD{});
   R.pivot_friction_torque_n_m = 3e-5;
   const Disagreement swing = compare(P, R, kFreeSwing84);
@@ -164,7 +164,7 @@ TEST(ReferenceAgreement, CoulombFrictionAgreesToTheRegularisations) {
   // Settling in the wind, true Coulomb friction can hold the ball anywhere in a
   // dead band of about ±τ/(m g L) around the equilibrium; where each
   // regularisation lets it creep to inside that band differs (measured 1.3e-3 rad).
-  EXPECT_LT(wind.direction_rad, P.terms.coulomb_torque_n_m / (P.ball_mass_kg * P.gravity_m_s2 * P.length_m));
+  EXPECT_LT(wind.direction_rad, P.terms.of<model::CoulombFriction>() / (P.ball_mass_kg * P.gravity_m_s2 * P.length_m));
   // And the friction is really acting: without it the swing differs far more.
   model::ParamsD frictionless;
   EXPECT_GT(compare(frictionless, R, kFreeSwing84).direction_rad, 10 * swing.direction_rad);

@@ -1,0 +1,64 @@
+#pragma once
+// What a physical effect is to windbob: one term of the model, one fitted
+// coefficient, one switch of the synthetic generator and one candidate of the
+// discrepancy workflow. Each effect is a struct in pipeline/model/effects/ with
+// a static `info` (this file's EffectInfo) and any of these hooks, templated on
+// the scalar so Ceres Jets flow through them (c is the effect's coefficient in
+// its fit unit; P the model parameters; the model skips an effect whose
+// coefficient is exactly 0):
+//
+//   T inertial_mass_kg(const P&, c)          mass added to what accelerates
+//   T gravitational_mass_kg(const P&, c)     mass added to what gravity pulls on
+//   T wind_factor(const P&, c, h)            wind at height h above rest over the wind at rest
+//   T drag_factor(const P&, c, speed, along) C_d over its base value; speed = |ṗ − w|,
+//                                            along = ṗ·ŵ (the ball's speed with the wind)
+//   Vec3 force(const P&, c, p, v, wind)      force on the ball (Cartesian form; wind:
+//                                            the horizontal wind at the rest height)
+//   T planar_force(const P&, c, θ, θ̇, W)     the same force along e_θ (planar form)
+//
+// A hook may call effects_wind_factor(P, h) (effect_terms.h) for the wind's
+// profile at another height.
+//
+// The registry (effect_registry.h) lists the effects; everything else —
+// parameter blocks, JSON, the fit, the candidate library, the generator's
+// catalogue — iterates over it.
+
+#include <Eigen/Core>
+#include <limits>
+
+namespace windbob::model {
+
+template <typename T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <typename T>
+using Vec2 = Eigen::Matrix<T, 2, 1>;
+
+struct EffectInfo {
+  const char* id;         // name in specs, truth files, the store and `windbob-diagnose`
+  const char* param;      // fitted coefficient with its unit: JSON key and fit-table name
+  const char* magnitude;  // the reported magnitude (the generator's unit) with its unit
+  const char* unit;       // the magnitude's unit, for people
+  const char* acts_on;    // what it changes in the motion, for the diagnosis' evidence
+  const char* meaning;    // one line for the generator's catalogue and --help
+  double synth_default;   // the generator's default magnitude
+  // Where the magnitude can lie at all, and why (for the verdict).
+  double domain_min = -std::numeric_limits<double>::infinity();
+  double domain_max = std::numeric_limits<double>::infinity();
+  bool domain_open = false;  // the ends themselves excluded
+  const char* domain_reason = "";
+  // The domain bounds the fitted coefficient rather than the magnitude (a
+  // jet's half-width is reported, κ ≥ 0 is what can be judged).
+  bool domain_on_fitted = false;
+  // A free coefficient starts here when it is 0 (the model skips a zero term,
+  // which would leave Ceres no derivative).
+  double fit_start = 1e-4;
+  // Bounds the fit always applies (a box for the solver, wider than the domain).
+  double fit_min = -std::numeric_limits<double>::infinity();
+  double fit_max = std::numeric_limits<double>::infinity();
+  // Magnitude ↔ coefficient; nullptr: they are equal.
+  double (*magnitude_of)(double coefficient) = nullptr;
+  double (*magnitude_slope)(double coefficient) = nullptr;  // d magnitude / d coefficient
+  double (*coefficient_of)(double magnitude) = nullptr;     // throws std::invalid_argument
+};
+
+}  // namespace windbob::model
