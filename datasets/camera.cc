@@ -34,7 +34,7 @@ nlohmann::json PinholeCamera::to_json() const {
   nlohmann::json r = nlohmann::json::array();
   for (int i = 0; i < 3; ++i)
     r.push_back({world_to_camera(i, 0), world_to_camera(i, 1), world_to_camera(i, 2)});
-  return {{"model", "pinhole, no distortion"},
+  nlohmann::json j = {{"model", "pinhole, no distortion"},
           {"width_px", width_px},
           {"height_px", height_px},
           {"focal_px", focal_px},
@@ -43,6 +43,12 @@ nlohmann::json PinholeCamera::to_json() const {
           {"world_to_camera", r},
           {"roll_deg", roll_deg},
           {"pixels_per_m", pixels_per_m_at_swing_plane()}};
+  // Only an oblique camera names its orbit (a square one's truth is unchanged).
+  if (pan_deg != 0 || tilt_deg != 0) {
+    j["pan_deg"] = pan_deg;
+    j["tilt_deg"] = tilt_deg;
+  }
+  return j;
 }
 
 CameraFraming framing_from_json(const JsonReader& in) {
@@ -60,8 +66,17 @@ nlohmann::json framing_to_json(const CameraFraming& f) {
   return {{"distance_m", f.distance_m}, {"pivot_row_px", f.pivot_row_px}};
 }
 
+Eigen::Matrix3d camera_orbit(double pan_deg, double tilt_deg) {
+  const double p = pan_deg * std::numbers::pi / 180.0, t = tilt_deg * std::numbers::pi / 180.0;
+  Eigen::Matrix3d pan, tilt;
+  pan << std::cos(p), -std::sin(p), 0, std::sin(p), std::cos(p), 0, 0, 0, 1;
+  tilt << 1, 0, 0, 0, std::cos(t), -std::sin(t), 0, std::sin(t), std::cos(t);
+  return tilt * pan;
+}
+
 PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg,
-                                   const CameraFraming& framing) {
+                                   const CameraFraming& framing, double pan_deg,
+                                   double tilt_deg) {
   PinholeCamera cam;
   const double s = width_px / 1920.0;
   cam.width_px = width_px;
@@ -80,6 +95,15 @@ PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg,
   roll << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
   cam.world_to_camera = roll * unrolled;
   cam.roll_deg = roll_deg;
+  if (pan_deg != 0 || tilt_deg != 0) {
+    // Orbit about the pivot: world_to_camera · (p − c) becomes
+    // world_to_camera · (O p − c) = (world_to_camera O) (p − Oᵀ c).
+    const Eigen::Matrix3d orbit = camera_orbit(pan_deg, tilt_deg);
+    cam.centre_m = orbit.transpose() * cam.centre_m;
+    cam.world_to_camera = cam.world_to_camera * orbit;
+    cam.pan_deg = pan_deg;
+    cam.tilt_deg = tilt_deg;
+  }
   return cam;
 }
 

@@ -3,6 +3,15 @@
 // the swing plane (the x–z plane through the pivot), image x along world x
 // (downwind to the right), image y along −z. It may be rolled about its optical
 // axis. A ball nearer the camera (y < 0) looks bigger, as on film.
+//
+// It may also look at the swing plane obliquely: the camera orbits the pivot,
+// first by pan_deg about the vertical (z), then by tilt_deg about the
+// horizontal x axis, so the pivot keeps its pixel. In camera coordinates a
+// world point p is seen as the square camera would see pose · p, with
+//   pose = R_x(tilt) R_z(pan)   (R_a(α): the right-handed rotation by α about a)
+// so pan > 0 brings the downwind side (+x) nearer the far side (+y), and
+// tilt > 0 lifts the far side (+y) upwards — the camera then looks down on the
+// ball's rest from above the pivot's height.
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -18,6 +27,7 @@ struct PinholeCamera {
   Eigen::Vector3d centre_m{0, -1.28, -0.345};  // camera centre in the pivot frame
   Eigen::Matrix3d world_to_camera;     // rows: camera x (right), y (down), z (forward)
   double roll_deg = 0;
+  double pan_deg = 0, tilt_deg = 0;    // the orbit about the pivot (above)
 
   // Camera coordinates of a world point (z_cam > 0 in front).
   Eigen::Vector3d to_camera(const Eigen::Vector3d& p_m) const {
@@ -51,7 +61,11 @@ nlohmann::json framing_to_json(const CameraFraming& framing);
 // The campaign's camera at a scale (1 → 1920×1080): by default 1.28 m from the
 // swing plane, horizontal optical axis below the pivot so that the pivot sits at
 // (960, 92)·scale and the ball at rest near (960, 872)·scale before any roll.
+// pan_deg and tilt_deg orbit that camera about the pivot (see PinholeCamera).
 PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg,
-                                   const CameraFraming& framing = {});
+                                   const CameraFraming& framing = {}, double pan_deg = 0,
+                                   double tilt_deg = 0);
+// The orbit's rotation R_x(tilt) R_z(pan) (identity for 0, 0).
+Eigen::Matrix3d camera_orbit(double pan_deg, double tilt_deg);
 
 }  // namespace windbob::synth

@@ -61,6 +61,8 @@ void validate(const CampaignSpec& s) {
   if (!(s.drag_coefficient >= 0)) bad("drag_coefficient must be >= 0");
   if (!(s.sensor_noise >= 0 && s.sensor_noise <= 20)) bad("sensor_noise must be in [0, 20]");
   if (!(s.flicker >= 0 && s.flicker < 0.5)) bad("flicker must be in [0, 0.5)");
+  if (!(std::abs(s.camera_pan_deg) <= 30 && std::abs(s.camera_tilt_deg) <= 30))
+    bad("camera_pan_deg and camera_tilt_deg must be within ±30 (the ball must stay in view)");
   if (!(s.encoder.crf >= 0 && s.encoder.crf <= 51)) bad("encoder crf must be in [0, 51]");
   if (!have_encoder(s.encoder.codec)) bad("encoder codec " + s.encoder.codec + " is not in this libavcodec");
   const int rot = s.encoder.display_rotation_cw_deg;
@@ -87,6 +89,7 @@ void validate(const CampaignSpec& s) {
     if (!ids.insert(r.id).second) bad("duplicate run id '" + r.id + "'");
     if (r.kind == campaign::RunKind::kWind && !(r.wind_m_s >= 0)) bad(r.id + ": wind_m_s must be >= 0");
     if (std::abs(r.theta0_deg) >= 90) bad(r.id + ": |theta0_deg| must be < 90");
+    if (!(std::abs(r.wind_yaw_deg) <= 90)) bad(r.id + ": wind_yaw_deg must be within ±90");
     if (!anemometer_unit_known(r.anemometer_unit))
       bad(r.id + ": anemometer_unit must be m/s, km/h, mph, ft/min or knots");
     if (!(r.anemometer_noise >= 0 && r.anemometer_noise < 0.5)) bad(r.id + ": anemometer_noise in [0, 0.5)");
@@ -95,7 +98,8 @@ void validate(const CampaignSpec& s) {
 
 CampaignSpec spec_from_json(const JsonReader& in) {
   only_keys(in, {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
-                 "ramp_s", "release_s", "camera_roll_deg", "framing", "write_pivot_px",
+                 "ramp_s", "release_s", "camera_roll_deg", "camera_pan_deg", "camera_tilt_deg",
+                 "framing", "write_pivot_px",
                  "sensor_noise", "flicker", "video_start_clock", "apparatus", "effects", "encoder", "runs",
                  "look"});
   CampaignSpec s;
@@ -113,6 +117,8 @@ CampaignSpec spec_from_json(const JsonReader& in) {
   s.ramp_s = in.number_or("ramp_s", s.ramp_s);
   s.release_s = in.number_or("release_s", s.release_s);
   s.camera_roll_deg = in.number_or("camera_roll_deg", s.camera_roll_deg);
+  s.camera_pan_deg = in.number_or("camera_pan_deg", s.camera_pan_deg);
+  s.camera_tilt_deg = in.number_or("camera_tilt_deg", s.camera_tilt_deg);
   if (in.has("framing")) s.framing = framing_from_json(in.child("framing"));
   s.write_pivot_px = in.boolean_or("write_pivot_px", s.write_pivot_px);
   s.sensor_noise = in.number_or("sensor_noise", s.sensor_noise);
@@ -164,7 +170,7 @@ CampaignSpec spec_from_json(const JsonReader& in) {
     s.runs.clear();
     for (size_t i = 0; i < runs.array_size(); ++i) {
       const JsonReader r = runs.element(i);
-      only_keys(r, {"id", "kind", "throttle_pct", "wind_m_s", "theta0_deg", "duration_s",
+      only_keys(r, {"id", "kind", "throttle_pct", "wind_m_s", "wind_yaw_deg", "theta0_deg", "duration_s",
                     "occlusion", "distractor", "anemometer_unit", "anemometer_clock",
                     "anemometer_noise"});
       RunSpec run;
@@ -178,6 +184,7 @@ CampaignSpec spec_from_json(const JsonReader& in) {
       }
       run.throttle_pct = r.number_or("throttle_pct", run.throttle_pct);
       run.wind_m_s = r.number_or("wind_m_s", run.wind_m_s);
+      run.wind_yaw_deg = r.number_or("wind_yaw_deg", run.wind_yaw_deg);
       run.theta0_deg = r.number_or("theta0_deg", run.theta0_deg);
       run.duration_s = r.number_or("duration_s", run.duration_s);
       run.occlusion = r.boolean_or("occlusion", run.occlusion);
@@ -202,7 +209,7 @@ nlohmann::json spec_to_json(const CampaignSpec& s) {
   using nlohmann::json;
   json runs = json::array();
   for (const RunSpec& r : s.runs) {
-    runs.push_back({{"id", r.id},
+    json run = {{"id", r.id},
                     {"kind", campaign::run_kind_name(r.kind)},
                     {"throttle_pct", r.throttle_pct},
                     {"wind_m_s", r.wind_m_s},
@@ -212,10 +219,12 @@ nlohmann::json spec_to_json(const CampaignSpec& s) {
                     {"distractor", r.distractor},
                     {"anemometer_unit", r.anemometer_unit},
                     {"anemometer_clock", r.anemometer_clock},
-                    {"anemometer_noise", r.anemometer_noise}});
+                    {"anemometer_noise", r.anemometer_noise}};
+    if (r.wind_yaw_deg != 0) run["wind_yaw_deg"] = r.wind_yaw_deg;  // absent: in the plane
+    runs.push_back(std::move(run));
   }
   const auto& a = s.apparatus;
-  return {{"name", s.name},
+  json out = {{"name", s.name},
           {"seed", s.seed},
           {"scale", s.scale},
           {"duration_s", s.duration_s},
@@ -249,6 +258,10 @@ nlohmann::json spec_to_json(const CampaignSpec& s) {
             {"trim_tail_s", s.trim_tail_s}}},
           {"look", look_to_json(s.look)},
           {"runs", runs}};
+  // Only an oblique camera names its orbit, so a square campaign's truth is as before.
+  if (s.camera_pan_deg != 0) out["camera_pan_deg"] = s.camera_pan_deg;
+  if (s.camera_tilt_deg != 0) out["camera_tilt_deg"] = s.camera_tilt_deg;
+  return out;
 }
 
 }  // namespace windbob::synth

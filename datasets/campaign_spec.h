@@ -9,14 +9,15 @@
 // A spec file (windbob-synth SPEC.json) holds the same fields; every key is
 // optional and keeps the default when absent:
 //   {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
-//    "ramp_s", "release_s", "camera_roll_deg", "framing": {"distance_m",
+//    "ramp_s", "release_s", "camera_roll_deg", "camera_pan_deg", "camera_tilt_deg",
+//    "framing": {"distance_m",
 //    "pivot_row_px"}, "write_pivot_px", "sensor_noise", "flicker",
 //    "video_start_clock", "apparatus": {"ball_mass_kg", "ball_diameter_m",
 //    "string_length_m", "drag_coefficient", "air_density_kg_m3",
 //    "air_viscosity_pa_s", "gravity_m_s2"}, "effects": {"ID": value, ...},
 //    "encoder": {"crf", "preset", "codec", "rotation_cw_deg", "container",
 //    "trim_lead_s", "trim_tail_s"}, "look": {see look.h}, "runs": [{"id", "kind", "throttle_pct",
-//    "wind_m_s", "theta0_deg", "duration_s", "occlusion", "distractor",
+//    "wind_m_s", "wind_yaw_deg", "theta0_deg", "duration_s", "occlusion", "distractor",
 //    "anemometer_unit", "anemometer_clock", "anemometer_noise"}]}
 // ("effects" replaces the default set: {} switches turbulence off too.)
 
@@ -38,6 +39,9 @@ struct RunSpec {
   campaign::RunKind kind = campaign::RunKind::kWind;
   double throttle_pct = 0;
   double wind_m_s = 0;        // mean wind speed once the blower is up
+  // Direction of the mean wind from x (the camera's downwind) towards y (away
+  // from the camera), degrees; 0 blows in the swing plane.
+  double wind_yaw_deg = 0;
   double theta0_deg = 0;      // free swing: released from rest at this angle
   double duration_s = 0;      // 0: the campaign's duration_s
   bool occlusion = false;     // a hand passes in front of the ball (twice)
@@ -58,6 +62,9 @@ struct CampaignSpec {
   double ramp_s = 1;           // blower ramp-up
   double release_s = 0.5;      // free swing: held still at θ0 until released
   double camera_roll_deg = 0;  // visible option; angle_offset adds to it
+  // An oblique camera: it orbits the pivot by pan about the vertical, then by
+  // tilt about the horizontal in-plane axis (camera.h); 0, 0 looks square on.
+  double camera_pan_deg = 0, camera_tilt_deg = 0;
   CameraFraming framing;       // camera distance and the pivot's row
   bool write_pivot_px = true;  // put the true pivot pixel in the manifest
   double sensor_noise = 2.0;   // σ of the sensor noise in Y, 8-bit levels (U, V: 0.6×)

@@ -72,7 +72,7 @@ model::ParamsD true_params(const CampaignSpec& spec) {
 PinholeCamera campaign_camera(const CampaignSpec& spec) {
   return make_campaign_camera(spec.width_px(), spec.height_px(),
                               spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"),
-                              spec.framing);
+                              spec.framing, spec.camera_pan_deg, spec.camera_tilt_deg);
 }
 
 uint64_t run_seed(const CampaignSpec& spec, size_t run_index) {
@@ -83,7 +83,9 @@ BlowerWind run_wind(const CampaignSpec& spec, size_t run_index) {
   const RunSpec& run = spec.runs.at(run_index);
   BlowerWindSpec w;
   if (run.kind == campaign::RunKind::kWind) {
-    const double az = effect_or(spec.effects, "out_of_plane") * std::numbers::pi / 180.0;
+    // The run's yaw and the hidden out_of_plane effect add (+ 0 leaves the angle exact).
+    const double az =
+        (effect_or(spec.effects, "out_of_plane") + run.wind_yaw_deg) * std::numbers::pi / 180.0;
     w.mean_m_s = run.wind_m_s * Eigen::Vector2d(std::cos(az), std::sin(az));
   }
   w.start_s = spec.still_s;
@@ -408,6 +410,13 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
       run["wind_ramp_s"] = t.wind_ramp_s;
       run["wind_m_s"] = {t.wind_m_s.x(), t.wind_m_s.y()};
       run["wind_speed_m_s"] = t.wind_m_s.norm();
+      // The wind's direction from x towards y (docs/physics.md), only on a yawed run.
+      if (t.spec.wind_yaw_deg != 0) {
+        run["wind_yaw_deg"] = t.spec.wind_yaw_deg;
+        run["wind_dir_deg"] = std::atan2(t.wind_m_s.y(), t.wind_m_s.x()) * 180 / std::numbers::pi;
+        run["wind_last10s_dir_deg"] =
+            std::atan2(t.last_10s.mean_m_s.y(), t.last_10s.mean_m_s.x()) * 180 / std::numbers::pi;
+      }
       run["wind_last10s_mean_m_s"] = {t.last_10s.mean_m_s.x(), t.last_10s.mean_m_s.y()};
       run["wind_last10s_std_m_s"] = {t.last_10s.std_m_s.x(), t.last_10s.std_m_s.y()};
       run["wind_speed_last10s_mean_m_s"] = t.last_10s.speed_mean_m_s;

@@ -198,6 +198,56 @@ TEST(SynthTruth, CameraProjectsThePivotAndScalesWithDepth) {
   EXPECT_NEAR(r1 / r0, std::hypot(1.28, cam.centre_m.z() + 0.6) / std::hypot(1.18, cam.centre_m.z() + 0.6), 1e-3);
 }
 
+TEST(SynthTruth, ObliqueCameraOrbitsThePivotAsItsRotationSays) {
+  CampaignSpec spec;  // full size
+  spec.camera_pan_deg = 10;
+  spec.camera_tilt_deg = -7;
+  const PinholeCamera square = make_campaign_camera(spec.width_px(), spec.height_px(), 0, spec.framing);
+  const PinholeCamera cam = campaign_camera(spec);
+  // The pivot keeps its pixel; every other point is seen as the square camera
+  // sees it turned by R_x(tilt) R_z(pan), written out here by hand.
+  EXPECT_NEAR((cam.project(Eigen::Vector3d::Zero()) - square.project(Eigen::Vector3d::Zero())).norm(), 0, 1e-9);
+  const double p = 10 * kDeg, t = -7 * kDeg;
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.3, 0.05, -0.5), Eigen::Vector3d(-0.4, 0, -0.2)}) {
+    const Eigen::Vector3d panned(std::cos(p) * q.x() - std::sin(p) * q.y(),
+                                 std::sin(p) * q.x() + std::cos(p) * q.y(), q.z());
+    const Eigen::Vector3d turned(panned.x(), std::cos(t) * panned.y() - std::sin(t) * panned.z(),
+                                 std::sin(t) * panned.y() + std::cos(t) * panned.z());
+    EXPECT_NEAR((cam.project(q) - square.project(turned)).norm(), 0, 1e-9);
+  }
+  // Panned towards +y, the downwind side is farther away: a point at +x looks
+  // nearer the pivot than its mirror at −x.
+  spec.camera_tilt_deg = 0;
+  const PinholeCamera panned = campaign_camera(spec);
+  const Eigen::Vector2d pv = panned.project(Eigen::Vector3d::Zero());
+  EXPECT_LT((panned.project({0.5, 0, -0.3}) - pv).norm(), (panned.project({-0.5, 0, -0.3}) - pv).norm());
+  // The truth names the orbit, and a square camera's truth does not.
+  EXPECT_EQ(cam.to_json().at("pan_deg"), 10);
+  EXPECT_FALSE(square.to_json().contains("pan_deg"));
+}
+
+TEST(SynthTruth, YawedWindSettlesTheBallDownwindInItsOwnDirection) {
+  CampaignSpec spec = small_spec(12);
+  spec.effects = {};  // steady wind: the rest is exact
+  spec.runs = {wind_run("t50", 4.5)};
+  spec.runs[0].wind_yaw_deg = 30;
+  const RunTruth t = simulate_run(spec, 0);
+  EXPECT_NEAR(t.wind_m_s.norm(), 4.5, 1e-12);
+  EXPECT_NEAR(std::atan2(t.wind_m_s.y(), t.wind_m_s.x()), 30 * kDeg, 1e-12);
+  // Settled, drag along the wind balances gravity: the ball hangs in the
+  // vertical plane of the wind (φ = yaw) at the equilibrium angle of |w|.
+  const FrameTruth& last = t.frames.back();
+  EXPECT_NEAR(last.phi_rad, 30 * kDeg, 1e-3);
+  EXPECT_NEAR(last.theta_rad, t.equilibrium_theta_rad, 2e-3);
+  // The in-plane angle a planar estimator sees is smaller: tan θ_xz = tan θ cos φ.
+  EXPECT_NEAR(std::tan(last.theta_xz_rad), std::tan(last.theta_rad) * std::cos(30 * kDeg), 2e-3);
+  const nlohmann::json j = truth_to_json(spec, {t});
+  EXPECT_NEAR(j["runs"][0]["wind_dir_deg"].get<double>(), 30, 1e-9);
+  // Unyawed, the truth keeps its earlier keys only.
+  spec.runs[0].wind_yaw_deg = 0;
+  EXPECT_FALSE(truth_to_json(spec, {simulate_run(spec, 0)})["runs"][0].contains("wind_dir_deg"));
+}
+
 TEST(SynthEffects, FrameRateErrorShiftsTheApparentPeriodByItsRatio) {
   CampaignSpec spec = small_spec(20);
   spec.runs = {free_run()};
