@@ -5,7 +5,8 @@ namespace {
 // Method order everywhere: the paper's order, then the smoother.
 constexpr const char* kMethodOrder =
     "CASE method WHEN 'equilibrium' THEN 0 WHEN 'dynamic' THEN 1 WHEN 'ekf' THEN 2 "
-    "WHEN 'ekf_smoothed' THEN 3 ELSE 4 END";
+    "WHEN 'ekf_smoothed' THEN 3 WHEN 'equilibrium_3d' THEN 4 WHEN 'ekf_3d' THEN 5 "
+    "WHEN 'ekf_3d_smoothed' THEN 6 ELSE 7 END";
 }  // namespace
 
 void replace_estimates(const Database& db, const EstimateInfo& info,
@@ -16,10 +17,10 @@ void replace_estimates(const Database& db, const EstimateInfo& info,
   del.run();
   Statement ins = db.prepare(
       "INSERT INTO estimate (run_id, model, method, frame, t_s, wind_m_s, sigma_m_s, residual, "
-      "outlier) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "outlier, wind_dir_deg, dir_sigma_deg) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const EstimateRow& r : rows) {
     ins.bind_all(info.run_id, info.model, info.method, r.frame, r.t_s, r.wind_m_s, r.sigma_m_s,
-                 r.residual, r.outlier ? 1 : 0);
+                 r.residual, r.outlier ? 1 : 0, r.wind_dir_deg, r.dir_sigma_deg);
     ins.run();
   }
   Statement put = db.prepare(
@@ -35,14 +36,15 @@ void replace_estimates(const Database& db, const EstimateInfo& info,
 std::vector<EstimateRow> get_estimates(const Database& db, const std::string& run_id,
                                        const std::string& method, const std::string& model) {
   Statement st = db.prepare(
-      "SELECT frame, t_s, wind_m_s, sigma_m_s, residual, outlier FROM estimate "
-      "WHERE run_id = ? AND model = ? AND method = ? ORDER BY frame");
+      "SELECT frame, t_s, wind_m_s, sigma_m_s, residual, outlier, wind_dir_deg, dir_sigma_deg "
+      "FROM estimate WHERE run_id = ? AND model = ? AND method = ? ORDER BY frame");
   st.bind_all(run_id, model, method);
   std::vector<EstimateRow> out;
   while (st.step())
     out.push_back({st.column_int(0), st.column_double(1), st.column_optional_double(2),
                    st.column_optional_double(3), st.column_optional_double(4),
-                   st.column_int(5) != 0});
+                   st.column_int(5) != 0, st.column_optional_double(6),
+                   st.column_optional_double(7)});
   return out;
 }
 
@@ -139,13 +141,13 @@ void replace_summaries(const Database& db, const std::vector<SummaryRecord>& sum
   Statement s = db.prepare(
       "INSERT INTO summary (run_id, model, method, window_s, t_begin_s, t_end_s, mean_m_s, "
       "std_m_s, n, anemometer_mean_m_s, anemometer_std_m_s, anemometer_n, u_scatter_m_s, "
-      "u_model_m_s, u_angle_m_s, u_m_s, settle_s, coverage, window_short) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "u_model_m_s, u_angle_m_s, u_m_s, settle_s, coverage, window_short, dir_mean_deg, "
+      "dir_std_deg) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const SummaryRecord& r : summaries) {
     s.bind_all(r.run_id, model, r.method, r.window_s, r.t_begin_s, r.t_end_s, r.mean_m_s,
                r.std_m_s, r.n, r.anemometer_mean_m_s, r.anemometer_std_m_s, r.anemometer_n,
                r.u_scatter_m_s, r.u_model_m_s, r.u_angle_m_s, r.u_m_s, r.settle_s, r.coverage,
-               static_cast<std::int64_t>(r.window_short ? 1 : 0));
+               static_cast<std::int64_t>(r.window_short ? 1 : 0), r.dir_mean_deg, r.dir_std_deg);
     s.run();
   }
   Statement c = db.prepare(
@@ -165,7 +167,8 @@ std::vector<SummaryRecord> list_summaries(const Database& db, const std::string&
       std::string("SELECT s.run_id, s.method, s.window_s, s.t_begin_s, s.t_end_s, s.mean_m_s, "
                   "s.std_m_s, s.n, s.anemometer_mean_m_s, s.anemometer_std_m_s, s.anemometer_n, "
                   "s.u_scatter_m_s, s.u_model_m_s, s.u_angle_m_s, s.u_m_s, s.settle_s, s.coverage, "
-                  "s.window_short FROM summary s JOIN run r USING (run_id) WHERE s.model = ? "
+                  "s.window_short, s.dir_mean_deg, s.dir_std_deg FROM summary s JOIN run r "
+                  "USING (run_id) WHERE s.model = ? "
                   "ORDER BY r.throttle_pct, s.run_id, ") +
       kMethodOrder);
   st.bind_all(model);
@@ -191,6 +194,8 @@ std::vector<SummaryRecord> list_summaries(const Database& db, const std::string&
     r.settle_s = st.column_optional_double(15);
     r.coverage = st.column_optional_double(16);
     r.window_short = st.column_int(17) != 0;
+    r.dir_mean_deg = st.column_optional_double(18);
+    r.dir_std_deg = st.column_optional_double(19);
     out.push_back(std::move(r));
   }
   return out;

@@ -22,6 +22,8 @@ struct EstimateRow {
   double t_s = 0;
   std::optional<double> wind_m_s, sigma_m_s, residual;
   bool outlier = false;
+  // Schema 012, 3-D methods only: the wind's direction from x towards y and its 1σ.
+  std::optional<double> wind_dir_deg, dir_sigma_deg;
 };
 
 struct EstimateInfo {
@@ -42,7 +44,8 @@ std::vector<EstimateRow> get_estimates(const Database& db, const std::string& ru
 std::optional<EstimateInfo> get_estimate_info(const Database& db, const std::string& run_id,
                                               const std::string& method,
                                               const std::string& model = kBaseModel);
-// Methods with estimates for a run, in the order equilibrium, dynamic, ekf, ekf_smoothed.
+// Methods with estimates for a run, in the order equilibrium, dynamic, ekf,
+// ekf_smoothed, equilibrium_3d, ekf_3d, ekf_3d_smoothed.
 std::vector<std::string> estimate_methods(const Database& db, const std::string& run_id,
                                           const std::string& model = kBaseModel);
 // The models with estimates or summaries: kBaseModel first, then the others by name.
@@ -86,6 +89,8 @@ struct SummaryRecord {
   // shorter than window_s (the settled part of the run is).
   std::optional<double> settle_s, coverage;
   bool window_short = false;
+  // Schema 012, 3-D methods only: the window's mean direction and its std.
+  std::optional<double> dir_mean_deg, dir_std_deg;
 };
 struct CalibrationRecord {
   std::string method;

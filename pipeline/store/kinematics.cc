@@ -64,24 +64,25 @@ void replace_kinematics(const Database& db, const std::string& run_id,
   del.run();
   Statement ins = db.prepare(
       "INSERT INTO kinematics (run_id, frame, t_s, theta_rad, theta_dot_rad_s, "
-      "theta_ddot_rad_s2, phi_rad) VALUES (?, ?, ?, ?, ?, ?, ?)");
+      "theta_ddot_rad_s2, phi_rad, x_m, y_m, z_m) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const auto& r : rows) {
     ins.bind_all(run_id, r.frame, r.t_s, r.theta_rad, r.theta_dot_rad_s, r.theta_ddot_rad_s2,
-                 r.phi_rad);
+                 r.phi_rad, r.x_m, r.y_m, r.z_m);
     ins.run();
   }
 }
 
 std::vector<KinematicsRow> get_kinematics(const Database& db, const std::string& run_id) {
   Statement st = db.prepare(
-      "SELECT frame, t_s, theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, phi_rad FROM kinematics "
-      "WHERE run_id = ? ORDER BY frame");
+      "SELECT frame, t_s, theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, phi_rad, x_m, y_m, z_m "
+      "FROM kinematics WHERE run_id = ? ORDER BY frame");
   st.bind_all(run_id);
   std::vector<KinematicsRow> out;
   while (st.step())
     out.push_back({st.column_int(0), st.column_double(1), st.column_optional_double(2),
                    st.column_optional_double(3), st.column_optional_double(4),
-                   st.column_optional_double(5)});
+                   st.column_optional_double(5), st.column_optional_double(6),
+                   st.column_optional_double(7), st.column_optional_double(8)});
   return out;
 }
 

@@ -45,6 +45,8 @@ struct KinematicsRow {
   std::int64_t frame = 0;
   double t_s = 0;
   std::optional<double> theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, phi_rad;
+  // Schema 012: the ball's centre in the pivot frame (with camera intrinsics).
+  std::optional<double> x_m, y_m, z_m;
 };
 // Replaces a run's whole angle history (call inside the stage's transaction).
 void replace_kinematics(const Database& db, const std::string& run_id,
