@@ -1,6 +1,6 @@
 -- windbob store, version 12: the wind in three dimensions. A camera that does
 -- not look square at the swing plane has a pose (pan about the vertical, tilt
--- about the horizontal in-plane axis, a residual roll, and the pivot's depth)
+-- about the horizontal in-plane axis, and the pivot's depth)
 -- fitted to the free swing's arc; kinematics keeps it per run with its 1σ, and
 -- the ball's 3-D position in the pivot frame per frame. The 3-D estimators
 -- give the horizontal wind's speed (wind_m_s) and its direction (wind_dir_deg,
@@ -14,8 +14,6 @@ CREATE TABLE camera_pose (
   pan_sigma_deg       REAL,
   tilt_deg            REAL NOT NULL,
   tilt_sigma_deg      REAL,
-  roll_deg            REAL NOT NULL,  -- about the optical axis, beyond the image's pivot → rest
-  roll_sigma_deg      REAL,
   pivot_depth_m       REAL NOT NULL,  -- camera centre → pivot along the optical axis
   pivot_depth_sigma_m REAL,
   rms_px              REAL,           -- of the free-swing centres off the fitted circle

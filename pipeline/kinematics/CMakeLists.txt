@@ -5,6 +5,7 @@ add_library(windbob_kinematics
   camera_geometry.cc
   camera_shift.cc
   perspective.cc
+  camera_pose.cc
   run_kinematics.cc
   kinematics_stage.cc)
 target_include_directories(windbob_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
@@ -12,7 +13,7 @@ target_link_libraries(windbob_kinematics PUBLIC windbob_signal windbob_store win
                       Eigen3::Eigen Ceres::ceres PRIVATE spdlog::spdlog)
 
 add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.cc perspective_test.cc
-               pivot_fit_test.cc
+               pivot_fit_test.cc camera_pose_test.cc
                perspective_stage_test.cc)
 # windbob_datasets: its pinhole camera is the independent projection the solve is
 # checked against, its physics and manifest the out-of-plane campaign.

@@ -222,6 +222,31 @@ CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSe
       g.downwind_source = "default";
     }
   }
+
+  // Pose: the free swing's centres lie on a circle of radius L in its plane.
+  if (settings.intrinsics) {
+    PoseFitInput in;
+    in.intrinsics = *settings.intrinsics;
+    in.pivot_px = g.pivot_px;
+    in.down = g.down();
+    in.downwind_sign = g.downwind_sign;
+    in.length_m = settings.length_m;
+    in.initial_depth_m = settings.intrinsics->focal_px * settings.length_m /
+                         (g.rest_px - g.pivot_px).norm();
+    for (const auto& r : runs)
+      if (r.kind == "free_swing")
+        for (const auto& s : r.samples)
+          if (s.seen) in.centres_px.emplace_back(s.x_px, s.y_px);
+    if (in.centres_px.empty()) {
+      g.pose_note = "no tracked free swing: the camera is taken to look square at the swing plane";
+    } else {
+      try {
+        g.pose = fit_camera_pose(in);
+      } catch (const std::invalid_argument& e) {
+        g.pose_note = std::string(e.what()) + ": the camera is taken to look square at the swing plane";
+      }
+    }
+  }
   return g;
 }
 

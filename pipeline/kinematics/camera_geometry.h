@@ -10,6 +10,9 @@
 //             runs, the centre of the free swing's oscillation (midpoints of
 //             successive turning points)
 //   downwind  from the manifest, or the sign of the wind runs' mean deflection
+//   pose      with intrinsics and a tracked free swing: the camera's pan, tilt
+//             and roll against the swing plane and the pivot's depth
+//             (camera_pose.h), which the ray–sphere solve then uses
 // Measuring θ from this vertical, not from the image's y axis, removes camera roll.
 
 #include <Eigen/Core>
@@ -18,6 +21,7 @@
 #include <vector>
 
 #include "pipeline/kinematics/ball_track.h"
+#include "pipeline/kinematics/camera_pose.h"
 #include "pipeline/kinematics/circle_fit.h"
 #include "pipeline/kinematics/perspective.h"
 #include "pipeline/kinematics/pivot_fit.h"
@@ -57,6 +61,8 @@ struct CameraGeometry {
   std::string vertical_source;             // wind_still_starts | free_swing_centre
   int downwind_sign = 1;
   std::string downwind_source;             // manifest | wind_deflection | default
+  std::optional<CameraPose> pose;          // fitted to the free swing (intrinsics only)
+  std::string pose_note;                   // why there is none, when intrinsics were given
   Eigen::Vector2d down() const { return (rest_px - pivot_px).normalized(); }
 };
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -13,6 +14,7 @@
 #include "pipeline/core/version.h"
 #include "pipeline/kinematics/camera_geometry.h"
 #include "pipeline/kinematics/run_kinematics.h"
+#include "pipeline/store/camera_pose.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
@@ -181,7 +183,8 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     std::int64_t n_theta = 0;
     for (const auto& s : k.samples) {
       rows.push_back({s.frame, s.t_s, finite(s.theta_rad), finite(s.theta_dot_rad_s),
-                      finite(s.theta_ddot_rad_s2), finite(s.phi_rad)});
+                      finite(s.theta_ddot_rad_s2), finite(s.phi_rad), finite(s.p_m.x()),
+                      finite(s.p_m.y()), finite(s.p_m.z())});
       n_theta += std::isfinite(s.theta_rad);
     }
     nlohmann::json params = options_json(options);
@@ -225,6 +228,24 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                                          {"tangential_px", check->tangential_px},
                                          {"tolerance_px", check->tolerance_px},
                                          {"moved", check->moved}};
+    std::optional<store::CameraPoseRecord> pose_row;
+    constexpr double kDegPerRad = 180 / std::numbers::pi;
+    if (geometry.pose) {
+      const CameraPose& p = *geometry.pose;
+      store::CameraPoseRecord r;
+      r.pan_deg = p.pan_rad * kDegPerRad;
+      r.tilt_deg = p.tilt_rad * kDegPerRad;
+      r.pivot_depth_m = p.pivot_depth_m;
+      r.pan_sigma_deg = p.pan_sigma_rad * kDegPerRad;
+      r.tilt_sigma_deg = p.tilt_sigma_rad * kDegPerRad;
+      r.pivot_depth_sigma_m = p.pivot_depth_sigma_m;
+      r.rms_px = p.rms_px;
+      r.n_points = p.n_points;
+      pose_row = r;
+      params["pose"] = {{"solver", p.solver_report}, {"rms_px", p.rms_px}, {"n_points", p.n_points}};
+    } else if (!geometry.pose_note.empty()) {
+      params["pose"] = {{"note", geometry.pose_note}};
+    }
     store::KinematicsFilterRecord filter{signal::to_string(options.filter.method),
                                          options.filter.cutoff_hz, 2, params.dump()};
 
@@ -272,6 +293,19 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                     camera.intrinsics->principal_px.y(), principal_source.c_str(),
                     *k.reference.pivot_depth_m);
       out.message += line;
+      if (geometry.pose) {
+        const CameraPose& p = *geometry.pose;
+        std::snprintf(line, sizeof line,
+                      "; camera pose from the free swing: pan %.2f ± %.2f°, tilt %.2f ± %.2f°, "
+                      "pivot depth %.4f ± %.4f m (%.2f px rms)",
+                      p.pan_rad * kDegPerRad, p.pan_sigma_rad * kDegPerRad,
+                      p.tilt_rad * kDegPerRad, p.tilt_sigma_rad * kDegPerRad,
+                      p.pivot_depth_m,
+                      p.pivot_depth_sigma_m, p.rms_px);
+        out.message += line;
+      } else if (!geometry.pose_note.empty()) {
+        out.message += "; " + geometry.pose_note;
+      }
       if (k.n_grazing > 0)
         out.message += ", " + std::to_string(k.n_grazing) + " ray(s) missed the sphere";
     } else {
@@ -284,6 +318,7 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     store::put_reference(db, run_id, ref);
     store::replace_kinematics(db, run_id, rows);
     store::put_kinematics_filter(db, run_id, filter);
+    store::put_camera_pose(db, run_id, pose_row);
     store::finish_stage_run(db, stage_run, "ok", out.message, out.frames_per_s);
     tx.commit();
   } catch (const std::exception& e) {

@@ -60,6 +60,11 @@ class PerspectiveSolver {
   PerspectiveSolver(const Intrinsics& intrinsics, const Eigen::Vector2d& pivot_px,
                     const Eigen::Vector2d& down, int downwind_sign, double length_m,
                     double length_px);
+  // An oblique camera: the pivot frame turned by `rotation` (camera_pose.h's
+  // R) and the pivot at `pivot_depth_m` along its pixel's ray.
+  PerspectiveSolver(const Intrinsics& intrinsics, const Eigen::Vector2d& pivot_px,
+                    const Eigen::Vector2d& down, int downwind_sign, double length_m,
+                    double pivot_depth_m, const Eigen::Matrix3d& rotation);
 
   double pivot_depth_m() const { return pivot_cam_.z(); }
   // The ball whose centre is imaged at `px`.
@@ -73,6 +78,8 @@ class PerspectiveSolver {
   Intrinsics k_;
   Eigen::Vector3d pivot_cam_;          // pivot in camera coordinates (x right, y down, z forward)
   Eigen::Vector3d down_cam_, side_cam_; // world −z and world x·sign in camera coordinates
+  Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();  // R of the pose
+  Eigen::Vector3d plane_normal_cam_;   // B R ŷ: the swing plane's normal
   int sign_ = 1;
   double length_m_ = 0;
 };

@@ -48,16 +48,23 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign
 
   const Eigen::Vector2d down = (ref.rest_px - camera.pivot_px).normalized();
   std::optional<PerspectiveSolver> solver;
-  if (settings.intrinsics) {
+  if (settings.intrinsics && camera.pose) {
+    // The pose's roll was fitted against the campaign's vertical: keep that one.
+    solver.emplace(*settings.intrinsics, camera.pivot_px, camera.down(), camera.downwind_sign,
+                   settings.length_m, camera.pose->pivot_depth_m, camera.pose->rotation());
+    ref.pivot_depth_m = solver->pivot_depth_m();
+  } else if (settings.intrinsics) {
     solver.emplace(*settings.intrinsics, camera.pivot_px, down, camera.downwind_sign,
                    settings.length_m, ref.length_px);
     ref.pivot_depth_m = solver->pivot_depth_m();
   }
   std::vector<double> t, theta, phi;
+  std::vector<Eigen::Vector3d> position(run.samples.size(), Eigen::Vector3d::Constant(kNaN));
   t.reserve(run.samples.size());
   theta.reserve(run.samples.size());
   phi.reserve(run.samples.size());
-  for (const auto& s : run.samples) {
+  for (size_t i = 0; i < run.samples.size(); ++i) {
+    const BallSample& s = run.samples[i];
     t.push_back(s.t_s);
     if (!s.seen) {
       theta.push_back(kNaN);
@@ -66,6 +73,7 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign
       const BallPosition b = solver->solve({s.x_px, s.y_px});
       theta.push_back(b.theta_xz_rad);
       phi.push_back(b.phi_rad);
+      if (!b.grazing) position[i] = b.p_m;
       out.n_grazing += b.grazing;
     } else {
       theta.push_back(camera.downwind_sign *
@@ -84,6 +92,7 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign
     a.theta_dot_rad_s = d.first[k];
     a.theta_ddot_rad_s2 = d.second[k];
     a.phi_rad = phi[k];
+    a.p_m = position[k];
   }
   return out;
 }

@@ -5,13 +5,16 @@
 // by pipeline/signal.
 //   With camera intrinsics (settings.intrinsics): each centre's viewing ray meets
 //   the sphere |p − pivot| = L (perspective.h); θ is the in-plane angle θ_xz
-//   and φ the azimuth out of the camera's plane.
+//   and φ the azimuth out of the camera's plane; the ball's centre p_m in the
+//   pivot frame is kept too. With the camera's fitted pose (camera_pose.h) the
+//   solve turns the pivot frame by it, with the campaign's vertical.
 //   A wind run whose still start is off the free swing's circle was filmed
 //   after the camera moved (camera_shift.h): its pivot is shifted by the offset.
 //   Without: θ is the image angle about the pivot (a ball off the swing plane is
 //   then seen at a perspective-magnified angle) and φ is left empty (NaN).
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +43,7 @@ struct AngleSample {
   std::int64_t frame = 0;
   double t_s = 0;
   double theta_rad = 0, theta_dot_rad_s = 0, theta_ddot_rad_s2 = 0, phi_rad = 0;  // NaN: none
+  Eigen::Vector3d p_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  // with intrinsics
 };
 
 struct RunKinematics {

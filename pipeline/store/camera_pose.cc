@@ -11,17 +11,16 @@ void put_camera_pose(const Database& db, const std::string& run_id,
   const CameraPoseRecord& p = *pose;
   Statement st = db.prepare(
       "INSERT INTO camera_pose (run_id, pan_deg, pan_sigma_deg, tilt_deg, tilt_sigma_deg, "
-      "roll_deg, roll_sigma_deg, pivot_depth_m, pivot_depth_sigma_m, rms_px, n_points) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  st.bind_all(run_id, p.pan_deg, p.pan_sigma_deg, p.tilt_deg, p.tilt_sigma_deg, p.roll_deg,
-              p.roll_sigma_deg, p.pivot_depth_m, p.pivot_depth_sigma_m, p.rms_px, p.n_points);
+      "pivot_depth_m, pivot_depth_sigma_m, rms_px, n_points) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  st.bind_all(run_id, p.pan_deg, p.pan_sigma_deg, p.tilt_deg, p.tilt_sigma_deg, p.pivot_depth_m,
+              p.pivot_depth_sigma_m, p.rms_px, p.n_points);
   st.run();
 }
 
 std::optional<CameraPoseRecord> get_camera_pose(const Database& db, const std::string& run_id) {
   Statement st = db.prepare(
-      "SELECT pan_deg, pan_sigma_deg, tilt_deg, tilt_sigma_deg, roll_deg, roll_sigma_deg, "
-      "pivot_depth_m, pivot_depth_sigma_m, rms_px, n_points FROM camera_pose WHERE run_id = ?");
+      "SELECT pan_deg, pan_sigma_deg, tilt_deg, tilt_sigma_deg, pivot_depth_m, "
+      "pivot_depth_sigma_m, rms_px, n_points FROM camera_pose WHERE run_id = ?");
   st.bind_all(run_id);
   if (!st.step()) return std::nullopt;
   CameraPoseRecord p;
@@ -29,12 +28,10 @@ std::optional<CameraPoseRecord> get_camera_pose(const Database& db, const std::s
   p.pan_sigma_deg = st.column_optional_double(1);
   p.tilt_deg = st.column_double(2);
   p.tilt_sigma_deg = st.column_optional_double(3);
-  p.roll_deg = st.column_double(4);
-  p.roll_sigma_deg = st.column_optional_double(5);
-  p.pivot_depth_m = st.column_double(6);
-  p.pivot_depth_sigma_m = st.column_optional_double(7);
-  p.rms_px = st.column_optional_double(8);
-  p.n_points = st.column_int(9);
+  p.pivot_depth_m = st.column_double(4);
+  p.pivot_depth_sigma_m = st.column_optional_double(5);
+  p.rms_px = st.column_optional_double(6);
+  p.n_points = st.column_int(7);
   return p;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Typed access to the camera's fitted pose (schema 012): pan, tilt and roll of
+// Typed access to the camera's fitted pose (schema 012): pan and tilt of
 // the pivot frame relative to a camera looking square at the swing plane, and
 // the pivot's depth, each with its 1σ; one row per run (the kinematics stage
 // writes it with the run's reference; no row: a square camera was assumed).
@@ -13,8 +13,8 @@
 namespace windbob::store {
 
 struct CameraPoseRecord {
-  double pan_deg = 0, tilt_deg = 0, roll_deg = 0, pivot_depth_m = 0;
-  std::optional<double> pan_sigma_deg, tilt_sigma_deg, roll_sigma_deg, pivot_depth_sigma_m;
+  double pan_deg = 0, tilt_deg = 0, pivot_depth_m = 0;
+  std::optional<double> pan_sigma_deg, tilt_sigma_deg, pivot_depth_sigma_m;
   std::optional<double> rms_px;
   std::int64_t n_points = 0;
 };

@@ -93,7 +93,6 @@ TEST(WindDirectionStore, ThreeDimensionalRowsAndThePoseRoundTrip) {
     CameraPoseRecord p;
     p.pan_deg = 1.5;
     p.tilt_deg = -10.25;
-    p.roll_deg = 0.125;
     p.pivot_depth_m = 1.3;
     p.tilt_sigma_deg = 0.05;
     p.n_points = 900;
