@@ -8,8 +8,11 @@
 -- carry the direction's window mean and std. SQLite cannot change a CHECK in
 -- place: `estimate` is rebuilt with its rows.
 
+-- One row per run filmed with known intrinsics: source 'free_swing' (fitted)
+-- or 'square' (assumed: no free swing to fit; pan, tilt 0 without σ).
 CREATE TABLE camera_pose (
   run_id              TEXT PRIMARY KEY REFERENCES run (run_id) ON DELETE CASCADE,
+  source              TEXT NOT NULL CHECK (source IN ('free_swing', 'square')),
   pan_deg             REAL NOT NULL,
   pan_sigma_deg       REAL,
   tilt_deg            REAL NOT NULL,
@@ -17,7 +20,10 @@ CREATE TABLE camera_pose (
   pivot_depth_m       REAL NOT NULL,  -- camera centre → pivot along the optical axis
   pivot_depth_sigma_m REAL,
   rms_px              REAL,           -- of the free-swing centres off the fitted circle
-  n_points            INTEGER NOT NULL
+  n_points            INTEGER NOT NULL,
+  camera_x_m          REAL NOT NULL,  -- the camera centre in the pivot frame
+  camera_y_m          REAL NOT NULL,
+  camera_z_m          REAL NOT NULL
 );
 
 -- NULL where the ball was not seen or no intrinsics were given.

@@ -8,7 +8,10 @@ add_library(windbob_estimate
   rts_smoother.cc
   window_summary.cc
   settled_window.cc
-  calibration_line.cc)
+  calibration_line.cc
+  position_history.cc
+  equilibrium_3d.cc
+  ekf_3d.cc)
 target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_estimate PUBLIC windbob_model windbob_signal Eigen3::Eigen PRIVATE Ceres::ceres)
 
@@ -27,8 +30,9 @@ add_executable(windbob_estimate_test
   dynamic_estimator_test.cc
   ekf_test.cc
   window_summary_test.cc
-  settled_window_test.cc)
-target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_estimate_testing
+  settled_window_test.cc
+  wind_3d_test.cc)
+target_link_libraries(windbob_estimate_test PRIVATE windbob_estimate windbob_estimate_testing windbob_kinematics
                       windbob_store windbob_model windbob_signal Ceres::ceres GTest::gtest_main)
 gtest_discover_tests(windbob_estimate_test DISCOVERY_TIMEOUT 60)
 

@@ -243,8 +243,18 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
       r.n_points = p.n_points;
       pose_row = r;
       params["pose"] = {{"solver", p.solver_report}, {"rms_px", p.rms_px}, {"n_points", p.n_points}};
-    } else if (!geometry.pose_note.empty()) {
+    } else if (camera.intrinsics) {
+      store::CameraPoseRecord r;
+      r.source = "square";
+      r.pivot_depth_m = *k.reference.pivot_depth_m;
+      pose_row = r;
       params["pose"] = {{"note", geometry.pose_note}};
+    }
+    if (pose_row) {
+      const Eigen::Vector3d& c = *k.reference.camera_centre_m;
+      pose_row->camera_x_m = c.x();
+      pose_row->camera_y_m = c.y();
+      pose_row->camera_z_m = c.z();
     }
     store::KinematicsFilterRecord filter{signal::to_string(options.filter.method),
                                          options.filter.cutoff_hz, 2, params.dump()};

@@ -81,6 +81,13 @@ Eigen::Vector3d PerspectiveSolver::to_camera(const Eigen::Vector3d& p_world_m) c
          p_m.z() * down_cam_;
 }
 
+Eigen::Vector3d PerspectiveSolver::camera_centre_m() const {
+  // c = P + B R p vanishes at the centre: p = −Rᵀ Bᵀ P.
+  const Eigen::Vector3d r = -pivot_cam_;
+  const Eigen::Vector3d q(sign_ * r.dot(side_cam_), sign_ * r.z(), -r.dot(down_cam_));
+  return rotation_.transpose() * q;
+}
+
 Eigen::Vector2d PerspectiveSolver::project(const Eigen::Vector3d& p_m) const {
   const Eigen::Vector3d c = to_camera(p_m);
   return k_.principal_px + k_.focal_px * Eigen::Vector2d(c.x() / c.z(), c.y() / c.z());

@@ -67,6 +67,8 @@ class PerspectiveSolver {
                     double pivot_depth_m, const Eigen::Matrix3d& rotation);
 
   double pivot_depth_m() const { return pivot_cam_.z(); }
+  // The camera centre in the pivot frame (where the 3-D estimators view the ball from).
+  Eigen::Vector3d camera_centre_m() const;
   // The ball whose centre is imaged at `px`.
   BallPosition solve(const Eigen::Vector2d& px) const;
   // The image of a pivot-frame point (the inverse, for tests and checks).

@@ -53,10 +53,12 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign
     solver.emplace(*settings.intrinsics, camera.pivot_px, camera.down(), camera.downwind_sign,
                    settings.length_m, camera.pose->pivot_depth_m, camera.pose->rotation());
     ref.pivot_depth_m = solver->pivot_depth_m();
+    ref.camera_centre_m = solver->camera_centre_m();
   } else if (settings.intrinsics) {
     solver.emplace(*settings.intrinsics, camera.pivot_px, down, camera.downwind_sign,
                    settings.length_m, ref.length_px);
     ref.pivot_depth_m = solver->pivot_depth_m();
+    ref.camera_centre_m = solver->camera_centre_m();
   }
   std::vector<double> t, theta, phi;
   std::vector<Eigen::Vector3d> position(run.samples.size(), Eigen::Vector3d::Constant(kNaN));

@@ -32,6 +32,7 @@ struct RunReference {
   double length_px = 0;     // pivot to rest
   double pixels_per_m = 0;  // length_px / L
   std::optional<double> pivot_depth_m;  // camera → swing plane, with intrinsics
+  std::optional<Eigen::Vector3d> camera_centre_m;  // in the pivot frame, with intrinsics
   Eigen::Vector2d pivot_px = Eigen::Vector2d::Zero();  // this run's (shifted when moved)
   std::optional<CameraShiftCheck> camera_check;       // wind runs with a still start
   // Relative 1σ of θ left by the fitted pivot's σ along the vertical (θ ∝ 1/L

@@ -96,6 +96,7 @@ TEST(WindDirectionStore, ThreeDimensionalRowsAndThePoseRoundTrip) {
     p.pivot_depth_m = 1.3;
     p.tilt_sigma_deg = 0.05;
     p.n_points = 900;
+    p.camera_y_m = -1.28;
     put_camera_pose(db, "w30", p);
     const auto q = get_camera_pose(db, "w30");
     ASSERT_TRUE(q);
@@ -103,6 +104,8 @@ TEST(WindDirectionStore, ThreeDimensionalRowsAndThePoseRoundTrip) {
     EXPECT_DOUBLE_EQ(*q->tilt_sigma_deg, 0.05);
     EXPECT_FALSE(q->pan_sigma_deg);
     EXPECT_EQ(q->n_points, 900);
+    EXPECT_EQ(q->source, "free_swing");
+    EXPECT_DOUBLE_EQ(q->camera_y_m, -1.28);
     put_camera_pose(db, "w30", std::nullopt);
     EXPECT_FALSE(get_camera_pose(db, "w30"));
 
