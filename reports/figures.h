@@ -63,5 +63,7 @@ std::optional<PageFigure> fig14_diagnosed(const FigureTarget& target);
 // there is one) the diagnosed model.
 PageFigure anemometer_gap_figure(const FigureTarget& target);
 PageFigure discrepancy_figure(const FigureTarget& target);
+// Only when a run has 3-D estimates: each run's top view with the wind's arrow.
+std::optional<PageFigure> wind_direction_figure(const FigureTarget& target);
 
 }  // namespace windbob::reports

@@ -202,6 +202,11 @@ HtmlTable budget_table(const ReportContext& ctx) {
   return t;
 }
 
+// Drawn only when a run has 3-D estimates; an empty id otherwise.
+PageFigure wind_direction_or_skip(const FigureTarget& target) {
+  return wind_direction_figure(target).value_or(PageFigure{});
+}
+
 // Drawn only when there is a diagnosed model; an empty id otherwise.
 PageFigure fig14_diagnosed_or_skip(const FigureTarget& target) {
   return fig14_diagnosed(target).value_or(PageFigure{});
@@ -391,8 +396,8 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
                                 fig10_pixel_track,            fig11_angles,
                                 fig12a_throttle_histories,    fig12b_equilibrium_angle,
                                 fig13_run_estimators,         fig14_estimates_vs_anemometer,
-                                fig14_diagnosed_or_skip,      anemometer_gap_figure,
-                                discrepancy_figure};
+                                fig14_diagnosed_or_skip,      wind_direction_or_skip,
+                                anemometer_gap_figure,        discrepancy_figure};
     for (FigureFn f : figures) {
       PageFigure fig = f(target);
       if (fig.id.empty()) continue;  // a figure that does not apply to this store

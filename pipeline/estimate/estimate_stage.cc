@@ -14,6 +14,7 @@
 #include "pipeline/estimate/rts_smoother.h"
 #include "pipeline/estimate/still_noise.h"
 #include "pipeline/model/params_json.h"
+#include "pipeline/store/camera_pose.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
@@ -47,7 +48,18 @@ nlohmann::json options_to_json(const EstimateOptions& o) {
             {"initial_theta_dot_sigma_rad_s", e.initial_theta_dot_sigma_rad_s},
             {"max_step_s", e.max_step_s},
             {"gate_sigma", e.gate_sigma},
-            {"gate_max_rejections", e.gate_max_rejections}}}};
+            {"gate_max_rejections", e.gate_max_rejections}}},
+          {"equilibrium_3d",
+           {{"position_noise_m", o.equilibrium_3d.position_noise_m},
+            {"still_duration_s", o.equilibrium_3d.still_duration_s}}},
+          {"ekf_3d",
+           {{"image_noise", o.ekf_3d.image_noise},
+            {"still_duration_s", o.ekf_3d.still_duration_s},
+            {"wind_walk_m2_s3", o.ekf_3d.wind_walk_m2_s3},
+            {"accel_noise_m2_s3", o.ekf_3d.accel_noise_m2_s3},
+            {"initial_wind_sigma_m_s", o.ekf_3d.initial_wind_sigma_m_s},
+            {"constraint_sigma_m", o.ekf_3d.constraint_sigma_m},
+            {"max_step_s", o.ekf_3d.max_step_s}}}};
 }
 
 namespace {
@@ -134,6 +146,72 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
   return n_outliers_dynamic;
 }
 
+std::optional<PositionHistory> positions_from_rows(const std::vector<store::KinematicsRow>& rows,
+                                                   const Eigen::Vector3d& camera_centre_m) {
+  const double nan = std::nan("");
+  PositionHistory h;
+  h.camera_centre_m = camera_centre_m;
+  bool any = false;
+  for (const store::KinematicsRow& r : rows) {
+    h.frame.push_back(r.frame);
+    h.t_s.push_back(r.t_s);
+    const bool has = r.x_m && r.y_m && r.z_m;
+    h.p_m.push_back(has ? Eigen::Vector3d(*r.x_m, *r.y_m, *r.z_m) : Eigen::Vector3d::Constant(nan));
+    any = any || has;
+  }
+  if (!any) return std::nullopt;
+  return h;
+}
+
+RunEstimates3d estimate_run_3d(const model::ParamsD& P, const PositionHistory& h,
+                               const EstimateOptions& o) {
+  RunEstimates3d r;
+  r.equilibrium_3d = estimate_equilibrium_3d(P, h, o.equilibrium_3d);
+  const Ekf3dPass pass = run_ekf_3d(P, h, o.ekf_3d);
+  r.ekf_3d = ekf_3d_wind(h, pass);
+  r.image_noise = pass.image_noise;
+  r.image_noise_source = pass.image_noise_source;
+  r.mean_nis = pass.mean_nis;
+  return r;
+}
+
+void store_run_estimates_3d(const store::Database& db, const std::string& run_id,
+                            const std::string& model, std::int64_t stage_run_id,
+                            std::optional<std::int64_t> fit_id, const nlohmann::json& params_json,
+                            const nlohmann::json& options_json, const RunEstimates3d& est) {
+  for (const WindVectorSeries* s : {&est.equilibrium_3d, &est.ekf_3d}) {
+    store::EstimateInfo info;
+    info.run_id = run_id;
+    info.model = model;
+    info.method = s->method;
+    info.stage_run_id = stage_run_id;
+    info.fit_id = fit_id;
+    info.params_json = params_json.dump();
+    nlohmann::json opts = options_json;
+    if (s->method == "ekf_3d") {
+      opts["ekf_3d"]["image_noise_used"] = est.image_noise;
+      opts["ekf_3d"]["image_noise_source"] = est.image_noise_source;
+      opts["ekf_3d"]["mean_nis"] =
+          std::isfinite(est.mean_nis) ? nlohmann::json(est.mean_nis) : nlohmann::json();
+    }
+    info.options_json = opts.dump();
+    info.n_frames = static_cast<std::int64_t>(s->size());
+    std::vector<store::EstimateRow> rows(s->size());
+    for (std::size_t k = 0; k < s->size(); ++k) {
+      rows[k] = {s->frame[k],
+                 s->t_s[k],
+                 finite(s->speed_m_s[k]),
+                 finite(s->speed_sigma_m_s[k]),
+                 finite(s->residual_m[k]),
+                 false,
+                 finite(s->dir_deg[k]),
+                 finite(s->dir_sigma_deg[k])};
+      info.n_estimates += rows[k].wind_m_s.has_value();
+    }
+    store::replace_estimates(db, info, rows);
+  }
+}
+
 model::ParamsD estimation_params(const store::Database& db,
                                  const std::optional<double>& drag_coefficient,
                                  std::optional<std::int64_t>* fit_id) {
@@ -191,17 +269,26 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
         store::begin_stage_run(db, kStage, run.run_id, hash, code_version());
     try {
       const auto started = std::chrono::steady_clock::now();
-      const AngleHistory h = history_from_rows(store::get_kinematics(db, run.run_id));
+      const std::vector<store::KinematicsRow> kin_rows = store::get_kinematics(db, run.run_id);
+      const AngleHistory h = history_from_rows(kin_rows);
       if (h.size() == 0)
         throw std::runtime_error("run '" + run.run_id +
                                  "' has no kinematics rows; run windbob-kinematics first");
       const RunEstimates est = estimate_run(P, h, o.methods);
+      std::optional<RunEstimates3d> est_3d;
+      if (const auto pose = store::get_camera_pose(db, run.run_id))
+        if (const auto positions = positions_from_rows(
+                kin_rows, Eigen::Vector3d(pose->camera_x_m, pose->camera_y_m, pose->camera_z_m)))
+          est_3d = estimate_run_3d(P, *positions, o.methods);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
       store::Transaction tx(db);
       const std::int64_t n_outliers_dynamic = store_run_estimates(
           db, run.run_id, store::kBaseModel, stage_run, fit_id, params_json, options_json, est);
+      if (est_3d)
+        store_run_estimates_3d(db, run.run_id, store::kBaseModel, stage_run, fit_id, params_json,
+                               options_json, *est_3d);
       // The last EKF value as a one-line sign of life for the log.
       char msg[256];
       std::snprintf(msg, sizeof msg,
@@ -211,11 +298,18 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
                     est.measurement_noise_rad * 180 / std::numbers::pi,
                     est.measurement_noise_source.c_str(), est.ekf_mean_nis,
                     static_cast<long long>(n_outliers_dynamic));
-      store::finish_stage_run(db, stage_run, "ok", msg,
+      std::string message = msg;
+      if (est_3d && !est_3d->ekf_3d.speed_m_s.empty()) {
+        std::snprintf(msg, sizeof msg, "; EKF 3-D ends at %.3f m/s towards %.2f° (mean NIS %.2f)",
+                      est_3d->ekf_3d.speed_m_s.back(), est_3d->ekf_3d.dir_deg.back(),
+                      est_3d->mean_nis);
+        message += msg;
+      }
+      store::finish_stage_run(db, stage_run, "ok", message,
                               seconds > 0 ? std::optional<double>(h.size() / seconds)
                                           : std::nullopt);
       tx.commit();
-      outcomes.push_back({run.run_id, RunOutcome::Status::kOk, msg});
+      outcomes.push_back({run.run_id, RunOutcome::Status::kOk, message});
     } catch (const std::exception& e) {
       store::finish_stage_run(db, stage_run, "failed", e.what());
       outcomes.push_back({run.run_id, RunOutcome::Status::kFailed, e.what()});

@@ -1,7 +1,9 @@
 #pragma once
 // windbob-estimate: every wind run's angle history through the four methods
 // (equilibrium, dynamic, ekf, ekf_smoothed) with the newest fit's model, each
-// run's results and its stage_run row written in one transaction.
+// run's results and its stage_run row written in one transaction. A run whose
+// kinematics has the ball's 3-D position (camera intrinsics) and a camera pose
+// also gets the 3-D methods (equilibrium_3d, ekf_3d: speed and direction).
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -11,6 +13,8 @@
 #include "pipeline/estimate/angle_history.h"
 #include "pipeline/estimate/dynamic_estimator.h"
 #include "pipeline/estimate/ekf.h"
+#include "pipeline/estimate/ekf_3d.h"
+#include "pipeline/estimate/equilibrium_3d.h"
 #include "pipeline/estimate/equilibrium_estimator.h"
 #include "pipeline/model/parameters.h"
 #include "pipeline/store/database.h"
@@ -23,6 +27,8 @@ struct EstimateOptions {
   EquilibriumOptions equilibrium;
   DynamicOptions dynamic;
   EkfOptions ekf;
+  Equilibrium3dOptions equilibrium_3d;
+  Ekf3dOptions ekf_3d;
 };
 
 struct EstimateStageOptions {
@@ -58,6 +64,24 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
                                  std::optional<std::int64_t> fit_id,
                                  const nlohmann::json& params_json,
                                  const nlohmann::json& options_json, const RunEstimates& estimates);
+
+// Pure: the ball's positions from kinematics rows (NULL becomes NaN), seen
+// from `camera_centre_m`; nothing when no row has a position.
+std::optional<PositionHistory> positions_from_rows(const std::vector<store::KinematicsRow>& rows,
+                                                   const Eigen::Vector3d& camera_centre_m);
+
+// The 3-D methods of one run.
+struct RunEstimates3d {
+  WindVectorSeries equilibrium_3d, ekf_3d;
+  double image_noise = 0, mean_nis = 0;
+  std::string image_noise_source;
+};
+RunEstimates3d estimate_run_3d(const model::ParamsD& params, const PositionHistory& history,
+                               const EstimateOptions& options);
+void store_run_estimates_3d(const store::Database& db, const std::string& run_id,
+                            const std::string& model, std::int64_t stage_run_id,
+                            std::optional<std::int64_t> fit_id, const nlohmann::json& params_json,
+                            const nlohmann::json& options_json, const RunEstimates3d& estimates);
 
 struct RunOutcome {
   std::string run_id;

@@ -180,6 +180,19 @@ ModelSummaries summarize_model(
       rec.std_m_s = s.n > 1 ? finite(s.std) : std::nullopt;
       rec.n = static_cast<std::int64_t>(s.n);
       rec.u_scatter_m_s = finite(batch_mean_sigma(t, w, window));
+      // A 3-D method's direction over the same window (ψ stays well inside
+      // ±180°, so the plain mean is the circular one).
+      std::vector<double> dir;
+      bool has_dir = false;
+      for (const store::EstimateRow& r : rows) {
+        dir.push_back(r.outlier ? std::nan("") : r.wind_dir_deg.value_or(std::nan("")));
+        has_dir = has_dir || r.wind_dir_deg.has_value();
+      }
+      if (has_dir) {
+        const WindowStats d = window_stats(t, dir, window);
+        rec.dir_mean_deg = finite(d.mean);
+        rec.dir_std_deg = d.n > 1 ? finite(d.std) : std::nullopt;
+      }
       const store::FitRecord* fit_used = nullptr;  // with the parameters it gave
       model::ParamsD P_used;
       if (const auto info = store::get_estimate_info(db, run.run_id, method, model);
