@@ -52,17 +52,17 @@ std::optional<PageFigure> wind_direction_figure(const FigureTarget& target) {
         make_block("ball path over the window, run " + s->run_id, {"x_m", "y_m"}, {&x, &y}));
     const double psi = *s->dir_mean_deg * std::numbers::pi / 180;
     const double len = kArrowMPerMS * *s->mean_m_s;
+    char title[160];
+    std::snprintf(title, sizeof title, "run %s: %.2f m/s towards %.1f°", s->run_id.c_str(),
+                  *s->mean_m_s, *s->dir_mean_deg);
     std::snprintf(
         b, sizeof b,
         "unset arrow\nset arrow 1 from 0,0 to %.6g,%.6g head filled lw 2.5 lc rgb \"%s\"\n"
         "set title %s\nset xlabel \"x, downwind in the image (m)\"\nset ylabel \"y, away from "
-        "the camera (m)\"\nset xrange [-0.05:0.45]\nset yrange [-0.25:0.25]\n"
+        "the camera (m)\"\nset xrange [-0.05:0.6]\nset yrange [-0.3:0.3]\n"
         "plot DATA index %zu using 1:2 with points pt 7 ps 0.3 lc rgb \"%s\" title \"ball\", "
         "\\\n     0/0 with lines lw 2.5 lc rgb \"%s\" title \"wind (EKF 3-D)\"\n",
-        len * std::cos(psi), len * std::sin(psi), series_colour(2),
-        gnuplot_string("run " + s->run_id + ": " + std::to_string(*s->mean_m_s).substr(0, 4) +
-                       " m/s towards " + std::to_string(*s->dir_mean_deg).substr(0, 5) + "°")
-            .c_str(),
+        len * std::cos(psi), len * std::sin(psi), series_colour(2), gnuplot_string(title).c_str(),
         index, series_colour(0), series_colour(2));
     body += b;
     std::snprintf(b, sizeof b, "%s%s %.2f m/s at %.1f°", caption_runs.empty() ? "" : ", ",
