@@ -21,6 +21,7 @@
 #include "pipeline/store/camera_pose.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
+#include "pipeline/store/kinematics.h"
 #include "tests/support/run_command.h"
 
 namespace windbob {
@@ -36,6 +37,7 @@ std::string read_text(const fs::path& p) {
 
 struct Tolerances {
   double tilt_deg, dir_deg, speed_rel;
+  double theta_rms_deg, phi_rms_deg;  // kinematics against the truth's frames
 };
 
 const store::SummaryRecord* find(const std::vector<store::SummaryRecord>& v, const std::string& run,
@@ -90,6 +92,30 @@ void check_campaign(double scale, double run_s, double free_s, const Tolerances&
   for (const auto& run : generated.runs) {
     if (run.spec.kind != campaign::RunKind::kWind) continue;
     const std::string& id = run.spec.id;
+    // θ_xz over every frame with an angle, φ where the ball is out of the
+    // vertical by more than 10° (φ means little nearer it).
+    const auto kin = store::get_kinematics(db, id);
+    double sq_theta = 0, sq_phi = 0;
+    int n_theta = 0, n_phi = 0;
+    for (const auto& k : kin) {
+      if (k.frame < 0 || k.frame >= static_cast<std::int64_t>(run.frames.size()) || !k.theta_rad)
+        continue;
+      const auto& f = run.frames[static_cast<size_t>(k.frame)];
+      sq_theta += std::pow(*k.theta_rad - f.theta_xz_rad, 2);
+      ++n_theta;
+      if (k.phi_rad && f.theta_rad > 10 * kDeg) {
+        sq_phi += std::pow(std::remainder(*k.phi_rad - f.phi_rad, 2 * 3.14159265358979323846), 2);
+        ++n_phi;
+      }
+    }
+    ASSERT_GT(n_theta, 100) << id;
+    ASSERT_GT(n_phi, 100) << id;
+    const double theta_rms = std::sqrt(sq_theta / n_theta) / kDeg;
+    const double phi_rms = std::sqrt(sq_phi / n_phi) / kDeg;
+    std::printf("%s %s: θ_xz RMS %.4f° on %d frames, φ RMS %.3f° on %d frames (θ > 10°)\n",
+                name.c_str(), id.c_str(), theta_rms, n_theta, phi_rms, n_phi);
+    EXPECT_LT(theta_rms, tol.theta_rms_deg) << id;
+    EXPECT_LT(phi_rms, tol.phi_rms_deg) << id;
     const double true_speed = run.last_10s.speed_mean_m_s;
     const double true_dir = std::atan2(run.last_10s.mean_m_s.y(), run.last_10s.mean_m_s.x()) / kDeg;
     const auto* ekf3 = find(summaries, id, "ekf_3d");
@@ -121,12 +147,16 @@ void check_campaign(double scale, double run_s, double free_s, const Tolerances&
 }
 
 // CI: 640×360 (a third of 1080p), 16 s runs (12 s after the ramp), a 20 s free
-// swing. Tolerances: tilt 0.3°, direction 4°, speed 3 %.
-TEST(WindDirection, SmallCampaign) { check_campaign(1.0 / 3, 16, 20, {0.3, 4.0, 0.03}, "small"); }
+// swing. Tolerances: tilt 0.3°, direction 4°, speed 3 %, θ_xz RMS 0.15°, φ RMS 3°.
+TEST(WindDirection, SmallCampaign) {
+  check_campaign(1.0 / 3, 16, 20, {0.3, 4.0, 0.03, 0.15, 3.0}, "small");
+}
 
 // Bench: 1080p, 30 s runs, a 45 s free swing; the target: direction within 3°,
-// speed within 2 % (tilt within 0.1°).
-TEST(WindDirection, FullScale) { check_campaign(1.0, 30, 45, {0.1, 3.0, 0.02}, "1080p"); }
+// speed within 2 % (tilt within 0.1°, θ_xz RMS 0.05°, φ RMS 1°).
+TEST(WindDirection, FullScale) {
+  check_campaign(1.0, 30, 45, {0.1, 3.0, 0.02, 0.05, 1.0}, "1080p");
+}
 
 }  // namespace
 }  // namespace windbob
