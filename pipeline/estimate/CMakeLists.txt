@@ -11,7 +11,8 @@ add_library(windbob_estimate
   calibration_line.cc
   position_history.cc
   equilibrium_3d.cc
-  ekf_3d.cc)
+  ekf_3d.cc
+  rts_3d.cc)
 target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_estimate PUBLIC windbob_model windbob_signal Eigen3::Eigen PRIVATE Ceres::ceres)
 

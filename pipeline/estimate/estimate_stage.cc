@@ -3,8 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <stdexcept>
 
 #include "pipeline/config/apparatus.h"
@@ -73,8 +73,12 @@ std::vector<store::EstimateRow> rows_of(const WindSeries& s, std::int64_t* n_est
   std::vector<store::EstimateRow> rows(s.size());
   *n_estimates = *n_outliers = 0;
   for (std::size_t k = 0; k < s.size(); ++k) {
-    rows[k] = {s.frame[k],          s.t_s[k],          finite(s.wind_m_s[k]),
-               finite(s.sigma_m_s[k]), finite(s.residual[k]), s.outlier[k] != 0};
+    rows[k] = {s.frame[k],
+               s.t_s[k],
+               finite(s.wind_m_s[k]),
+               finite(s.sigma_m_s[k]),
+               finite(s.residual[k]),
+               s.outlier[k] != 0};
     *n_estimates += rows[k].wind_m_s.has_value();
     *n_outliers += rows[k].outlier;
   }
@@ -131,8 +135,9 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
       opts["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
       opts["ekf"]["measurement_noise_source"] = est.measurement_noise_source;
       // The candidates it was chosen from: the still ball's, the moving ball's.
-      for (const auto& [key, v] : {std::pair{"measurement_noise_still_rad", est.measurement_noise_still_rad},
-                                   std::pair{"measurement_noise_moving_rad", est.measurement_noise_moving_rad}})
+      for (const auto& [key, v] :
+           {std::pair{"measurement_noise_still_rad", est.measurement_noise_still_rad},
+            std::pair{"measurement_noise_moving_rad", est.measurement_noise_moving_rad}})
         opts["ekf"][key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
       opts["ekf"]["mean_nis"] =
           std::isfinite(est.ekf_mean_nis) ? nlohmann::json(est.ekf_mean_nis) : nlohmann::json();
@@ -169,6 +174,7 @@ RunEstimates3d estimate_run_3d(const model::ParamsD& P, const PositionHistory& h
   r.equilibrium_3d = estimate_equilibrium_3d(P, h, o.equilibrium_3d);
   const Ekf3dPass pass = run_ekf_3d(P, h, o.ekf_3d);
   r.ekf_3d = ekf_3d_wind(h, pass);
+  r.ekf_3d_smoothed = smoothed_wind_3d(h, pass);
   r.image_noise = pass.image_noise;
   r.image_noise_source = pass.image_noise_source;
   r.mean_nis = pass.mean_nis;
@@ -179,7 +185,7 @@ void store_run_estimates_3d(const store::Database& db, const std::string& run_id
                             const std::string& model, std::int64_t stage_run_id,
                             std::optional<std::int64_t> fit_id, const nlohmann::json& params_json,
                             const nlohmann::json& options_json, const RunEstimates3d& est) {
-  for (const WindVectorSeries* s : {&est.equilibrium_3d, &est.ekf_3d}) {
+  for (const WindVectorSeries* s : {&est.equilibrium_3d, &est.ekf_3d, &est.ekf_3d_smoothed}) {
     store::EstimateInfo info;
     info.run_id = run_id;
     info.model = model;
@@ -188,7 +194,7 @@ void store_run_estimates_3d(const store::Database& db, const std::string& run_id
     info.fit_id = fit_id;
     info.params_json = params_json.dump();
     nlohmann::json opts = options_json;
-    if (s->method == "ekf_3d") {
+    if (s->method == "ekf_3d" || s->method == "ekf_3d_smoothed") {
       opts["ekf_3d"]["image_noise_used"] = est.image_noise;
       opts["ekf_3d"]["image_noise_source"] = est.image_noise_source;
       opts["ekf_3d"]["mean_nis"] =
@@ -219,7 +225,8 @@ model::ParamsD estimation_params(const store::Database& db,
   if (drag_coefficient) {
     const auto campaign = store::get_campaign(db);
     if (!campaign) throw std::runtime_error(db.path() + ": no campaign in the store");
-    model::ParamsD P = campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
+    model::ParamsD P =
+        campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
     P.drag_coefficient = *drag_coefficient;
     return P;
   }
@@ -260,8 +267,7 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
                                    {"kinematics_stage_run", kin ? kin->stage_run_id : -1}};
     const std::string hash = params_hash(inputs);
     // Without a recorded kinematics run the input cannot be traced: always redo.
-    if (!o.force && kin &&
-        store::stage_is_fresh(db, kStage, run.run_id, hash, code_version())) {
+    if (!o.force && kin && store::stage_is_fresh(db, kStage, run.run_id, hash, code_version())) {
       outcomes.push_back({run.run_id, RunOutcome::Status::kSkipped, "fresh (inputs unchanged)"});
       continue;
     }
@@ -277,15 +283,17 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
       const RunEstimates est = estimate_run(P, h, o.methods);
       std::optional<RunEstimates3d> est_3d;
       if (const auto pose = store::get_camera_pose(db, run.run_id))
-        if (const auto positions = positions_from_rows(
-                kin_rows, Eigen::Vector3d(pose->camera_x_m, pose->camera_y_m, pose->camera_z_m)))
+        if (const auto positions =
+                positions_from_rows(kin_rows, Eigen::Vector3d(pose->camera_x_m, pose->camera_y_m,
+                                                              pose->camera_z_m)))
           est_3d = estimate_run_3d(P, *positions, o.methods);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
       store::Transaction tx(db);
-      const std::int64_t n_outliers_dynamic = store_run_estimates(
-          db, run.run_id, store::kBaseModel, stage_run, fit_id, params_json, options_json, est);
+      const std::int64_t n_outliers_dynamic =
+          store_run_estimates(db, run.run_id, store::kBaseModel, stage_run, fit_id, params_json,
+                              options_json, est);
       if (est_3d)
         store_run_estimates_3d(db, run.run_id, store::kBaseModel, stage_run, fit_id, params_json,
                                options_json, *est_3d);

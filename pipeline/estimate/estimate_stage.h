@@ -3,7 +3,8 @@
 // (equilibrium, dynamic, ekf, ekf_smoothed) with the newest fit's model, each
 // run's results and its stage_run row written in one transaction. A run whose
 // kinematics has the ball's 3-D position (camera intrinsics) and a camera pose
-// also gets the 3-D methods (equilibrium_3d, ekf_3d: speed and direction).
+// also gets the 3-D methods (equilibrium_3d, ekf_3d, ekf_3d_smoothed: speed
+// and direction).
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "pipeline/estimate/ekf_3d.h"
 #include "pipeline/estimate/equilibrium_3d.h"
 #include "pipeline/estimate/equilibrium_estimator.h"
+#include "pipeline/estimate/rts_3d.h"
 #include "pipeline/model/parameters.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
@@ -45,7 +47,7 @@ struct RunEstimates {
   double measurement_noise_rad = 0;  // what the EKF used
   std::string measurement_noise_source;
   double measurement_noise_still_rad = 0, measurement_noise_moving_rad = 0;
-  double ekf_mean_nis = 0;           // mean_nis of its pass
+  double ekf_mean_nis = 0;  // mean_nis of its pass
 };
 
 // The methods' settings as estimate_info and the freshness hash record them.
@@ -72,7 +74,7 @@ std::optional<PositionHistory> positions_from_rows(const std::vector<store::Kine
 
 // The 3-D methods of one run.
 struct RunEstimates3d {
-  WindVectorSeries equilibrium_3d, ekf_3d;
+  WindVectorSeries equilibrium_3d, ekf_3d, ekf_3d_smoothed;
   double image_noise = 0, mean_nis = 0;
   std::string image_noise_source;
 };

@@ -2,7 +2,8 @@
 // own Lagrangian code): a ball blown by a steady wind yawed 0°, 20° and 45°
 // out of the camera's plane, filmed by a pinhole camera (seeded 0.1 px noise on
 // the image, then kinematics' ray–sphere solve) — the equilibrium and EKF
-// estimates over the last 10 s meet the true speed and direction; the planar
+// estimates (and the RTS smoother's) over the last 10 s meet the true speed and
+// direction; the planar
 // equilibrium estimator on the same run reads low by the in-plane share.
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "pipeline/estimate/ekf_3d.h"
 #include "pipeline/estimate/equilibrium_3d.h"
 #include "pipeline/estimate/equilibrium_estimator.h"
+#include "pipeline/estimate/rts_3d.h"
 #include "pipeline/estimate/simulated_history.h"
 #include "pipeline/kinematics/perspective.h"
 
@@ -89,6 +91,7 @@ TEST(Wind3d, EquilibriumAndEkfMeetTheYawedWindsSpeedAndDirection) {
     const WindowMean eq = last_10s(estimate_equilibrium_3d(run.params, run.history));
     const Ekf3dPass pass = run_ekf_3d(run.params, run.history);
     const WindowMean ekf = last_10s(ekf_3d_wind(run.history, pass));
+    const WindowMean rts = last_10s(smoothed_wind_3d(run.history, pass));
     // The planar equilibrium on θ_xz: tan θ_xz = tan θ cos ψ reads low.
     double planar = 0;
     int n = 0;
@@ -100,16 +103,21 @@ TEST(Wind3d, EquilibriumAndEkfMeetTheYawedWindsSpeedAndDirection) {
     planar /= n;
     std::printf(
         "yaw %4.1f°: equilibrium_3d %.4f m/s %+.3f°, ekf_3d %.4f m/s %+.3f° (NIS %.2f, "
-        "image noise %.2g), planar equilibrium %.4f m/s\n",
-        yaw, eq.speed, eq.dir, ekf.speed, ekf.dir, pass.mean_nis, pass.image_noise, planar);
-    // Steady wind, no gusts: both within 0.5 % and 0.5° of the truth.
+        "image noise %.2g), smoothed %.4f m/s %+.3f°, planar equilibrium %.4f m/s\n",
+        yaw, eq.speed, eq.dir, ekf.speed, ekf.dir, pass.mean_nis, pass.image_noise, rts.speed,
+        rts.dir, planar);
+    // Steady wind, no gusts: each within 0.5 % and 0.5° of the truth.
     EXPECT_NEAR(eq.speed, speed, 0.005 * speed);
     EXPECT_NEAR(eq.dir, yaw, 0.5);
     EXPECT_NEAR(ekf.speed, speed, 0.005 * speed);
     EXPECT_NEAR(ekf.dir, yaw, 0.5);
+    EXPECT_NEAR(rts.speed, speed, 0.005 * speed);
+    EXPECT_NEAR(rts.dir, yaw, 0.5);
     EXPECT_NEAR(pass.mean_nis, 1.0, 0.5);
     // The planar reading is low by √cos ψ to first order (tan θ ∝ W²); at 45° by ≈ 16 %.
-    if (yaw > 0) EXPECT_LT(planar, speed * (1 - 0.5 * (1 - std::cos(yaw * kDeg))));
+    if (yaw > 0) {
+      EXPECT_LT(planar, speed * (1 - 0.5 * (1 - std::cos(yaw * kDeg))));
+    }
   }
 }
 

@@ -89,8 +89,8 @@ TEST(SummaryWindow, ShortRunsAreSummarisedAfterTheRampMarkedAndCovered) {
             s.run_id.c_str(), *s.settle_s, ramp_end_s, s.t_begin_s, s.t_end_s, 100 * *s.coverage,
             s.mean_m_s.value_or(NAN), run.wind_m_s.norm());
     }
-    // The four planar methods and the two 3-D ones (the manifest gives intrinsics).
-    EXPECT_EQ(methods, 6) << run.spec.id;
+    // The four planar methods and the three 3-D ones (the manifest gives intrinsics).
+    EXPECT_EQ(methods, 7) << run.spec.id;
     // The table's row shows the coverage and the mark; the log warns by name.
     const size_t line = table.find("\n" + run.spec.id + " ");
     ASSERT_NE(line, std::string::npos) << run.spec.id << " missing in:\n" << table;
