@@ -56,7 +56,9 @@ TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
   for (const char* stem : {"fig07_simulated_estimators", "fig09_free_swing_fit",
                            "fig10_pixel_track", "fig11_angles", "fig12a_throttle_histories",
                            "fig12b_equilibrium_angle", "fig13_run_estimators",
-                           "fig14_estimates_vs_anemometer", "anemometer_gap"})
+                           "fig14_estimates_vs_anemometer", "anemometer_gap",
+                           // the manifest gives intrinsics: the 3-D estimates' top view
+                           "wind_direction"})
     for (const char* ext : {".png", ".svg", ".dat", ".gp"}) {
       const fs::path p = report_dir / "figures" / (std::string(stem) + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
@@ -92,7 +94,7 @@ TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
   ReportOptions options;
   options.out_dir = dir / "again";
   const ReportResult r = run_report(db, options);
-  EXPECT_EQ(r.figures_drawn, 9);
+  EXPECT_EQ(r.figures_drawn, 10);
   EXPECT_EQ(r.figures_failed, 0);
   for (const char* t : {"campaign", "run", "detection", "kinematics", "fit", "estimate",
                         "summary", "stage_run"})
