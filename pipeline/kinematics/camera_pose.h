@@ -24,8 +24,11 @@
 // viewing ray meets that plane at one point; the pose and D are the values
 // that put those points at distance L from the pivot (least squares, Ceres,
 // autodiff; Huber loss against the blur streaks of the fastest frames). Their
-// 1σ come from the fit's covariance scaled by its residual scatter. The pivot
-// pixel is held where the camera geometry put it.
+// 1σ come from the fit's covariance scaled by its residual scatter, as if the
+// centres' errors were independent; the tracker's are not quite (blur, the
+// thresholded outline), and on rendered video the angles missed the truth by
+// 2–9 of these σ (0.03–0.2°): read them as a lower bound. The pivot pixel is
+// held where the camera geometry put it.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
