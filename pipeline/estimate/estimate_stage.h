@@ -1,7 +1,10 @@
 #pragma once
 // windbob-estimate: every wind run's angle history through the four methods
 // (equilibrium, dynamic, ekf, ekf_smoothed) with the newest fit's model, each
-// run's results and its stage_run row written in one transaction.
+// run's results and its stage_run row written in one transaction. A run whose
+// kinematics has the ball's 3-D position (camera intrinsics) and a camera pose
+// also gets the 3-D methods (equilibrium_3d, ekf_3d, ekf_3d_smoothed: speed
+// and direction).
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -11,7 +14,10 @@
 #include "pipeline/estimate/angle_history.h"
 #include "pipeline/estimate/dynamic_estimator.h"
 #include "pipeline/estimate/ekf.h"
+#include "pipeline/estimate/ekf_3d.h"
+#include "pipeline/estimate/equilibrium_3d.h"
 #include "pipeline/estimate/equilibrium_estimator.h"
+#include "pipeline/estimate/rts_3d.h"
 #include "pipeline/model/parameters.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
@@ -23,6 +29,8 @@ struct EstimateOptions {
   EquilibriumOptions equilibrium;
   DynamicOptions dynamic;
   EkfOptions ekf;
+  Equilibrium3dOptions equilibrium_3d;
+  Ekf3dOptions ekf_3d;
 };
 
 struct EstimateStageOptions {
@@ -39,7 +47,7 @@ struct RunEstimates {
   double measurement_noise_rad = 0;  // what the EKF used
   std::string measurement_noise_source;
   double measurement_noise_still_rad = 0, measurement_noise_moving_rad = 0;
-  double ekf_mean_nis = 0;           // mean_nis of its pass
+  double ekf_mean_nis = 0;  // mean_nis of its pass
 };
 
 // The methods' settings as estimate_info and the freshness hash record them.
@@ -58,6 +66,24 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
                                  std::optional<std::int64_t> fit_id,
                                  const nlohmann::json& params_json,
                                  const nlohmann::json& options_json, const RunEstimates& estimates);
+
+// Pure: the ball's positions from kinematics rows (NULL becomes NaN), seen
+// from `camera_centre_m`; nothing when no row has a position.
+std::optional<PositionHistory> positions_from_rows(const std::vector<store::KinematicsRow>& rows,
+                                                   const Eigen::Vector3d& camera_centre_m);
+
+// The 3-D methods of one run.
+struct RunEstimates3d {
+  WindVectorSeries equilibrium_3d, ekf_3d, ekf_3d_smoothed;
+  double image_noise = 0, mean_nis = 0;
+  std::string image_noise_source;
+};
+RunEstimates3d estimate_run_3d(const model::ParamsD& params, const PositionHistory& history,
+                               const EstimateOptions& options);
+void store_run_estimates_3d(const store::Database& db, const std::string& run_id,
+                            const std::string& model, std::int64_t stage_run_id,
+                            std::optional<std::int64_t> fit_id, const nlohmann::json& params_json,
+                            const nlohmann::json& options_json, const RunEstimates3d& estimates);
 
 struct RunOutcome {
   std::string run_id;
