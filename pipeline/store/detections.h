@@ -15,7 +15,9 @@ namespace windbob::store {
 // One frame's ball. status: 'ok' (centre and radius set), 'occluded' (the track
 // expected the ball inside the image but no complete ball was seen), 'lost' (no
 // track and nothing credible anywhere in the frame), 'rejected' (a ball-coloured
-// blob near the track that is not a credible ball, e.g. merged with a distractor).
+// blob near the track that is not a credible ball, e.g. merged with a distractor),
+// 'corrupt' (schema 013: the video file is damaged at this frame, so it was not
+// tracked; vision/track_stage.h says which frames count).
 // Only 'ok' rows carry a centre; the others are never invented.
 struct Detection {
   std::int64_t frame = 0;

@@ -1,5 +1,7 @@
 #include "pipeline/store/estimates.h"
 
+#include <algorithm>
+
 namespace windbob::store {
 namespace {
 // Method order everywhere: the paper's order, then the smoother.
@@ -139,13 +141,17 @@ void replace_summaries(const Database& db, const std::vector<SummaryRecord>& sum
   Statement s = db.prepare(
       "INSERT INTO summary (run_id, model, method, window_s, t_begin_s, t_end_s, mean_m_s, "
       "std_m_s, n, anemometer_mean_m_s, anemometer_std_m_s, anemometer_n, u_scatter_m_s, "
-      "u_model_m_s, u_angle_m_s, u_m_s, settle_s, coverage, window_short) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "u_model_m_s, u_angle_m_s, u_m_s, settle_s, coverage, window_short, corrupt_frames, "
+      "ekf_mean_nis, ekf_nis_low, ekf_nis_high, outlier_share, suspect) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const SummaryRecord& r : summaries) {
+    std::optional<std::string> suspect;
+    for (const std::string& why : r.suspect) suspect = suspect ? *suspect + "; " + why : why;
     s.bind_all(r.run_id, model, r.method, r.window_s, r.t_begin_s, r.t_end_s, r.mean_m_s,
                r.std_m_s, r.n, r.anemometer_mean_m_s, r.anemometer_std_m_s, r.anemometer_n,
                r.u_scatter_m_s, r.u_model_m_s, r.u_angle_m_s, r.u_m_s, r.settle_s, r.coverage,
-               static_cast<std::int64_t>(r.window_short ? 1 : 0));
+               static_cast<std::int64_t>(r.window_short ? 1 : 0), r.corrupt_frames,
+               r.ekf_mean_nis, r.ekf_nis_low, r.ekf_nis_high, r.outlier_share, suspect);
     s.run();
   }
   Statement c = db.prepare(
@@ -165,7 +171,8 @@ std::vector<SummaryRecord> list_summaries(const Database& db, const std::string&
       std::string("SELECT s.run_id, s.method, s.window_s, s.t_begin_s, s.t_end_s, s.mean_m_s, "
                   "s.std_m_s, s.n, s.anemometer_mean_m_s, s.anemometer_std_m_s, s.anemometer_n, "
                   "s.u_scatter_m_s, s.u_model_m_s, s.u_angle_m_s, s.u_m_s, s.settle_s, s.coverage, "
-                  "s.window_short FROM summary s JOIN run r USING (run_id) WHERE s.model = ? "
+                  "s.window_short, s.corrupt_frames, s.ekf_mean_nis, s.ekf_nis_low, s.ekf_nis_high, "
+                  "s.outlier_share, s.suspect FROM summary s JOIN run r USING (run_id) WHERE s.model = ? "
                   "ORDER BY r.throttle_pct, s.run_id, ") +
       kMethodOrder);
   st.bind_all(model);
@@ -191,6 +198,18 @@ std::vector<SummaryRecord> list_summaries(const Database& db, const std::string&
     r.settle_s = st.column_optional_double(15);
     r.coverage = st.column_optional_double(16);
     r.window_short = st.column_int(17) != 0;
+    r.corrupt_frames = st.column_int(18);
+    r.ekf_mean_nis = st.column_optional_double(19);
+    r.ekf_nis_low = st.column_optional_double(20);
+    r.ekf_nis_high = st.column_optional_double(21);
+    r.outlier_share = st.column_optional_double(22);
+    if (const auto why = st.column_optional_text(23)) {
+      for (std::size_t b = 0; b <= why->size();) {
+        const std::size_t e = std::min(why->find("; ", b), why->size());
+        r.suspect.push_back(why->substr(b, e - b));
+        b = e + 2;
+      }
+    }
     out.push_back(std::move(r));
   }
   return out;

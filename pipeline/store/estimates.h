@@ -86,6 +86,13 @@ struct SummaryRecord {
   // shorter than window_s (the settled part of the run is).
   std::optional<double> settle_s, coverage;
   bool window_short = false;
+  // Schema 013: what the row rests on (docs/quality.md). Frames of the window
+  // the file has damaged; the run's EKF mean NIS with the 95 % band of a
+  // consistent filter (EKF rows); the share of the window's dynamic estimates
+  // flagged as outliers (dynamic rows); the reasons it is suspect, empty: none.
+  std::int64_t corrupt_frames = 0;
+  std::optional<double> ekf_mean_nis, ekf_nis_low, ekf_nis_high, outlier_share;
+  std::vector<std::string> suspect;
 };
 struct CalibrationRecord {
   std::string method;

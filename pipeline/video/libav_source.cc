@@ -40,6 +40,11 @@ class LibavSource : public FrameSource {
     avcodec_parameters_to_context(ctx_, fmt_->streams[stream_]->codecpar);
     ctx_->thread_count = opt.decoder_threads;
     ctx_->thread_type = FF_THREAD_FRAME | FF_THREAD_SLICE;
+    // Hand out frames the decoder knows are damaged (flagged, not dropped), so
+    // the tracker can tell them from whole ones; check checksums where the
+    // codec carries them.
+    ctx_->flags |= AV_CODEC_FLAG_OUTPUT_CORRUPT;
+    ctx_->err_recognition |= AV_EF_CRCCHECK;  // the "err_detect" option
     rc = avcodec_open2(ctx_, codec, nullptr);
     if (rc < 0) throw InputError(path, "", "cannot open the " + std::string(codec->name) + " decoder (" + av_error_string(rc) + ")");
     name_ = std::string("libav:") + codec->name;
@@ -98,7 +103,8 @@ class LibavSource : public FrameSource {
       }
       const int sent = avcodec_send_packet(ctx_, pkt_);
       av_packet_unref(pkt_);
-      // A damaged packet loses its frame(s); the timeline marks them missing.
+      // A damaged packet loses its frame(s): the track stage finds them missing
+      // from the timeline and marks them corrupt.
       if (sent < 0 && sent != AVERROR_INVALIDDATA && sent != AVERROR(EAGAIN))
         throw InputError(path_, "frame " + std::to_string(count_), "decoder refused a packet (" + av_error_string(sent) + ")");
       return;
@@ -107,6 +113,8 @@ class LibavSource : public FrameSource {
 
   void fill(YuvFrame& out) {
     out.index = count_++;
+    out.damaged = frame_->decode_error_flags != 0 || (frame_->flags & AV_FRAME_FLAG_CORRUPT);
+    out.keyframe = frame_->key_frame != 0;
     const std::int64_t ts = frame_->best_effort_timestamp;
     out.pts = ts == AV_NOPTS_VALUE ? std::nullopt : std::optional<std::int64_t>(ts);
     const auto fmt = static_cast<AVPixelFormat>(frame_->format);

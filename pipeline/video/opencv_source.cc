@@ -48,6 +48,9 @@ class OpenCvSource : public FrameSource {
     out.u = planes_[2];
     out.chroma_shift_x = out.chroma_shift_y = 0;
     out.matrix = YuvMatrix::kBt601Full;
+    // OpenCV says nothing of damage; each image of a sequence stands alone.
+    out.damaged = false;
+    out.keyframe = !files_.empty();
     ++next_;
     return true;
   }

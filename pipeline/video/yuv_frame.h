@@ -20,6 +20,13 @@ struct YuvFrame {
   cv::Mat y, u, v;                  // CV_8UC1; u and v at chroma resolution
   int chroma_shift_x = 1, chroma_shift_y = 1;  // log2 of the chroma subsampling
   YuvMatrix matrix = YuvMatrix::kBt601Limited;
+  // The decoder reported this frame damaged: a bitstream error, concealed
+  // macroblocks, a missing reference (libavcodec's decode_error_flags and
+  // AV_FRAME_FLAG_CORRUPT). Its pixels are partly guessed.
+  bool damaged = false;
+  // A keyframe: decoded from its own packet alone, so it ends the damage a
+  // damaged frame passes on to the frames predicted from it.
+  bool keyframe = false;
   int width() const { return y.cols; }
   int height() const { return y.rows; }
 };

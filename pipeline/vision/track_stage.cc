@@ -137,6 +137,7 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
                       const std::optional<HsvRange>& given, const TrackOptions& opt) {
   const auto n = static_cast<std::int64_t>(timeline.size());
   std::vector<store::Detection> dets(timeline.size());
+  std::vector<bool> decoded(timeline.size(), false);  // the decoder returned the frame
   for (std::int64_t i = 0; i < n; ++i) {
     dets[i].frame = i;
     dets[i].t_s = timeline[i].t_s;
@@ -257,6 +258,10 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   // differently (or it changed since windbob-decode).
   std::int64_t done = 0, sequential = 0, unmatched = 0;
   std::optional<std::int64_t> first_unmatched_pts;
+  // A damaged frame passes its damage on to every frame predicted from it, up
+  // to the next keyframe; a frame the decoder never returned is damaged too.
+  bool tainted = false;
+  CorruptCounts corrupt;
   const auto handle = [&](video::YuvFrame& frame) {
     std::int64_t idx = sequential;  // sources without timestamps: in order
     if (frame.pts) {
@@ -266,13 +271,25 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
         return;
       }
     }
+    if (idx > sequential) tainted = true;  // frames missing before this one
     sequential = idx + 1;
     if (idx >= n) return;
     frame.index = idx;
+    if (frame.keyframe) tainted = false;
+    if (frame.damaged || tainted) {
+      // Never tracked as if whole: no centre, hence no angle downstream.
+      ++(frame.damaged ? corrupt.flagged : corrupt.predicted);
+      tainted = true;
+      dets[static_cast<size_t>(idx)].status = "corrupt";
+      decoded[static_cast<size_t>(idx)] = true;
+      ++done;
+      return;
+    }
     store::Detection d = tracker_ptr->process(frame);
     d.frame = idx;
     d.t_s = timeline[static_cast<size_t>(idx)].t_s;
     dets[static_cast<size_t>(idx)] = d;
+    decoded[static_cast<size_t>(idx)] = true;
     ++done;
     if (opt.progress && done % 30 == 0) opt.progress(done, n);
   };
@@ -288,8 +305,14 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
     throw InputError(video_path, "", fmt::format("decoded only {} of the {} frames of its timeline "
                                                       "(changed since windbob-decode? run it again)", done, n));
   if (opt.progress) opt.progress(done, n);
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!decoded[static_cast<size_t>(i)]) {
+      dets[static_cast<size_t>(i)].status = "corrupt";
+      ++corrupt.missing;
+    }
 
   TrackResult res;
+  res.corrupt = corrupt;
   res.detections = std::move(dets);
   res.settings = settings;
   res.range = range;
@@ -342,22 +365,31 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
     const std::int64_t done = res.frames_decoded;
     const HsvRange& range = res.range;
     store::TrackingSettings& settings = res.settings;
-    std::int64_t n_ok = 0, n_occluded = 0, n_lost = 0, n_rejected = 0;
+    std::int64_t n_ok = 0, n_occluded = 0, n_lost = 0, n_rejected = 0, n_corrupt = 0;
     for (const auto& d : dets) {
       n_ok += d.status == "ok";
       n_occluded += d.status == "occluded";
       n_lost += d.status == "lost";
       n_rejected += d.status == "rejected";
+      n_corrupt += d.status == "corrupt";
     }
     sum.frames = done;
     sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sum.frames_per_s = sum.seconds > 0 ? done / sum.seconds : 0;
-    sum.message = fmt::format("{} frames: {} ok ({:.2f}%), {} occluded, {} lost, {} rejected; "
+    sum.message = fmt::format("{} frames: {} ok ({:.2f}%), {} occluded, {} lost, {} rejected, {} corrupt; "
                               "{} full-frame searches; {:.0f} frames/s; colour {} H {:.0f}-{:.0f}; {}",
-                              n, n_ok, n ? 100.0 * n_ok / n : 0.0, n_occluded, n_lost, n_rejected,
+                              n, n_ok, n ? 100.0 * n_ok / n : 0.0, n_occluded, n_lost, n_rejected, n_corrupt,
                               res.full_searches, sum.frames_per_s, res.colour_method,
                               range.low[0], range.high[0],
                               res.still_start ? "still start" : "in motion from the start (scene from the run)");
+    if (n_corrupt) {
+      const std::string what = fmt::format(
+          "{} of {} frames damaged in the file ({} flagged by the decoder, {} not decodable, {} predicted "
+          "from a damaged frame before the next keyframe): not tracked, no angle",
+          n_corrupt, n, res.corrupt.flagged, res.corrupt.missing, res.corrupt.predicted);
+      spdlog::warn("{}: {}", run->video_path, what);
+      sum.message += "; " + what;
+    }
     settings.hsv_low = {range.low[0], range.low[1], range.low[2]};
     settings.hsv_high = {range.high[0], range.high[1], range.high[2]};
     nlohmann::json pj = to_json(options.params);

@@ -33,6 +33,14 @@ struct TrackOptions {
 
 constexpr const char* kTrackStage = "track";
 
+// Frames the track stage did not track because the file is damaged there
+// (status 'corrupt').
+struct CorruptCounts {
+  std::int64_t flagged = 0;    // the decoder reported an error or concealment in the frame
+  std::int64_t missing = 0;    // in the timeline, but the decoder returned no picture
+  std::int64_t predicted = 0;  // after a damaged or missing frame, before the next keyframe
+};
+
 struct TrackResult {
   std::vector<store::Detection> detections;  // one per timeline frame
   store::TrackingSettings settings;          // colour_source, range, decoder (params_json empty)
@@ -48,6 +56,7 @@ struct TrackResult {
   std::optional<cv::Point2d> centre_bias_px, alpha_bias_px;
   std::int64_t weighted_frames = 0;  // frames centred by them
   std::int64_t static_background_frames = 0;  // of which against the learnt scene
+  CorruptCounts corrupt;
 };
 
 // The work of run_track without the store: track the ball in a video whose
