@@ -103,7 +103,8 @@ HtmlTable summary_table(const ReportContext& ctx) {
               "the window, when θ settled, and its coverage (share of the window's frames "
               "with an angle). Marked: short (less than " + fmt("%.0f", window_s) +
               " s after settling) and low coverage (below " + fmt("%.0f", 100 * estimate::kLowCoverage) +
-              " %)";
+              " %); a number marked ! rests on bad data, and the marks say why (too little "
+              "coverage, damaged video frames, an inconsistent EKF, many dynamic outliers)";
   t.header = {"run",          "throttle (%)",     "anemometer", "equilibrium",
               "dynamic",      "EKF",              "EKF smoothed", "EKF − anemometer",
               "window (s)",   "settled at (s)",   "coverage (%)", "marks"};
@@ -116,12 +117,19 @@ HtmlTable summary_table(const ReportContext& ctx) {
     std::optional<double> an_mean, an_std, ekf;
     std::vector<std::string> cells;
     const store::SummaryRecord* window = nullptr;  // the same for every method
+    std::vector<std::string> suspect;               // the reasons of the cells marked '!'
     bool any = false;
     for (const char* m : kMethods) {
       std::string cell;
       for (const auto& s : summaries)
         if (s.run_id == run->run_id && s.method == m) {
           cell = pm(s.mean_m_s, s.std_m_s);
+          if (!s.suspect.empty()) {
+            cell += " !";  // the marks column says why
+            for (const std::string& why : s.suspect)
+              if (std::find(suspect.begin(), suspect.end(), why) == suspect.end())
+                suspect.push_back(why);
+          }
           any = true;
           window = &s;
           if (s.anemometer_mean_m_s) {
@@ -143,6 +151,7 @@ HtmlTable summary_table(const ReportContext& ctx) {
     if (window->window_short) marks = "short";
     if (!window->coverage || *window->coverage < estimate::kLowCoverage)
       marks += std::string(marks.empty() ? "" : ", ") + "low coverage";
+    for (const std::string& why : suspect) marks += std::string(marks.empty() ? "! " : "; ! ") + why;
     row.push_back(marks);
     t.rows.push_back(std::move(row));
   }

@@ -1,6 +1,7 @@
 #include "pipeline/campaign/results_table.h"
 
 #include "pipeline/summary/anemometer_gap.h"
+#include "pipeline/summary/quality.h"
 #include "pipeline/summary/summarize_stage.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
@@ -20,6 +21,21 @@ std::string results_table(const std::string& store_path) {
     out += "\n" + estimate::format_model_comparison(runs, summaries, calibrations,
                                                     store::list_summaries(db, model),
                                                     store::list_calibrations(db, model), model);
+  return out;
+}
+
+std::vector<SuspectNumber> suspect_numbers(const std::string& store_path) {
+  const auto db = store::Database::open_existing(store_path);
+  std::vector<SuspectNumber> out;
+  for (const std::string& model : store::estimate_models(db))
+    for (const store::SummaryRecord& s : store::list_summaries(db, model)) {
+      if (s.suspect.empty()) continue;
+      std::string line = s.run_id + " " + s.method;
+      if (model != store::kBaseModel) line += " (" + model + ")";
+      line += ":";
+      for (size_t i = 0; i < s.suspect.size(); ++i) line += (i ? "; " : " ") + s.suspect[i];
+      out.push_back({line, estimate::rests_on_damaged_frames(s)});
+    }
   return out;
 }
 

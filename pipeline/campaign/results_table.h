@@ -6,10 +6,21 @@
 // was stored, fresh or not.
 
 #include <string>
+#include <vector>
 
 namespace windbob::campaign {
 
 // Empty when the store holds no summaries yet (e.g. `--until kinematics`).
 std::string results_table(const std::string& store_path);
+
+// A number of the table marked suspect (summary/quality.h): a line naming the
+// run, the method, the model when not the base one, and the reasons; and
+// whether it rests on damaged video frames.
+struct SuspectNumber {
+  std::string line;
+  bool damaged_frames = false;
+};
+// Empty when every number rests on sound data.
+std::vector<SuspectNumber> suspect_numbers(const std::string& store_path);
 
 }  // namespace windbob::campaign

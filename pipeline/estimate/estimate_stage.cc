@@ -95,6 +95,10 @@ RunEstimates estimate_run(const model::ParamsD& P, const AngleHistory& h,
   r.measurement_noise_still_rad = pass.measurement_noise_still_rad;
   r.measurement_noise_moving_rad = pass.measurement_noise_moving_rad;
   r.ekf_mean_nis = mean_nis(pass);
+  // The frames mean_nis averages (its second half's measured ones), for the
+  // χ² band of a consistent filter (summary/quality.h).
+  for (std::size_t k = pass.steps.size() / 2; k < pass.steps.size(); ++k)
+    r.ekf_nis_samples += pass.steps[k].measured ? 1 : 0;
   r.ekf = ekf_wind(h, pass);
   r.ekf_smoothed = smoothed_wind(h, rts_smooth(pass));
   return r;
@@ -124,6 +128,7 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
         opts["ekf"][key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
       opts["ekf"]["mean_nis"] =
           std::isfinite(est.ekf_mean_nis) ? nlohmann::json(est.ekf_mean_nis) : nlohmann::json();
+      opts["ekf"]["nis_samples"] = est.ekf_nis_samples;
     }
     info.options_json = opts.dump();
     info.n_frames = static_cast<std::int64_t>(s->size());

@@ -4,7 +4,7 @@
 # uncertainty carries the fitted parameters' covariance and a leave-one-run-out
 # refit into the wind.
 add_library(windbob_summary summarize_stage.cc reestimate_stage.cc anemometer_gap.cc
-            model_uncertainty.cc uncertainty_budget.cc)
+            model_uncertainty.cc uncertainty_budget.cc quality.cc)
 target_include_directories(windbob_summary PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_summary PUBLIC windbob_estimate_stages windbob_estimate windbob_store
                       nlohmann_json::nlohmann_json

@@ -14,6 +14,7 @@
 #include "pipeline/estimate/window_summary.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/summary/model_uncertainty.h"
+#include "pipeline/summary/quality.h"
 #include "pipeline/summary/uncertainty_budget.h"
 #include "pipeline/config/manifest.h"
 #include "pipeline/model/params_json.h"
@@ -124,6 +125,7 @@ ModelSummaries summarize_model(
         anem_it == anemometer.end() ? nullptr : &anem_it->second;
     bool anemometer_done = false;
     const RunAngles angles = run_angles(db, run, model, methods.front());
+    const std::vector<store::TrackedBall> balls = store::tracked_balls(db, run.run_id);
     bool window_reported = false;
     for (const std::string& method : methods) {
       const std::vector<store::EstimateRow> rows = store::get_estimates(db, run.run_id, method, model);
@@ -167,6 +169,31 @@ ModelSummaries summarize_model(
       }
       const WindowStats s = window_stats(t, w, window);
       store::SummaryRecord rec;
+      // What the row rests on (quality.h).
+      for (const store::TrackedBall& b : balls)
+        rec.corrupt_frames +=
+            b.status == "corrupt" && b.t_s >= window.begin_s && b.t_s <= window.end_s ? 1 : 0;
+      if (method == "ekf" || method == "ekf_smoothed") {
+        if (const auto info = store::get_estimate_info(db, run.run_id, method, model)) {
+          const nlohmann::json ekf = nlohmann::json::parse(info->options_json).value("ekf", nlohmann::json());
+          if (ekf.contains("mean_nis") && ekf["mean_nis"].is_number()) {
+            rec.ekf_mean_nis = ekf["mean_nis"].get<double>();
+            if (const auto band = nis_band(ekf.value("nis_samples", std::int64_t{0}))) {
+              rec.ekf_nis_low = band->first;
+              rec.ekf_nis_high = band->second;
+            }
+          }
+        }
+      }
+      if (method == "dynamic") {
+        std::int64_t flagged = 0, used = 0;
+        for (const store::EstimateRow& r : rows)
+          if (r.t_s >= window.begin_s && r.t_s <= window.end_s) {
+            flagged += r.outlier ? 1 : 0;
+            used += !r.outlier && r.wind_m_s ? 1 : 0;
+          }
+        if (flagged + used > 0) rec.outlier_share = static_cast<double>(flagged) / (flagged + used);
+      }
       rec.run_id = run.run_id;
       rec.model = model;
       rec.method = method;
@@ -271,6 +298,12 @@ ModelSummaries summarize_model(
       if (rec.mean_m_s && run.throttle_pct) {
         points[method].first.push_back(*run.throttle_pct);
         points[method].second.push_back(*rec.mean_m_s);
+      }
+      rec.suspect = suspect_reasons(rec);
+      if (!rec.suspect.empty()) {
+        std::string why;
+        for (const std::string& r : rec.suspect) why += (why.empty() ? "" : "; ") + r;
+        out.warnings.push_back("run '" + run.run_id + "' " + method + ": suspect: " + why);
       }
       out.summaries.push_back(rec);
     }
@@ -398,6 +431,9 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
                 "window (s)", "coverage");
   out += line;
   bool any_short = false, any_low = false;
+  // Per run: each reason a number is suspect (quality.h), with the methods it concerns.
+  std::map<std::string, std::map<std::string, std::vector<std::string>>> suspect_notes;
+  std::map<std::string, std::vector<std::string>> suspect_order;
   for (const store::RunRecord& r : runs) {
     if (r.kind != "wind") continue;
     const auto it = by_run.find(r.run_id);
@@ -411,6 +447,14 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
       }
       cols[m] = s ? cell(s->mean_m_s, s->std_m_s) : "—";
       if (s) any = s;
+      if (s && !s->suspect.empty()) {
+        cols[m] += "!";  // the footnote below says why
+        for (const std::string& why : s->suspect) {
+          auto& methods = suspect_notes[r.run_id][why];
+          if (methods.empty()) suspect_order[r.run_id].push_back(why);
+          methods.push_back(kMethods[m]);
+        }
+      }
     }
     cols[4] = any ? cell(any->anemometer_mean_m_s, any->anemometer_std_m_s) : "—";
     char thr[16] = "—", span[32] = "—", cov[16] = "—";
@@ -436,6 +480,23 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
                   r.run_id.c_str(), thr, cols[0].c_str(), cols[1].c_str(), cols[2].c_str(),
                   cols[3].c_str(), cols[4].c_str(), span, cov, marks.c_str());
     out += line;
+  }
+  for (const store::RunRecord& r : runs) {
+    const auto it = suspect_order.find(r.run_id);
+    if (it == suspect_order.end()) continue;
+    std::string note = "! " + r.run_id + " suspect:";
+    const size_t n_methods = by_run[r.run_id].size();
+    for (size_t i = 0; i < it->second.size(); ++i) {
+      const std::string& why = it->second[i];
+      const auto& methods = suspect_notes[r.run_id][why];
+      note += (i ? "; " : " ") + why;
+      if (methods.size() < n_methods) {
+        note += " (";
+        for (size_t k = 0; k < methods.size(); ++k) note += (k ? ", " : "") + methods[k];
+        note += ")";
+      }
+    }
+    out += note + "\n";
   }
   if (any_short) {
     std::snprintf(line, sizeof line,

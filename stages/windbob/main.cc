@@ -21,6 +21,10 @@
 
 namespace {
 
+// Every stage succeeded, but a number the user reads rests on damaged video
+// frames (or, with --strict, on any data quality.h calls suspect).
+constexpr int kExitSuspect = 3;
+
 // The commands that are executables of their own; `windbob --help` lists them.
 struct StageCommand {
   const char* name;  // runs windbob-<name>
@@ -91,8 +95,9 @@ int main(int argc, char** argv) {
   app.footer(
       "`windbob NAME --help` shows a stage's options. Exit status: a stage's own; for run 0 when "
       "every stage succeeded or was fresh, 1 when one failed, 130 when interrupted, 2 for an "
-      "error before the stages started; 2 for an unknown command, 127 when a stage's executable "
-      "cannot be run.");
+      "error before the stages started, 3 when every stage succeeded but a number of the table "
+      "rests on damaged video frames (with --strict: on any bad data it marks '!'; "
+      "docs/quality.md); 2 for an unknown command, 127 when a stage's executable cannot be run.");
   CLI::App* run = app.add_subcommand(
       "run",
       "Run every stage over every run of a campaign manifest (decode, kinematics, fit, "
@@ -118,6 +123,10 @@ int main(int argc, char** argv) {
                   "redo a stage even when fresh (repeatable): all," + names);
   run->add_option("--until", o.until, "stop after this stage (e.g. kinematics)");
   run->add_flag("--plain", plain, "plain log lines even on a terminal");
+  bool strict = false;
+  run->add_flag("--strict", strict,
+                "exit 3 when any number of the table is marked suspect (by default only when one "
+                "rests on damaged video frames; the others warn)");
   bool diagnose = false;
   run->add_flag("--diagnose", diagnose,
                 "also run the discrepancy workflow (windbob-diagnose) and estimate every wind run "
@@ -153,6 +162,17 @@ int main(int argc, char** argv) {
           std::cerr << "  " << s.stage << " " << (s.run_id.empty() ? "(campaign)" : s.run_id)
                     << ": " << s.message << '\n';
       return r.interrupted ? 130 : 1;
+    }
+    // Every stage ran; now whether what they found can be trusted.
+    if (const auto suspect = campaign::suspect_numbers(r.store_path); !suspect.empty()) {
+      std::cerr << "windbob run: " << suspect.size()
+                << " number(s) of the table rest on bad data (marked '!'; docs/quality.md):\n";
+      bool damaged = false;
+      for (const auto& s : suspect) {
+        std::cerr << "  " << s.line << '\n';
+        damaged = damaged || s.damaged_frames;
+      }
+      if (damaged || strict) return kExitSuspect;
     }
   } catch (const std::exception& e) {
     std::cerr << "windbob run: error: " << e.what() << '\n';
