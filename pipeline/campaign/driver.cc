@@ -16,6 +16,7 @@
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/store_lock.h"
 
 namespace windbob::campaign {
 
@@ -232,6 +233,11 @@ DriverResult run_campaign(const std::string& manifest_path, const DriverOptions&
                           ? default_store_path(manifest_path, manifest.campaign)
                           : fs::absolute(options.store_path).lexically_normal().string();
 
+  // One writer per store (store_lock.h): a second `windbob run` waits here,
+  // then finds the first one's work fresh.
+  const store::StoreLock lock = store::StoreLock::acquire(result.store_path, [&](const std::string& holder) {
+    spdlog::warn("{}: in use by {}; waiting for it to finish", result.store_path, holder);
+  });
   const store::Database db = store::Database::open(result.store_path);
   {
     store::Transaction tx(db);

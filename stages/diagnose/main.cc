@@ -13,6 +13,7 @@
 #include "pipeline/diagnose/candidates.h"
 #include "pipeline/diagnose/diagnose_stage.h"
 #include "pipeline/summary/reestimate_stage.h"
+#include "stages/common/store_lock.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
                "do not estimate the wind runs again with the diagnosed model");
   CLI11_PARSE(app, argc, argv);
   try {
+    const auto lock = stages::lock_store(store_path);  // one writer per store
     const store::Database db = store::Database::open_existing(store_path);
     const diagnose::DiagnoseStageOutcome out = diagnose::run_diagnose_stage(db, o);
     for (const auto& w : out.warnings) spdlog::warn("{}", w);

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "pipeline/estimate/estimate_stage.h"
+#include "stages/common/store_lock.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   o.methods.equilibrium.measurement_noise_rad = e.measurement_noise_rad;
 
   try {
+    const auto lock = stages::lock_store(store_path);  // one writer per store
     const store::Database db = store::Database::open_existing(store_path);
     int failed = 0;
     for (const auto& r : estimate::run_estimate_stage(db, o)) {

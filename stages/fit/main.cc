@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "pipeline/fit/fit_stage.h"
+#include "stages/common/store_lock.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   app.add_flag("--force", o.force, "refit even when inputs and settings are unchanged");
   CLI11_PARSE(app, argc, argv);
   try {
+    const auto lock = stages::lock_store(store_path);  // one writer per store
     const store::Database db = store::Database::open_existing(store_path);
     const fit::FitStageOutcome out = fit::run_fit_stage(db, o);
     spdlog::info("windbob-fit: fit {}: {}", out.fit.fit_id, out.message);

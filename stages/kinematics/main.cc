@@ -9,6 +9,7 @@
 
 #include "pipeline/kinematics/kinematics_stage.h"
 #include "pipeline/store/runs.h"
+#include "stages/common/store_lock.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   o.filter.method = signal::derivative_method_from_string(method);
   int failures = 0;
   try {
+    const auto lock = stages::lock_store(store_path);  // one writer per store
     const store::Database db = store::Database::open_existing(store_path);
     if (run_ids.empty())
       for (const auto& r : store::list_runs(db)) run_ids.push_back(r.run_id);

@@ -1,5 +1,5 @@
 add_executable(windbob-summarize main.cc)
-target_link_libraries(windbob-summarize PRIVATE windbob_summary windbob_store CLI11::CLI11
+target_link_libraries(windbob-summarize PRIVATE windbob_stage_common windbob_summary windbob_store CLI11::CLI11
                       spdlog::spdlog)
 add_test(NAME windbob_summarize_help COMMAND windbob-summarize --help)
 

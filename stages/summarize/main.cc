@@ -8,6 +8,7 @@
 
 #include "pipeline/summary/summarize_stage.h"
 #include "pipeline/store/runs.h"
+#include "stages/common/store_lock.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   app.add_flag("--force", o.force, "recompute even when inputs are unchanged");
   CLI11_PARSE(app, argc, argv);
   try {
+    const auto lock = stages::lock_store(store_path);  // one writer per store
     const store::Database db = store::Database::open_existing(store_path);
     const estimate::SummarizeOutcome out = estimate::run_summarize_stage(db, o);
     for (const std::string& w : out.warnings) spdlog::warn("{}", w);

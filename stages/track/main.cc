@@ -6,6 +6,7 @@
 
 #include "pipeline/vision/track_stage.h"
 #include "stages/common/each_run.h"
+#include "stages/common/store_lock.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    const auto lock = stages::lock_store(store_path);  // one writer per store
     const store::Database db = store::Database::open_existing(store_path);
     return stages::for_each_run(db, run_id, "track",
                                [&](const std::string& id) { return vision::run_track(db, id, opt).message; });
