@@ -21,8 +21,9 @@ std::vector<std::string> suspect_reasons(const store::SummaryRecord& r) {
   if (!r.coverage)
     why.push_back("no frames in the window");
   else if (*r.coverage < kSuspectCoverage)
-    why.push_back(
-        fmt::format("coverage {:.0f} % < {:.0f} %", 100 * *r.coverage, 100 * kSuspectCoverage));
+    // Rounded down, so that 79.6 % does not read "80 % < 80 %".
+    why.push_back(fmt::format("coverage {:.0f} % < {:.0f} %", std::floor(100 * *r.coverage),
+                              100 * kSuspectCoverage));
   if (r.corrupt_frames >= kSuspectCorruptFrames)
     why.push_back(fmt::format("{} damaged frame{} in the window", r.corrupt_frames,
                               r.corrupt_frames == 1 ? "" : "s"));
