@@ -1,4 +1,5 @@
 #include "reports/csv_export.h"
+#include "pipeline/store/storage_problem.h"
 
 #include <cmath>
 #include <cstdio>
@@ -136,7 +137,7 @@ std::vector<CsvExport> export_tables(const store::Database& db, const std::files
     std::ofstream f(path, std::ios::binary);
     if (!f) throw std::runtime_error(path.string() + ": cannot open for writing");
     write_csv(f, dump);
-    if (!f.flush()) throw std::runtime_error(path.string() + ": write failed");
+    if (!f.flush()) throw std::runtime_error(path.string() + ": write failed" + store::storage_problem(path.string()));
     out.push_back({table, path, dump.rows.size()});
   }
   return out;

@@ -1,4 +1,5 @@
 #include "reports/gnuplot_figure.h"
+#include "pipeline/store/storage_problem.h"
 
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -21,7 +22,7 @@ void write_file(const fs::path& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   if (!f) throw FigureError(path.string() + ": cannot open for writing");
   f << text;
-  if (!f.flush()) throw FigureError(path.string() + ": write failed");
+  if (!f.flush()) throw FigureError(path.string() + ": write failed" + store::storage_problem(path.string()));
 }
 
 std::string read_file(const fs::path& path) {

@@ -25,6 +25,7 @@
 #include "reports/figures.h"
 #include "reports/html_page.h"
 #include "reports/run_simulation.h"
+#include "pipeline/store/storage_problem.h"
 
 namespace windbob::reports {
 
@@ -442,7 +443,8 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
     {
       std::ofstream f(tmp / "index.html", std::ios::binary);
       f << render_html(page);
-      if (!f.flush()) throw std::runtime_error((tmp / "index.html").string() + ": write failed");
+      if (!f.flush()) throw std::runtime_error((tmp / "index.html").string() + ": write failed" +
+                                 store::storage_problem(tmp.string()));
     }
     move_into_place(tmp, result.dir);
   } catch (...) {

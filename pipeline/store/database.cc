@@ -7,13 +7,15 @@
 #include <filesystem>
 
 #include "pipeline/store/schema_sql.h"
+#include "pipeline/store/storage_problem.h"
 
 namespace windbob::store {
 
 namespace {
 
 [[noreturn]] void throw_sqlite(sqlite3* db, const std::string& path, const std::string& what) {
-  throw StoreError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
+  throw StoreError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory") +
+                   storage_problem(path));
 }
 
 void check(int rc, sqlite3* db, const std::string& path, const std::string& what) {
@@ -103,7 +105,7 @@ Database Database::open(const std::string& path) {
   if (rc != SQLITE_OK) {
     const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
-    throw StoreError(path + ": cannot open store: " + msg);
+    throw StoreError(path + ": cannot open store: " + msg + storage_problem(path));
   }
   Database out(db, path);
   check(sqlite3_busy_timeout(db, 60000), db, path, "setting busy timeout");
@@ -141,7 +143,7 @@ void Database::exec(std::string_view sql) const {
   if (sqlite3_exec(db_, s.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string msg = err ? err : "unknown error";
     sqlite3_free(err);
-    throw StoreError(path_ + ": " + msg + " in '" + s.substr(0, 200) + "'");
+    throw StoreError(path_ + ": " + msg + " in '" + s.substr(0, 200) + "'" + storage_problem(path_));
   }
 }
 
@@ -151,6 +153,11 @@ int Database::schema_version() const {
   Statement st = prepare("PRAGMA user_version");
   st.step();
   return static_cast<int>(st.column_int(0));
+}
+
+std::string Database::integrity_check() const {
+  Statement st = prepare("PRAGMA integrity_check");
+  return st.step() ? st.column_text(0) : "no answer";
 }
 
 int Database::latest_schema_version() {

@@ -87,6 +87,8 @@ class Database {
   void exec(std::string_view sql) const;  // statements without results
   std::int64_t last_insert_rowid() const;
   int schema_version() const;
+  // SQLite's PRAGMA integrity_check: "ok", or its first complaint.
+  std::string integrity_check() const;
   const std::string& path() const { return path_; }
   sqlite3* handle() const { return db_; }
 
