@@ -60,12 +60,33 @@ fitted_pivot_campaign() {
     --jobs "$(nproc)" 2>"$work/run_fit.log" || { tail -20 "$work/run_fit.log"; return 1; }
   "$build/bin/windbob_angle_accuracy" "$work/s_fit.sqlite" "$work/c/truth.json" --wind --check
 }
+# Track's peak memory on the default campaign's t70 against the same run cut
+# to 10 s: a tracker that keeps nothing per frame but its detections stays
+# flat (fails above 1.5x).
+track_memory_ratio() {
+  local spec="$work/short.json" long short
+  echo '{"duration_s": 10, "runs": [{"id": "free", "kind": "free_swing", "theta0_deg": 84},
+        {"id": "t70", "kind": "wind", "throttle_pct": 70, "wind_m_s": 6.70}]}' >"$spec"
+  "$build/bin/windbob-synth" "$spec" --out "$work/c10" >/dev/null 2>&1 || return 1
+  "$build/bin/windbob" run "$work/c10/manifest.json" --store "$work/s10.sqlite" --until track \
+    --plain 2>"$work/run10.log" || { tail -20 "$work/run10.log"; return 1; }
+  long=$(/usr/bin/time -f "%M" "$build/bin/windbob-track" --store "$work/s_fit.sqlite" --run t70 \
+    --force 2>&1 >/dev/null | tail -1)
+  short=$(/usr/bin/time -f "%M" "$build/bin/windbob-track" --store "$work/s10.sqlite" --run t70 \
+    --force 2>&1 >/dev/null | tail -1)
+  awk -v l="$long" -v s="$short" -v d="${WINDBOB_BENCH_DURATION_S:-60}" 'BEGIN {
+    printf "track t70 peak RSS: %.1f MB over %g s, %.1f MB over 10 s: %.2fx (target <= 1.5x)\n",
+      l / 1024, d, s / 1024, l / s
+    exit (l / s > 1.5) }'
+}
 if part "default campaign (windbob-synth)" "$build/bin/windbob-synth" --out "$work/c" \
   --duration-s "${WINDBOB_BENCH_DURATION_S:-60}"; then
   part "video to angles: speed" speed
   part "video to angles: targets, pivot from the manifest" \
     "$build/bin/windbob_angle_accuracy" "$work/s.sqlite" "$work/c/truth.json" --check
   part "every target, pivot fitted to the free swing" fitted_pivot_campaign
+  part "peak memory per stage (t70)" scripts/stage_memory.sh "$build" "$work/s_fit.sqlite" t70
+  part "track memory flat over a run: 60 s against 10 s" track_memory_ratio
 fi
 
 # Truth × verdict of the discrepancy workflow over single effects, pairs and the
