@@ -25,6 +25,7 @@
 #include "reports/figures.h"
 #include "reports/html_page.h"
 #include "reports/run_simulation.h"
+#include "pipeline/store/storage_problem.h"
 
 namespace windbob::reports {
 
@@ -103,7 +104,8 @@ HtmlTable summary_table(const ReportContext& ctx) {
               "the window, when θ settled, and its coverage (share of the window's frames "
               "with an angle). Marked: short (less than " + fmt("%.0f", window_s) +
               " s after settling) and low coverage (below " + fmt("%.0f", 100 * estimate::kLowCoverage) +
-              " %)";
+              " %); a number marked ! rests on bad data, and the marks say why (too little "
+              "coverage, damaged video frames, an inconsistent EKF, many dynamic outliers)";
   t.header = {"run",          "throttle (%)",     "anemometer", "equilibrium",
               "dynamic",      "EKF",              "EKF smoothed", "EKF − anemometer",
               "window (s)",   "settled at (s)",   "coverage (%)", "marks"};
@@ -116,12 +118,19 @@ HtmlTable summary_table(const ReportContext& ctx) {
     std::optional<double> an_mean, an_std, ekf;
     std::vector<std::string> cells;
     const store::SummaryRecord* window = nullptr;  // the same for every method
+    std::vector<std::string> suspect;               // the reasons of the cells marked '!'
     bool any = false;
     for (const char* m : kMethods) {
       std::string cell;
       for (const auto& s : summaries)
         if (s.run_id == run->run_id && s.method == m) {
           cell = pm(s.mean_m_s, s.std_m_s);
+          if (!s.suspect.empty()) {
+            cell += " !";  // the marks column says why
+            for (const std::string& why : s.suspect)
+              if (std::find(suspect.begin(), suspect.end(), why) == suspect.end())
+                suspect.push_back(why);
+          }
           any = true;
           window = &s;
           if (s.anemometer_mean_m_s) {
@@ -143,6 +152,7 @@ HtmlTable summary_table(const ReportContext& ctx) {
     if (window->window_short) marks = "short";
     if (!window->coverage || *window->coverage < estimate::kLowCoverage)
       marks += std::string(marks.empty() ? "" : ", ") + "low coverage";
+    for (const std::string& why : suspect) marks += std::string(marks.empty() ? "! " : "; ! ") + why;
     row.push_back(marks);
     t.rows.push_back(std::move(row));
   }
@@ -438,7 +448,8 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
     {
       std::ofstream f(tmp / "index.html", std::ios::binary);
       f << render_html(page);
-      if (!f.flush()) throw std::runtime_error((tmp / "index.html").string() + ": write failed");
+      if (!f.flush()) throw std::runtime_error((tmp / "index.html").string() + ": write failed" +
+                                 store::storage_problem(tmp.string()));
     }
     move_into_place(tmp, result.dir);
   } catch (...) {
