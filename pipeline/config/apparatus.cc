@@ -8,12 +8,7 @@
 namespace windbob::campaign {
 
 model::ParamsD params_from_manifest(const std::string& text, const std::string& path) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, "", std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = JsonReader::parse_text(text, path);
   const JsonReader root(j, path);
   model::ParamsD P;
   if (!root.has("apparatus")) return P;

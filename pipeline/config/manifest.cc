@@ -274,12 +274,7 @@ Manifest manifest_from_json(const nlohmann::json& doc, const std::string& file,
 }
 
 ApparatusAndCamera apparatus_and_camera_from_text(const std::string& text, const std::string& file) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file, "", std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json doc = JsonReader::parse_text(text, file);
   const JsonReader in(doc, file);
   in.require_object();
   ApparatusAndCamera out;

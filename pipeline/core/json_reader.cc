@@ -10,9 +10,14 @@ nlohmann::json JsonReader::parse_file(const std::string& file) {
   if (!in) throw InputError(file, "", "cannot open file");
   std::stringstream buf;
   buf << in.rdbuf();
+  return parse_text(buf.str(), file);
+}
+
+nlohmann::json JsonReader::parse_text(const std::string& text, const std::string& file) {
   try {
-    return nlohmann::json::parse(buf.str());
-  } catch (const nlohmann::json::parse_error& e) {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error for the syntax, out_of_range for a number too large.
     throw InputError(file, "", std::string("not valid JSON (") + e.what() + ")");
   }
 }

@@ -18,6 +18,9 @@ class JsonReader {
 
   // Parses a whole file; a missing file or bad syntax is an InputError.
   static nlohmann::json parse_file(const std::string& file);
+  // Parses text read from `file`; bad syntax, or a number beyond a double's
+  // range (1e400), is an InputError naming the file.
+  static nlohmann::json parse_text(const std::string& text, const std::string& file);
 
   const nlohmann::json& node() const { return *node_; }
   const std::string& file() const { return file_; }
