@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/fuzzing.cmake)
 
 # Code version stored with every stage run, so a rebuilt stage redoes stale work.
 execute_process(COMMAND git describe --always --dirty --abbrev=12
