@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <string_view>
 
 #include "pipeline/core/error.h"
 
@@ -47,8 +48,30 @@ bool natural_less(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j;
 }
 
+// True when `pattern` holds exactly one frame-number field (%d, %05d, %.3i, %u;
+// width and precision of at most two digits) and otherwise only literal %%:
+// anything else would have snprintf read an argument it was not given.
+bool has_one_number_field(const std::string& pattern) {
+  int fields = 0;
+  const auto digits = [&](size_t& i) {
+    const size_t start = i;
+    while (i < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[i]))) ++i;
+    return i - start <= 2;
+  };
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') continue;
+    if (++i < pattern.size() && pattern[i] == '%') continue;
+    while (i < pattern.size() && std::string_view("-+ #0").find(pattern[i]) != std::string_view::npos) ++i;
+    if (!digits(i)) return false;
+    if (i < pattern.size() && pattern[i] == '.' && !digits(++i)) return false;
+    if (i >= pattern.size() || std::string_view("diu").find(pattern[i]) == std::string_view::npos) return false;
+    ++fields;
+  }
+  return fields == 1;
+}
+
 std::string format_pattern(const std::string& pattern, int n) {
-  std::vector<char> buf(pattern.size() + 32);
+  std::vector<char> buf(pattern.size() + 256);  // a field is at most 99 characters wide
   std::snprintf(buf.data(), buf.size(), pattern.c_str(), n);
   return buf.data();
 }
@@ -71,6 +94,9 @@ std::vector<std::string> list_image_sequence(const std::string& path) {
   }
   if (path.find('%') == std::string::npos)
     throw InputError(path, "", "not an image sequence (a directory or a printf pattern like img_%05d.png)");
+  if (!has_one_number_field(path))
+    throw InputError(path, "",
+                     "a pattern needs exactly one frame-number field such as %05d (and %% for a literal %)");
   int first = -1;
   for (int n = 0; n <= 9 && first < 0; ++n)
     if (fs::exists(format_pattern(path, n))) first = n;
