@@ -1,6 +1,7 @@
 #include "datasets/campaign_spec.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -15,6 +16,15 @@ void only_keys(const JsonReader& in, std::initializer_list<const char*> known) {
     for (const char* k : known) ok = ok || key == k;
     if (!ok) in.fail(key, "unknown key");
   }
+}
+
+// An int setting; a number an int cannot hold is an error here rather than
+// undefined behaviour in the cast (validate() checks the setting's own range).
+int int_or(const JsonReader& in, const std::string& key, int fallback) {
+  const double v = in.number_or(key, fallback);
+  if (!(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()))
+    in.fail(key, "expected an integer, got " + in.node()[key].dump());
+  return static_cast<int>(v);
 }
 
 bool anemometer_unit_known(const std::string& u) {
@@ -150,11 +160,10 @@ CampaignSpec spec_from_json(const JsonReader& in) {
   if (in.has("encoder")) {
     const JsonReader e = in.child("encoder");
     only_keys(e, {"crf", "preset", "codec", "rotation_cw_deg", "container", "trim_lead_s", "trim_tail_s"});
-    s.encoder.crf = static_cast<int>(e.number_or("crf", s.encoder.crf));
+    s.encoder.crf = int_or(e, "crf", s.encoder.crf);
     s.encoder.preset = e.string_or("preset", s.encoder.preset);
     s.encoder.codec = e.string_or("codec", s.encoder.codec);
-    s.encoder.display_rotation_cw_deg =
-        static_cast<int>(e.number_or("rotation_cw_deg", s.encoder.display_rotation_cw_deg));
+    s.encoder.display_rotation_cw_deg = int_or(e, "rotation_cw_deg", s.encoder.display_rotation_cw_deg);
     s.container = e.string_or("container", s.container);
     s.trim_lead_s = e.number_or("trim_lead_s", s.trim_lead_s);
     s.trim_tail_s = e.number_or("trim_tail_s", s.trim_tail_s);
