@@ -38,8 +38,11 @@ for h in "${harnesses[@]}"; do
   if [[ $h == video ]]; then args+=(-max_len=65536); else args+=(-max_len=4096); fi
   [[ -f tests/fuzz/dict/$h.dict ]] && args+=(-dict="tests/fuzz/dict/$h.dict")
   echo "== $h: ${seconds} s"
-  # New inputs go to the first folder; the seeds in the tree are only read.
-  "$build/bin/${h}_fuzzer" "${args[@]}" "$corpus" "tests/fuzz/corpus/$h" >"$log" 2>&1
+  # New inputs go to the first folder; the seeds and the kept findings in the
+  # tree are only read (a finding that comes back fails at once).
+  seeds=("tests/fuzz/corpus/$h")
+  [[ -d tests/fuzz/regressions/$h ]] && seeds+=("tests/fuzz/regressions/$h")
+  "$build/bin/${h}_fuzzer" "${args[@]}" "$corpus" "${seeds[@]}" >"$log" 2>&1
   rc=$?
   grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" | tr '\n' ' '
   echo "corpus: $(find "$corpus" -type f | wc -l) inputs"
