@@ -82,6 +82,9 @@ else
   echo "== real recording: skipped (set WINDBOB_REAL_MANIFEST to a free swing's manifest; '${WINDBOB_REAL_MANIFEST:-}' is absent)"
 fi
 
+# The CI tests under AddressSanitizer and UndefinedBehaviorSanitizer (own build dir).
+part "sanitizers: ctest -LE slow under ASan + UBSan" scripts/sanitize.sh
+
 # The slow suites (hidden-effect diagnosis on full campaigns) are labelled 'slow'.
 part "ctest -L slow" ctest --test-dir "$build" --output-on-failure -L slow
 

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The CI test subset (ctest -LE slow) built with AddressSanitizer and
+# UndefinedBehaviorSanitizer, in a build dir of its own (build-asan, or
+# WINDBOB_ASAN_BUILD_DIR). Any memory error, leak or undefined behaviour fails
+# the test it happens in (-fno-sanitize-recover: UB aborts instead of warning).
+#
+# Left out, and why:
+#   web                     the simulator page is WebAssembly built by emcc,
+#                           none of it is this native build;
+#   windbob_accuracy_1080p  a 1080p campaign: ~130 s of CPU in a plain build,
+#                           several times that under ASan; the same code paths
+#                           run at small scale in the other tests.
+# WINDBOB_SANITIZE_EXCLUDE (a ctest -E regex) replaces the second.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+build=${WINDBOB_ASAN_BUILD_DIR:-build-asan}
+jobs=${WINDBOB_JOBS:-$(nproc)}
+exclude=${WINDBOB_SANITIZE_EXCLUDE:-^windbob_accuracy_1080p$}
+
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+t0=$(date +%s)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null || exit 1
+cmake --build "$build" -j "$jobs" || exit 1
+t1=$(date +%s)
+
+# halt_on_error: the first report ends the process, so the test fails with it.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:abort_on_error=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE 'slow|web' -E "$exclude" "$@"
+rc=$?
+t2=$(date +%s)
+echo "sanitize: build $((t1 - t0)) s, tests $((t2 - t1)) s, ctest exit $rc"
+exit $rc
