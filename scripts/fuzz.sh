@@ -38,16 +38,18 @@ for h in "${harnesses[@]}"; do
   if [[ $h == video ]]; then args+=(-max_len=65536); else args+=(-max_len=4096); fi
   [[ -f tests/fuzz/dict/$h.dict ]] && args+=(-dict="tests/fuzz/dict/$h.dict")
   echo "== $h: ${seconds} s"
+  touch "$log.start"  # findings of earlier runs stay, but count only once
   # New inputs go to the first folder; the seeds and the kept findings in the
   # tree are only read (a finding that comes back fails at once).
   seeds=("tests/fuzz/corpus/$h")
   [[ -d tests/fuzz/regressions/$h ]] && seeds+=("tests/fuzz/regressions/$h")
   "$build/bin/${h}_fuzzer" "${args[@]}" "$corpus" "${seeds[@]}" >"$log" 2>&1
   rc=$?
+  new_findings=$(find "$findings" -type f -newer "$log.start" -printf '%f ')
   grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" | tr '\n' ' '
   echo "corpus: $(find "$corpus" -type f | wc -l) inputs"
-  if ((rc != 0)) || [[ -n $(ls -A "$findings") ]]; then
-    echo "!! $h: a finding (exit $rc): $(ls "$findings" | tr '\n' ' ')see $log"
+  if ((rc != 0)) || [[ -n $new_findings ]]; then
+    echo "!! $h: a finding (exit $rc): ${new_findings}in $findings, see $log"
     grep -m1 -E 'ERROR: |runtime error:|SUMMARY: ' "$log"
     failed+=("$h")
   fi
