@@ -25,6 +25,8 @@ struct Harness {
   std::string file_named;  // what a refusal's message names
 };
 
+void PrintTo(const Harness& h, std::ostream* os) { *os << h.name; }
+
 std::vector<Harness> harnesses() {
   return {{"manifest", fuzz_manifest, "manifest.json"},
           {"campaign_spec", fuzz_campaign_spec, "fuzz-spec.json"},
