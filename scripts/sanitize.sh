@@ -28,7 +28,10 @@ cmake --build "$build" -j "$jobs" || exit 1
 t1=$(date +%s)
 
 # halt_on_error: the first report ends the process, so the test fails with it.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:abort_on_error=0}
+# Full stacks on malloc, so that the leak suppressions (system libraries'
+# once-per-process allocations, tests/sanitizers/lsan.supp) match.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:fast_unwind_on_malloc=0}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE 'slow|web' -E "$exclude" "$@"
 rc=$?
