@@ -8,6 +8,8 @@ add_library(windbob_datasets
   campaign_spec.cc
   look.cc
   camera.cc
+  lens_distortion.cc
+  calibration_board.cc
   blower_wind.cc
   scene.cc
   frame_renderer.cc
@@ -26,6 +28,10 @@ target_link_libraries(windbob-synth PRIVATE windbob_datasets CLI11::CLI11 spdlog
 add_executable(windbob_datasets_test synth_test.cc)
 target_link_libraries(windbob_datasets_test PRIVATE windbob_datasets opencv_videoio GTest::gtest_main)
 gtest_discover_tests(windbob_datasets_test DISCOVERY_TIMEOUT 60)
+
+add_executable(windbob_lens_test lens_test.cc)
+target_link_libraries(windbob_lens_test PRIVATE windbob_datasets opencv_calib3d GTest::gtest_main)
+gtest_discover_tests(windbob_lens_test DISCOVERY_TIMEOUT 60)
 
 add_executable(synth_bench synth_bench.cc)
 target_link_libraries(synth_bench PRIVATE windbob_datasets benchmark::benchmark)

@@ -1,13 +1,33 @@
 #include "datasets/camera.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <numbers>
 
 namespace windbob::synth {
 
 Eigen::Vector2d PinholeCamera::project(const Eigen::Vector3d& p_m) const {
+  if (distortion.is_zero()) return project_ideal(p_m);
+  const Eigen::Vector3d c = to_camera(p_m);
+  return principal_px + focal_px * distortion.distort({c.x() / c.z(), c.y() / c.z()});
+}
+
+Eigen::Vector2d PinholeCamera::project_ideal(const Eigen::Vector3d& p_m) const {
   const Eigen::Vector3d c = to_camera(p_m);
   return principal_px + focal_px * Eigen::Vector2d(c.x() / c.z(), c.y() / c.z());
+}
+
+double PinholeCamera::drawn_radius_px(const Eigen::Vector3d& p_m, double radius_m) const {
+  const double r = sphere_radius_px(p_m, radius_m);
+  if (distortion.is_zero()) return r;
+  const Eigen::Vector3d c = to_camera(p_m);
+  return r * std::sqrt(std::abs(distortion.jacobian({c.x() / c.z(), c.y() / c.z()}).determinant()));
+}
+
+Eigen::Matrix3d PinholeCamera::camera_matrix() const {
+  Eigen::Matrix3d k;
+  k << focal_px, 0, principal_px.x(), 0, focal_px, principal_px.y(), 0, 0, 1;
+  return k;
 }
 
 double PinholeCamera::sphere_radius_px(const Eigen::Vector3d& p_m, double radius_m) const {
@@ -34,7 +54,10 @@ nlohmann::json PinholeCamera::to_json() const {
   nlohmann::json r = nlohmann::json::array();
   for (int i = 0; i < 3; ++i)
     r.push_back({world_to_camera(i, 0), world_to_camera(i, 1), world_to_camera(i, 2)});
-  return {{"model", "pinhole, no distortion"},
+  return {{"model", distortion.is_zero() ? "pinhole, no distortion"
+                                         : "pinhole with Brown-Conrady distortion (OpenCV's convention)"},
+          {"camera_matrix", {{focal_px, 0, principal_px.x()}, {0, focal_px, principal_px.y()}, {0, 0, 1}}},
+          {"distortion", lens_distortion_to_json(distortion)},
           {"width_px", width_px},
           {"height_px", height_px},
           {"focal_px", focal_px},

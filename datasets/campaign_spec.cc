@@ -95,7 +95,7 @@ void validate(const CampaignSpec& s) {
 
 CampaignSpec spec_from_json(const JsonReader& in) {
   only_keys(in, {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
-                 "ramp_s", "release_s", "camera_roll_deg", "framing", "write_pivot_px",
+                 "ramp_s", "release_s", "camera_roll_deg", "framing", "lens_distortion", "write_pivot_px",
                  "sensor_noise", "flicker", "video_start_clock", "apparatus", "effects", "encoder", "runs",
                  "look"});
   CampaignSpec s;
@@ -114,6 +114,7 @@ CampaignSpec spec_from_json(const JsonReader& in) {
   s.release_s = in.number_or("release_s", s.release_s);
   s.camera_roll_deg = in.number_or("camera_roll_deg", s.camera_roll_deg);
   if (in.has("framing")) s.framing = framing_from_json(in.child("framing"));
+  if (in.has("lens_distortion")) s.lens_distortion = lens_distortion_from_json(in.child("lens_distortion"));
   s.write_pivot_px = in.boolean_or("write_pivot_px", s.write_pivot_px);
   s.sensor_noise = in.number_or("sensor_noise", s.sensor_noise);
   s.flicker = in.number_or("flicker", s.flicker);
@@ -226,6 +227,7 @@ nlohmann::json spec_to_json(const CampaignSpec& s) {
           {"release_s", s.release_s},
           {"camera_roll_deg", s.camera_roll_deg},
           {"framing", framing_to_json(s.framing)},
+          {"lens_distortion", lens_distortion_to_json(s.lens_distortion)},
           {"write_pivot_px", s.write_pivot_px},
           {"sensor_noise", s.sensor_noise},
           {"flicker", s.flicker},

@@ -10,7 +10,7 @@
 // optional and keeps the default when absent:
 //   {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
 //    "ramp_s", "release_s", "camera_roll_deg", "framing": {"distance_m",
-//    "pivot_row_px"}, "write_pivot_px", "sensor_noise", "flicker",
+//    "pivot_row_px"}, "lens_distortion": {"k1", "k2", "p1", "p2", "k3"}, "write_pivot_px", "sensor_noise", "flicker",
 //    "video_start_clock", "apparatus": {"ball_mass_kg", "ball_diameter_m",
 //    "string_length_m", "drag_coefficient", "air_density_kg_m3",
 //    "air_viscosity_pa_s", "gravity_m_s2"}, "effects": {"ID": value, ...},
@@ -59,6 +59,7 @@ struct CampaignSpec {
   double release_s = 0.5;      // free swing: held still at θ0 until released
   double camera_roll_deg = 0;  // visible option; angle_offset adds to it
   CameraFraming framing;       // camera distance and the pivot's row
+  LensDistortion lens_distortion;  // the camera's lens (none by default)
   bool write_pivot_px = true;  // put the true pivot pixel in the manifest
   double sensor_noise = 2.0;   // σ of the sensor noise in Y, 8-bit levels (U, V: 0.6×)
   double flicker = 0.01;       // relative amplitude of the lighting flicker

@@ -70,9 +70,11 @@ model::ParamsD true_params(const CampaignSpec& spec) {
 }
 
 PinholeCamera campaign_camera(const CampaignSpec& spec) {
-  return make_campaign_camera(spec.width_px(), spec.height_px(),
-                              spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"),
-                              spec.framing);
+  PinholeCamera cam = make_campaign_camera(spec.width_px(), spec.height_px(),
+                                           spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"),
+                                           spec.framing);
+  cam.distortion = spec.lens_distortion;
+  return cam;
 }
 
 uint64_t run_seed(const CampaignSpec& spec, size_t run_index) {
@@ -145,7 +147,8 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
     f.theta_xz_rad = std::atan2(mid.x(), -mid.z());
     f.p_m = mid;
     f.centre_px = camera.project(mid);
-    f.radius_px = camera.sphere_radius_px(mid, radius_m);
+    f.ideal_centre_px = camera.project_ideal(mid);
+    f.radius_px = camera.drawn_radius_px(mid, radius_m);
     truth.frames.push_back(std::move(f));
   }
   truth.slack.slack_steps = sim.slack_samples();
@@ -348,6 +351,9 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
   camera["pivot_px"] = {pivot.x(), pivot.y()};
   json effects = json::object();
   for (const auto& [id, v] : spec.effects) effects[id] = v;
+  // Through a lens cx/cy_px are what the detector sees; ideal_cx/cy_px are the
+  // pinhole pixels an undistortion should recover.
+  const bool distorted = !cam.distortion.is_zero();
   json jruns = json::array();
   for (const RunTruth& t : runs) {
     json fr = {{"frame", json::array()},    {"t_s", json::array()},     {"theta_rad", json::array()},
@@ -368,6 +374,10 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
       fr["cx_px"].push_back(f.centre_px.x());
       fr["cy_px"].push_back(f.centre_px.y());
       fr["radius_px"].push_back(f.radius_px);
+      if (distorted) {
+        fr["ideal_cx_px"].push_back(f.ideal_centre_px.x());
+        fr["ideal_cy_px"].push_back(f.ideal_centre_px.y());
+      }
       fr["occluded"].push_back(f.occluded);
       fr["occluded_fraction"].push_back(f.occluded_fraction);
     }

@@ -39,8 +39,9 @@ struct FrameTruth {
   double phi_rad = 0;           // azimuth from x (downwind) towards y
   double theta_xz_rad = 0;      // signed angle in the camera's plane, atan2(x, −z)
   Eigen::Vector3d p_m = Eigen::Vector3d::Zero();  // ball centre, pivot frame
-  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // projected centre
-  double radius_px = 0;
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // projected centre, through the lens
+  Eigen::Vector2d ideal_centre_px = Eigen::Vector2d::Zero();  // the same without the lens
+  double radius_px = 0;  // the drawn disc's (camera.h, drawn_radius_px)
   double occluded_fraction = 0; // of the ball's image covered by the hand
   bool occluded = false;        // occluded_fraction ≥ 0.3
   std::vector<Eigen::Vector3d> exposure_p_m;  // sub-exposure positions (not in JSON)

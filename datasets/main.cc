@@ -5,6 +5,10 @@
 #include <iostream>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <filesystem>
+
+#include "datasets/calibration_board.h"
 #include "datasets/generate.h"
 #include "datasets/profiles.h"
 
@@ -19,7 +23,9 @@ int main(int argc, char** argv) {
       "  windbob-synth --out campaign                     # the default campaign\n"
       "  windbob-synth --out small --scale 0.25 --duration-s 10\n"
       "  windbob-synth --out am --effect added_mass=0.5 --effect turbulence=0\n"
-      "  windbob-synth --out phone --scale 0.25 --preset veryfast --rotate-cw-deg 90 --trim-lead-s 0.7\n"};
+      "  windbob-synth --out phone --scale 0.25 --preset veryfast --rotate-cw-deg 90 --trim-lead-s 0.7\n"
+      "  windbob-synth --out lens --scale 0.3333 --distortion -0.3,0.1,0.001,0.001\n"
+      "  windbob-synth --out lens --scale 0.3333 --distortion -0.3,0.1,0.001,0.001 --calibration-board\n"};
   std::string spec_path, out_dir;
   double scale = 0, duration_s = 0;
   long long seed = -1;
@@ -63,6 +69,17 @@ int main(int argc, char** argv) {
   app.add_flag("--no-still-start", no_still_start,
                "every run in motion from its first frame: the free swing not held before its release, "
                "the blower starting with the video");
+  std::vector<double> distortion;
+  bool calibration_board = false;
+  int board_views = 0;
+  app.add_option("--distortion", distortion,
+                 "the lens: K1,K2,P1,P2[,K3], Brown-Conrady in OpenCV's convention (default none)")
+      ->delimiter(',')
+      ->expected(4, 5);
+  app.add_flag("--calibration-board", calibration_board,
+               "instead of the campaign, film a chessboard (9x6 inner corners, 30 mm squares) at many "
+               "poses through the campaign's camera: OUT/board.mp4 and OUT/board_truth.json");
+  app.add_option("--board-views", board_views, "poses of the calibration board (default 40)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -96,6 +113,14 @@ int main(int argc, char** argv) {
     if (two_tone_ball) spec.look.two_tone_ball = true;
     if (plain_wall) spec.look.plain_wall = true;
     if (no_still_start) spec.release_s = spec.still_s = 0;
+    if (!distortion.empty()) {
+      auto& d = spec.lens_distortion;
+      d.k1 = distortion[0];
+      d.k2 = distortion[1];
+      d.p1 = distortion[2];
+      d.p2 = distortion[3];
+      d.k3 = distortion.size() > 4 ? distortion[4] : 0;
+    }
     for (const std::string& e : effects) {
       const auto eq = e.find('=');
       const std::string id = e.substr(0, eq);
@@ -113,6 +138,21 @@ int main(int argc, char** argv) {
       spec.effects[id] = value;
     }
     synth::validate(spec);
+    if (calibration_board) {
+      synth::BoardSpec board;
+      board.seed = spec.seed;
+      if (board_views > 0) board.views = board_views;
+      // A calibration is filmed still and sharp: a higher quality than the runs'.
+      synth::EncoderOptions encoder = spec.encoder;
+      encoder.crf = std::min(encoder.crf, 15);
+      std::filesystem::create_directories(out_dir);
+      const auto video = (std::filesystem::path(out_dir) / "board.mp4").string();
+      const auto truth = synth::render_board_video(synth::campaign_camera(spec), board, video, encoder);
+      synth::write_board_truth(truth, (std::filesystem::path(out_dir) / "board_truth.json").string());
+      spdlog::info("calibration board: {} views at {}x{} into {}", truth.views.size(), spec.width_px(),
+                   spec.height_px(), video);
+      return 0;
+    }
     spdlog::info("making {} runs at {}x{}, {} s each, seed {}, into {}", spec.runs.size(),
                  spec.width_px(), spec.height_px(), spec.duration_s, spec.seed, out_dir);
     for (const auto& [id, v] : spec.effects) spdlog::info("effect {} = {}", id, v);
