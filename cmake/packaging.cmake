@@ -6,7 +6,7 @@ include(GNUInstallDirs)
 
 # `windbob STAGE` runs windbob-STAGE from the same bin/ (stages/windbob/main.cc).
 set(WINDBOB_PROGRAMS
-  windbob windbob-init windbob-decode windbob-track windbob-kinematics windbob-fit windbob-estimate
+  windbob windbob-init windbob-calibrate windbob-decode windbob-track windbob-kinematics windbob-fit windbob-estimate
   windbob-summarize windbob-diagnose windbob-simulate windbob-report windbob-synth)
 install(TARGETS ${WINDBOB_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Builds only what is installed (scripts/package.sh), not the tests.

@@ -19,6 +19,7 @@ layers=(
   pipeline/anemometer
   pipeline/video
   pipeline/init      # windbob init: a starting manifest from a folder of videos and logs
+  pipeline/calibrate # windbob-calibrate: the camera's intrinsics and lens from a board
   pipeline/vision
   pipeline/kinematics
   pipeline/estimate

@@ -1,8 +1,8 @@
 # What a campaign is made of, as its manifest says: the bottom of the pipeline
 # beside the model, read by every stage that needs the apparatus or camera.
-add_library(windbob_config manifest.cc apparatus.cc)
+add_library(windbob_config manifest.cc apparatus.cc calibration_file.cc)
 target_include_directories(windbob_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_config PUBLIC windbob_core windbob_model)
+target_link_libraries(windbob_config PUBLIC windbob_core windbob_model PRIVATE opencv_core)
 
 add_executable(windbob_config_test manifest_test.cc)
 target_link_libraries(windbob_config_test PRIVATE windbob_config GTest::gtest_main)

@@ -28,6 +28,7 @@ struct StageCommand {
 };
 constexpr StageCommand kStageCommands[] = {
     {"init", "write a starting manifest from a folder of videos and anemometer logs"},
+    {"calibrate", "the camera's focal length, principal point and lens distortion from a chessboard"},
     {"decode", "read each run's frame timeline from its video into the store"},
     {"track", "find the ball in every frame of each decoded run"},
     {"kinematics", "turn the ball centres into θ, θ̇, θ̈ (and φ) per frame"},
