@@ -137,8 +137,27 @@ Apparatus read_apparatus(const JsonReader& in) {
   return a;
 }
 
+// Typed-in intrinsics beside a calibration file must repeat its values, never
+// contradict them: which one a stage used would otherwise be a guess.
+void check_against_calibration(const JsonReader& in, const Camera& c) {
+  const CameraCalibration& cal = *c.calibration;
+  const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); };
+  const std::string from = " (" + c.calibration_file + ")";
+  if (c.focal_px && !same(*c.focal_px, cal.square_focal_px()))
+    in.fail("focal_px", "contradicts calibration_file's focal length " + std::to_string(cal.square_focal_px()) +
+                            " px" + from + ": give one of them");
+  if (c.principal_px && !(same((*c.principal_px)[0], cal.cx_px) && same((*c.principal_px)[1], cal.cy_px)))
+    in.fail("principal_px", "contradicts calibration_file's principal point" + from + ": give one of them");
+  if (c.distortion) {
+    if (cal.fisheye) in.fail("distortion", "given beside a fisheye calibration_file" + from);
+    for (size_t i = 0; i < 5; ++i)
+      if (!same((*c.distortion)[i], i < cal.distortion.size() ? cal.distortion[i] : 0.0))
+        in.fail("distortion", "contradicts calibration_file's distortion_coefficients" + from + ": give one of them");
+  }
+}
+
 Camera read_camera(const JsonReader& in, const fs::path& dir, const ManifestReadOptions& opt) {
-  only_keys(in, {"pivot_px", "calibration_file", "focal_px", "principal_px", "fps_uncertainty"});
+  only_keys(in, {"pivot_px", "calibration_file", "focal_px", "principal_px", "distortion", "fps_uncertainty"});
   Camera c;
   if (in.has("fps_uncertainty")) {
     c.fps_uncertainty = positive(in, "fps_uncertainty", 0);
@@ -154,8 +173,21 @@ Camera read_camera(const JsonReader& in, const fs::path& dir, const ManifestRead
                               "focal length in pixels)");
     c.principal_px = number_array<2>(in, "principal_px", "[x, y] in pixels");
   }
-  if (in.has("calibration_file"))
+  if (in.has("distortion")) {
+    if (!c.focal_px)
+      in.fail("distortion", "given without focal_px (undistorting needs the focal length in pixels)");
+    const JsonReader d = in.child("distortion");
+    only_keys(d, {"k1", "k2", "p1", "p2", "k3"});
+    c.distortion = std::array<double, 5>{d.number_or("k1", 0), d.number_or("k2", 0), d.number_or("p1", 0),
+                                         d.number_or("p2", 0), d.number_or("k3", 0)};
+  }
+  if (in.has("calibration_file")) {
     c.calibration_file = file_path(in, "calibration_file", dir, opt.require_files);
+    if (fs::is_regular_file(c.calibration_file)) {
+      c.calibration = read_calibration_file(c.calibration_file);
+      check_against_calibration(in, c);
+    }
+  }
   return c;
 }
 
@@ -314,6 +346,10 @@ nlohmann::json manifest_to_json(const Manifest& m, const std::string& base_dir) 
     camera["calibration_file"] = relative_to(m.camera.calibration_file, base);
   if (m.camera.focal_px) camera["focal_px"] = *m.camera.focal_px;
   if (m.camera.principal_px) camera["principal_px"] = *m.camera.principal_px;
+  if (m.camera.distortion) {
+    const auto& d = *m.camera.distortion;
+    camera["distortion"] = {{"k1", d[0]}, {"k2", d[1]}, {"p1", d[2]}, {"p2", d[3]}, {"k3", d[4]}};
+  }
   if (m.camera.fps_uncertainty) camera["fps_uncertainty"] = *m.camera.fps_uncertainty;
   json doc = {{"campaign", m.campaign}, {"apparatus", apparatus}, {"camera", camera}};
   if (m.tracking.hsv_low && m.tracking.hsv_high)

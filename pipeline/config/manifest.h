@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/config/calibration_file.h"
 #include "pipeline/model/parameters.h"
 
 namespace windbob::campaign {
@@ -61,14 +62,24 @@ struct Apparatus {
 struct Camera {
   // Pivot pixel (x right, y down) shared by all runs; absent means find it.
   std::optional<std::array<double, 2>> pivot_px;
-  std::string calibration_file;  // optional, resolved; empty when absent (recorded, not parsed)
-  // Pinhole intrinsics of an undistorted image (pixel centres at integers):
-  // focal length in pixels (square pixels) and the principal point; absent
-  // principal point = the image centre ((width − 1)/2, (height − 1)/2). With a
-  // focal length, kinematics corrects perspective and measures φ (README,
-  // "## Manifest"); principal_px without focal_px is an error.
+  // An OpenCV calibration file (calibration_file.h; windbob-calibrate writes
+  // one): resolved path, empty when absent, and what it holds once read (absent
+  // while the file is missing and files are not required: a stage that needs it
+  // then says so).
+  std::string calibration_file;
+  std::optional<CameraCalibration> calibration;
+  // Pinhole intrinsics typed in by hand (pixel centres at integers): focal
+  // length in pixels (square pixels) and the principal point; absent principal
+  // point = the image centre ((width − 1)/2, (height − 1)/2). With a focal
+  // length, kinematics corrects perspective and measures φ (README,
+  // "## Manifest"); principal_px without focal_px is an error. Beside a
+  // calibration file they may repeat its values but not contradict them.
   std::optional<double> focal_px;
   std::optional<std::array<double, 2>> principal_px;
+  // The lens's Brown–Conrady coefficients k1, k2, p1, p2, k3 (OpenCV's
+  // convention; camera.distortion), only with focal_px: kinematics undistorts
+  // the ball centres with them.
+  std::optional<std::array<double, 5>> distortion;
   // Fractional uncertainty (1σ) of the container's frame rate against the
   // camera's real one. Webcam clocks and their frame timing are off by 1–2 %;
   // with σ = 1 % a 2 % error is a 2σ event (admitted), beyond 4 % implausible.

@@ -272,12 +272,21 @@ TEST_F(ManifestTest, SchemaListsEveryKey) {
       if (key != "_comment") k.insert(key);
     return k;
   };
-  std::ofstream(dir_ / "cal.yml") << "x";
+  CameraCalibration cal;
+  cal.image_width_px = 1920;
+  cal.image_height_px = 1080;
+  cal.fx_px = cal.fy_px = 1664.0;
+  cal.cx_px = 960.0;
+  cal.cy_px = 540.0;
+  cal.distortion = {-0.1, 0.02, 0, 0};
+  write_calibration_file((dir_ / "cal.yml").string(), cal);
   json doc = good();
   doc["$schema"] = "manifest.schema.json";
   doc["camera"]["calibration_file"] = "cal.yml";
+  // Repeating the file's values is allowed (ManifestTest.CalibrationFile*).
   doc["camera"]["focal_px"] = 1664.0;
   doc["camera"]["principal_px"] = {960.0, 540.0};
+  doc["camera"]["distortion"] = {{"k1", -0.1}, {"k2", 0.02}, {"p1", 0}, {"p2", 0}, {"k3", 0}};
   doc["apparatus"]["air_viscosity_pa_s"] = 1.8e-5;
   doc["apparatus"]["gravity_m_s2"] = 9.8;
   doc["apparatus"]["string_length_uncertainty_m"] = 0.003;
