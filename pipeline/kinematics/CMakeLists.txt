@@ -5,11 +5,12 @@ add_library(windbob_kinematics
   camera_geometry.cc
   camera_shift.cc
   perspective.cc
+  lens_undistortion.cc
   run_kinematics.cc
   kinematics_stage.cc)
 target_include_directories(windbob_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_kinematics PUBLIC windbob_signal windbob_store windbob_config
-                      Eigen3::Eigen Ceres::ceres PRIVATE spdlog::spdlog)
+                      Eigen3::Eigen Ceres::ceres PRIVATE opencv_core opencv_calib3d spdlog::spdlog)
 
 add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.cc perspective_test.cc
                pivot_fit_test.cc
@@ -19,4 +20,10 @@ add_executable(windbob_kinematics_test kinematics_test.cc kinematics_stage_test.
 target_link_libraries(windbob_kinematics_test PRIVATE windbob_kinematics windbob_model windbob_datasets
                       GTest::gtest_main)
 gtest_discover_tests(windbob_kinematics_test DISCOVERY_TIMEOUT 60)
+
+# Through a lens: windbob-calibrate on the synthetic board gives the calibration.
+add_executable(windbob_kinematics_lens_test lens_stage_test.cc)
+target_link_libraries(windbob_kinematics_lens_test PRIVATE windbob_kinematics windbob_calibrate windbob_datasets
+                      GTest::gtest_main)
+gtest_discover_tests(windbob_kinematics_lens_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 

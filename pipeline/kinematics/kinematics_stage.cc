@@ -11,7 +11,9 @@
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
+#include "pipeline/core/error.h"
 #include "pipeline/kinematics/camera_geometry.h"
+#include "pipeline/kinematics/lens_undistortion.h"
 #include "pipeline/kinematics/run_kinematics.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
@@ -74,6 +76,9 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   CameraSettings camera;
   if (manifest.camera.pivot_px)
     camera.pivot_px = Eigen::Vector2d((*manifest.camera.pivot_px)[0], (*manifest.camera.pivot_px)[1]);
+  // The lens: a calibration file, or distortion typed in beside focal_px.
+  std::optional<campaign::CameraCalibration> lens_camera = manifest.camera.calibration;
+  std::string lens_source = lens_camera ? "calibration_file" : "";
   camera.length_m = manifest.apparatus.length_m();
   camera.ball_radius_m = 0.5 * manifest.apparatus.ball_diameter_m;
   camera.ball_radius_sigma_m = 0.5 * manifest.apparatus.ball_diameter_sigma_m();
@@ -95,6 +100,21 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
       }
     }
     if (!principal_source.empty()) camera.intrinsics = k;
+    if (manifest.camera.distortion && camera.intrinsics) {
+      campaign::CameraCalibration c;
+      c.fx_px = c.fy_px = k.focal_px;
+      c.cx_px = k.principal_px.x();
+      c.cy_px = k.principal_px.y();
+      c.distortion.assign(manifest.camera.distortion->begin(), manifest.camera.distortion->end());
+      lens_camera = c;
+      lens_source = "manifest";
+    }
+  }
+  std::optional<LensUndistortion> lens;
+  if (lens_camera) {
+    lens.emplace(*lens_camera);
+    camera.intrinsics = lens->ideal();
+    if (lens_source == "calibration_file") principal_source = "calibration_file";
   }
 
   // Inputs: options, camera and length, and every run's newest track.
@@ -107,6 +127,13 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                                                 : nlohmann::json(nullptr);
   // The focal length as given, the principal point as resolved (null until the
   // image size is known): a manifest gaining focal_px is never "fresh".
+  inputs["lens"] = nullptr;
+  if (lens_camera)
+    inputs["lens"] = {{"source", lens_source},
+                      {"k", {lens_camera->fx_px, lens_camera->fy_px, lens_camera->cx_px, lens_camera->cy_px}},
+                      {"distortion", lens_camera->distortion},
+                      {"fisheye", lens_camera->fisheye},
+                      {"image_px", {lens_camera->image_width_px, lens_camera->image_height_px}}};
   inputs["intrinsics"] =
       manifest.camera.focal_px
           ? nlohmann::json{{"focal_px", *manifest.camera.focal_px},
@@ -138,6 +165,17 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   try {
     if (!own_track)
       throw std::runtime_error("run '" + run_id + "' has no successful track (run windbob-track)");
+    if (!manifest.camera.calibration_file.empty() && !manifest.camera.calibration)
+      throw InputError(manifest.camera.calibration_file, "",
+                       "calibration file not found (camera.calibration_file of " + campaign_row->manifest_path + ")");
+    if (lens_camera && lens_camera->image_width_px > 0 && this_run->video && this_run->video->width > 0 &&
+        (this_run->video->width != lens_camera->image_width_px ||
+         this_run->video->height != lens_camera->image_height_px))
+      throw InputError(manifest.camera.calibration_file, "image_width",
+                       "calibrated at " + std::to_string(lens_camera->image_width_px) + "×" +
+                           std::to_string(lens_camera->image_height_px) + " but run '" + run_id + "' is " +
+                           std::to_string(this_run->video->width) + "×" + std::to_string(this_run->video->height) +
+                           ": calibrate at the resolution the runs are filmed at");
     if (manifest.camera.focal_px && !camera.intrinsics)
       throw std::runtime_error("run '" + run_id +
                                "': the manifest gives camera.focal_px but no principal_px, and "
@@ -147,6 +185,11 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     for (const auto& r : runs)
       if (inputs["tracks"][r.run_id]["stage_run"].get<std::int64_t>() >= 0)
         tracks.push_back(load_track(db, r));
+    // Lens first: every later step sees ideal pinhole pixels (lens_undistortion.h).
+    if (lens) {
+      for (auto& t : tracks) lens->undistort_track(t);
+      if (camera.pivot_px) camera.pivot_px = lens->undistort(*camera.pivot_px);
+    }
     for (const auto& t : tracks)
       if (t.run_id == run_id) own = &t;
     const CameraGeometry geometry = camera_geometry(tracks, camera);
@@ -199,6 +242,10 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     } else {
       params["perspective"] = nullptr;
     }
+    // With a lens, the reference's pixels (pivot, rest) are ideal pinhole
+    // pixels like the angles' inputs; the detection table keeps the raw centres.
+    params["lens"] = inputs["lens"];
+    if (lens) params["lens"]["pixels"] = "undistorted";
     if (geometry.pivot_fit) {
       const PivotFit& f = *geometry.pivot_fit;
       params["pivot_fit"] = {{"rms_px", f.circle.rms_px},
@@ -274,6 +321,7 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
       out.message += line;
       if (k.n_grazing > 0)
         out.message += ", " + std::to_string(k.n_grazing) + " ray(s) missed the sphere";
+      if (lens) out.message += "; ball centres undistorted with the lens from " + lens_source;
     } else {
       out.message +=
           "; no camera intrinsics (camera.focal_px): θ is the image angle about the pivot, "
