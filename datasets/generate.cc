@@ -324,12 +324,15 @@ campaign::Manifest campaign_manifest(const CampaignSpec& spec, const std::vector
     const Eigen::Vector2d p = cam.project(Eigen::Vector3d::Zero());
     m.camera.pivot_px = std::array<double, 2>{p.x(), p.y()};
   }
-  // The true intrinsics, as a lab would give them from a calibration: the
-  // generator's pinhole has no distortion, so these are all kinematics needs to
-  // undo perspective (a ball nearer the camera is magnified about the principal
-  // point, not the pivot).
+  // The true intrinsics, as a lab would give them from a calibration: what
+  // kinematics needs to undo the lens and perspective (a ball nearer the camera
+  // is magnified about the principal point, not the pivot).
   m.camera.focal_px = cam.focal_px;
   m.camera.principal_px = std::array<double, 2>{cam.principal_px.x(), cam.principal_px.y()};
+  if (!cam.distortion.is_zero()) {
+    const LensDistortion& d = cam.distortion;
+    m.camera.distortion = std::array<double, 5>{d.k1, d.k2, d.p1, d.p2, d.k3};
+  }
   for (const RunTruth& t : runs) {
     campaign::Run r;
     r.id = t.spec.id;

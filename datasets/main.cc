@@ -80,6 +80,10 @@ int main(int argc, char** argv) {
                "instead of the campaign, film a chessboard (9x6 inner corners, 30 mm squares) at many "
                "poses through the campaign's camera: OUT/board.mp4 and OUT/board_truth.json");
   app.add_option("--board-views", board_views, "poses of the calibration board (default 40)");
+  int board_supersample = 0;
+  app.add_option("--board-supersample", board_supersample,
+                 "S: the board is rendered with SxS sub-pixels per pixel (default 4; 2 at 1080p keeps "
+                 "the ray table at 66 MB)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -142,6 +146,7 @@ int main(int argc, char** argv) {
       synth::BoardSpec board;
       board.seed = spec.seed;
       if (board_views > 0) board.views = board_views;
+      if (board_supersample > 0) board.supersample = board_supersample;
       // A calibration is filmed still and sharp: a higher quality than the runs'.
       synth::EncoderOptions encoder = spec.encoder;
       encoder.crf = std::min(encoder.crf, 15);

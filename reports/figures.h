@@ -63,5 +63,7 @@ std::optional<PageFigure> fig14_diagnosed(const FigureTarget& target);
 // there is one) the diagnosed model.
 PageFigure anemometer_gap_figure(const FigureTarget& target);
 PageFigure discrepancy_figure(const FigureTarget& target);
+// Only when the store holds a camera calibration (windbob-calibrate --store).
+PageFigure camera_calibration_figure(const FigureTarget& target);
 
 }  // namespace windbob::reports

@@ -392,7 +392,7 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
                                 fig12a_throttle_histories,    fig12b_equilibrium_angle,
                                 fig13_run_estimators,         fig14_estimates_vs_anemometer,
                                 fig14_diagnosed_or_skip,      anemometer_gap_figure,
-                                discrepancy_figure};
+                                discrepancy_figure,           camera_calibration_figure};
     for (FigureFn f : figures) {
       PageFigure fig = f(target);
       if (fig.id.empty()) continue;  // a figure that does not apply to this store

@@ -82,6 +82,8 @@ TEST(LensStage, UndistortedCentresMeetTheTruthAndTheLensLeftInDoesNot) {
   campaign::Manifest manifest = synth::campaign_manifest(spec, truths, dir.string());
   manifest.camera.focal_px.reset();
   manifest.camera.principal_px.reset();
+  ASSERT_TRUE(manifest.camera.distortion);  // the generator writes the true lens: not used here
+  manifest.camera.distortion.reset();
   manifest.camera.calibration_file = cal.output_file;
 
   const auto db = store::Database::open((dir / "s.sqlite").string());
