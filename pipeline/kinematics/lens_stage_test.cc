@@ -23,6 +23,7 @@
 #include "pipeline/calibrate/run_calibrate.h"
 #include "pipeline/config/manifest.h"
 #include "pipeline/kinematics/kinematics_stage.h"
+#include "pipeline/kinematics/lens_undistortion.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
@@ -44,6 +45,36 @@ double theta_rms_deg(const store::Database& db, const synth::RunTruth& truth, in
     s2 += std::pow(*it->second.theta_rad - truth.frames[k].theta_xz_rad, 2), ++*n;
   }
   return std::sqrt(s2 / std::max(1, *n)) / kDeg;
+}
+
+// cv::undistortPoints (iterated to 1e-12) inverts the generator's own
+// forward lens model over the whole 640×360 frame, corners included.
+TEST(LensStage, UndistortionInvertsTheSyntheticLensEverywhereInTheFrame) {
+  synth::CampaignSpec spec;
+  spec.scale = 1.0 / 3.0;
+  spec.lens_distortion.k1 = -0.3;
+  spec.lens_distortion.k2 = 0.1;
+  spec.lens_distortion.p1 = 1e-3;
+  spec.lens_distortion.p2 = 1e-3;
+  const synth::PinholeCamera cam = synth::campaign_camera(spec);
+  campaign::CameraCalibration c;
+  c.fx_px = c.fy_px = cam.focal_px;
+  c.cx_px = cam.principal_px.x();
+  c.cy_px = cam.principal_px.y();
+  c.distortion = {-0.3, 0.1, 1e-3, 1e-3};
+  const LensUndistortion lens(c);
+  double worst_px = 0, largest_shift_px = 0;
+  for (double u = 0; u <= 639; u += 639.0 / 16)
+    for (double v = 0; v <= 359; v += 359.0 / 9) {
+      const Eigen::Vector2d ideal(u, v);
+      const Eigen::Vector2d seen =
+          cam.principal_px +
+          cam.focal_px * cam.distortion.distort((ideal - cam.principal_px) / cam.focal_px);
+      worst_px = std::max(worst_px, (lens.undistort(seen) - ideal).norm());
+      largest_shift_px = std::max(largest_shift_px, (seen - ideal).norm());
+    }
+  EXPECT_LE(worst_px, 1e-6);
+  EXPECT_GT(largest_shift_px, 20);  // the lens moves the frame's corners by tens of pixels
 }
 
 TEST(LensStage, UndistortedCentresMeetTheTruthAndTheLensLeftInDoesNot) {
