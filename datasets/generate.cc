@@ -70,9 +70,11 @@ model::ParamsD true_params(const CampaignSpec& spec) {
 }
 
 PinholeCamera campaign_camera(const CampaignSpec& spec) {
-  return make_campaign_camera(spec.width_px(), spec.height_px(),
-                              spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"),
-                              spec.framing, spec.camera_pan_deg, spec.camera_tilt_deg);
+  PinholeCamera cam = make_campaign_camera(spec.width_px(), spec.height_px(),
+                                           spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"),
+                                           spec.framing, spec.camera_pan_deg, spec.camera_tilt_deg);
+  cam.distortion = spec.lens_distortion;
+  return cam;
 }
 
 uint64_t run_seed(const CampaignSpec& spec, size_t run_index) {
@@ -147,7 +149,8 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
     f.theta_xz_rad = std::atan2(mid.x(), -mid.z());
     f.p_m = mid;
     f.centre_px = camera.project(mid);
-    f.radius_px = camera.sphere_radius_px(mid, radius_m);
+    f.ideal_centre_px = camera.project_ideal(mid);
+    f.radius_px = camera.drawn_radius_px(mid, radius_m);
     truth.frames.push_back(std::move(f));
   }
   truth.slack.slack_steps = sim.slack_samples();
@@ -323,12 +326,15 @@ campaign::Manifest campaign_manifest(const CampaignSpec& spec, const std::vector
     const Eigen::Vector2d p = cam.project(Eigen::Vector3d::Zero());
     m.camera.pivot_px = std::array<double, 2>{p.x(), p.y()};
   }
-  // The true intrinsics, as a lab would give them from a calibration: the
-  // generator's pinhole has no distortion, so these are all kinematics needs to
-  // undo perspective (a ball nearer the camera is magnified about the principal
-  // point, not the pivot).
+  // The true intrinsics, as a lab would give them from a calibration: what
+  // kinematics needs to undo the lens and perspective (a ball nearer the camera
+  // is magnified about the principal point, not the pivot).
   m.camera.focal_px = cam.focal_px;
   m.camera.principal_px = std::array<double, 2>{cam.principal_px.x(), cam.principal_px.y()};
+  if (!cam.distortion.is_zero()) {
+    const LensDistortion& d = cam.distortion;
+    m.camera.distortion = std::array<double, 5>{d.k1, d.k2, d.p1, d.p2, d.k3};
+  }
   for (const RunTruth& t : runs) {
     campaign::Run r;
     r.id = t.spec.id;
@@ -350,6 +356,9 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
   camera["pivot_px"] = {pivot.x(), pivot.y()};
   json effects = json::object();
   for (const auto& [id, v] : spec.effects) effects[id] = v;
+  // Through a lens cx/cy_px are what the detector sees; ideal_cx/cy_px are the
+  // pinhole pixels an undistortion should recover.
+  const bool distorted = !cam.distortion.is_zero();
   json jruns = json::array();
   for (const RunTruth& t : runs) {
     json fr = {{"frame", json::array()},    {"t_s", json::array()},     {"theta_rad", json::array()},
@@ -370,6 +379,10 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
       fr["cx_px"].push_back(f.centre_px.x());
       fr["cy_px"].push_back(f.centre_px.y());
       fr["radius_px"].push_back(f.radius_px);
+      if (distorted) {
+        fr["ideal_cx_px"].push_back(f.ideal_centre_px.x());
+        fr["ideal_cy_px"].push_back(f.ideal_centre_px.y());
+      }
       fr["occluded"].push_back(f.occluded);
       fr["occluded_fraction"].push_back(f.occluded_fraction);
     }

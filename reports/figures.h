@@ -65,5 +65,7 @@ PageFigure anemometer_gap_figure(const FigureTarget& target);
 PageFigure discrepancy_figure(const FigureTarget& target);
 // Only when a run has 3-D estimates: each run's top view with the wind's arrow.
 std::optional<PageFigure> wind_direction_figure(const FigureTarget& target);
+// Only when the store holds a camera calibration (windbob-calibrate --store).
+PageFigure camera_calibration_figure(const FigureTarget& target);
 
 }  // namespace windbob::reports
