@@ -1,5 +1,8 @@
 #include "pipeline/kinematics/camera_pose.h"
 
+#include <cmath>
+#include <numbers>
+
 #include <ceres/ceres.h>
 
 #include <algorithm>
@@ -110,6 +113,14 @@ CameraPose fit_camera_pose(const PoseFitInput& in) {
     pose.pivot_depth_sigma_m = std::sqrt(std::max(0.0, cd * var));
   }
   return pose;
+}
+
+bool looks_oblique(const CameraPose& pose) {
+  const double limit_rad = kObliquePoseDeg * std::numbers::pi / 180;
+  const auto beyond = [&](double angle_rad, double sigma_rad) {
+    return std::abs(angle_rad) > limit_rad && std::abs(angle_rad) > 3 * sigma_rad;
+  };
+  return beyond(pose.pan_rad, pose.pan_sigma_rad) || beyond(pose.tilt_rad, pose.tilt_sigma_rad);
 }
 
 }  // namespace windbob::kinematics

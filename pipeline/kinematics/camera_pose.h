@@ -51,6 +51,13 @@ struct CameraPose {
   Eigen::Matrix3d rotation() const;
 };
 
+// Whether the fitted pose is worth solving with: pan or tilt beyond 1° and
+// beyond 3σ. Below that the square solve is as good (a 1° tilt foreshortens
+// the swing by 1.5e-4) and does not carry the fit's own error, which on video
+// is several times its σ.
+inline constexpr double kObliquePoseDeg = 1.0;
+bool looks_oblique(const CameraPose& pose);
+
 // R_x(tilt) R_z(pan), templated for the fit's autodiff.
 template <typename T>
 Eigen::Matrix<T, 3, 3> pose_rotation(const T& pan, const T& tilt) {

@@ -48,7 +48,7 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign
 
   const Eigen::Vector2d down = (ref.rest_px - camera.pivot_px).normalized();
   std::optional<PerspectiveSolver> solver;
-  if (settings.intrinsics && camera.pose) {
+  if (settings.intrinsics && camera.pose && looks_oblique(*camera.pose)) {
     // The pose's roll was fitted against the campaign's vertical: keep that one.
     solver.emplace(*settings.intrinsics, camera.pivot_px, camera.down(), camera.downwind_sign,
                    settings.length_m, camera.pose->pivot_depth_m, camera.pose->rotation());

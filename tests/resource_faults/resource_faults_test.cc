@@ -138,7 +138,8 @@ class ResourceFaults : public ::testing::Test {
     }
     EXPECT_EQ(run(driver(), dir_ / "log_rerun"), 0) << read_text(dir_ / "log_rerun");
     const auto db = store::Database::open_existing(store_);
-    EXPECT_EQ(store::list_summaries(db).size(), 4u);  // t50, four methods
+    // t50: four planar methods and three 3-D ones (the synthetic manifest gives intrinsics).
+    EXPECT_EQ(store::list_summaries(db).size(), 7u);
   }
 
   fs::path dir_;
