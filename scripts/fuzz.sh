@@ -42,6 +42,10 @@ for h in "${harnesses[@]}"; do
   # New inputs go to the first folder; the seeds and the kept findings in the
   # tree are only read (a finding that comes back fails at once).
   seeds=("tests/fuzz/corpus/$h")
+  if [[ $h == video ]]; then  # made by ffmpeg, not kept in the tree
+    bash tests/fuzz/make_video_seeds.sh "$build/seeds/video"
+    seeds=("$build/seeds/video")
+  fi
   [[ -d tests/fuzz/regressions/$h ]] && seeds+=("tests/fuzz/regressions/$h")
   "$build/bin/${h}_fuzzer" "${args[@]}" "$corpus" "${seeds[@]}" >"$log" 2>&1
   rc=$?

@@ -4,6 +4,8 @@
 // refused with an error naming its file — never crash or throw anything else.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
@@ -54,9 +56,24 @@ std::string read(const fs::path& p) {
 
 class FuzzInputs : public ::testing::TestWithParam<Harness> {};
 
+// The video seeds are made at test time (no video is kept in the tree).
+std::vector<fs::path> video_seeds() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("windbob-fuzz-video-seeds-" + std::to_string(::getpid()));
+    const std::string cmd = "bash '" + std::string(WINDBOB_FUZZ_DIR) + "/make_video_seeds.sh' '" + d.string() + "'";
+    if (std::system(cmd.c_str()) != 0) ADD_FAILURE() << "could not make the video seeds: " << cmd;
+    return d;
+  }();
+  std::vector<fs::path> files;
+  if (fs::is_directory(dir))
+    for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 TEST_P(FuzzInputs, EverySeedIsAccepted) {
   const Harness& h = GetParam();
-  const auto files = inputs("corpus/" + h.name);
+  const auto files = h.name == "video" ? video_seeds() : inputs("corpus/" + h.name);
   ASSERT_GE(files.size(), 2u) << "seed corpus of " << h.name << " missing";
   for (const fs::path& f : files) {
     const FuzzOutcome out = h.entry(read(f));
