@@ -28,6 +28,11 @@
 
 namespace windbob::model {
 
+// Smoothing scale of |u|: small enough to be physically invisible, large enough
+// to keep RK4 and automatic differentiation well behaved. The model and any
+// effect's hooks use it; an effect's own smoothing scales are in its file.
+inline constexpr double kSpeedGuard_m_s = 1e-6;  // |u| = sqrt(u·u + ε²)
+
 template <typename T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;
 template <typename T>

@@ -46,11 +46,6 @@ struct ExtraTerms {
   }
 };
 
-// Smoothing scale of |u|: small enough to be physically invisible, large enough
-// to keep RK4 and automatic differentiation well behaved (the effects' own
-// smoothing scales are in their files).
-inline constexpr double kSpeedGuard_m_s = 1e-6;  // |u| = sqrt(u·u + ε²)
-
 template <typename T>
 struct Params {
   T ball_mass_kg{0.0027};
