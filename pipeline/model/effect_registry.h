@@ -18,6 +18,7 @@
 #include "pipeline/model/effects/linear_damping.h"
 #include "pipeline/model/effects/pivot_stiffness.h"
 #include "pipeline/model/effects/reynolds_cd.h"
+#include "pipeline/model/effects/string_drag.h"
 #include "pipeline/model/effects/wake_asymmetry.h"
 #include "pipeline/model/effects/wind_shear.h"
 
@@ -32,7 +33,8 @@ using Effects = std::tuple<AddedMass,        //
                            ReynoldsCd,       //
                            WindShear,        //
                            WakeAsymmetry,    //
-                           JetProfile>;
+                           JetProfile,       //
+                           StringDrag>;
 
 inline constexpr int kNumEffects = static_cast<int>(std::tuple_size_v<Effects>);
 
