@@ -63,7 +63,7 @@ declare -A magnitudes=(
   [out_of_plane]="5 2.5" [drag_curve]="1" [jet_profile]="0.15 0.3" [string_drag]="5e-4 2.5e-4"
 )
 # What the diagnosis should call each hidden effect (its candidate's name).
-declare -A expected=([drag_curve]=reynolds_cd [string_drag]="")
+declare -A expected=([drag_curve]=reynolds_cd)
 effects=(added_mass linear_damping coulomb_friction pivot_stiffness length_offset reynolds_cd
   wind_shear wake_asymmetry frame_rate out_of_plane drag_curve jet_profile string_drag)
 name_of() { if [[ -v expected[$1] ]]; then echo "${expected[$1]}"; else echo "$1"; fi; }
