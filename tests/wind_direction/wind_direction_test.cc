@@ -17,7 +17,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "datasets/calibration_board.h"
 #include "datasets/generate.h"
+#include "pipeline/config/calibration_file.h"
 #include "pipeline/store/camera_pose.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
@@ -38,6 +42,7 @@ std::string read_text(const fs::path& p) {
 struct Tolerances {
   double tilt_deg, dir_deg, speed_rel;
   double theta_rms_deg, phi_rms_deg;  // kinematics against the truth's frames
+  bool check_planar = true;           // the planar EKF's √cos ψ shortfall
 };
 
 const store::SummaryRecord* find(const std::vector<store::SummaryRecord>& v, const std::string& run,
@@ -47,11 +52,14 @@ const store::SummaryRecord* find(const std::vector<store::SummaryRecord>& v, con
   return nullptr;
 }
 
-void check_campaign(double scale, double run_s, double free_s, const Tolerances& tol,
-                    const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("windbob_direction_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+// Per wind run: θ_xz and φ against the truth's frames, and the EKF 3-D's
+// speed and direction error over the summary window.
+struct RunErrors {
+  std::string id;
+  double theta_rms_deg = NAN, phi_rms_deg = NAN, speed_rel = NAN, dir_deg = NAN;
+};
+
+synth::CampaignSpec direction_spec(double scale, double run_s, double free_s) {
   synth::CampaignSpec spec;
   spec.name = "direction";
   spec.scale = scale;
@@ -69,18 +77,30 @@ void check_campaign(double scale, double run_s, double free_s, const Tolerances&
     r.wind_yaw_deg = yaw;
     spec.runs.push_back(r);
   }
-  const auto generated = synth::generate_campaign(spec, dir.string());
-  const fs::path store_path = dir / "d.sqlite";
-  const std::string cmd = std::string(WINDBOB_BIN) + " run " + generated.manifest + " --store " +
-                          store_path.string() + " --jobs 2 --plain 2>" + (dir / "log").string();
+  return spec;
+}
+
+// Runs `windbob run MANIFEST` into dir/STORE_NAME.sqlite and checks it against
+// the campaign's truth within `tol`; returns the wind runs' errors.
+std::vector<RunErrors> run_and_check(const synth::GeneratedCampaign& generated,
+                                     const std::string& manifest, const fs::path& dir,
+                                     const std::string& store_name, const Tolerances& tol,
+                                     const std::string& name) {
+  std::vector<RunErrors> out;
+  const fs::path store_path = dir / (store_name + ".sqlite");
+  const fs::path log = dir / (store_name + ".log");
+  const std::string cmd = std::string(WINDBOB_BIN) + " run " + manifest + " --store " +
+                          store_path.string() + " --jobs 2 --plain 2>" + log.string();
   const auto [status, table] = windbob::testing::run_capturing_stdout(cmd);
-  ASSERT_EQ(status, 0) << read_text(dir / "log");
+  EXPECT_EQ(status, 0) << read_text(log);
+  if (status != 0) return out;
   std::printf("%s", table.c_str());
   EXPECT_NE(table.find("direction (ekf_3d)"), std::string::npos) << table;
 
   const auto db = store::Database::open_existing(store_path);
   const auto pose = store::get_camera_pose(db, "yaw20");
-  ASSERT_TRUE(pose);
+  EXPECT_TRUE(pose);
+  if (!pose) return out;
   EXPECT_EQ(pose->source, "free_swing");
   std::printf("%s: fitted camera tilt %.3f ± %.3f° (true 10°), pan %.3f ± %.3f° (true 0°)\n",
               name.c_str(), pose->tilt_deg, pose->tilt_sigma_deg.value_or(NAN), pose->pan_deg,
@@ -108,8 +128,9 @@ void check_campaign(double scale, double run_s, double free_s, const Tolerances&
         ++n_phi;
       }
     }
-    ASSERT_GT(n_theta, 100) << id;
-    ASSERT_GT(n_phi, 100) << id;
+    EXPECT_GT(n_theta, 100) << id;
+    EXPECT_GT(n_phi, 100) << id;
+    if (n_theta <= 100 || n_phi <= 100) continue;
     const double theta_rms = std::sqrt(sq_theta / n_theta) / kDeg;
     const double phi_rms = std::sqrt(sq_phi / n_phi) / kDeg;
     std::printf("%s %s: θ_xz RMS %.4f° on %d frames, φ RMS %.3f° on %d frames (θ > 10°)\n",
@@ -121,9 +142,10 @@ void check_campaign(double scale, double run_s, double free_s, const Tolerances&
     const auto* ekf3 = find(summaries, id, "ekf_3d");
     const auto* eq3 = find(summaries, id, "equilibrium_3d");
     const auto* ekf = find(summaries, id, "ekf");
-    ASSERT_TRUE(ekf3 && eq3 && ekf && ekf3->mean_m_s && ekf3->dir_mean_deg && eq3->mean_m_s &&
-                eq3->dir_mean_deg && ekf->mean_m_s)
-        << id;
+    const bool complete = ekf3 && eq3 && ekf && ekf3->mean_m_s && ekf3->dir_mean_deg &&
+                          eq3->mean_m_s && eq3->dir_mean_deg && ekf->mean_m_s;
+    EXPECT_TRUE(complete) << id;
+    if (!complete) continue;
     std::printf(
         "%s %s (yaw %.0f°): true %.3f m/s at %.2f°; ekf_3d %.3f m/s (%+.2f %%) at %.2f° (%+.2f°); "
         "equilibrium_3d %.3f m/s (%+.2f %%) at %.2f° (%+.2f°); planar ekf %.3f m/s (%+.2f %%)\n",
@@ -138,12 +160,87 @@ void check_campaign(double scale, double run_s, double free_s, const Tolerances&
     EXPECT_NEAR(*eq3->dir_mean_deg, true_dir, tol.dir_deg) << id;
     // The planar EKF sees the in-plane share: tan θ_xz = tan θ cos ψ, and
     // tan θ ∝ W², so it reads √cos ψ of the speed (to first order).
-    if (run.spec.wind_yaw_deg >= 20)
+    if (tol.check_planar && run.spec.wind_yaw_deg >= 20)
       EXPECT_NEAR(*ekf->mean_m_s / true_speed, std::sqrt(std::cos(run.spec.wind_yaw_deg * kDeg)),
                   0.03)
           << id;
+    out.push_back({id, theta_rms, phi_rms, *ekf3->mean_m_s / true_speed - 1,
+                   *ekf3->dir_mean_deg - true_dir});
   }
+  return out;
+}
+
+void check_campaign(double scale, double run_s, double free_s, const Tolerances& tol,
+                    const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("windbob_direction_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
+  const auto generated = synth::generate_campaign(direction_spec(scale, run_s, free_s), dir.string());
+  run_and_check(generated, generated.manifest, dir, "d", tol, name);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+// The same campaign filmed through a webcam's lens (barrel k1 = -0.3, k2 = 0.1,
+// decentring p1 = p2 = 1e-3), the camera calibrated as a user would: a
+// chessboard filmed through the same lens, `windbob calibrate` on it, and its
+// file given as camera.calibration_file (the manifest's true intrinsics
+// removed). Run twice on the same videos: with the lens handled, checked
+// within `tol`, and with only the calibration's focal length and principal
+// point (the lens ignored), which must be measurably worse: θ_xz RMS at least
+// twice the handled one on every wind run.
+void check_through_lens(double scale, double run_s, double free_s, const Tolerances& tol,
+                        const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("windbob_lens_direction_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  synth::CampaignSpec spec = direction_spec(scale, run_s, free_s);
+  spec.lens_distortion = {.k1 = -0.3, .k2 = 0.1, .p1 = 1e-3, .p2 = 1e-3};
+  const auto generated = synth::generate_campaign(spec, dir.string());
+
+  synth::BoardSpec board;
+  board.seed = spec.seed;
+  board.supersample = scale > 0.5 ? 2 : 4;
+  const fs::path board_video = dir / "board.mp4";
+  synth::render_board_video(synth::campaign_camera(spec), board, board_video.string());
+  const fs::path calibration = dir / "camera.yml";
+  const auto [cal_status, cal_out] = windbob::testing::run_capturing_stdout(
+      std::string(WINDBOB_BIN) + " calibrate " + board_video.string() + " --out " +
+      calibration.string() + " 2>" + (dir / "calibrate.log").string());
+  ASSERT_EQ(cal_status, 0) << read_text(dir / "calibrate.log");
+  std::printf("%s", cal_out.c_str());
+  const auto cal = campaign::read_calibration_file(calibration.string());
+  ASSERT_TRUE(cal.rms_px);
+  std::printf("%s: calibration RMS reprojection error %.3f px\n", name.c_str(), *cal.rms_px);
+  EXPECT_LE(*cal.rms_px, 0.3);
+
+  nlohmann::json manifest = nlohmann::json::parse(read_text(generated.manifest));
+  manifest["camera"].erase("distortion");
+  nlohmann::json handled = manifest, ignored = manifest;
+  handled["camera"].erase("focal_px");
+  handled["camera"].erase("principal_px");
+  handled["camera"]["calibration_file"] = calibration.string();
+  ignored["camera"]["focal_px"] = cal.square_focal_px();
+  ignored["camera"]["principal_px"] = {cal.cx_px, cal.cy_px};
+  const fs::path handled_path = dir / "handled.json", ignored_path = dir / "ignored.json";
+  std::ofstream(handled_path) << handled.dump(2);
+  std::ofstream(ignored_path) << ignored.dump(2);
+
+  const auto with_lens = run_and_check(generated, handled_path.string(), dir, "handled", tol, name);
+  // The lens ignored: no tolerance but the comparison (a loose one keeps the
+  // checks inside run_and_check from failing the test).
+  const Tolerances loose{90, 180, 1, 90, 180, false};
+  const auto without = run_and_check(generated, ignored_path.string(), dir, "ignored", loose,
+                                     name + " lens ignored");
+  ASSERT_EQ(with_lens.size(), without.size());
+  for (size_t i = 0; i < with_lens.size(); ++i) {
+    const RunErrors &a = with_lens[i], &b = without[i];
+    std::printf("%s %s: lens handled / ignored: θ_xz RMS %.4f° / %.4f°, speed %+.2f %% / %+.2f %%, "
+                "direction %+.2f° / %+.2f°\n",
+                name.c_str(), a.id.c_str(), a.theta_rms_deg, b.theta_rms_deg, 100 * a.speed_rel,
+                100 * b.speed_rel, a.dir_deg, b.dir_deg);
+    EXPECT_GT(b.theta_rms_deg, 2 * a.theta_rms_deg) << a.id;
+  }
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
 // CI: 640×360 (a third of 1080p), 16 s runs (12 s after the ramp), a 20 s free
@@ -156,6 +253,23 @@ TEST(WindDirection, SmallCampaign) {
 // speed within 2 % (tilt within 0.1°, θ_xz RMS 0.05°, φ RMS 1°).
 TEST(WindDirection, FullScale) {
   check_campaign(1.0, 30, 45, {0.1, 3.0, 0.02, 0.05, 1.0}, "1080p");
+}
+
+}  // namespace
+}  // namespace windbob
+
+namespace windbob {
+namespace {
+
+// CI: the lens campaign at 640×360 (stated loose tolerances, as SmallCampaign).
+TEST(WindDirection, SmallCampaignThroughLens) {
+  check_through_lens(1.0 / 3, 16, 20, {0.3, 4.0, 0.03, 0.15, 3.0}, "small");
+}
+
+// Bench: 1080p through the lens; the target: calibration RMS 0.3 px, θ_xz RMS
+// 0.02° on the wind runs, direction within 3° and speed within 2 %.
+TEST(WindDirection, FullScaleThroughLens) {
+  check_through_lens(1.0, 30, 45, {0.1, 3.0, 0.02, 0.02, 1.0}, "1080p");
 }
 
 }  // namespace
