@@ -120,6 +120,27 @@ RunEstimates estimate_run(const model::ParamsD& P, const AngleHistory& h,
   return r;
 }
 
+namespace {
+
+// One estimate series' row of the estimate table, before its options and counts.
+store::EstimateInfo estimate_info(const std::string& run_id, const std::string& model,
+                                  const std::string& method, std::int64_t stage_run_id,
+                                  std::optional<std::int64_t> fit_id,
+                                  const nlohmann::json& params_json) {
+  store::EstimateInfo info;
+  info.run_id = run_id;
+  info.model = model;
+  info.method = method;
+  info.stage_run_id = stage_run_id;
+  info.fit_id = fit_id;
+  info.params_json = params_json.dump();
+  return info;
+}
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
 std::int64_t store_run_estimates(const store::Database& db, const std::string& run_id,
                                  const std::string& model, std::int64_t stage_run_id,
                                  std::optional<std::int64_t> fit_id,
@@ -127,13 +148,8 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
                                  const nlohmann::json& options_json, const RunEstimates& est) {
   std::int64_t n_outliers_dynamic = 0;
   for (const WindSeries* s : {&est.equilibrium, &est.dynamic, &est.ekf, &est.ekf_smoothed}) {
-    store::EstimateInfo info;
-    info.run_id = run_id;
-    info.model = model;
-    info.method = s->method;
-    info.stage_run_id = stage_run_id;
-    info.fit_id = fit_id;
-    info.params_json = params_json.dump();
+    store::EstimateInfo info =
+        estimate_info(run_id, model, s->method, stage_run_id, fit_id, params_json);
     nlohmann::json opts = options_json;
     if (s->method == "ekf" || s->method == "ekf_smoothed") {
       opts["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
@@ -142,9 +158,8 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
       for (const auto& [key, v] :
            {std::pair{"measurement_noise_still_rad", est.measurement_noise_still_rad},
             std::pair{"measurement_noise_moving_rad", est.measurement_noise_moving_rad}})
-        opts["ekf"][key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-      opts["ekf"]["mean_nis"] =
-          std::isfinite(est.ekf_mean_nis) ? nlohmann::json(est.ekf_mean_nis) : nlohmann::json();
+        opts["ekf"][key] = finite_or_null(v);
+      opts["ekf"]["mean_nis"] = finite_or_null(est.ekf_mean_nis);
       opts["ekf"]["nis_samples"] = est.ekf_nis_samples;
     }
     info.options_json = opts.dump();
@@ -191,19 +206,13 @@ void store_run_estimates_3d(const store::Database& db, const std::string& run_id
                             std::optional<std::int64_t> fit_id, const nlohmann::json& params_json,
                             const nlohmann::json& options_json, const RunEstimates3d& est) {
   for (const WindVectorSeries* s : {&est.equilibrium_3d, &est.ekf_3d, &est.ekf_3d_smoothed}) {
-    store::EstimateInfo info;
-    info.run_id = run_id;
-    info.model = model;
-    info.method = s->method;
-    info.stage_run_id = stage_run_id;
-    info.fit_id = fit_id;
-    info.params_json = params_json.dump();
+    store::EstimateInfo info =
+        estimate_info(run_id, model, s->method, stage_run_id, fit_id, params_json);
     nlohmann::json opts = options_json;
     if (s->method == "ekf_3d" || s->method == "ekf_3d_smoothed") {
       opts["ekf_3d"]["image_noise_used"] = est.image_noise;
       opts["ekf_3d"]["image_noise_source"] = est.image_noise_source;
-      opts["ekf_3d"]["mean_nis"] =
-          std::isfinite(est.mean_nis) ? nlohmann::json(est.mean_nis) : nlohmann::json();
+      opts["ekf_3d"]["mean_nis"] = finite_or_null(est.mean_nis);
     }
     info.options_json = opts.dump();
     info.n_frames = static_cast<std::int64_t>(s->size());

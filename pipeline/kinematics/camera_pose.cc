@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pipeline/kinematics/dense_solve.h"
+
 namespace windbob::kinematics {
 
 Eigen::Matrix3d CameraPose::rotation() const { return pose_rotation(pan_rad, tilt_rad); }
@@ -72,13 +74,7 @@ CameraPose fit_camera_pose(const PoseFitInput& in) {
     problem.AddResidualBlock(cost, new ceres::HuberLoss(1.0), angles, &depth);
   }
   problem.SetParameterLowerBound(&depth, 0, 0.2 * in.initial_depth_m);
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = 100;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-12;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  const ceres::Solver::Summary summary = solve_dense(problem);
   if (!summary.IsSolutionUsable())
     throw std::invalid_argument("camera pose: the fit failed: " + summary.BriefReport());
 

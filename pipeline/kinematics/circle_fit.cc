@@ -8,6 +8,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "pipeline/kinematics/dense_solve.h"
+
 namespace windbob::kinematics {
 
 namespace {
@@ -65,13 +67,7 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, double huber_px
     problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<CircleResidual, 1, 2, 1>(new CircleResidual(p.x(), p.y())),
         new ceres::HuberLoss(huber_px), c, r);
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = 100;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-12;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  const ceres::Solver::Summary summary = solve_dense(problem);
   if (!summary.IsSolutionUsable())
     throw std::invalid_argument("circle fit failed: " + summary.BriefReport());
 

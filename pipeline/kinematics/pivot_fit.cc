@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "pipeline/core/median.h"
+#include "pipeline/kinematics/dense_solve.h"
 
 namespace windbob::kinematics {
 
@@ -56,13 +57,7 @@ Solution solve(const std::vector<Eigen::Vector2d>& points, const std::optional<R
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RadiusPriorResidual, 1, 1>(
                                  new RadiusPriorResidual(*prior)),
                              nullptr, r);
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = 200;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-12;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  const ceres::Solver::Summary summary = solve_dense(problem, 200);
   Solution s;
   s.centre = {c[0], c[1]};
   s.radius = r[0];
