@@ -10,18 +10,20 @@ if(TARGET windbob_datasets AND TARGET windbob_vision)
     windbob_config GTest::gtest_main)
   target_compile_definitions(windbob_wind_direction_test PRIVATE WINDBOB_BIN="$<TARGET_FILE:windbob>")
   add_dependencies(windbob_wind_direction_test windbob)
-  add_test(NAME windbob_wind_direction_small
-    COMMAND windbob_wind_direction_test --gtest_filter=WindDirection.SmallCampaign)
-  set_tests_properties(windbob_wind_direction_small PROPERTIES TIMEOUT 600)
-  add_test(NAME windbob_wind_direction_1080p
-    COMMAND windbob_wind_direction_test --gtest_filter=WindDirection.FullScale)
-  set_tests_properties(windbob_wind_direction_1080p PROPERTIES LABELS "slow;accuracy" TIMEOUT 3600)
-  # The same through a webcam's lens, calibrated from a rendered chessboard by
-  # `windbob calibrate`; run with the lens handled and with it ignored.
-  add_test(NAME windbob_wind_direction_lens_small
-    COMMAND windbob_wind_direction_test --gtest_filter=WindDirection.SmallCampaignThroughLens)
-  set_tests_properties(windbob_wind_direction_lens_small PROPERTIES TIMEOUT 900)
-  add_test(NAME windbob_wind_direction_lens_1080p
-    COMMAND windbob_wind_direction_test --gtest_filter=WindDirection.FullScaleThroughLens)
-  set_tests_properties(windbob_wind_direction_lens_1080p PROPERTIES LABELS "slow;accuracy" TIMEOUT 5400)
+  # One ctest entry per case; the 1080p ones are the bench (label slow). The
+  # lens cases film through a webcam's lens, calibrated from a rendered
+  # chessboard by `windbob calibrate`, and run with the lens handled and ignored.
+  foreach(case small:SmallCampaign:600 1080p:FullScale:3600
+               lens_small:SmallCampaignThroughLens:900 lens_1080p:FullScaleThroughLens:5400)
+    string(REPLACE ":" ";" parts ${case})
+    list(GET parts 0 name)
+    list(GET parts 1 filter)
+    list(GET parts 2 timeout)
+    add_test(NAME windbob_wind_direction_${name}
+      COMMAND windbob_wind_direction_test --gtest_filter=WindDirection.${filter})
+    set_tests_properties(windbob_wind_direction_${name} PROPERTIES TIMEOUT ${timeout})
+    if(name MATCHES "1080p")
+      set_tests_properties(windbob_wind_direction_${name} PROPERTIES LABELS "slow;accuracy")
+    endif()
+  endforeach()
 endif()

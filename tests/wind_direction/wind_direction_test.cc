@@ -244,30 +244,16 @@ void check_through_lens(double scale, double run_s, double free_s, const Toleran
 }
 
 // CI: 640×360 (a third of 1080p), 16 s runs (12 s after the ramp), a 20 s free
-// swing. Tolerances: tilt 0.3°, direction 4°, speed 3 %, θ_xz RMS 0.15°, φ RMS 3°.
-TEST(WindDirection, SmallCampaign) {
-  check_campaign(1.0 / 3, 16, 20, {0.3, 4.0, 0.03, 0.15, 3.0}, "small");
-}
+// swing, square on and through the lens. Tolerances: tilt 0.3°, direction 4°,
+// speed 3 %, θ_xz RMS 0.15°, φ RMS 3°.
+constexpr Tolerances kSmall{0.3, 4.0, 0.03, 0.15, 3.0};
+TEST(WindDirection, SmallCampaign) { check_campaign(1.0 / 3, 16, 20, kSmall, "small"); }
+TEST(WindDirection, SmallCampaignThroughLens) { check_through_lens(1.0 / 3, 16, 20, kSmall, "small"); }
 
 // Bench: 1080p, 30 s runs, a 45 s free swing; the target: direction within 3°,
-// speed within 2 % (tilt within 0.1°, θ_xz RMS 0.05°, φ RMS 1°).
-TEST(WindDirection, FullScale) {
-  check_campaign(1.0, 30, 45, {0.1, 3.0, 0.02, 0.05, 1.0}, "1080p");
-}
-
-}  // namespace
-}  // namespace windbob
-
-namespace windbob {
-namespace {
-
-// CI: the lens campaign at 640×360 (stated loose tolerances, as SmallCampaign).
-TEST(WindDirection, SmallCampaignThroughLens) {
-  check_through_lens(1.0 / 3, 16, 20, {0.3, 4.0, 0.03, 0.15, 3.0}, "small");
-}
-
-// Bench: 1080p through the lens; the target: calibration RMS 0.3 px, θ_xz RMS
-// 0.02° on the wind runs, direction within 3° and speed within 2 %.
+// speed within 2 % (tilt within 0.1°, φ RMS 1°), θ_xz RMS 0.05° square on and
+// 0.02° through the calibrated lens (calibration RMS within 0.3 px).
+TEST(WindDirection, FullScale) { check_campaign(1.0, 30, 45, {0.1, 3.0, 0.02, 0.05, 1.0}, "1080p"); }
 TEST(WindDirection, FullScaleThroughLens) {
   check_through_lens(1.0, 30, 45, {0.1, 3.0, 0.02, 0.02, 1.0}, "1080p");
 }
