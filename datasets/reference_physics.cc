@@ -20,18 +20,6 @@ reference::Physics physics_for(const CampaignSpec& spec) {
   return with_physics_effects(P, spec.effects);
 }
 
-reference::Physics apparatus_physics(const model::ParamsD& p) {
-  reference::Physics P;
-  P.mass_kg = p.ball_mass_kg;
-  P.diameter_m = p.ball_diameter_m;
-  P.length_m = p.length_m;
-  P.air_density_kg_m3 = p.air_density_kg_m3;
-  P.air_viscosity_pa_s = p.air_viscosity_pa_s;
-  P.gravity_m_s2 = p.gravity_m_s2;
-  P.drag_coefficient = p.drag_coefficient;
-  return P;
-}
-
 reference::Physics with_physics_effects(reference::Physics P, const EffectValues& fx) {
   // What this simulator implements on its own. An effect registered in the
   // model but not here would leave the truth without it: refuse it.

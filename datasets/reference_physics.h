@@ -7,7 +7,6 @@
 
 #include "datasets/campaign_spec.h"
 #include "datasets/reference/reference_pendulum.h"
-#include "pipeline/model/parameters.h"
 
 namespace windbob::synth {
 
@@ -19,10 +18,6 @@ reference::Physics physics_for(const CampaignSpec& spec);
 // physical term; the generator-level effects (frame_rate, angle_offset,
 // out_of_plane, turbulence) are left to the caller. Throws as physics_for.
 reference::Physics with_physics_effects(reference::Physics nominal, const EffectValues& effects);
-
-// The reference's apparatus and constant C_d for a model parameter set (its
-// effects left out): to run both simulators on the same pendulum.
-reference::Physics apparatus_physics(const model::ParamsD& params);
 
 // Every field, with the drag law and profile by name: what truth.json's
 // "reference" records.

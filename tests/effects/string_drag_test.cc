@@ -9,7 +9,6 @@
 #include <numbers>
 
 #include "datasets/reference/reference_pendulum.h"
-#include "datasets/reference_physics.h"
 #include "pipeline/model/effect_registry.h"
 #include "pipeline/model/simulator.h"
 
@@ -20,7 +19,14 @@ constexpr double kDiameter_m = 0.5e-3;
 
 // Largest |θ_model − θ_reference| over 20 s from θ0 in a wind ramped to `wind_m_s`.
 double largest_difference_rad(const model::ParamsD& P, double theta0_rad, double wind_m_s) {
-  reference::Physics R = synth::apparatus_physics(P);
+  reference::Physics R;
+  R.mass_kg = P.ball_mass_kg;
+  R.diameter_m = P.ball_diameter_m;
+  R.length_m = P.length_m;
+  R.air_density_kg_m3 = P.air_density_kg_m3;
+  R.air_viscosity_pa_s = P.air_viscosity_pa_s;
+  R.gravity_m_s2 = P.gravity_m_s2;
+  R.drag_coefficient = P.drag_coefficient;
   R.string_diameter_m = kDiameter_m;
   R.string_drag_coefficient = model::StringDrag::kStringCd;
   const Eigen::Vector2d w(wind_m_s, 0);

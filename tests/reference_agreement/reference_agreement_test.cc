@@ -11,7 +11,6 @@
 #include <numbers>
 
 #include "datasets/reference/reference_pendulum.h"
-#include "datasets/reference_physics.h"
 #include "pipeline/model/simulator.h"
 
 namespace windbob {
@@ -20,6 +19,18 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDuration_s = 20;
 constexpr double kSampleDt_s = 0.01;
+
+reference::Physics physics_of(const model::ParamsD& P) {
+  reference::Physics R;
+  R.mass_kg = P.ball_mass_kg;
+  R.diameter_m = P.ball_diameter_m;
+  R.length_m = P.length_m;
+  R.air_density_kg_m3 = P.air_density_kg_m3;
+  R.air_viscosity_pa_s = P.air_viscosity_pa_s;
+  R.gravity_m_s2 = P.gravity_m_s2;
+  R.drag_coefficient = P.drag_coefficient;
+  return R;
+}
 
 struct Motion {
   double theta0_rad = 0, phi0_rad = 0, theta_dot_rad_s = 0, phi_dot_rad_s = 0;
@@ -63,7 +74,7 @@ const Motion kConical{0.4, 0.3, 0, 2.5, {3, 1.2}};
 
 TEST(ReferenceAgreement, BaseModelAgreesToIntegrationAccuracy) {
   const model::ParamsD P;
-  const reference::Physics R = synth::apparatus_physics(P);
+  const reference::Physics R = physics_of(P);
   for (const auto& [name, motion] : {std::pair{"free swing from 84 deg", kFreeSwing84},
                                      std::pair{"small swing", kSmallSwing},
                                      std::pair{"wind ramp to 5 m/s", kWindRamp5},
@@ -119,7 +130,7 @@ TEST(ReferenceAgreement, SharedEffectsAgreeClosely) {
   for (const EffectCase& e : kEffects) {
     model::ParamsD P;
     e.model_side(P);
-    reference::Physics R = synth::apparatus_physics(model::ParamsD{});
+    reference::Physics R = physics_of(model::ParamsD{});
     e.reference_side(R);
     Motion wind = kWindRamp5;
     // The reference adds the Froude–Krylov force while the wind changes; the
@@ -143,7 +154,7 @@ TEST(ReferenceAgreement, CoulombFrictionAgreesToTheRegularisations) {
   // points, by an amount set by those scales.
   model::ParamsD P;
   P.terms.of<model::CoulombFriction>() = 3e-5;
-  reference::Physics R = synth::apparatus_physics(model::ParamsD{});
+  reference::Physics R = physics_of(model::ParamsD{});
   R.pivot_friction_torque_n_m = 3e-5;
   const Disagreement swing = compare(P, R, kFreeSwing84);
   const Disagreement wind = compare(P, R, kWindRamp5);
