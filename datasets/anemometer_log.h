@@ -20,17 +20,17 @@
 namespace windbob::synth {
 
 struct AnemometerUnit {
-  std::string name;     // m/s, km/h, mph, ft/min, knots
-  std::string column;   // speed_m_s, speed_km_h, ...
-  double per_m_s;       // value in this unit of 1 m/s
+  std::string name;    // m/s, km/h, mph, ft/min, knots
+  std::string column;  // speed_m_s, speed_km_h, ...
+  double per_m_s;      // value in this unit of 1 m/s
   int decimals;
 };
 // Throws std::invalid_argument for an unknown unit.
 const AnemometerUnit& anemometer_unit(const std::string& name);
 
 struct AnemometerReading {
-  double t_s;          // since the video's first frame (true time)
-  double speed_m_s;    // the reading in m/s, before rounding to the display
+  double t_s;        // since the video's first frame (true time)
+  double speed_m_s;  // the reading in m/s, before rounding to the display
 };
 
 struct AnemometerLogSpec {

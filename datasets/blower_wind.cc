@@ -56,7 +56,8 @@ WindStats wind_stats(const BlowerWind& wind, double t0, double t1) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero(), sq = Eigen::Vector2d::Zero();
   double ssum = 0, ssq = 0;
   for (long i = 0; i <= n; ++i) {
-    const Eigen::Vector2d w = wind.at(t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(n));
+    const Eigen::Vector2d w =
+        wind.at(t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(n));
     sum += w;
     sq += w.cwiseProduct(w);
     ssum += w.norm();

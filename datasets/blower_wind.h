@@ -21,7 +21,7 @@ struct BlowerWindSpec {
   double turbulence_intensity = 0;  // gust RMS along the wind / |mean|
   double cross_ratio = 0.5;         // cross-wind RMS / along-wind RMS
   double correlation_s = 0.3;
-  double end_s = 60;                // gusts are generated up to here (held after)
+  double end_s = 60;  // gusts are generated up to here (held after)
   uint64_t seed = 1;
 };
 

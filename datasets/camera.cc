@@ -54,18 +54,21 @@ nlohmann::json PinholeCamera::to_json() const {
   nlohmann::json r = nlohmann::json::array();
   for (int i = 0; i < 3; ++i)
     r.push_back({world_to_camera(i, 0), world_to_camera(i, 1), world_to_camera(i, 2)});
-  nlohmann::json j = {{"model", distortion.is_zero() ? "pinhole, no distortion"
-                                              : "pinhole with Brown-Conrady distortion (OpenCV's convention)"},
-          {"camera_matrix", {{focal_px, 0, principal_px.x()}, {0, focal_px, principal_px.y()}, {0, 0, 1}}},
-          {"distortion", lens_distortion_to_json(distortion)},
-          {"width_px", width_px},
-          {"height_px", height_px},
-          {"focal_px", focal_px},
-          {"principal_px", {principal_px.x(), principal_px.y()}},
-          {"centre_m", {centre_m.x(), centre_m.y(), centre_m.z()}},
-          {"world_to_camera", r},
-          {"roll_deg", roll_deg},
-          {"pixels_per_m", pixels_per_m_at_swing_plane()}};
+  nlohmann::json j = {
+      {"model", distortion.is_zero()
+                    ? "pinhole, no distortion"
+                    : "pinhole with Brown-Conrady distortion (OpenCV's convention)"},
+      {"camera_matrix",
+       {{focal_px, 0, principal_px.x()}, {0, focal_px, principal_px.y()}, {0, 0, 1}}},
+      {"distortion", lens_distortion_to_json(distortion)},
+      {"width_px", width_px},
+      {"height_px", height_px},
+      {"focal_px", focal_px},
+      {"principal_px", {principal_px.x(), principal_px.y()}},
+      {"centre_m", {centre_m.x(), centre_m.y(), centre_m.z()}},
+      {"world_to_camera", r},
+      {"roll_deg", roll_deg},
+      {"pixels_per_m", pixels_per_m_at_swing_plane()}};
   // Only an oblique camera names its orbit (a square one's truth is unchanged).
   if (pan_deg != 0 || tilt_deg != 0) {
     j["pan_deg"] = pan_deg;
@@ -98,8 +101,7 @@ Eigen::Matrix3d camera_orbit(double pan_deg, double tilt_deg) {
 }
 
 PinholeCamera make_campaign_camera(int width_px, int height_px, double roll_deg,
-                                   const CameraFraming& framing, double pan_deg,
-                                   double tilt_deg) {
+                                   const CameraFraming& framing, double pan_deg, double tilt_deg) {
   PinholeCamera cam;
   const double s = width_px / 1920.0;
   cam.width_px = width_px;

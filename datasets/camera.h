@@ -24,13 +24,13 @@ namespace windbob::synth {
 
 struct PinholeCamera {
   int width_px = 1920, height_px = 1080;
-  double focal_px = 1664;              // ≈ 60° horizontal field of view
+  double focal_px = 1664;  // ≈ 60° horizontal field of view
   Eigen::Vector2d principal_px{960, 540};
   Eigen::Vector3d centre_m{0, -1.28, -0.345};  // camera centre in the pivot frame
-  Eigen::Matrix3d world_to_camera;     // rows: camera x (right), y (down), z (forward)
+  Eigen::Matrix3d world_to_camera;             // rows: camera x (right), y (down), z (forward)
   double roll_deg = 0;
-  double pan_deg = 0, tilt_deg = 0;    // the orbit about the pivot (above)
-  LensDistortion distortion;           // zero: an ideal pinhole
+  double pan_deg = 0, tilt_deg = 0;  // the orbit about the pivot (above)
+  LensDistortion distortion;         // zero: an ideal pinhole
 
   // Camera coordinates of a world point (z_cam > 0 in front).
   Eigen::Vector3d to_camera(const Eigen::Vector3d& p_m) const {

@@ -11,9 +11,9 @@
 //   {"name", "seed", "scale", "duration_s", "fps", "exposure_frames", "still_s",
 //    "ramp_s", "release_s", "camera_roll_deg", "camera_pan_deg", "camera_tilt_deg",
 //    "framing": {"distance_m",
-//    "pivot_row_px"}, "lens_distortion": {"k1", "k2", "p1", "p2", "k3"}, "write_pivot_px", "sensor_noise", "flicker",
-//    "video_start_clock", "apparatus": {"ball_mass_kg", "ball_diameter_m",
-//    "string_length_m", "drag_coefficient", "air_density_kg_m3",
+//    "pivot_row_px"}, "lens_distortion": {"k1", "k2", "p1", "p2", "k3"}, "write_pivot_px",
+//    "sensor_noise", "flicker", "video_start_clock", "apparatus": {"ball_mass_kg",
+//    "ball_diameter_m", "string_length_m", "drag_coefficient", "air_density_kg_m3",
 //    "air_viscosity_pa_s", "gravity_m_s2"}, "effects": {"ID": value, ...},
 //    "encoder": {"crf", "preset", "codec", "rotation_cw_deg", "container",
 //    "trim_lead_s", "trim_tail_s"}, "look": {see look.h}, "runs": [{"id", "kind", "throttle_pct",
@@ -38,14 +38,14 @@ struct RunSpec {
   std::string id;
   campaign::RunKind kind = campaign::RunKind::kWind;
   double throttle_pct = 0;
-  double wind_m_s = 0;        // mean wind speed once the blower is up
+  double wind_m_s = 0;  // mean wind speed once the blower is up
   // Direction of the mean wind from x (the camera's downwind) towards y (away
   // from the camera), degrees; 0 blows in the swing plane.
   double wind_yaw_deg = 0;
-  double theta0_deg = 0;      // free swing: released from rest at this angle
-  double duration_s = 0;      // 0: the campaign's duration_s
-  bool occlusion = false;     // a hand passes in front of the ball (twice)
-  bool distractor = false;    // a second pink ball and a pink note in the scene
+  double theta0_deg = 0;                // free swing: released from rest at this angle
+  double duration_s = 0;                // 0: the campaign's duration_s
+  bool occlusion = false;               // a hand passes in front of the ball (twice)
+  bool distractor = false;              // a second pink ball and a pink note in the scene
   std::string anemometer_unit = "m/s";  // m/s | km/h | mph | ft/min | knots
   bool anemometer_clock = false;        // time column as clock time, not seconds
   double anemometer_noise = 0.02;       // relative noise of one reading (1 σ)
@@ -54,22 +54,22 @@ struct RunSpec {
 struct CampaignSpec {
   std::string name = "windbob-synthetic";  // the store is named after it: no spaces
   uint64_t seed = 1;
-  double scale = 1.0;          // 1 → 1920×1080; 0.25 → 480×270
-  double duration_s = 60;      // per run unless the run says otherwise
-  double fps = 30;             // what the container says (frame_rate shifts the truth)
-  double exposure_frames = 0.5;// exposure as a fraction of the frame interval
-  double still_s = 3;          // wind runs: ball at rest before the blower starts
-  double ramp_s = 1;           // blower ramp-up
-  double release_s = 0.5;      // free swing: held still at θ0 until released
-  double camera_roll_deg = 0;  // visible option; angle_offset adds to it
+  double scale = 1.0;            // 1 → 1920×1080; 0.25 → 480×270
+  double duration_s = 60;        // per run unless the run says otherwise
+  double fps = 30;               // what the container says (frame_rate shifts the truth)
+  double exposure_frames = 0.5;  // exposure as a fraction of the frame interval
+  double still_s = 3;            // wind runs: ball at rest before the blower starts
+  double ramp_s = 1;             // blower ramp-up
+  double release_s = 0.5;        // free swing: held still at θ0 until released
+  double camera_roll_deg = 0;    // visible option; angle_offset adds to it
   // An oblique camera: it orbits the pivot by pan about the vertical, then by
   // tilt about the horizontal in-plane axis (camera.h); 0, 0 looks square on.
   double camera_pan_deg = 0, camera_tilt_deg = 0;
-  CameraFraming framing;       // camera distance and the pivot's row
+  CameraFraming framing;           // camera distance and the pivot's row
   LensDistortion lens_distortion;  // the camera's lens (none by default)
-  bool write_pivot_px = true;  // put the true pivot pixel in the manifest
-  double sensor_noise = 2.0;   // σ of the sensor noise in Y, 8-bit levels (U, V: 0.6×)
-  double flicker = 0.01;       // relative amplitude of the lighting flicker
+  bool write_pivot_px = true;      // put the true pivot pixel in the manifest
+  double sensor_noise = 2.0;       // σ of the sensor noise in Y, 8-bit levels (U, V: 0.6×)
+  double flicker = 0.01;           // relative amplitude of the lighting flicker
   std::string video_start_clock = "2026-03-14T10:00:00";  // first run's start
 
   // The true apparatus: the manifest says string_length_m, the physics uses

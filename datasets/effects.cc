@@ -48,7 +48,8 @@ const EffectInfo* find_effect(const std::string& id) {
 void require_known_effect(const std::string& id) {
   if (find_effect(id)) return;
   std::string known;
-  for (const EffectInfo& e : effect_catalogue()) known += (known.empty() ? "" : ", ") + std::string(e.id);
+  for (const EffectInfo& e : effect_catalogue())
+    known += (known.empty() ? "" : ", ") + std::string(e.id);
   throw std::invalid_argument("unknown effect '" + id + "' (known: " + known + ")");
 }
 
@@ -68,7 +69,8 @@ model::ParamsD apply_physics_effects(const model::ParamsD& nominal, const Effect
     if (e == model::effect_index<model::AddedMass>()) p.terms.buoyancy = true;
   }
   p.length_m += effect_or(effects, "length_offset", 0);
-  if (!(p.length_m > 0)) throw std::invalid_argument("length_offset makes the pendulum length <= 0");
+  if (!(p.length_m > 0))
+    throw std::invalid_argument("length_offset makes the pendulum length <= 0");
   return p;
 }
 

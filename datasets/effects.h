@@ -7,11 +7,12 @@
 // candidate of the same id (ExtraTerms) describes the same physics unless noted.
 //
 //   id                unit / meaning of the value                 default   reference term
-//   added_mass        C_a (added-mass coefficient), buoyancy on    0.5       added_mass_coeff, buoyancy
+//   added_mass        C_a (added-mass coefficient), buoyancy on    0.5       added_mass_coeff,
+//   buoyancy
 //                     (and the Froude–Krylov force (1 + C_a) ρ V dw/dt while the wind changes,
 //                     which the pipeline's candidate lacks)
 //   linear_damping    b in kg/s, F = −b ṗ                         5e-5      linear_damping_kg_s
-//   coulomb_friction  pivot friction torque in N·m                3e-5      pivot_friction_torque_n_m
+//   coulomb_friction  pivot friction torque in N·m                3e-5 pivot_friction_torque_n_m
 //   pivot_stiffness   torsional stiffness k in N·m/rad            3e-4      pivot_stiffness_n_m_rad
 //   length_offset     metres: true L = manifest L + value         0.01      length_m
 //   reynolds_cd       β in C_d(Re) = C_d (Re / Re₅)^β, Re₅ the    0.1       power-law drag law

@@ -46,22 +46,27 @@ cv::Point fixed(const Eigen::Vector2d& p) {  // 4 fractional bits for OpenCV dra
 // four fingers, a thumb, and the forearm reaching down out of the frame.
 cv::Rect hand_box(const FrameContent& c, const cv::Size& size) {
   const double s = c.hand_scale;
-  const cv::Rect r(static_cast<int>(c.hand_px.x() - 110 * s), static_cast<int>(c.hand_px.y() - 170 * s),
-                   static_cast<int>(220 * s) + 2, static_cast<int>(620 * s) + 2);
+  const cv::Rect r(static_cast<int>(c.hand_px.x() - 110 * s),
+                   static_cast<int>(c.hand_px.y() - 170 * s), static_cast<int>(220 * s) + 2,
+                   static_cast<int>(620 * s) + 2);
   return r & cv::Rect(0, 0, size.width, size.height);
 }
 
 }  // namespace
 
 FrameRenderer::FrameRenderer(cv::Mat3b background_bgr, const SensorOptions& sensor)
-    : background_bgr_(std::move(background_bgr)), rng_(sensor.seed), sensor_(sensor), ball_bgr_(kBallPinkBgr) {
+    : background_bgr_(std::move(background_bgr)),
+      rng_(sensor.seed),
+      sensor_(sensor),
+      ball_bgr_(kBallPinkBgr) {
   frame_bgr_ = background_bgr_.clone();
   cv::cvtColor(background_bgr_, background_i420_, cv::COLOR_BGR2YUV_I420);
   clean_i420_ = background_i420_.clone();
   out_i420_ = background_i420_.clone();
   const int W = background_bgr_.cols, H = background_bgr_.rows;
   for (int i = 0; i < kNoiseBank; ++i) {
-    cv::Mat y(H + kNoiseSlack, W + kNoiseSlack, CV_32F), uv(H / 2 + kNoiseSlack, W + kNoiseSlack, CV_32F);
+    cv::Mat y(H + kNoiseSlack, W + kNoiseSlack, CV_32F),
+        uv(H / 2 + kNoiseSlack, W + kNoiseSlack, CV_32F);
     cv::RNG noise(sensor.seed * 977 + static_cast<uint64_t>(i) + 1);  // seeded, not the global RNG
     noise.fill(y, cv::RNG::NORMAL, 0, sensor.noise_y);
     noise.fill(uv, cv::RNG::NORMAL, 0, sensor.noise_uv);
@@ -96,7 +101,8 @@ const cv::Mat& FrameRenderer::render(const FrameContent& c) {
 
   const Eigen::Vector2d& mid = c.ball_centres_px[c.ball_centres_px.size() / 2];
   cv::Rect region = box_around(c.pivot_px, mid, 3);
-  for (const auto& p : c.ball_centres_px) region = unite(region, box_around(p, p, c.ball_radius_px + 3));
+  for (const auto& p : c.ball_centres_px)
+    region = unite(region, box_around(p, p, c.ball_radius_px + 3));
   cv::Rect hbox;
   if (c.hand) {
     hbox = hand_box(c, size);
@@ -182,11 +188,11 @@ void FrameRenderer::draw_ball(const FrameContent& c) {
         const double nz = std::sqrt(std::max(0.0, 1.0 - nx * nx - ny * ny));
         const double diffuse = std::max(0.0, light.x() * nx + light.y() * ny + light.z() * nz);
         double spec = std::max(0.0, half.x() * nx + half.y() * ny + half.z() * nz);
-        spec *= spec;  // ^2
-        spec *= spec;  // ^4
-        spec *= spec;  // ^8
-        spec *= spec;  // ^16
-        spec *= spec;  // ^32: a tight glare spot
+        spec *= spec;                               // ^2
+        spec *= spec;                               // ^4
+        spec *= spec;                               // ^8
+        spec *= spec;                               // ^16
+        spec *= spec;                               // ^32: a tight glare spot
         const double shade = 0.45 + 0.6 * diffuse;  // room light fills the shadow side
         const float k = static_cast<float>(cov) * w;
         const int xi = x - box.x;
@@ -216,7 +222,8 @@ void FrameRenderer::draw_hand(const FrameContent& c, const cv::Rect& box) {
   const Eigen::Vector2d o = c.hand_px - Eigen::Vector2d(box.x, box.y);
   auto at = [&](double dx, double dy) { return fixed(o + s * Eigen::Vector2d(dx, dy)); };
   auto axes = [&](double ax, double ay) {
-    return cv::Size(static_cast<int>(std::lround(ax * s * 16)), static_cast<int>(std::lround(ay * s * 16)));
+    return cv::Size(static_cast<int>(std::lround(ax * s * 16)),
+                    static_cast<int>(std::lround(ay * s * 16)));
   };
   cv::ellipse(mask, at(0, 0), axes(58, 68), 0, 0, 360, 255, cv::FILLED, cv::LINE_AA, 4);
   const double fingers[4][3] = {{-38, -78, -8}, {-13, -92, -3}, {13, -90, 3}, {37, -76, 9}};
@@ -234,7 +241,8 @@ void FrameRenderer::draw_hand(const FrameContent& c, const cv::Rect& box) {
       if (a <= 0) continue;
       total += a;
       const cv::Point q(ball_.roi.x + x - box.x, ball_.roi.y + y - box.y);
-      if (q.x >= 0 && q.y >= 0 && q.x < box.width && q.y < box.height) covered += a * mask(q) / 255.0;
+      if (q.x >= 0 && q.y >= 0 && q.x < box.width && q.y < box.height)
+        covered += a * mask(q) / 255.0;
     }
   }
   occluded_fraction_ = total > 0 ? covered / total : 0;
@@ -247,7 +255,8 @@ void FrameRenderer::draw_hand(const FrameContent& c, const cv::Rect& box) {
       const float a = mask(y, x) / 255.0f;
       if (a <= 0) continue;
       for (int ch = 0; ch < 3; ++ch)
-        roi(y, x)[ch] = cv::saturate_cast<uchar>(roi(y, x)[ch] * (1 - a) + a * kSkinBgr[ch] * shade);
+        roi(y, x)[ch] =
+            cv::saturate_cast<uchar>(roi(y, x)[ch] * (1 - a) + a * kSkinBgr[ch] * shade);
     }
   }
 }
@@ -272,8 +281,9 @@ void FrameRenderer::update_yuv(const cv::Rect& region) {
 void FrameRenderer::apply_sensor(double t) {
   // Lamps on 50 Hz mains flicker at 100 Hz, which a 30 fps webcam aliases to a
   // 10 Hz shimmer; plus a slow drift of the auto exposure.
-  const double g = 1.0 + sensor_.flicker * (0.6 * std::sin(2 * std::numbers::pi * 100.0 * t + flicker_phase_) +
-                                            0.4 * std::sin(2 * std::numbers::pi * 0.23 * t));
+  const double g =
+      1.0 + sensor_.flicker * (0.6 * std::sin(2 * std::numbers::pi * 100.0 * t + flicker_phase_) +
+                               0.4 * std::sin(2 * std::numbers::pi * 0.23 * t));
   const int gain = static_cast<int>(std::lround(g * 1024));
   const int W = clean_i420_.cols, H = clean_i420_.rows * 2 / 3;
   std::uniform_int_distribution<int> bank(0, kNoiseBank - 1), offset(0, kNoiseSlack - 1);

@@ -26,8 +26,8 @@ struct FrameContent {
   double ball_radius_px = 0;
   bool hand = false;
   Eigen::Vector2d hand_px = Eigen::Vector2d::Zero();  // palm centre
-  double hand_scale = 1;                             // 1 at 1080p
-  double time_s = 0;                                 // for the flicker
+  double hand_scale = 1;                              // 1 at 1080p
+  double time_s = 0;                                  // for the flicker
 };
 
 // The ball as rendered before noise, for tests and the occlusion flag:

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kExposureSamples = 9;      // odd: the middle one is the frame's timestamp
+constexpr int kExposureSamples = 9;  // odd: the middle one is the frame's timestamp
 constexpr double kOccludedFraction = 0.3;
 constexpr double kHandCrossing_s = 2.0;  // a hand sweeps in, pauses over the ball, leaves
 constexpr double kRunSpacing_s = 120;    // clock time between run starts
@@ -70,9 +70,10 @@ model::ParamsD true_params(const CampaignSpec& spec) {
 }
 
 PinholeCamera campaign_camera(const CampaignSpec& spec) {
-  PinholeCamera cam = make_campaign_camera(spec.width_px(), spec.height_px(),
-                                           spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"),
-                                           spec.framing, spec.camera_pan_deg, spec.camera_tilt_deg);
+  PinholeCamera cam =
+      make_campaign_camera(spec.width_px(), spec.height_px(),
+                           spec.camera_roll_deg + effect_or(spec.effects, "angle_offset"),
+                           spec.framing, spec.camera_pan_deg, spec.camera_tilt_deg);
   cam.distortion = spec.lens_distortion;
   return cam;
 }
@@ -134,7 +135,8 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
     f.t_s = static_cast<double>(k) / truth.true_fps;
     Eigen::Vector3d mid = initial.p_m;
     for (int j = 0; j < K; ++j) {
-      const double t = K == 1 ? f.t_s : f.t_s + truth.exposure_s * (static_cast<double>(j) / (K - 1) - 0.5);
+      const double t =
+          K == 1 ? f.t_s : f.t_s + truth.exposure_s * (static_cast<double>(j) / (K - 1) - 0.5);
       Eigen::Vector3d p = initial.p_m;  // held still until released
       if (!(held && t < spec.release_s)) {
         sim.advance_to(t);
@@ -145,7 +147,8 @@ RunTruth simulate_run(const CampaignSpec& spec, size_t run_index) {
     }
     const double horiz = std::hypot(mid.x(), mid.y());
     f.theta_rad = std::atan2(horiz, -mid.z());
-    f.phi_rad = horiz > 1e-12 * physics.length_m ? std::atan2(mid.y(), mid.x()) : 0;  // undefined at rest
+    f.phi_rad =
+        horiz > 1e-12 * physics.length_m ? std::atan2(mid.y(), mid.x()) : 0;  // undefined at rest
     f.theta_xz_rad = std::atan2(mid.x(), -mid.z());
     f.p_m = mid;
     f.centre_px = camera.project(mid);
@@ -245,7 +248,8 @@ cv::Mat turned_for_sensor(const cv::Mat& i420, int width, int height, int rot_cw
   const int cw = width / 2, ch = height / 2;
   const cv::Mat y = i420.rowRange(0, height);
   const cv::Mat u(ch, cw, CV_8UC1, const_cast<uchar*>(i420.ptr(height)));
-  const cv::Mat v(ch, cw, CV_8UC1, const_cast<uchar*>(i420.ptr(height)) + static_cast<size_t>(cw) * ch);
+  const cv::Mat v(ch, cw, CV_8UC1,
+                  const_cast<uchar*>(i420.ptr(height)) + static_cast<size_t>(cw) * ch);
   const bool quarter = rot_cw_deg != 180;
   const int out_w = quarter ? height : width, out_h = quarter ? width : height;
   cv::Mat out(out_h * 3 / 2, out_w, CV_8UC1);
@@ -283,14 +287,16 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
   const bool trimmed = lead_frames > 0 || tail_frames > 0;
   const std::string video_path = (fs::path(out_dir) / truth.video).string();
   // A trimmed run is recorded whole first, then copied with its edit list.
-  const std::string recorded_path = trimmed ? video_path + ".untrimmed." + spec.container : video_path;
+  const std::string recorded_path =
+      trimmed ? video_path + ".untrimmed." + spec.container : video_path;
   VideoWriter video(recorded_path, quarter ? camera.height_px : camera.width_px,
                     quarter ? camera.width_px : camera.height_px, num, den, spec.encoder);
   const auto write = [&](const cv::Mat& i420) {
     video.write(rot ? turned_for_sensor(i420, camera.width_px, camera.height_px, rot) : i420);
   };
   // Before and after the take the scene is as at its first and last frame.
-  for (int k = 0; k < lead_frames; ++k) write(renderer.render(frame_content(spec, camera, truth, 0)));
+  for (int k = 0; k < lead_frames; ++k)
+    write(renderer.render(frame_content(spec, camera, truth, 0)));
   for (size_t k = 0; k < truth.frames.size(); ++k) {
     FrameTruth& f = truth.frames[k];
     const FrameContent c = frame_content(spec, camera, truth, k);
@@ -311,7 +317,8 @@ RunTruth render_run(const CampaignSpec& spec, size_t run_index, const std::strin
     log.unit = run.anemometer_unit;
     log.clock = run.anemometer_clock;
     log.video_start_clock = truth.video_start_clock;
-    write_anemometer_log((fs::path(out_dir) / truth.anemometer_log).string(), log, truth.anemometer);
+    write_anemometer_log((fs::path(out_dir) / truth.anemometer_log).string(), log,
+                         truth.anemometer);
   }
   return truth;
 }
@@ -341,7 +348,8 @@ campaign::Manifest campaign_manifest(const CampaignSpec& spec, const std::vector
     r.kind = t.spec.kind;
     if (t.spec.kind == campaign::RunKind::kWind) r.throttle_pct = t.spec.throttle_pct;
     r.video = (fs::path(out_dir) / t.video).string();
-    if (!t.anemometer_log.empty()) r.anemometer_log = (fs::path(out_dir) / t.anemometer_log).string();
+    if (!t.anemometer_log.empty())
+      r.anemometer_log = (fs::path(out_dir) / t.anemometer_log).string();
     r.video_start_clock = t.video_start_clock;
     m.runs.push_back(r);
   }
@@ -361,10 +369,18 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
   const bool distorted = !cam.distortion.is_zero();
   json jruns = json::array();
   for (const RunTruth& t : runs) {
-    json fr = {{"frame", json::array()},    {"t_s", json::array()},     {"theta_rad", json::array()},
-               {"phi_rad", json::array()},  {"theta_xz_rad", json::array()}, {"x_m", json::array()},
-               {"y_m", json::array()},      {"z_m", json::array()},     {"cx_px", json::array()},
-               {"cy_px", json::array()},    {"radius_px", json::array()}, {"occluded", json::array()},
+    json fr = {{"frame", json::array()},
+               {"t_s", json::array()},
+               {"theta_rad", json::array()},
+               {"phi_rad", json::array()},
+               {"theta_xz_rad", json::array()},
+               {"x_m", json::array()},
+               {"y_m", json::array()},
+               {"z_m", json::array()},
+               {"cx_px", json::array()},
+               {"cy_px", json::array()},
+               {"radius_px", json::array()},
+               {"occluded", json::array()},
                {"occluded_fraction", json::array()}};
     for (size_t k = 0; k < t.frames.size(); ++k) {
       const FrameTruth& f = t.frames[k];
@@ -440,24 +456,27 @@ nlohmann::json truth_to_json(const CampaignSpec& spec, const std::vector<RunTrut
     jruns.push_back(std::move(run));
   }
   const model::ParamsD truep = true_params(spec);
-  return {{"format", "windbob-synth truth"},
-          {"format_version", 1},
-          {"seed", spec.seed},
-          {"spec", spec_to_json(spec)},
-          {"params", model::params_to_json(truep)},
-          {"nominal_params", model::params_to_json(nominal_params(spec))},
-          {"drag_coefficient", spec.drag_coefficient},
-          {"length_m", physics_for(spec).length_m},
-          {"effects", effects},
-          {"reference",
-           {{"simulator", "reference::Simulator: Lagrange's equations in (x, y), Dormand-Prince 5(4), dense output"},
-            {"tolerances", {{"absolute", reference::Tolerances{}.absolute},
-                            {"relative", reference::Tolerances{}.relative},
-                            {"max_step_s", reference::Tolerances{}.max_step_s}}},
-            {"physics", physics_to_json(physics_for(spec))}}},
-          {"camera", camera},
-          {"image_convention", "pixel (0, 0) is the centre of the top-left pixel; x right, y down"},
-          {"runs", jruns}};
+  return {
+      {"format", "windbob-synth truth"},
+      {"format_version", 1},
+      {"seed", spec.seed},
+      {"spec", spec_to_json(spec)},
+      {"params", model::params_to_json(truep)},
+      {"nominal_params", model::params_to_json(nominal_params(spec))},
+      {"drag_coefficient", spec.drag_coefficient},
+      {"length_m", physics_for(spec).length_m},
+      {"effects", effects},
+      {"reference",
+       {{"simulator",
+         "reference::Simulator: Lagrange's equations in (x, y), Dormand-Prince 5(4), dense output"},
+        {"tolerances",
+         {{"absolute", reference::Tolerances{}.absolute},
+          {"relative", reference::Tolerances{}.relative},
+          {"max_step_s", reference::Tolerances{}.max_step_s}}},
+        {"physics", physics_to_json(physics_for(spec))}}},
+      {"camera", camera},
+      {"image_convention", "pixel (0, 0) is the centre of the top-left pixel; x right, y down"},
+      {"runs", jruns}};
 }
 
 GeneratedCampaign generate_campaign(const CampaignSpec& spec, const std::string& out_dir,
@@ -484,7 +503,8 @@ GeneratedCampaign generate_campaign(const CampaignSpec& spec, const std::string&
       try {
         const auto t0 = std::chrono::steady_clock::now();
         truths[i] = render_run(spec, i, out_dir);
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard<std::mutex> lock(mutex);
         if (options.on_run_done) options.on_run_done(truths[i], secs);
       } catch (...) {
@@ -506,7 +526,8 @@ GeneratedCampaign generate_campaign(const CampaignSpec& spec, const std::string&
   campaign::write_manifest(campaign_manifest(spec, truths, out_dir), out.manifest);
   for (const RunTruth& t : truths) {
     out.videos.push_back((fs::path(out_dir) / t.video).string());
-    out.anemometer_logs.push_back(t.anemometer_log.empty() ? "" : (fs::path(out_dir) / t.anemometer_log).string());
+    out.anemometer_logs.push_back(
+        t.anemometer_log.empty() ? "" : (fs::path(out_dir) / t.anemometer_log).string());
   }
   out.runs = std::move(truths);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,24 +26,24 @@
 #include "datasets/anemometer_log.h"
 #include "datasets/blower_wind.h"
 #include "datasets/camera.h"
-#include "datasets/frame_renderer.h"
 #include "datasets/campaign_spec.h"
+#include "datasets/frame_renderer.h"
 #include "pipeline/model/simulator.h"
 
 namespace windbob::synth {
 
 // Truth at one frame, at the middle of its exposure.
 struct FrameTruth {
-  double t_s = 0;               // true time since frame 0's mid-exposure
-  double theta_rad = 0;         // polar angle from the downward vertical (≥ 0)
-  double phi_rad = 0;           // azimuth from x (downwind) towards y
-  double theta_xz_rad = 0;      // signed angle in the camera's plane, atan2(x, −z)
-  Eigen::Vector3d p_m = Eigen::Vector3d::Zero();  // ball centre, pivot frame
-  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // projected centre, through the lens
+  double t_s = 0;           // true time since frame 0's mid-exposure
+  double theta_rad = 0;     // polar angle from the downward vertical (≥ 0)
+  double phi_rad = 0;       // azimuth from x (downwind) towards y
+  double theta_xz_rad = 0;  // signed angle in the camera's plane, atan2(x, −z)
+  Eigen::Vector3d p_m = Eigen::Vector3d::Zero();              // ball centre, pivot frame
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();        // projected centre, through the lens
   Eigen::Vector2d ideal_centre_px = Eigen::Vector2d::Zero();  // the same without the lens
-  double radius_px = 0;  // the drawn disc's (camera.h, drawn_radius_px)
-  double occluded_fraction = 0; // of the ball's image covered by the hand
-  bool occluded = false;        // occluded_fraction ≥ 0.3
+  double radius_px = 0;                       // the drawn disc's (camera.h, drawn_radius_px)
+  double occluded_fraction = 0;               // of the ball's image covered by the hand
+  bool occluded = false;                      // occluded_fraction ≥ 0.3
   std::vector<Eigen::Vector3d> exposure_p_m;  // sub-exposure positions (not in JSON)
 };
 
@@ -56,18 +56,18 @@ struct RunTruth {
   RunSpec spec;
   double duration_s = 0;
   double nominal_fps = 0, true_fps = 0, exposure_s = 0;
-  double release_s = 0;                 // free swing: released at this time
+  double release_s = 0;  // free swing: released at this time
   double wind_start_s = 0, wind_ramp_s = 0;
   Eigen::Vector2d wind_m_s = Eigen::Vector2d::Zero();  // steady mean vector
-  WindStats last_10s;                   // of the true wind over the last 10 s
-  double turbulence_rms_m_s = 0;        // gust RMS (along-wind std) once ramped up
-  double equilibrium_theta_rad = 0;     // planar equilibrium for |wind_m_s| (reference)
-  model::SlackReport slack;             // from the reference: slack_steps counts samples
+  WindStats last_10s;                                  // of the true wind over the last 10 s
+  double turbulence_rms_m_s = 0;                       // gust RMS (along-wind std) once ramped up
+  double equilibrium_theta_rad = 0;  // planar equilibrium for |wind_m_s| (reference)
+  model::SlackReport slack;          // from the reference: slack_steps counts samples
   std::vector<FrameTruth> frames;
   std::vector<OcclusionEvent> occlusions;
   std::vector<AnemometerReading> anemometer;  // empty for a free swing
   std::string video_start_clock;
-  std::string video, anemometer_log;    // file names inside the output folder
+  std::string video, anemometer_log;  // file names inside the output folder
 };
 
 // The pipeline-facing parameters of a campaign (truth.json's "params" and

@@ -1,9 +1,9 @@
 // windbob-synth: makes a synthetic campaign (videos, anemometer logs, manifest and
 // truth) with optional hidden effects. A thin main over generate_campaign().
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -23,9 +23,11 @@ int main(int argc, char** argv) {
       "  windbob-synth --out campaign                     # the default campaign\n"
       "  windbob-synth --out small --scale 0.25 --duration-s 10\n"
       "  windbob-synth --out am --effect added_mass=0.5 --effect turbulence=0\n"
-      "  windbob-synth --out phone --scale 0.25 --preset veryfast --rotate-cw-deg 90 --trim-lead-s 0.7\n"
+      "  windbob-synth --out phone --scale 0.25 --preset veryfast --rotate-cw-deg 90 --trim-lead-s "
+      "0.7\n"
       "  windbob-synth --out lens --scale 0.3333 --distortion -0.3,0.1,0.001,0.001\n"
-      "  windbob-synth --out lens --scale 0.3333 --distortion -0.3,0.1,0.001,0.001 --calibration-board\n"};
+      "  windbob-synth --out lens --scale 0.3333 --distortion -0.3,0.1,0.001,0.001 "
+      "--calibration-board\n"};
   std::string spec_path, out_dir;
   double scale = 0, duration_s = 0;
   long long seed = -1;
@@ -45,14 +47,16 @@ int main(int argc, char** argv) {
                  "hidden effect ID=VALUE (or ID for its default magnitude); repeatable. "
                  "--list-effects shows ids, units and defaults");
   app.add_option("--jobs", jobs, "runs rendered in parallel (default: hardware threads)");
-  app.add_option("--preset", preset, "x264/x265 preset (default ultrafast, a webcam's; veryfast has B-frames)");
+  app.add_option("--preset", preset,
+                 "x264/x265 preset (default ultrafast, a webcam's; veryfast has B-frames)");
   app.add_option("--codec", codec, "encoder: libx264 (default), libx265, libvpx-vp9 or mjpeg");
   app.add_option("--container", container, "mp4 (default), mov, mkv, webm or avi");
   app.add_option("--rotate-cw-deg", rotation_cw_deg,
                  "display rotation a player applies (90: a phone filming upright); the frames are "
                  "stored turned back, the truth is for the shown picture");
-  app.add_option("--trim-lead-s", trim_lead_s,
-                 "record this much before each run and hide it with an MP4 edit list, as an editor's trim");
+  app.add_option(
+      "--trim-lead-s", trim_lead_s,
+      "record this much before each run and hide it with an MP4 edit list, as an editor's trim");
   app.add_option("--trim-tail-s", trim_tail_s, "the same after each run");
   app.add_option("--profile", profile,
                  "a named setup on top of the spec: long_pendulum (a 50 g, 65 mm bob on 1.7 m, "
@@ -61,14 +65,17 @@ int main(int argc, char** argv) {
   // Recorded-style looks and starts.
   std::string ball_colour;
   bool two_tone_ball = false, plain_wall = false, no_still_start = false;
-  app.add_option("--ball-colour", ball_colour,
-                 "the ball's colour: pink (default), red, orange, yellow, green, blue, purple or R,G,B");
+  app.add_option(
+      "--ball-colour", ball_colour,
+      "the ball's colour: pink (default), red, orange, yellow, green, blue, purple or R,G,B");
   app.add_flag("--two-tone-ball", two_tone_ball,
                "only the ball's half away from the pivot coloured, the other nearly white");
-  app.add_flag("--plain-wall", plain_wall, "a bare wall behind the ball (no posters, shelf or desk)");
-  app.add_flag("--no-still-start", no_still_start,
-               "every run in motion from its first frame: the free swing not held before its release, "
-               "the blower starting with the video");
+  app.add_flag("--plain-wall", plain_wall,
+               "a bare wall behind the ball (no posters, shelf or desk)");
+  app.add_flag(
+      "--no-still-start", no_still_start,
+      "every run in motion from its first frame: the free swing not held before its release, "
+      "the blower starting with the video");
   std::vector<double> distortion;
   bool calibration_board = false;
   int board_views = 0;
@@ -76,21 +83,23 @@ int main(int argc, char** argv) {
                  "the lens: K1,K2,P1,P2[,K3], Brown-Conrady in OpenCV's convention (default none)")
       ->delimiter(',')
       ->expected(4, 5);
-  app.add_flag("--calibration-board", calibration_board,
-               "instead of the campaign, film a chessboard (9x6 inner corners, 30 mm squares) at many "
-               "poses through the campaign's camera: OUT/board.mp4 and OUT/board_truth.json");
+  app.add_flag(
+      "--calibration-board", calibration_board,
+      "instead of the campaign, film a chessboard (9x6 inner corners, 30 mm squares) at many "
+      "poses through the campaign's camera: OUT/board.mp4 and OUT/board_truth.json");
   app.add_option("--board-views", board_views, "poses of the calibration board (default 40)");
   int board_supersample = 0;
-  app.add_option("--board-supersample", board_supersample,
-                 "S: the board is rendered with SxS sub-pixels per pixel (default 4; 2 at 1080p keeps "
-                 "the ray table at 66 MB)");
+  app.add_option(
+      "--board-supersample", board_supersample,
+      "S: the board is rendered with SxS sub-pixels per pixel (default 4; 2 at 1080p keeps "
+      "the ray table at 66 MB)");
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (list_effects) {
       for (const auto& e : synth::effect_catalogue())
-        std::cout << e.id << "  [" << e.unit << "]  default " << e.default_value << "  " << e.meaning
-                  << '\n';
+        std::cout << e.id << "  [" << e.unit << "]  default " << e.default_value << "  "
+                  << e.meaning << '\n';
       return 0;
     }
     if (out_dir.empty()) {
@@ -152,10 +161,12 @@ int main(int argc, char** argv) {
       encoder.crf = std::min(encoder.crf, 15);
       std::filesystem::create_directories(out_dir);
       const auto video = (std::filesystem::path(out_dir) / "board.mp4").string();
-      const auto truth = synth::render_board_video(synth::campaign_camera(spec), board, video, encoder);
-      synth::write_board_truth(truth, (std::filesystem::path(out_dir) / "board_truth.json").string());
-      spdlog::info("calibration board: {} views at {}x{} into {}", truth.views.size(), spec.width_px(),
-                   spec.height_px(), video);
+      const auto truth =
+          synth::render_board_video(synth::campaign_camera(spec), board, video, encoder);
+      synth::write_board_truth(truth,
+                               (std::filesystem::path(out_dir) / "board_truth.json").string());
+      spdlog::info("calibration board: {} views at {}x{} into {}", truth.views.size(),
+                   spec.width_px(), spec.height_px(), video);
       return 0;
     }
     spdlog::info("making {} runs at {}x{}, {} s each, seed {}, into {}", spec.runs.size(),

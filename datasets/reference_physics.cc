@@ -35,7 +35,8 @@ reference::Physics with_physics_effects(reference::Physics P, const EffectValues
                                   "(datasets/reference) to make its truth with");
   }
   P.length_m += effect_or(fx, "length_offset", 0);
-  if (!(P.length_m > 0)) throw std::invalid_argument("length_offset makes the pendulum length <= 0");
+  if (!(P.length_m > 0))
+    throw std::invalid_argument("length_offset makes the pendulum length <= 0");
   const double re_ref = reference::reynolds_number(P, kReferenceWindSpeed_m_s);
 
   if (fx.count("reynolds_cd") && fx.count("drag_curve"))
@@ -52,13 +53,15 @@ reference::Physics with_physics_effects(reference::Physics P, const EffectValues
   }
 
   if (fx.count("wind_shear") && fx.count("jet_profile"))
-    throw std::invalid_argument("effects wind_shear and jet_profile both define the wind profile: use one");
+    throw std::invalid_argument(
+        "effects wind_shear and jet_profile both define the wind profile: use one");
   if (fx.count("wind_shear")) {
     P.wind_profile.kind = reference::WindProfile::Kind::kLinear;
     P.wind_profile.shear_per_m = fx.at("wind_shear");
   }
   if (fx.count("jet_profile")) {
-    if (!(fx.at("jet_profile") > 0)) throw std::invalid_argument("jet_profile: the half-width must be > 0 m");
+    if (!(fx.at("jet_profile") > 0))
+      throw std::invalid_argument("jet_profile: the half-width must be > 0 m");
     P.wind_profile.kind = reference::WindProfile::Kind::kGaussian;
     P.wind_profile.half_width_m = fx.at("jet_profile");
   }
@@ -72,7 +75,8 @@ reference::Physics with_physics_effects(reference::Physics P, const EffectValues
   P.pivot_stiffness_n_m_rad = effect_or(fx, "pivot_stiffness");
   P.wake_deficit = effect_or(fx, "wake_asymmetry");
   if (fx.count("string_drag")) {
-    if (!(fx.at("string_drag") > 0)) throw std::invalid_argument("string_drag: the diameter must be > 0 m");
+    if (!(fx.at("string_drag") > 0))
+      throw std::invalid_argument("string_drag: the diameter must be > 0 m");
     P.string_diameter_m = fx.at("string_drag");
   }
   return P;
@@ -100,7 +104,8 @@ nlohmann::json physics_to_json(const reference::Physics& P) {
             {"reference_re", P.drag_law.reference_re},
             {"scale", P.drag_law.scale}}},
           {"wind_profile",
-           {{"kind", profile}, {"shear_per_m", P.wind_profile.shear_per_m},
+           {{"kind", profile},
+            {"shear_per_m", P.wind_profile.shear_per_m},
             {"half_width_m", P.wind_profile.half_width_m}}},
           {"added_mass_coeff", P.added_mass_coeff},
           {"buoyancy", P.buoyancy},

@@ -41,7 +41,8 @@ class Painter {
   void text_lines(double x0, double y0, double width, int lines, double pitch, std::mt19937_64& rng,
                   cv::Scalar c) {
     std::uniform_real_distribution<double> u(0.45, 1.0);
-    for (int i = 0; i < lines; ++i) rect(x0, y0 + i * pitch, x0 + width * u(rng), y0 + i * pitch + pitch * 0.45, c);
+    for (int i = 0; i < lines; ++i)
+      rect(x0, y0 + i * pitch, x0 + width * u(rng), y0 + i * pitch + pitch * 0.45, c);
   }
 
  private:
@@ -53,8 +54,10 @@ cv::Scalar bgr(const cv::Vec3f& v) { return {v[0], v[1], v[2]}; }
 
 // A shaded sphere (the distractor ball), drawn like the real one but static.
 void shaded_ball(cv::Mat3b& img, double cx, double cy, double r) {
-  const int x0 = std::max(0, static_cast<int>(cx - r - 2)), x1 = std::min(img.cols - 1, static_cast<int>(cx + r + 2));
-  const int y0 = std::max(0, static_cast<int>(cy - r - 2)), y1 = std::min(img.rows - 1, static_cast<int>(cy + r + 2));
+  const int x0 = std::max(0, static_cast<int>(cx - r - 2)),
+            x1 = std::min(img.cols - 1, static_cast<int>(cx + r + 2));
+  const int y0 = std::max(0, static_cast<int>(cy - r - 2)),
+            y1 = std::min(img.rows - 1, static_cast<int>(cy + r + 2));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const double dx = (x - cx) / r, dy = (y - cy) / r, d2 = dx * dx + dy * dy;
@@ -122,7 +125,8 @@ cv::Mat3b paint_background(const PinholeCamera& camera, const SceneOptions& opti
   p.rect(1380, 160, 1760, 600, {240, 240, 238});
   p.line(1420, 560, 1730, 560, {40, 40, 40}, 3);
   p.line(1420, 560, 1420, 220, {40, 40, 40}, 3);
-  const cv::Scalar bars[] = {{180, 110, 40}, {50, 140, 240}, {190, 60, 165}, {80, 160, 60}, {60, 60, 200}};
+  const cv::Scalar bars[] = {
+      {180, 110, 40}, {50, 140, 240}, {190, 60, 165}, {80, 160, 60}, {60, 60, 200}};
   const double heights[] = {210, 150, 290, 120, 240};
   for (int i = 0; i < 5; ++i) p.rect(1445 + i * 58, 560 - heights[i], 1485 + i * 58, 559, bars[i]);
   p.text_lines(1440, 180, 280, 1, 26, trng, {60, 60, 60});
@@ -165,7 +169,8 @@ cv::Mat3b paint_background(const PinholeCamera& camera, const SceneOptions& opti
   p.ellipse(1090, 925, 9, 14, 0, {95, 120, 140});
   // Stand and plank; the pivot (world origin) sits at the plank's lower edge.
   const Eigen::Vector2d pivot_unrolled =
-      camera.principal_px + camera.focal_px * Eigen::Vector2d(0, camera.centre_m.z() / -camera.centre_m.y());
+      camera.principal_px +
+      camera.focal_px * Eigen::Vector2d(0, camera.centre_m.z() / -camera.centre_m.y());
   const double px = pivot_unrolled.x() / s, py = pivot_unrolled.y() / s;  // design units
   p.rect(1828, py - 44, 1852, 960, {150, 150, 155});
   p.rect(1815, py - 52, 1865, py - 20, {70, 70, 75});

@@ -16,7 +16,7 @@
 namespace windbob::synth {
 
 // Colours shared by the scene and the moving objects (BGR, 0..255).
-inline const cv::Vec3f kBallPinkBgr{160, 80, 245};    // hue ≈ 331°
+inline const cv::Vec3f kBallPinkBgr{160, 80, 245};  // hue ≈ 331°
 inline const cv::Vec3f kStringBgr{228, 228, 226};
 inline const cv::Vec3f kSkinBgr{140, 170, 225};
 

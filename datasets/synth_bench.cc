@@ -45,7 +45,8 @@ void BM_RenderAndEncodeFrame1080p(benchmark::State& state) {
   const RunTruth truth = simulate_run(spec, 0);
   const PinholeCamera camera = campaign_camera(spec);
   FrameRenderer renderer(paint_background(camera, {}), {});
-  const std::string path = (std::filesystem::temp_directory_path() / "windbob_synth_bench.mp4").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "windbob_synth_bench.mp4").string();
   {
     VideoWriter video(path, camera.width_px, camera.height_px, 30, 1, spec.encoder);
     size_t k = 0;

@@ -1,7 +1,7 @@
 // The generator against independent oracles: the ball's rendered mask against
 // the truth's projected centre, the truth's θ (made by the reference simulator)
-// against the pipeline's model simulated directly, the frame-rate effect against its exact period ratio, every hidden
-// effect against the direction physics says, anemometer logs parsed back
+// against the pipeline's model simulated directly, the frame-rate effect against its exact period
+// ratio, every hidden effect against the direction physics says, anemometer logs parsed back
 // against the true wind, and a small campaign decoded back.
 
 #include "datasets/generate.h"
@@ -46,14 +46,16 @@ RunSpec wind_run(const std::string& id, double wind_m_s) {
 RunSpec free_run() { return CampaignSpec::default_runs().front(); }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("windbob_synth_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path d =
+      fs::temp_directory_path() / ("windbob_synth_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
 // Upward zero crossings of θ_xz − level against a time axis, interpolated.
-std::vector<double> crossings(const RunTruth& t, double level, bool frame_axis, double after_s = 0) {
+std::vector<double> crossings(const RunTruth& t, double level, bool frame_axis,
+                              double after_s = 0) {
   std::vector<double> out;
   for (size_t k = 1; k < t.frames.size(); ++k) {
     if (t.frames[k - 1].t_s < after_s) continue;
@@ -104,8 +106,8 @@ TEST(SynthRender, BallMaskCentroidMatchesTruthCentre) {
       double area = 0;
       for (int y = 0; y < renderer.ball().alpha.rows; ++y)
         for (int x = 0; x < renderer.ball().alpha.cols; ++x) area += renderer.ball().alpha(y, x);
-      ASSERT_NEAR(area, std::numbers::pi * std::pow(truth.frames[k].radius_px, 2),
-                  0.03 * area) << spec.runs[r].id << " frame " << k;
+      ASSERT_NEAR(area, std::numbers::pi * std::pow(truth.frames[k].radius_px, 2), 0.03 * area)
+          << spec.runs[r].id << " frame " << k;
     }
     EXPECT_LE(worst, 0.2) << spec.runs[r].id;
   }
@@ -139,7 +141,8 @@ TEST(SynthRender, DecodedVideoShowsThePinkBallAtTheTruth) {
       return cv::contourArea(a) < cv::contourArea(b);
     });
     cv::Mat1b filled = cv::Mat1b::zeros(mask.size());
-    cv::drawContours(filled, contours, static_cast<int>(biggest - contours.begin()), 255, cv::FILLED);
+    cv::drawContours(filled, contours, static_cast<int>(biggest - contours.begin()), 255,
+                     cv::FILLED);
     const cv::Moments m = cv::moments(filled, true);
     const Eigen::Vector2d c(m.m10 / m.m00, m.m01 / m.m00);
     worst = std::max(worst, (c - truth.frames[k].centre_px).norm());
@@ -195,20 +198,26 @@ TEST(SynthTruth, CameraProjectsThePivotAndScalesWithDepth) {
   const double r1 = cam.sphere_radius_px({0, -0.1, -0.6}, 0.02);
   const double dist = std::hypot(1.28, cam.centre_m.z() + 0.6);
   EXPECT_NEAR(r0, 1664 * 0.02 / std::sqrt(dist * dist - 0.02 * 0.02), 1e-9);
-  EXPECT_NEAR(r1 / r0, std::hypot(1.28, cam.centre_m.z() + 0.6) / std::hypot(1.18, cam.centre_m.z() + 0.6), 1e-3);
+  EXPECT_NEAR(r1 / r0,
+              std::hypot(1.28, cam.centre_m.z() + 0.6) / std::hypot(1.18, cam.centre_m.z() + 0.6),
+              1e-3);
 }
 
 TEST(SynthTruth, ObliqueCameraOrbitsThePivotAsItsRotationSays) {
   CampaignSpec spec;  // full size
   spec.camera_pan_deg = 10;
   spec.camera_tilt_deg = -7;
-  const PinholeCamera square = make_campaign_camera(spec.width_px(), spec.height_px(), 0, spec.framing);
+  const PinholeCamera square =
+      make_campaign_camera(spec.width_px(), spec.height_px(), 0, spec.framing);
   const PinholeCamera cam = campaign_camera(spec);
   // The pivot keeps its pixel; every other point is seen as the square camera
   // sees it turned by R_x(tilt) R_z(pan), written out here by hand.
-  EXPECT_NEAR((cam.project(Eigen::Vector3d::Zero()) - square.project(Eigen::Vector3d::Zero())).norm(), 0, 1e-9);
+  EXPECT_NEAR(
+      (cam.project(Eigen::Vector3d::Zero()) - square.project(Eigen::Vector3d::Zero())).norm(), 0,
+      1e-9);
   const double p = 10 * kDeg, t = -7 * kDeg;
-  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.3, 0.05, -0.5), Eigen::Vector3d(-0.4, 0, -0.2)}) {
+  for (const Eigen::Vector3d& q :
+       {Eigen::Vector3d(0.3, 0.05, -0.5), Eigen::Vector3d(-0.4, 0, -0.2)}) {
     const Eigen::Vector3d panned(std::cos(p) * q.x() - std::sin(p) * q.y(),
                                  std::sin(p) * q.x() + std::cos(p) * q.y(), q.z());
     const Eigen::Vector3d turned(panned.x(), std::cos(t) * panned.y() - std::sin(t) * panned.z(),
@@ -220,7 +229,8 @@ TEST(SynthTruth, ObliqueCameraOrbitsThePivotAsItsRotationSays) {
   spec.camera_tilt_deg = 0;
   const PinholeCamera panned = campaign_camera(spec);
   const Eigen::Vector2d pv = panned.project(Eigen::Vector3d::Zero());
-  EXPECT_LT((panned.project({0.5, 0, -0.3}) - pv).norm(), (panned.project({-0.5, 0, -0.3}) - pv).norm());
+  EXPECT_LT((panned.project({0.5, 0, -0.3}) - pv).norm(),
+            (panned.project({-0.5, 0, -0.3}) - pv).norm());
   // The truth names the orbit, and a square camera's truth does not.
   EXPECT_EQ(cam.to_json().at("pan_deg"), 10);
   EXPECT_FALSE(square.to_json().contains("pan_deg"));
@@ -262,7 +272,8 @@ TEST(SynthEffects, FrameRateErrorShiftsTheApparentPeriodByItsRatio) {
   const double apparent_slow = mean_period(crossings(slow, 0, true, 1)) / 30;
   EXPECT_NEAR(apparent_slow / apparent_base, 0.96, 2e-3);  // fewer frames per swing
   // In true time the swing is the same.
-  EXPECT_NEAR(mean_period(crossings(slow, 0, false, 1)) / mean_period(crossings(base, 0, false, 1)), 1, 2e-3);
+  EXPECT_NEAR(mean_period(crossings(slow, 0, false, 1)) / mean_period(crossings(base, 0, false, 1)),
+              1, 2e-3);
 }
 
 TEST(SynthEffects, EachPhysicsEffectChangesTheTruthAsPhysicsSays) {
@@ -331,11 +342,13 @@ TEST(SynthEffects, EachPhysicsEffectChangesTheTruthAsPhysicsSays) {
     return 24 / re * (1 + 0.15 * std::pow(re, 0.687)) + 0.42 / (1 + 42500 * std::pow(re, -1.16));
   };
   const campaign::Apparatus& a = spec.apparatus;
-  const auto re = [&](double w) { return a.air_density_kg_m3 * w * a.ball_diameter_m / a.air_viscosity_pa_s; };
+  const auto re = [&](double w) {
+    return a.air_density_kg_m3 * w * a.ball_diameter_m / a.air_viscosity_pa_s;
+  };
   const double area = std::numbers::pi * a.ball_diameter_m * a.ball_diameter_m / 4;
   const double cd_67 = spec.drag_coefficient * curve(re(6.7)) / curve(re(5.0));
-  const double theta_curve =
-      std::atan(0.5 * a.air_density_kg_m3 * cd_67 * area * 6.7 * 6.7 / (a.ball_mass_kg * a.gravity_m_s2));
+  const double theta_curve = std::atan(0.5 * a.air_density_kg_m3 * cd_67 * area * 6.7 * 6.7 /
+                                       (a.ball_mass_kg * a.gravity_m_s2));
   const RunTruth drag_curve = with("drag_curve", 1, 1);
   EXPECT_NEAR(drag_curve.equilibrium_theta_rad, theta_curve, 1e-9);
   EXPECT_NEAR(mean_theta(drag_curve, 25, 30), theta_curve, 0.01 * kDeg);
@@ -352,8 +365,9 @@ TEST(SynthEffects, EachPhysicsEffectChangesTheTruthAsPhysicsSays) {
 
 TEST(SynthEffects, PhysicsForMapsEachEffectToTheReferenceTerm) {
   CampaignSpec spec;
-  spec.effects = {{"added_mass", 0.5}, {"reynolds_cd", 0.1}, {"jet_profile", 0.2}, {"string_drag", 1e-3},
-                  {"wake_asymmetry", 0.1}, {"length_offset", 0.01}, {"coulomb_friction", 3e-5}};
+  spec.effects = {{"added_mass", 0.5},       {"reynolds_cd", 0.1},    {"jet_profile", 0.2},
+                  {"string_drag", 1e-3},     {"wake_asymmetry", 0.1}, {"length_offset", 0.01},
+                  {"coulomb_friction", 3e-5}};
   const reference::Physics P = physics_for(spec);
   EXPECT_DOUBLE_EQ(P.length_m, 0.58 + 0.02 + 0.01);
   EXPECT_DOUBLE_EQ(P.drag_coefficient, 0.50);
@@ -389,7 +403,8 @@ ParsedLog parse_log(const std::string& path, double clock_start_s) {
   while (std::getline(in, line)) {
     const std::string t = line.substr(0, line.find(','));
     log.value.push_back(std::stod(line.substr(line.find(',') + 1)));
-    log.t_s.push_back(log.time_column == "clock" ? iso_clock_to_s(t) - clock_start_s : std::stod(t));
+    log.t_s.push_back(log.time_column == "clock" ? iso_clock_to_s(t) - clock_start_s
+                                                 : std::stod(t));
   }
   return log;
 }
@@ -401,8 +416,10 @@ TEST(SynthAnemometer, LogsParseBackToTheTrueMeanWithinTheNoise) {
     const char* column;
     double per_m_s;
   };
-  const Unit units[] = {{"m/s", "speed_m_s", 1},         {"km/h", "speed_km_h", 3.6},
-                        {"mph", "speed_mph", 2.2369363}, {"ft/min", "speed_ft_min", 196.850394},
+  const Unit units[] = {{"m/s", "speed_m_s", 1},
+                        {"km/h", "speed_km_h", 3.6},
+                        {"mph", "speed_mph", 2.2369363},
+                        {"ft/min", "speed_ft_min", 196.850394},
                         {"knots", "speed_knots", 1.9438445}};
   const fs::path dir = temp_dir("anemometer");
   int i = 0;
@@ -421,7 +438,8 @@ TEST(SynthAnemometer, LogsParseBackToTheTrueMeanWithinTheNoise) {
       EXPECT_EQ(log.speed_column, u.column);
       ASSERT_GE(log.t_s.size(), 38u);
       // One reading per second, within the video.
-      for (size_t k = 1; k < log.t_s.size(); ++k) EXPECT_NEAR(log.t_s[k] - log.t_s[k - 1], 1, 0.011);
+      for (size_t k = 1; k < log.t_s.size(); ++k)
+        EXPECT_NEAR(log.t_s[k] - log.t_s[k - 1], 1, 0.011);
       EXPECT_GT(log.t_s.front(), 0);
       EXPECT_LE(log.t_s.back(), t.frames.back().t_s + 0.011);
       // Mean of the readings inside the last 10 s against the true mean speed.

@@ -54,7 +54,9 @@ void limited_to_full_range(cv::Mat& plane, bool chroma) {
 
 }  // namespace
 
-bool have_encoder(const std::string& codec) { return avcodec_find_encoder_by_name(codec.c_str()) != nullptr; }
+bool have_encoder(const std::string& codec) {
+  return avcodec_find_encoder_by_name(codec.c_str()) != nullptr;
+}
 
 struct VideoWriter::Impl {
   std::string path, tmp_path;
@@ -97,7 +99,7 @@ struct VideoWriter::Impl {
 };
 
 VideoWriter::VideoWriter(std::string path, int width, int height, int fps_num, int fps_den,
-                       const EncoderOptions& options)
+                         const EncoderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.path = std::move(path);
@@ -111,7 +113,8 @@ VideoWriter::VideoWriter(std::string path, int width, int height, int fps_num, i
     throw std::invalid_argument(m.path + ": display rotation must be 0, 90, 180 or 270 degrees");
   av_log_set_level(AV_LOG_ERROR);  // the encoders' per-file statistics are noise here
   const AVCodec* codec = avcodec_find_encoder_by_name(options.codec.c_str());
-  if (!codec) throw std::runtime_error("libavcodec was built without the " + options.codec + " encoder");
+  if (!codec)
+    throw std::runtime_error("libavcodec was built without the " + options.codec + " encoder");
   // The container from the final name (the partial file's suffix says nothing).
   const AVOutputFormat* container = av_guess_format(nullptr, m.path.c_str(), nullptr);
   if (!container) throw std::runtime_error(m.path + ": no container for this file name");
@@ -140,7 +143,8 @@ VideoWriter::VideoWriter(std::string path, int width, int height, int fps_num, i
   if (options.codec == "libx264" || options.codec == "libx265") {
     av_opt_set(m.enc->priv_data, "preset", options.preset.c_str(), 0);
     av_opt_set(m.enc->priv_data, "crf", crf.c_str(), 0);
-    if (options.codec == "libx265") av_opt_set(m.enc->priv_data, "x265-params", "log-level=error", 0);
+    if (options.codec == "libx265")
+      av_opt_set(m.enc->priv_data, "x265-params", "log-level=error", 0);
   } else if (options.codec == "libvpx-vp9") {
     m.enc->bit_rate = 0;  // constant quality
     av_opt_set(m.enc->priv_data, "crf", crf.c_str(), 0);
@@ -152,7 +156,8 @@ VideoWriter::VideoWriter(std::string path, int width, int height, int fps_num, i
     m.enc->flags |= AV_CODEC_FLAG_QSCALE;
     m.enc->global_quality = FF_QP2LAMBDA * q;
   }
-  m.check(avcodec_open2(m.enc, codec, nullptr), ("cannot open the " + options.codec + " encoder").c_str());
+  m.check(avcodec_open2(m.enc, codec, nullptr),
+          ("cannot open the " + options.codec + " encoder").c_str());
   m.check(avcodec_parameters_from_context(m.stream->codecpar, m.enc), "codec parameters");
   m.stream->time_base = m.enc->time_base;
   m.stream->avg_frame_rate = m.enc->framerate;
@@ -161,8 +166,8 @@ VideoWriter::VideoWriter(std::string path, int width, int height, int fps_num, i
     // Players (ffmpeg's autorotate) turn clockwise by minus av_display_rotation_get,
     // which reads back minus the angle given here.
     av_display_rotation_set(matrix, rot);
-    add_stream_side_data(m.stream, AV_PKT_DATA_DISPLAYMATRIX, reinterpret_cast<std::uint8_t*>(matrix),
-                         sizeof matrix, m.path);
+    add_stream_side_data(m.stream, AV_PKT_DATA_DISPLAYMATRIX,
+                         reinterpret_cast<std::uint8_t*>(matrix), sizeof matrix, m.path);
   }
   m.check(avio_open(&m.fmt->pb, m.tmp_path.c_str(), AVIO_FLAG_WRITE), "cannot open for writing");
   m.check(avformat_write_header(m.fmt, nullptr), "cannot write the container header");
@@ -189,7 +194,8 @@ void VideoWriter::write_at(const cv::Mat& i420, double t_s) {
     throw std::invalid_argument(m.path + ": expected a continuous I420 frame of the video's size");
   const std::int64_t pts = std::llround(t_s / av_q2d(m.enc->time_base));
   if (pts <= m.last_pts)
-    throw std::invalid_argument(m.path + ": frame " + std::to_string(frames_) + " at " + std::to_string(t_s) +
+    throw std::invalid_argument(m.path + ": frame " + std::to_string(frames_) + " at " +
+                                std::to_string(t_s) +
                                 " s is not after the previous one at this timestamp resolution");
   m.last_pts = pts;
   m.check(av_frame_make_writable(m.frame), "frame not writable");
@@ -222,8 +228,9 @@ void VideoWriter::finish() {
   m.check(avio_closep(&m.fmt->pb), "cannot close the file");
   std::error_code ec;
   std::filesystem::rename(m.tmp_path, m.path, ec);
-  if (ec) throw std::runtime_error(m.path + ": cannot move the finished video into place: " +
-                                   ec.message());
+  if (ec)
+    throw std::runtime_error(m.path +
+                             ": cannot move the finished video into place: " + ec.message());
   m.finished = true;
 }
 
@@ -302,10 +309,13 @@ void set_edit_duration(const std::string& path, double duration_s) {
   // The last entry that shows media (media_time -1 is an empty edit: a delay).
   for (std::uint64_t i = n; i-- > 0;) {
     const size_t at = elst->body + 8 + i * entry;
-    const std::int64_t media_time = static_cast<std::int64_t>(read_be(b, at + field, static_cast<int>(field)));
-    const bool empty = version == 1 ? media_time == -1 : static_cast<std::int32_t>(media_time) == -1;
+    const std::int64_t media_time =
+        static_cast<std::int64_t>(read_be(b, at + field, static_cast<int>(field)));
+    const bool empty =
+        version == 1 ? media_time == -1 : static_cast<std::int32_t>(media_time) == -1;
     if (empty) continue;
-    write_be(b, at, static_cast<int>(field), static_cast<std::uint64_t>(std::llround(duration_s * timescale)));
+    write_be(b, at, static_cast<int>(field),
+             static_cast<std::uint64_t>(std::llround(duration_s * timescale)));
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
     if (!out) throw std::runtime_error(path + ": cannot rewrite the edit list");
@@ -320,9 +330,11 @@ struct InputCloser {
 
 }  // namespace
 
-void write_trimmed_mp4(const std::string& from, const std::string& to, double start_s, double end_s) {
+void write_trimmed_mp4(const std::string& from, const std::string& to, double start_s,
+                       double end_s) {
   const auto fail = [&](const std::string& what, int code = 0) {
-    throw std::runtime_error(from + " -> " + to + ": " + what + (code < 0 ? ": " + av_error(code) : ""));
+    throw std::runtime_error(from + " -> " + to + ": " + what +
+                             (code < 0 ? ": " + av_error(code) : ""));
   };
   if (!(start_s >= 0) || (end_s > 0 && end_s <= start_s)) fail("the trim needs 0 <= start < end");
   av_log_set_level(AV_LOG_ERROR);
@@ -341,7 +353,8 @@ void write_trimmed_mp4(const std::string& from, const std::string& to, double st
   AVPacket* pkt = av_packet_alloc();
   std::vector<std::pair<std::int64_t, bool>> packets;  // pts, keyframe (decode order)
   while (av_read_frame(in.get(), pkt) >= 0) {
-    if (pkt->stream_index == vs) packets.emplace_back(pkt->pts, (pkt->flags & AV_PKT_FLAG_KEY) != 0);
+    if (pkt->stream_index == vs)
+      packets.emplace_back(pkt->pts, (pkt->flags & AV_PKT_FLAG_KEY) != 0);
     av_packet_unref(pkt);
   }
   if (packets.empty()) fail("no video packets");
@@ -354,27 +367,32 @@ void write_trimmed_mp4(const std::string& from, const std::string& to, double st
 
   AVFormatContext* out = nullptr;
   const std::string tmp = to + ".partial";
-  rc = avformat_alloc_output_context2(&out, av_guess_format("mp4", nullptr, nullptr), nullptr, tmp.c_str());
+  rc = avformat_alloc_output_context2(&out, av_guess_format("mp4", nullptr, nullptr), nullptr,
+                                      tmp.c_str());
   if (rc < 0) fail("cannot create the MP4", rc);
   std::unique_ptr<AVFormatContext, void (*)(AVFormatContext*)> outp(out, [](AVFormatContext* c) {
     if (c->pb) avio_closep(&c->pb);
     avformat_free_context(c);
   });
   AVStream* ost = avformat_new_stream(out, nullptr);
-  if (!ost || avcodec_parameters_copy(ost->codecpar, ist->codecpar) < 0) fail("cannot copy the stream");
+  if (!ost || avcodec_parameters_copy(ost->codecpar, ist->codecpar) < 0)
+    fail("cannot copy the stream");
   ost->codecpar->codec_tag = 0;
   ost->time_base = ist->time_base;
 #if LIBAVFORMAT_VERSION_INT < AV_VERSION_INT(60, 15, 100)
   for (int i = 0; i < ist->nb_side_data; ++i)  // e.g. the display matrix
-    add_stream_side_data(ost, ist->side_data[i].type, ist->side_data[i].data, ist->side_data[i].size, to);
+    add_stream_side_data(ost, ist->side_data[i].type, ist->side_data[i].data,
+                         ist->side_data[i].size, to);
 #endif
-  if ((rc = avio_open(&out->pb, tmp.c_str(), AVIO_FLAG_WRITE)) < 0) fail("cannot open for writing", rc);
+  if ((rc = avio_open(&out->pb, tmp.c_str(), AVIO_FLAG_WRITE)) < 0)
+    fail("cannot open for writing", rc);
   if ((rc = avformat_write_header(out, nullptr)) < 0) fail("cannot write the header", rc);
 
   // Pass 2: copy with the trim point at t = 0. The leading packets get negative
   // timestamps, which the MP4 muxer turns into an edit list starting at the cut.
   raw = nullptr;  // read again from the start (seeking an MP4 to its first packet is not exact)
-  if ((rc = avformat_open_input(&raw, from.c_str(), nullptr, nullptr)) < 0) fail("cannot reopen", rc);
+  if ((rc = avformat_open_input(&raw, from.c_str(), nullptr, nullptr)) < 0)
+    fail("cannot reopen", rc);
   in.reset(raw);
   size_t k = 0;
   while (av_read_frame(in.get(), pkt) >= 0) {
@@ -389,8 +407,9 @@ void write_trimmed_mp4(const std::string& from, const std::string& to, double st
     av_packet_unref(pkt);
   }
   av_packet_free(&pkt);
-  if (k != packets.size()) fail("the second pass read " + std::to_string(k) + " packets, the first " +
-                                std::to_string(packets.size()));
+  if (k != packets.size())
+    fail("the second pass read " + std::to_string(k) + " packets, the first " +
+         std::to_string(packets.size()));
   if ((rc = av_write_trailer(out)) < 0) fail("cannot write the trailer", rc);
   avio_closep(&out->pb);
   if (end_s > 0) set_edit_duration(tmp, end_s - start_s);

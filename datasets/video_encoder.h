@@ -17,13 +17,13 @@
 namespace windbob::synth {
 
 struct EncoderOptions {
-  int crf = 23;                     // constant rate factor (x264/x265/VP9; lower = better)
+  int crf = 23;  // constant rate factor (x264/x265/VP9; lower = better)
   // x264/x265 speed/size trade-off. "ultrafast" (no B-frames, CAVLC, no
   // deblocking) is what a webcam's own encoder makes — about 3 Mbit/s at 1080p
   // here — and encodes ~3× faster than "veryfast" (B-frames, CABAC, deblocking,
   // like a phone's).
   std::string preset = "ultrafast";
-  int threads = 0;                  // 0: the encoder chooses
+  int threads = 0;  // 0: the encoder chooses
   // libavcodec encoder name: libx264, libx265, libvpx-vp9 or mjpeg. The
   // container follows the file name (.mp4, .mov, .mkv, .webm, .avi).
   std::string codec = "libx264";

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/store/estimates.h"
+#include "pipeline/summary/anemometer_gap.h"
 #include "reports/figures.h"
 
 namespace windbob::reports {
@@ -19,11 +19,13 @@ PageFigure anemometer_gap_figure(const FigureTarget& target) {
   fig.title = "The gap to the anemometer per throttle, before and after the diagnosis";
   const std::string model = store::diagnosed_estimate_model(*ctx.db);
   const auto base = store::list_summaries(*ctx.db);
-  const auto diag = model.empty() ? std::vector<store::SummaryRecord>{} : store::list_summaries(*ctx.db, model);
+  const auto diag =
+      model.empty() ? std::vector<store::SummaryRecord>{} : store::list_summaries(*ctx.db, model);
   const estimate::GapComparison g =
       estimate::compare_anemometer_gap(ctx.runs, base, diag, model, "ekf");
   if (g.rows.empty())
-    return missing(fig, "No wind run has both an EKF summary and anemometer readings in its window.");
+    return missing(fig,
+                   "No wind run has both an EKF summary and anemometer readings in its window.");
 
   FigureSpec spec;
   spec.stem = "anemometer_gap";
@@ -44,21 +46,24 @@ PageFigure anemometer_gap_figure(const FigureTarget& target) {
       ud.push_back(estimate::kGapCoverageFactor * r.gap_diagnosed_u_m_s.value_or(0));
     }
   }
-  if (tb.empty() && td.empty()) return missing(fig, "The wind runs have no throttle setting to plot against.");
+  if (tb.empty() && td.empty())
+    return missing(fig, "The wind runs have no throttle setting to plot against.");
   std::string plots = "plot 0 with lines lw 1 lc rgb \"black\" notitle";
   if (!tb.empty()) {
     spec.blocks.push_back(make_block("base model: gap and its expanded uncertainty (k = 2)",
                                      {"throttle_pct_offset", "gap_m_s", "U_m_s"}, {&tb, &gb, &ub}));
-    plots += fmt::format(", \\\n     DATA index {} using 1:2:3 with yerrorbars pt 7 ps 1.3 lw 1.5 "
-                         "lc rgb \"{}\" title \"base model\"",
-                         spec.blocks.size() - 1, series_colour(0));
+    plots += fmt::format(
+        ", \\\n     DATA index {} using 1:2:3 with yerrorbars pt 7 ps 1.3 lw 1.5 "
+        "lc rgb \"{}\" title \"base model\"",
+        spec.blocks.size() - 1, series_colour(0));
   }
   if (!td.empty()) {
     spec.blocks.push_back(make_block("diagnosed model: gap and its expanded uncertainty (k = 2)",
                                      {"throttle_pct_offset", "gap_m_s", "U_m_s"}, {&td, &gd, &ud}));
-    plots += fmt::format(", \\\n     DATA index {} using 1:2:3 with yerrorbars pt 5 ps 1.3 lw 1.5 "
-                         "lc rgb \"{}\" title \"{}\"",
-                         spec.blocks.size() - 1, series_colour(2), model);
+    plots += fmt::format(
+        ", \\\n     DATA index {} using 1:2:3 with yerrorbars pt 5 ps 1.3 lw 1.5 "
+        "lc rgb \"{}\" title \"{}\"",
+        spec.blocks.size() - 1, series_colour(2), model);
   }
   spec.body = fmt::format(
                   "set title \"EKF estimate − anemometer per throttle\"\n"
@@ -83,10 +88,11 @@ PageFigure anemometer_gap_figure(const FigureTarget& target) {
         left += fmt::format("{}{} ({:+.2f} m/s against U = {:.2f} m/s)", left.empty() ? "" : ", ",
                             r.run_id, *r.gap_diagnosed_m_s,
                             estimate::kGapCoverageFactor * r.gap_diagnosed_u_m_s.value_or(0));
-    caption += left.empty() ? "With the diagnosed model every gap lies within its expanded uncertainty."
-                            : "Left over beyond the uncertainty with the diagnosed model: " + left +
-                                  ": something the model does not yet describe (or the meter's "
-                                  "own error) remains.";
+    caption += left.empty()
+                   ? "With the diagnosed model every gap lies within its expanded uncertainty."
+                   : "Left over beyond the uncertainty with the diagnosed model: " + left +
+                         ": something the model does not yet describe (or the meter's "
+                         "own error) remains.";
   } else {
     caption += ". No diagnosed model yet (windbob run --diagnose adds one).";
   }

@@ -33,7 +33,8 @@ std::string run_capture(const std::string& command) {
 std::string chromium_command(const fs::path& profile) {
   return "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
          "--disable-background-networking --disable-component-update --disable-sync "
-         "--virtual-time-budget=10000 --user-data-dir='" + profile.string() + "'";
+         "--virtual-time-budget=10000 --user-data-dir='" +
+         profile.string() + "'";
 }
 
 TEST(Browser, ChromiumLoadsEveryImageOfTheReportFromDisk) {
@@ -41,8 +42,8 @@ TEST(Browser, ChromiumLoadsEveryImageOfTheReportFromDisk) {
     GTEST_SKIP() << "WINDBOB_NO_BROWSER=1: scripts/setup.sh did not install chromium";
   ASSERT_EQ(std::system("command -v chromium >/dev/null 2>&1"), 0)
       << "chromium is not installed (scripts/setup.sh installs it)";
-  const fs::path dir = fs::temp_directory_path() /
-                       ("windbob_browser_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("windbob_browser_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "profile");
   const std::string store_path = (dir / "c.sqlite").string();
@@ -71,7 +72,8 @@ TEST(Browser, ChromiumLoadsEveryImageOfTheReportFromDisk) {
   ASSERT_TRUE(fs::exists(shot));
   EXPECT_GT(fs::file_size(shot), 50000u);
   // Kept for a look when WINDBOB_KEEP_SCREENSHOT names a file.
-  if (const char* keep = std::getenv("WINDBOB_KEEP_SCREENSHOT")) fs::copy_file(shot, keep, fs::copy_options::overwrite_existing);
+  if (const char* keep = std::getenv("WINDBOB_KEEP_SCREENSHOT"))
+    fs::copy_file(shot, keep, fs::copy_options::overwrite_existing);
   fs::remove_all(dir);
 }
 

@@ -53,8 +53,7 @@ std::string display_text(const store::Cell& cell) {
 }
 
 void write_csv(std::ostream& out, const store::TableDump& table) {
-  for (std::size_t i = 0; i < table.columns.size(); ++i)
-    out << (i ? "," : "") << table.columns[i];
+  for (std::size_t i = 0; i < table.columns.size(); ++i) out << (i ? "," : "") << table.columns[i];
   out << '\n';
   for (const auto& row : table.rows) {
     for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << csv_cell(row[i]);
@@ -137,7 +136,9 @@ std::vector<CsvExport> export_tables(const store::Database& db, const std::files
     std::ofstream f(path, std::ios::binary);
     if (!f) throw std::runtime_error(path.string() + ": cannot open for writing");
     write_csv(f, dump);
-    if (!f.flush()) throw std::runtime_error(path.string() + ": write failed" + store::storage_problem(path.string()));
+    if (!f.flush())
+      throw std::runtime_error(path.string() + ": write failed" +
+                               store::storage_problem(path.string()));
     out.push_back({table, path, dump.rows.size()});
   }
   return out;

@@ -34,14 +34,15 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
     return missing(fig, "This store has no discrepancy table yet (windbob-diagnose has not run).");
   const std::optional<store::DiagnosisRecord> d = store::get_diagnosis(*ctx.db);
   if (!d || d->rows.empty())
-    return missing(fig, "No diagnosis is in the store (run windbob-diagnose, or windbob run "
-                        "--diagnose).");
+    return missing(fig,
+                   "No diagnosis is in the store (run windbob-diagnose, or windbob run "
+                   "--diagnose).");
 
   // The candidates table: every row of the contract table, RMS in degrees.
   HtmlTable t;
   t.caption = "Candidates tried per step (table discrepancy; RMS pooled over the campaign)";
-  t.header = {"step", "effect", "parameter", "value", "σ", "RMS before (°)", "RMS after (°)",
-              "ΔBIC", "verdict", "evidence"};
+  t.header = {"step",           "effect",        "parameter", "value",   "σ",
+              "RMS before (°)", "RMS after (°)", "ΔBIC",      "verdict", "evidence"};
   for (const auto& r : d->rows)
     t.rows.push_back({std::to_string(r.step), r.effect, r.parameter,
                       r.value ? fmt("%.4g", *r.value) : "", r.sigma ? fmt("%.2g", *r.sigma) : "",
@@ -97,7 +98,8 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
     for (std::size_t i = 0; i < run_ids.size(); ++i) {
       x.push_back(static_cast<double>(i) + (static_cast<double>(s) - (n_series - 1) / 2) * width);
       y.push_back(rms_deg[run_ids[i]][s]);
-      if (std::isfinite(y.back()) && y.back() > 0) lo = std::min(lo, y.back()), hi = std::max(hi, y.back());
+      if (std::isfinite(y.back()) && y.back() > 0)
+        lo = std::min(lo, y.back()), hi = std::max(hi, y.back());
     }
     spec.blocks.push_back(make_block(series[s], {"run_index", "residual_rms_deg"}, {&x, &y}));
     plot += (s ? ", \\\n     " : "") + std::string("DATA index ") + std::to_string(s) +
@@ -117,7 +119,8 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
       floor_step = m.step, floor_deg = *m.value * kRad2Deg;
   if (std::isfinite(floor_deg) && floor_deg > 0) {
     lo = std::min(lo, floor_deg);
-    plot += ", \\\n     " + fmt("%.6g", floor_deg) + " with lines dt 2 lw 2 lc rgb \"#000000\" title " +
+    plot += ", \\\n     " + fmt("%.6g", floor_deg) +
+            " with lines dt 2 lw 2 lc rgb \"#000000\" title " +
             gnuplot_string("noise floor " + fmt("%.4f°", floor_deg));
   }
   std::string xtics = "set xtics (";
@@ -136,17 +139,19 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
 
   const double pooled_after_rad = step_rows.empty() ? d->rows.front().rms_before_rad
                                                     : step_rows.rbegin()->second->rms_after_rad;
-  std::string caption = "Residual RMS of θ per run (log scale) for the base model fitted to every "
-                        "run and after each effect the workflow added; the final model is " +
-                        d->final_model + ". Pooled over the campaign: " +
-                        fmt("%.4f°", d->rows.front().rms_before_rad * kRad2Deg) + " before, " +
-                        fmt("%.4f°", pooled_after_rad * kRad2Deg) + " after" +
-                        (std::isfinite(floor_deg) ? "; the dashed line is the noise floor, " + fmt("%.4f°", floor_deg) +
-                                                        (d->rows.back().verdict == "unexplained"
-                                                             ? ", which the final model stays well above (unexplained)"
-                                                             : "")
-                                                  : std::string()) +
-                        ". " + d->summary;
+  std::string caption =
+      "Residual RMS of θ per run (log scale) for the base model fitted to every "
+      "run and after each effect the workflow added; the final model is " +
+      d->final_model +
+      ". Pooled over the campaign: " + fmt("%.4f°", d->rows.front().rms_before_rad * kRad2Deg) +
+      " before, " + fmt("%.4f°", pooled_after_rad * kRad2Deg) + " after" +
+      (std::isfinite(floor_deg)
+           ? "; the dashed line is the noise floor, " + fmt("%.4f°", floor_deg) +
+                 (d->rows.back().verdict == "unexplained"
+                      ? ", which the final model stays well above (unexplained)"
+                      : "")
+           : std::string()) +
+      ". " + d->summary;
   fig.caption = caption;
   fig.tables.push_back(std::move(t));
   return draw(fig, spec, target);

@@ -16,8 +16,8 @@ namespace windbob::reports {
 namespace {
 constexpr double kShownDuration_s = 10;
 constexpr double kCameraFps = 30;
-constexpr double kEkfStart_m_s = 2.5;    // the paper's filter start
-constexpr double kNoiseFloor_rad = 1e-5; // noise-free data: the estimators' floor
+constexpr double kEkfStart_m_s = 2.5;     // the paper's filter start
+constexpr double kNoiseFloor_rad = 1e-5;  // noise-free data: the estimators' floor
 }  // namespace
 
 PageFigure fig07_simulated_estimators(const FigureTarget& target) {
@@ -83,12 +83,14 @@ PageFigure fig07_simulated_estimators(const FigureTarget& target) {
 
   FigureSpec spec;
   spec.stem = "fig07_simulated_estimators";
-  spec.blocks.push_back(make_block(
-      "simulated Fig. 7 scenario",
-      {"t_s", "true_wind_m_s", "equilibrium_m_s", "dynamic_m_s", "ekf_m_s", "ekf_minus_sigma_m_s",
-       "ekf_plus_sigma_m_s", "theta_deg"},
-      {&h.t_s, &truth, &eq.wind_m_s, &dyn.wind_m_s, &ekf.wind_m_s, &ekf_lo, &ekf_hi, &theta_deg}));
-  std::snprintf(buf, sizeof buf, R"gp(set multiplot layout 2,1 margins 0.09,0.97,0.09,0.93 spacing 0,0.06
+  spec.blocks.push_back(
+      make_block("simulated Fig. 7 scenario",
+                 {"t_s", "true_wind_m_s", "equilibrium_m_s", "dynamic_m_s", "ekf_m_s",
+                  "ekf_minus_sigma_m_s", "ekf_plus_sigma_m_s", "theta_deg"},
+                 {&h.t_s, &truth, &eq.wind_m_s, &dyn.wind_m_s, &ekf.wind_m_s, &ekf_lo, &ekf_hi,
+                  &theta_deg}));
+  std::snprintf(buf, sizeof buf,
+                R"gp(set multiplot layout 2,1 margins 0.09,0.97,0.09,0.93 spacing 0,0.06
 set title "Wind estimators on simulated data (true wind %.2f m/s, at rest at t = 0)"
 set ylabel "wind speed W (m/s)"
 set xrange [0:%g]

@@ -30,8 +30,7 @@ PageFigure fig09_free_swing_fit(const FigureTarget& target) {
   fig.title = "Fig. 9 — Free-swing model fit";
   if (!ctx.free_swing_run_id)
     return missing(fig, "The campaign has no free-swing run, so there is no model fit to show.");
-  if (!ctx.fit)
-    return missing(fig, "No model fit is in the store yet (windbob-fit has not run).");
+  if (!ctx.fit) return missing(fig, "No model fit is in the store yet (windbob-fit has not run).");
   const store::FitRunRecord* fr = nullptr;
   for (const auto& r : ctx.fit->runs) {
     const store::RunRecord* run = ctx.run(r.run_id);
@@ -83,11 +82,10 @@ PageFigure fig09_free_swing_fit(const FigureTarget& target) {
   FigureSpec spec;
   spec.stem = "fig09_free_swing_fit";
   spec.height_px = 900;
-  spec.blocks.push_back(make_block("measured θ, whole run " + run_id, {"t_s", "theta_deg"},
-                                   {&track.t_s, &all_deg}));
+  spec.blocks.push_back(
+      make_block("measured θ, whole run " + run_id, {"t_s", "theta_deg"}, {&track.t_s, &all_deg}));
   spec.blocks.push_back(make_block("fit window: measured, fitted model, residual",
-                                   {"t_s", "theta_measured_deg", "theta_model_deg",
-                                    "residual_deg"},
+                                   {"t_s", "theta_measured_deg", "theta_model_deg", "residual_deg"},
                                    {&t_win, &meas_deg, &sim_deg, &res_deg}));
   char buf[2048];
   std::snprintf(buf, sizeof buf,
@@ -131,21 +129,21 @@ unset multiplot)gp",
     std::snprintf(buf, sizeof buf, "; %s = %.5g", p.param.c_str(), p.value);
     extra += buf;
   }
-  std::snprintf(buf, sizeof buf,
-                "Run %s, released from rest in still air: measured θ and the model simulated "
-                "with the fitted parameters (fit %lld, model %s, %s) over the fit window %.2f–%.2f "
-                "s, residual below. Fitted C_d = %.4f%s%s; residual RMS %.3f° over %lld samples "
-                "(whole fit: %.3f°)%s.",
-                run_id.c_str(), static_cast<long long>(ctx.fit->fit_id), ctx.fit->model.c_str(),
-                ctx.fit->converged ? "converged" : "NOT converged", fr->t_start_s, fr->t_end_s,
-                ctx.params.drag_coefficient,
-                cd && cd->sigma ? (" ± " + std::to_string(*cd->sigma).substr(0, 8)).c_str() : "",
-                ctx.fit->cd_theory
-                    ? (", sphere correlation " + std::to_string(*ctx.fit->cd_theory).substr(0, 5))
-                          .c_str()
-                    : "",
-                fr->rms_rad * kRad2Deg, static_cast<long long>(fr->n_samples),
-                ctx.fit->residual_rms_rad * kRad2Deg, extra.c_str());
+  std::snprintf(
+      buf, sizeof buf,
+      "Run %s, released from rest in still air: measured θ and the model simulated "
+      "with the fitted parameters (fit %lld, model %s, %s) over the fit window %.2f–%.2f "
+      "s, residual below. Fitted C_d = %.4f%s%s; residual RMS %.3f° over %lld samples "
+      "(whole fit: %.3f°)%s.",
+      run_id.c_str(), static_cast<long long>(ctx.fit->fit_id), ctx.fit->model.c_str(),
+      ctx.fit->converged ? "converged" : "NOT converged", fr->t_start_s, fr->t_end_s,
+      ctx.params.drag_coefficient,
+      cd && cd->sigma ? (" ± " + std::to_string(*cd->sigma).substr(0, 8)).c_str() : "",
+      ctx.fit->cd_theory
+          ? (", sphere correlation " + std::to_string(*ctx.fit->cd_theory).substr(0, 5)).c_str()
+          : "",
+      fr->rms_rad * kRad2Deg, static_cast<long long>(fr->n_samples),
+      ctx.fit->residual_rms_rad * kRad2Deg, extra.c_str());
   fig.caption = buf;
   return draw(fig, spec, target);
 }

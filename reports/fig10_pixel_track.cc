@@ -45,25 +45,32 @@ PageFigure fig10_pixel_track(const FigureTarget& target) {
                                    {&track.t_s, &track.cx_px, &track.cy_px, &track.radius_px}));
   std::string rest_x, rest_y;
   if (ref) {
-    std::snprintf(buf, sizeof buf, ", \\\n     %.3f with lines dt 2 lc rgb \"black\" title \"rest position\"",
+    std::snprintf(buf, sizeof buf,
+                  ", \\\n     %.3f with lines dt 2 lc rgb \"black\" title \"rest position\"",
                   ref->rest_x_px);
     rest_x = buf;
-    std::snprintf(buf, sizeof buf, ", \\\n     %.3f with lines dt 2 lc rgb \"black\" title \"rest position\"",
+    std::snprintf(buf, sizeof buf,
+                  ", \\\n     %.3f with lines dt 2 lc rgb \"black\" title \"rest position\"",
                   ref->rest_y_px);
     rest_y = buf;
   }
-  spec.body = "set multiplot layout 2,1 margins 0.1,0.97,0.09,0.93 spacing 0,0.06\n"
-              "set title " + gnuplot_string("Tracked ball centre, run " + run_id) + "\n"
-              "set grid\nset key top right box opaque\n"
-              "set ylabel \"horizontal position x (px)\"\n"
-              "plot DATA index 0 using 1:2 with lines lw 1.5 lc rgb \"" + std::string(series_colour(0)) +
-              "\" title \"ball centre x\"" + rest_x + "\n"
-              "unset title\nset xlabel \"time t (s)\"\n"
-              "set ylabel \"vertical position y (px, image y down)\"\n"
-              "set yrange [*:*] reverse\n"
-              "plot DATA index 0 using 1:3 with lines lw 1.5 lc rgb \"" + std::string(series_colour(3)) +
-              "\" title \"ball centre y\"" + rest_y + "\n"
-              "unset multiplot\n";
+  spec.body =
+      "set multiplot layout 2,1 margins 0.1,0.97,0.09,0.93 spacing 0,0.06\n"
+      "set title " +
+      gnuplot_string("Tracked ball centre, run " + run_id) +
+      "\n"
+      "set grid\nset key top right box opaque\n"
+      "set ylabel \"horizontal position x (px)\"\n"
+      "plot DATA index 0 using 1:2 with lines lw 1.5 lc rgb \"" +
+      std::string(series_colour(0)) + "\" title \"ball centre x\"" + rest_x +
+      "\n"
+      "unset title\nset xlabel \"time t (s)\"\n"
+      "set ylabel \"vertical position y (px, image y down)\"\n"
+      "set yrange [*:*] reverse\n"
+      "plot DATA index 0 using 1:3 with lines lw 1.5 lc rgb \"" +
+      std::string(series_colour(3)) + "\" title \"ball centre y\"" + rest_y +
+      "\n"
+      "unset multiplot\n";
   return draw(fig, spec, target);
 }
 

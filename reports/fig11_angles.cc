@@ -32,8 +32,8 @@ PageFigure fig11_angles(const FigureTarget& target) {
 
   const bool wind_run = run.kind == "wind";
   const RunWind wind = wind_run ? overlay_wind(ctx, run, track) : RunWind{0.0, "still air"};
-  const SimulatedRun sim = wind_run ? simulate_like_run(ctx.params, track, wind.wind_m_s) :
-                                      SimulatedRun{};
+  const SimulatedRun sim =
+      wind_run ? simulate_like_run(ctx.params, track, wind.wind_m_s) : SimulatedRun{};
   const auto filter = store::read_filter_description(*ctx.db, run_id);
   std::string filter_text = "rates as stored by windbob-kinematics";
   if (filter) {
@@ -80,17 +80,20 @@ PageFigure fig11_angles(const FigureTarget& target) {
                                    {&sim.t_s, &sth, &sthd, &sthdd}));
   const std::string measured = series_colour(0), simulated = series_colour(3);
   const std::string sim_title = wind_run ? "simulated" : "";
-  std::string body = "set multiplot layout 3,1 margins 0.1,0.97,0.07,0.94 spacing 0,0.04\n"
-                     "set title " + gnuplot_string("Angle history of run " + run_id) + "\n"
-                     "set grid\nset key top right box opaque\nset format x \"\"\n" +
-                     shade_window(span);
+  std::string body =
+      "set multiplot layout 3,1 margins 0.1,0.97,0.07,0.94 spacing 0,0.04\n"
+      "set title " +
+      gnuplot_string("Angle history of run " + run_id) +
+      "\n"
+      "set grid\nset key top right box opaque\nset format x \"\"\n" +
+      shade_window(span);
   const char* labels[] = {"angle θ (deg)", "rate dθ/dt (deg/s)", "acceleration d²θ/dt² (deg/s²)"};
   for (int k = 0; k < 3; ++k) {
     if (k == 1) body += "unset title\nset key off\nunset label 1\n";
     if (k == 2) body += "set format x \"%g\"\nset xlabel \"time t (s)\"\n";
     body += std::string("set ylabel \"") + labels[k] + "\"\n";
-    body += "plot DATA index 0 using 1:" + std::to_string(k + 2) +
-            " with lines lw 1.2 lc rgb \"" + measured + "\" title \"measured\"";
+    body += "plot DATA index 0 using 1:" + std::to_string(k + 2) + " with lines lw 1.2 lc rgb \"" +
+            measured + "\" title \"measured\"";
     if (wind_run)
       body += ", \\\n     DATA index 1 using 1:" + std::to_string(k + 2) +
               " with lines lw 1.5 dt 2 lc rgb \"" + simulated + "\" title \"simulated\"";

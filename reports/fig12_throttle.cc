@@ -46,8 +46,8 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target) {
     std::vector<double> th(track.size()), sth(sim.t_s.size());
     for (std::size_t k = 0; k < th.size(); ++k) th[k] = track.theta_rad[k] * kRad2Deg;
     for (std::size_t k = 0; k < sth.size(); ++k) sth[k] = sim.theta_rad[k] * kRad2Deg;
-    spec.blocks.push_back(make_block("measured, run " + run->run_id, {"t_s", "theta_deg"},
-                                     {&track.t_s, &th}));
+    spec.blocks.push_back(
+        make_block("measured, run " + run->run_id, {"t_s", "theta_deg"}, {&track.t_s, &th}));
     spec.blocks.push_back(make_block("simulated, run " + run->run_id + " (" + wind.source + ")",
                                      {"t_s", "theta_deg"}, {&sim.t_s, &sth}));
     const double eq = model::equilibrium_theta_rad(ctx.params, wind.wind_m_s) * kRad2Deg;
@@ -84,8 +84,9 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target) {
                 std::min(t_max, t_shown));
   spec.width_px = 1400;
   // Key entries for the line styles, shared by every throttle's colour.
-  plots += ", \\\n     NaN with lines lw 1.5 dt 2 lc rgb \"black\" title \"simulated\", \\\n"
-           "     NaN with lines lw 1 dt 3 lc rgb \"black\" title \"predicted equilibrium\"";
+  plots +=
+      ", \\\n     NaN with lines lw 1.5 dt 2 lc rgb \"black\" title \"simulated\", \\\n"
+      "     NaN with lines lw 1 dt 3 lc rgb \"black\" title \"predicted equilibrium\"";
   spec.body = std::string(buf) + plots + "\n";
   return draw(fig, spec, target);
 }
@@ -123,13 +124,13 @@ PageFigure fig12b_equilibrium_angle(const FigureTarget& target) {
   }
   FigureSpec spec;
   spec.stem = "fig12b_equilibrium_angle";
-  spec.blocks.push_back(make_block("model equilibrium", {"wind_m_s", "theta_eq_deg",
-                                                         "theta_eq_sphere_cd_re_deg"},
+  spec.blocks.push_back(make_block("model equilibrium",
+                                   {"wind_m_s", "theta_eq_deg", "theta_eq_sphere_cd_re_deg"},
                                    {&w, &eq, &eq_theory}));
-  spec.blocks.push_back(make_block("runs: anemometer and last-window angle",
-                                   {"anemometer_m_s", "theta_mean_deg", "theta_std_deg",
-                                    "throttle_pct"},
-                                   {&pw, &pt, &ps, &pthr}));
+  spec.blocks.push_back(
+      make_block("runs: anemometer and last-window angle",
+                 {"anemometer_m_s", "theta_mean_deg", "theta_std_deg", "throttle_pct"},
+                 {&pw, &pt, &ps, &pthr}));
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "set title \"Equilibrium angle of the pendulum in a steady wind\"\n"
@@ -140,8 +141,9 @@ PageFigure fig12b_equilibrium_angle(const FigureTarget& target) {
                 "     DATA index 0 using 1:3 with lines lw 1.5 dt 2 lc rgb \"%s\" title \"model, "
                 "C_d(Re) sphere correlation\"%s\n",
                 w_max, series_colour(0), ctx.params.drag_coefficient, series_colour(6),
-                pw.empty() ? "" : ", \\\n     DATA index 1 using 1:2:3 with yerrorbars pt 7 ps 1.2 "
-                                  "lc rgb \"#D55E00\" title \"runs: mean ± std of the last window\"");
+                pw.empty() ? ""
+                           : ", \\\n     DATA index 1 using 1:2:3 with yerrorbars pt 7 ps 1.2 "
+                             "lc rgb \"#D55E00\" title \"runs: mean ± std of the last window\"");
   spec.body = buf;
   std::snprintf(buf, sizeof buf,
                 "tan θ_eq = c W²/(m g) with c = ½ ρ C_d A (parameters: %s), solid; the same with "

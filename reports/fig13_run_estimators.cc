@@ -67,10 +67,10 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
     }
     t_end = std::max(t_end, t.back());
     const std::size_t index = spec.blocks.size();
-    spec.blocks.push_back(make_block(std::string(m.method) + " estimate, run " + run_id,
-                                     {"t_s", "wind_m_s", "minus_sigma_m_s", "plus_sigma_m_s",
-                                      "outlier_wind_m_s"},
-                                     {&t, &w, &lo, &hi, &flagged}));
+    spec.blocks.push_back(
+        make_block(std::string(m.method) + " estimate, run " + run_id,
+                   {"t_s", "wind_m_s", "minus_sigma_m_s", "plus_sigma_m_s", "outlier_wind_m_s"},
+                   {&t, &w, &lo, &hi, &flagged}));
     char b[512];
     const std::string colour = series_colour(m.colour);
     if (std::string(m.method) == "ekf")
@@ -81,7 +81,8 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
     else
       b[0] = 0;
     plots += b;
-    std::snprintf(b, sizeof b, "%sDATA index %zu using 1:2 with lines %s lc rgb \"%s\" title \"%s\"",
+    std::snprintf(b, sizeof b,
+                  "%sDATA index %zu using 1:2 with lines %s lc rgb \"%s\" title \"%s\"",
                   plots.empty() ? "plot " : ", \\\n     ", index, m.style, colour.c_str(), m.label);
     plots += b;
     if (std::string(m.method) == "dynamic")
@@ -108,9 +109,10 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
     plots += ", \\\n     DATA index " + std::to_string(spec.blocks.size() - 1) +
              " using 1:2 with linespoints pt 7 ps 0.5 lw 1 lc rgb \"black\" title \"anemometer\"";
   } else if (single) {
-    std::snprintf(b, sizeof b,
-                  ", \\\n     %.6g with lines lw 1.5 dt 2 lc rgb \"black\" title \"anemometer %.2f m/s\"",
-                  *single, *single);
+    std::snprintf(
+        b, sizeof b,
+        ", \\\n     %.6g with lines lw 1.5 dt 2 lc rgb \"black\" title \"anemometer %.2f m/s\"",
+        *single, *single);
     plots += b;
   }
   // The stored summary window (after the wind settled), shaded; without a

@@ -38,7 +38,8 @@ PageFigure fig14_for_model(const FigureTarget& target, const std::string& model,
   const ReportContext& ctx = *target.ctx;
   const auto summaries = store::list_summaries(*ctx.db, model);
   if (summaries.empty())
-    return missing(fig, "No per-run summaries are in the store yet (windbob-summarize has not run).");
+    return missing(fig,
+                   "No per-run summaries are in the store yet (windbob-summarize has not run).");
 
   FigureSpec spec;
   spec.stem = stem;

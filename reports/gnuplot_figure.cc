@@ -22,7 +22,8 @@ void write_file(const fs::path& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   if (!f) throw FigureError(path.string() + ": cannot open for writing");
   f << text;
-  if (!f.flush()) throw FigureError(path.string() + ": write failed" + store::storage_problem(path.string()));
+  if (!f.flush())
+    throw FigureError(path.string() + ": write failed" + store::storage_problem(path.string()));
 }
 
 std::string read_file(const fs::path& path) {
@@ -67,7 +68,8 @@ int run_gnuplot(const std::string& executable, const fs::path& dir, const std::s
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw FigureError(std::string("waiting for gnuplot: ") + std::strerror(errno));
+    if (errno != EINTR)
+      throw FigureError(std::string("waiting for gnuplot: ") + std::strerror(errno));
   }
   *stderr_text = read_file(log);
   std::error_code ec;
@@ -149,8 +151,7 @@ std::string script_text(const FigureSpec& spec, const GnuplotOptions& options) {
   s += "do for [format in \"pngcairo svg\"] {\n";
   s += "  reset\n";
   s += "  if (format eq \"pngcairo\") {\n";
-  s += "    set terminal pngcairo size " + size + " noenhanced font " + font +
-       " linewidth 1.5\n";
+  s += "    set terminal pngcairo size " + size + " noenhanced font " + font + " linewidth 1.5\n";
   s += "    set output '" + spec.stem + ".png'\n";
   s += "  } else {\n";
   s += "    set terminal svg size " + size + " noenhanced font " + font +
@@ -187,8 +188,7 @@ FigureFiles render_figure(const FigureSpec& spec, const fs::path& dir,
   };
   if (rc == 127) throw fail("cannot run '" + options.executable + "' (is gnuplot installed?)");
   if (rc != 0) throw fail("gnuplot exited with status " + std::to_string(rc));
-  if (!non_empty_file(files.png) || !non_empty_file(files.svg))
-    throw fail("gnuplot drew no image");
+  if (!non_empty_file(files.png) || !non_empty_file(files.svg)) throw fail("gnuplot drew no image");
   files.gnuplot_warnings = err;
   return files;
 }

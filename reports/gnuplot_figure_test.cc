@@ -34,7 +34,9 @@ std::pair<int, int> png_size(const fs::path& p) {
   unsigned char b[24] = {};
   f.read(reinterpret_cast<char*>(b), sizeof b);
   if (std::string(reinterpret_cast<char*>(b) + 1, 3) != "PNG") return {-1, -1};
-  const auto be = [&](int i) { return (b[i] << 24) | (b[i + 1] << 16) | (b[i + 2] << 8) | b[i + 3]; };
+  const auto be = [&](int i) {
+    return (b[i] << 24) | (b[i + 1] << 16) | (b[i + 2] << 8) | b[i + 3];
+  };
   return {be(16), be(20)};
 }
 
@@ -49,8 +51,9 @@ FigureSpec sine_figure() {
   spec.width_px = 640;
   spec.height_px = 400;
   spec.blocks.push_back(make_block("a sine", {"t_s", "y_m"}, {&t, &y}));
-  spec.body = "set xlabel \"time t (s)\"\nset ylabel \"y (m)\"\n"
-              "plot DATA index 0 using 1:2 with lines title \"run_1 sine\"\n";
+  spec.body =
+      "set xlabel \"time t (s)\"\nset ylabel \"y (m)\"\n"
+      "plot DATA index 0 using 1:2 with lines title \"run_1 sine\"\n";
   return spec;
 }
 

@@ -21,13 +21,13 @@ struct HtmlTable {
 
 // A figure as the page shows it. Paths are relative to index.html.
 struct PageFigure {
-  std::string id;        // anchor, e.g. "fig07"
-  std::string title;     // e.g. "Fig. 7 — Estimators on the simulated scenario"
-  std::string caption;   // plain text
+  std::string id;       // anchor, e.g. "fig07"
+  std::string title;    // e.g. "Fig. 7 — Estimators on the simulated scenario"
+  std::string caption;  // plain text
   std::optional<std::string> png, svg, data, script;  // absent: not drawn
-  std::string note;      // shown instead of the image when not drawn
-  bool failed = false;   // the note reports an error, not missing data
-  std::vector<HtmlTable> tables;  // shown under the figure
+  std::string note;                                   // shown instead of the image when not drawn
+  bool failed = false;                                // the note reports an error, not missing data
+  std::vector<HtmlTable> tables;                      // shown under the figure
 };
 
 struct PageLink {
@@ -38,7 +38,7 @@ struct ReportPage {
   std::string title;
   std::vector<std::string> intro;  // paragraphs, plain text
   std::vector<PageFigure> figures;
-  std::vector<HtmlTable> tables;   // after the figures
+  std::vector<HtmlTable> tables;  // after the figures
   std::vector<PageLink> csv_links;
   std::string footer;
 };

@@ -1,9 +1,9 @@
 // windbob-report: regenerates a campaign's report (figures, CSV exports,
 // index.html) from its store, without touching the videos.
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <spdlog/spdlog.h>
 
 #include "reports/report.h"
 
@@ -18,8 +18,9 @@ int main(int argc, char** argv) {
   reports::ReportOptions options;
   std::string out_dir;
   app.add_option("--store", store_path, "the campaign's SQLite store")->required();
-  app.add_option("--out", out_dir, "report folder (default: <store stem>_report beside the store); "
-                                   "replaced as a whole when the new report is complete");
+  app.add_option("--out", out_dir,
+                 "report folder (default: <store stem>_report beside the store); "
+                 "replaced as a whole when the new report is complete");
   app.add_option("--run", options.featured_run_id,
                  "run of the single-run figures 10, 11 and 13 (default: the wind run nearest "
                  "40 % throttle)");

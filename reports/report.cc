@@ -2,30 +2,30 @@
 
 #include <unistd.h>
 
+#include <fcntl.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
-#include <algorithm>
 #include <fstream>
 #include <map>
-#include <cstring>
 #include <random>
-#include <fcntl.h>
 
 #include "pipeline/core/version.h"
 #include "pipeline/estimate/settled_window.h"
-#include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/report_queries.h"
 #include "pipeline/store/stage_runs.h"
+#include "pipeline/store/storage_problem.h"
 #include "pipeline/store/summary_budget.h"
+#include "pipeline/summary/anemometer_gap.h"
 #include "reports/csv_export.h"
 #include "reports/figures.h"
 #include "reports/html_page.h"
 #include "reports/run_simulation.h"
-#include "pipeline/store/storage_problem.h"
 
 namespace windbob::reports {
 
@@ -34,9 +34,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // The tables the pipeline promises to outside tools (docs/architecture.md).
-const char* const kContractTables[] = {"campaign", "run",      "detection",   "kinematics",
-                                       "fit",      "estimate", "summary",     "discrepancy",
-                                       "stage_run"};
+const char* const kContractTables[] = {"campaign", "run",     "detection",   "kinematics", "fit",
+                                       "estimate", "summary", "discrepancy", "stage_run"};
 
 std::string fmt(const char* format, double v) {
   if (!std::isfinite(v)) return "";
@@ -66,9 +65,8 @@ HtmlTable runs_table(const ReportContext& ctx) {
                 "equilibrium",
                 ctx.options.summary_window_s);
   t.caption = caption;
-  t.header = {"run",        "kind",         "throttle (%)",      "anemometer (m/s)",
-              "frames",     "fps",          "ball found (%)",    "mean θ (deg)",
-              "std θ (deg)", "W from mean θ (m/s)"};
+  t.header = {"run", "kind",           "throttle (%)", "anemometer (m/s)", "frames",
+              "fps", "ball found (%)", "mean θ (deg)", "std θ (deg)",      "W from mean θ (m/s)"};
   for (const auto& r : ctx.runs) {
     const store::PixelTrack px = store::read_pixel_track(*ctx.db, r.run_id);
     const store::AngleTrack ang = store::read_angle_track(*ctx.db, r.run_id);
@@ -102,13 +100,14 @@ HtmlTable summary_table(const ReportContext& ctx) {
               fmt("%.0f", window_s) +
               " s after the wind settled, mean ± std (m/s), per method and the anemometer; "
               "the window, when θ settled, and its coverage (share of the window's frames "
-              "with an angle). Marked: short (less than " + fmt("%.0f", window_s) +
-              " s after settling) and low coverage (below " + fmt("%.0f", 100 * estimate::kLowCoverage) +
+              "with an angle). Marked: short (less than " +
+              fmt("%.0f", window_s) + " s after settling) and low coverage (below " +
+              fmt("%.0f", 100 * estimate::kLowCoverage) +
               " %); a number marked ! rests on bad data, and the marks say why (too little "
               "coverage, damaged video frames, an inconsistent EKF, many dynamic outliers)";
-  t.header = {"run",          "throttle (%)",     "anemometer", "equilibrium",
-              "dynamic",      "EKF",              "EKF smoothed", "EKF − anemometer",
-              "window (s)",   "settled at (s)",   "coverage (%)", "marks"};
+  t.header = {"run",          "throttle (%)", "anemometer",       "equilibrium", "dynamic",
+              "EKF",          "EKF smoothed", "EKF − anemometer", "window (s)",  "settled at (s)",
+              "coverage (%)", "marks"};
   const auto pm = [](const std::optional<double>& m, const std::optional<double>& sd) {
     return m ? fmt("%.3f", *m) + (sd ? " ± " + fmt("%.3f", *sd) : "") : std::string();
   };
@@ -118,7 +117,7 @@ HtmlTable summary_table(const ReportContext& ctx) {
     std::optional<double> an_mean, an_std, ekf;
     std::vector<std::string> cells;
     const store::SummaryRecord* window = nullptr;  // the same for every method
-    std::vector<std::string> suspect;               // the reasons of the cells marked '!'
+    std::vector<std::string> suspect;              // the reasons of the cells marked '!'
     bool any = false;
     for (const char* m : kMethods) {
       std::string cell;
@@ -152,7 +151,8 @@ HtmlTable summary_table(const ReportContext& ctx) {
     if (window->window_short) marks = "short";
     if (!window->coverage || *window->coverage < estimate::kLowCoverage)
       marks += std::string(marks.empty() ? "" : ", ") + "low coverage";
-    for (const std::string& why : suspect) marks += std::string(marks.empty() ? "! " : "; ! ") + why;
+    for (const std::string& why : suspect)
+      marks += std::string(marks.empty() ? "! " : "; ! ") + why;
     row.push_back(marks);
     t.rows.push_back(std::move(row));
   }
@@ -175,10 +175,11 @@ HtmlTable budget_table(const ReportContext& ctx) {
       {"frame_rate", "frame rate (manifest, fractional)"},
       {"model_choice", "choice among look-alike effects the diagnosis could not tell apart"}};
   HtmlTable t;
-  t.caption = "Uncertainty budget of each wind run's EKF mean (table summary_budget; every "
-              "method's in the CSV): per source the standard uncertainty u(x) of its input, the "
-              "sensitivity |∂W/∂x| at the measured angle and its part |∂W/∂x|·u(x); combined in "
-              "quadrature (sources uncorrelated). docs/physics.md §6.5";
+  t.caption =
+      "Uncertainty budget of each wind run's EKF mean (table summary_budget; every "
+      "method's in the CSV): per source the standard uncertainty u(x) of its input, the "
+      "sensitivity |∂W/∂x| at the measured angle and its part |∂W/∂x|·u(x); combined in "
+      "quadrature (sources uncorrelated). docs/physics.md §6.5";
   t.header = {"run", "source", "u(x)", "|∂W/∂x|", "part (m/s)", "share of u² (%)"};
   const auto rows = store::list_summary_budget(*ctx.db);
   const auto summaries = store::list_summaries(*ctx.db);
@@ -193,22 +194,21 @@ HtmlTable budget_table(const ReportContext& ctx) {
       const auto name = kSources.find(b.source);
       const std::string unit = b.input_unit == "1" ? "" : " " + b.input_unit;
       const std::string per = b.input_unit == "1" ? "m/s" : "m/s per " + b.input_unit;
-      t.rows.push_back(
-          {run->run_id, name == kSources.end() ? b.source : name->second,
-           b.input_sigma ? fmt("%.3g", *b.input_sigma) + unit : "",
-           b.sensitivity ? fmt("%.3g", *b.sensitivity) + " " + per : "",
-           b.u_m_s ? fmt("%.4f", *b.u_m_s) : "unknown",
-           b.u_m_s && combined && *combined > 0
-               ? fmt("%.1f", 100 * *b.u_m_s * *b.u_m_s / (*combined * *combined))
-               : ""});
+      t.rows.push_back({run->run_id, name == kSources.end() ? b.source : name->second,
+                        b.input_sigma ? fmt("%.3g", *b.input_sigma) + unit : "",
+                        b.sensitivity ? fmt("%.3g", *b.sensitivity) + " " + per : "",
+                        b.u_m_s ? fmt("%.4f", *b.u_m_s) : "unknown",
+                        b.u_m_s && combined && *combined > 0
+                            ? fmt("%.1f", 100 * *b.u_m_s * *b.u_m_s / (*combined * *combined))
+                            : ""});
     }
     if (any)
       t.rows.push_back({run->run_id, "combined standard uncertainty u", "", "",
                         combined ? fmt("%.4f", *combined) : "", "100"});
   }
   if (t.rows.empty())
-    t.rows.push_back({"(no budget yet: windbob-summarize has not run with a fit)", "", "", "", "",
-                      ""});
+    t.rows.push_back(
+        {"(no budget yet: windbob-summarize has not run with a fit)", "", "", "", "", ""});
   return t;
 }
 
@@ -224,10 +224,13 @@ PageFigure fig14_diagnosed_or_skip(const FigureTarget& target) {
 
 HtmlTable calibration_table(const store::Database& db) {
   HtmlTable t;
-  t.caption = "Throttle → wind calibration lines (table calibration): W = intercept + slope · "
-              "throttle, per model";
-  t.header = {"model", "method", "runs", "intercept (m/s)", "± (m/s)", "slope (m/s per %)", "±",
-              "residual RMS (m/s)"};
+  t.caption =
+      "Throttle → wind calibration lines (table calibration): W = intercept + slope · "
+      "throttle, per model";
+  t.header = {"model",   "method",
+              "runs",    "intercept (m/s)",
+              "± (m/s)", "slope (m/s per %)",
+              "±",       "residual RMS (m/s)"};
   for (const std::string& model : store::estimate_models(db))
     for (const auto& c : store::list_calibrations(db, model))
       t.rows.push_back({model, c.method, std::to_string(c.n_runs), fmt("%.4f", c.intercept_m_s),
@@ -243,17 +246,18 @@ HtmlTable calibration_table(const store::Database& db) {
 std::optional<HtmlTable> model_comparison_table(const ReportContext& ctx) {
   const std::string model = store::diagnosed_estimate_model(*ctx.db);
   if (model.empty()) return std::nullopt;
-  const estimate::GapComparison g = estimate::compare_anemometer_gap(
-      ctx.runs, store::list_summaries(*ctx.db), store::list_summaries(*ctx.db, model), model, "ekf");
+  const estimate::GapComparison g =
+      estimate::compare_anemometer_gap(ctx.runs, store::list_summaries(*ctx.db),
+                                       store::list_summaries(*ctx.db, model), model, "ekf");
   HtmlTable t;
   t.caption = "EKF wind with the base model and with " + model +
               " (m/s, ± the standard uncertainty u of the window mean), the gap to the "
               "anemometer, and its expanded uncertainty U = 2u. Mean gap " +
               fmt("%+.3f", g.base.mean_m_s) + " → " + fmt("%+.3f", g.diagnosed.mean_m_s) +
-              " m/s, RMS " + fmt("%.3f", g.base.rms_m_s) + " → " + fmt("%.3f", g.diagnosed.rms_m_s) +
-              " m/s.";
-  t.header = {"run", "throttle (%)", "anemometer", "EKF base", "EKF " + model, "gap base",
-              "gap " + model, "U of the gap", "left over"};
+              " m/s, RMS " + fmt("%.3f", g.base.rms_m_s) + " → " +
+              fmt("%.3f", g.diagnosed.rms_m_s) + " m/s.";
+  t.header = {"run",      "throttle (%)", "anemometer",   "EKF base", "EKF " + model,
+              "gap base", "gap " + model, "U of the gap", "left over"};
   const auto pm = [](const std::optional<double>& m, const std::optional<double>& u) {
     return m ? fmt("%.3f", *m) + (u ? " ± " + fmt("%.3f", *u) : "") : std::string();
   };
@@ -299,9 +303,10 @@ HtmlTable fit_table(const ReportContext& ctx) {
 // counted apart): what the results in the store cost to compute.
 HtmlTable stage_totals_table(const store::Database& db) {
   HtmlTable t;
-  t.caption = "Stage timings per stage (newest execution of each stage per run; skips of "
-              "fresh work counted apart)";
-  t.header = {"stage", "runs", "ok", "failed", "skipped (fresh)", "total duration (s)",
+  t.caption =
+      "Stage timings per stage (newest execution of each stage per run; skips of "
+      "fresh work counted apart)";
+  t.header = {"stage",        "runs", "ok", "failed", "skipped (fresh)", "total duration (s)",
               "mean frames/s"};
   struct Totals {
     int runs = 0, ok = 0, failed = 0, skipped = 0, fps_n = 0;
@@ -370,8 +375,8 @@ void move_into_place(const fs::path& built, const fs::path& final_dir) {
     if (!fs::is_directory(final_dir))
       throw std::runtime_error(final_dir.string() + ": exists and is not a folder");
     if (::renameat2(AT_FDCWD, built.c_str(), AT_FDCWD, final_dir.c_str(), RENAME_EXCHANGE) != 0)
-      throw std::runtime_error(final_dir.string() + ": cannot replace the old report: " +
-                               std::strerror(errno));
+      throw std::runtime_error(final_dir.string() +
+                               ": cannot replace the old report: " + std::strerror(errno));
     fs::remove_all(built, ec);  // now the old report
     return;
   }
@@ -394,7 +399,8 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
   try {
     ReportPage page;
     page.title = "windbob report — campaign " + ctx.campaign_name();
-    page.intro.push_back("Store: " + db.path() + ". Drawn from the store and the model only; "
+    page.intro.push_back("Store: " + db.path() +
+                         ". Drawn from the store and the model only; "
                          "each figure's data file and gnuplot script sit beside its images, so "
                          "one figure can be restyled and redrawn with `gnuplot NAME.gp` in the "
                          "figures folder.");
@@ -402,12 +408,12 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
 
     FigureTarget target{&ctx, tmp / "figures", "figures"};
     using FigureFn = PageFigure (*)(const FigureTarget&);
-    const FigureFn figures[] = {fig07_simulated_estimators,   fig09_free_swing_fit,
-                                fig10_pixel_track,            fig11_angles,
-                                fig12a_throttle_histories,    fig12b_equilibrium_angle,
-                                fig13_run_estimators,         fig14_estimates_vs_anemometer,
-                                fig14_diagnosed_or_skip,      wind_direction_or_skip,
-                                anemometer_gap_figure,        discrepancy_figure,
+    const FigureFn figures[] = {fig07_simulated_estimators, fig09_free_swing_fit,
+                                fig10_pixel_track,          fig11_angles,
+                                fig12a_throttle_histories,  fig12b_equilibrium_angle,
+                                fig13_run_estimators,       fig14_estimates_vs_anemometer,
+                                fig14_diagnosed_or_skip,    wind_direction_or_skip,
+                                anemometer_gap_figure,      discrepancy_figure,
                                 camera_calibration_figure};
     for (FigureFn f : figures) {
       PageFigure fig = f(target);
@@ -435,21 +441,22 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
     for (const auto& e : exports) {
       bool contract = false;
       for (const char* c : kContractTables) contract = contract || e.table == c;
-      page.csv_links.push_back({"csv/" + e.table + ".csv", e.table + ".csv",
-                                std::to_string(e.n_rows) + " rows" +
-                                    (contract ? " (contract table)" : "")});
+      page.csv_links.push_back(
+          {"csv/" + e.table + ".csv", e.table + ".csv",
+           std::to_string(e.n_rows) + " rows" + (contract ? " (contract table)" : "")});
     }
     for (const char* c : kContractTables)
       if (!store::has_table(db, c))
-        page.csv_links.push_back({"#exports", std::string(c) + ".csv",
-                                  "not in this store yet (its stage has not run)"});
+        page.csv_links.push_back(
+            {"#exports", std::string(c) + ".csv", "not in this store yet (its stage has not run)"});
 
-    page.footer = "windbob " + windbob::code_version() + ", report written " +
-                  store::utc_now_iso8601();
+    page.footer =
+        "windbob " + windbob::code_version() + ", report written " + store::utc_now_iso8601();
     {
       std::ofstream f(tmp / "index.html", std::ios::binary);
       f << render_html(page);
-      if (!f.flush()) throw std::runtime_error((tmp / "index.html").string() + ": write failed" +
+      if (!f.flush())
+        throw std::runtime_error((tmp / "index.html").string() + ": write failed" +
                                  store::storage_problem(tmp.string()));
     }
     move_into_place(tmp, result.dir);

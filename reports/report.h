@@ -17,8 +17,8 @@ struct ReportResult {
   std::filesystem::path dir;         // the finished report folder
   std::filesystem::path index_html;  // dir / "index.html"
   int figures_drawn = 0;
-  int figures_missing = 0;  // replaced by a note: their data is not in the store
-  int figures_failed = 0;   // gnuplot failed: the note says why
+  int figures_missing = 0;         // replaced by a note: their data is not in the store
+  int figures_failed = 0;          // gnuplot failed: the note says why
   std::vector<std::string> notes;  // "fig09: …" for each figure not drawn
   std::size_t tables_exported = 0;
   double elapsed_s = 0;

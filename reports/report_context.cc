@@ -63,8 +63,9 @@ ReportContext load_context(const store::Database& db, const ReportOptions& optio
     // The fit's full parameter set (fitted values written in, the rest fixed).
     try {
       const nlohmann::json doc = nlohmann::json::parse(ctx.fit->params_json);
-      ctx.params = model::params_from_json(
-          JsonReader(doc, "fit " + std::to_string(ctx.fit->fit_id)), ctx.params);
+      ctx.params =
+          model::params_from_json(JsonReader(doc, "fit " + std::to_string(ctx.fit->fit_id)),
+                                  ctx.params);
     } catch (const std::exception& e) {
       ctx.params_source += std::string(" (fit parameters unreadable: ") + e.what() + ")";
     }
@@ -75,8 +76,8 @@ ReportContext load_context(const store::Database& db, const ReportOptions& optio
       std::snprintf(buf, sizeof buf, " ± %.4f", *cd->sigma);
       ctx.params_source += buf;
     }
-    ctx.params_source += " fitted (fit " + std::to_string(ctx.fit->fit_id) + ", model " +
-                         ctx.fit->model + ")";
+    ctx.params_source +=
+        " fitted (fit " + std::to_string(ctx.fit->fit_id) + ", model " + ctx.fit->model + ")";
     if (ctx.fit->cd_theory && ctx.fit->reynolds) {
       std::snprintf(buf, sizeof buf, "; sphere correlation C_d(Re = %.3g) = %.3f",
                     *ctx.fit->reynolds, *ctx.fit->cd_theory);

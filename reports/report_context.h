@@ -30,9 +30,9 @@ struct ReportContext {
   const store::Database* db = nullptr;
   ReportOptions options;
   std::optional<store::CampaignRecord> campaign;
-  std::vector<store::RunRecord> runs;  // by kind, throttle, id
-  model::ParamsD params;               // what the figures simulate with
-  std::string params_source;           // e.g. "manifest apparatus; C_d = 0.45 (model default)"
+  std::vector<store::RunRecord> runs;   // by kind, throttle, id
+  model::ParamsD params;                // what the figures simulate with
+  std::string params_source;            // e.g. "manifest apparatus; C_d = 0.45 (model default)"
   std::optional<store::FitRecord> fit;  // the newest 'base' fit, whose C_d the figures use
   std::optional<std::string> featured_run_id;
   std::optional<std::string> free_swing_run_id;

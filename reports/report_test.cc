@@ -80,10 +80,10 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
   EXPECT_EQ(r.figures_missing, 1);  // the discrepancy workflow has not run
   EXPECT_TRUE(fs::exists(r.index_html));
   const fs::path figs = r.dir / "figures";
-  for (const char* stem : {"fig07_simulated_estimators", "fig09_free_swing_fit",
-                           "fig10_pixel_track", "fig11_angles", "fig12a_throttle_histories",
-                           "fig12b_equilibrium_angle", "fig13_run_estimators",
-                           "fig14_estimates_vs_anemometer", "anemometer_gap"}) {
+  for (const char* stem :
+       {"fig07_simulated_estimators", "fig09_free_swing_fit", "fig10_pixel_track", "fig11_angles",
+        "fig12a_throttle_histories", "fig12b_equilibrium_angle", "fig13_run_estimators",
+        "fig14_estimates_vs_anemometer", "anemometer_gap"}) {
     for (const char* ext : {".png", ".svg", ".dat", ".gp"}) {
       const fs::path p = figs / (std::string(stem) + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
@@ -91,8 +91,8 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
     }
   }
   const std::string html = read_text(r.index_html);
-  for (const char* id : {"fig07", "fig09", "fig10", "fig11", "fig12a", "fig12b", "fig13",
-                         "fig14", "anemometer_gap", "discrepancy"})
+  for (const char* id : {"fig07", "fig09", "fig10", "fig11", "fig12a", "fig12b", "fig13", "fig14",
+                         "anemometer_gap", "discrepancy"})
     EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
   // Without a diagnosis there is no second Fig. 14.
   EXPECT_EQ(html.find("id=\"fig14_diagnosed\""), std::string::npos);
@@ -102,7 +102,6 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
   EXPECT_EQ(html.find("http://"), std::string::npos) << "the page must work offline";
   EXPECT_EQ(html.find("https://"), std::string::npos) << "the page must work offline";
 }
-
 
 // With a diagnosis in the store the before/after figure is drawn: one bar series
 // for the base model and one per added effect, per run, in degrees, from the
@@ -127,8 +126,7 @@ TEST_F(ReportTest, DiscrepancyFigureDrawsTheStoredGapPerRunBeforeAndAfter) {
     return r;
   };
   d.rows = {row(1, "linear_damping", "added", 0.004, 0.001),
-            row(1, "added_mass", "rejected", 0.004, 0.0035),
-            row(2, "none", "none", 0.001, 0.001)};
+            row(1, "added_mass", "rejected", 0.004, 0.0035), row(2, "none", "none", 0.001, 0.001)};
   {
     store::Transaction tx(db);
     store::replace_diagnosis(db, d);
@@ -265,7 +263,8 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
   // estimates agree with the (perfect) anemometer of the test store.
   {
     const store::Database db = store::Database::open_existing(store_path_);
-    const auto ekf = data_block(figs / "fig14_estimates_vs_anemometer.dat", 2);  // equilibrium, dynamic, ekf
+    const auto ekf =
+        data_block(figs / "fig14_estimates_vs_anemometer.dat", 2);  // equilibrium, dynamic, ekf
     std::vector<store::SummaryRecord> want;
     for (const auto& s : store::list_summaries(db))
       if (s.method == "ekf") want.push_back(s);
@@ -298,8 +297,8 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
                   t40->t_end_s);
     for (const char* gp : {"fig11_angles.gp", "fig13_run_estimators.gp"})
       EXPECT_NE(read_text(figs / gp).find(rect), std::string::npos) << gp << " lacks " << rect;
-    std::snprintf(cell, sizeof cell, "<td>%.2f–%.2f</td><td>%.2f</td><td>%.0f</td>",
-                  t40->t_begin_s, t40->t_end_s, *t40->settle_s, 100 * *t40->coverage);
+    std::snprintf(cell, sizeof cell, "<td>%.2f–%.2f</td><td>%.2f</td><td>%.0f</td>", t40->t_begin_s,
+                  t40->t_end_s, *t40->settle_s, 100 * *t40->coverage);
     EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
     // The budget table closes each run with the summary's combined uncertainty.
     ASSERT_TRUE(t40->u_m_s);
@@ -466,8 +465,8 @@ TEST_F(ReportTest, CommandLinePrintsTheIndexPathAndNamesAMissingStore) {
   testing::TestCampaign spec;
   spec.throttles_pct = {40};
   testing::build_test_store(store_path, spec);
-  const std::string out = run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" +
-                                          store_path + "' --out '" + (dir_ / "r").string() + "'",
+  const std::string out = run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" + store_path +
+                                          "' --out '" + (dir_ / "r").string() + "'",
                                       &status);
   EXPECT_EQ(status, 0) << out;
   const std::string index = (dir_ / "r" / "index.html").string();

@@ -26,8 +26,7 @@ void planar_state(const model::CartesianState& s, double* theta, double* theta_d
 double first_crossing(const std::vector<double>& t, const std::vector<double>& theta,
                       double level) {
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (std::isfinite(theta[i]) && std::abs(theta[i]) >= std::abs(level) &&
-        theta[i] * level > 0)
+    if (std::isfinite(theta[i]) && std::abs(theta[i]) >= std::abs(level) && theta[i] * level > 0)
       return t[i];
   return kNaN;
 }
@@ -49,8 +48,7 @@ SimulatedRun run_at(const model::ParamsD& params, const std::vector<double>& t_s
     out.t_s.push_back(t);
     out.theta_rad.push_back(theta);
     out.theta_dot_rad_s.push_back(theta_dot);
-    out.theta_ddot_rad_s2.push_back(
-        model::planar_theta_ddot(params, theta, theta_dot, w(t).x()));
+    out.theta_ddot_rad_s2.push_back(model::planar_theta_ddot(params, theta, theta_dot, w(t).x()));
   }
   return out;
 }

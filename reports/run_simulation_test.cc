@@ -14,9 +14,9 @@ namespace {
 
 store::AngleTrack track_of(const model::ParamsD& P, double wind, double start_s, double ramp_s,
                            double duration_s) {
-  const auto samples = model::simulate(P, model::ramped_wind({wind, 0}, start_s, ramp_s),
-                                       model::state_from_spherical(P.length_m, 0, 0, 0, 0),
-                                       duration_s, 1.0 / 30);
+  const auto samples =
+      model::simulate(P, model::ramped_wind({wind, 0}, start_s, ramp_s),
+                      model::state_from_spherical(P.length_m, 0, 0, 0, 0), duration_s, 1.0 / 30);
   store::AngleTrack t;
   for (const auto& s : samples) {
     t.frame.push_back(static_cast<std::int64_t>(t.frame.size()));

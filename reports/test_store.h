@@ -14,10 +14,10 @@ namespace windbob::reports::testing {
 struct TestCampaign {
   bool free_swing = true;
   std::vector<double> throttles_pct = {20, 40, 60};
-  bool kinematics = true;        // false: detections only (kinematics not run)
-  double duration_s = 14;        // ≥ 10 s so the last-10-s window exists
+  bool kinematics = true;  // false: detections only (kinematics not run)
+  double duration_s = 14;  // ≥ 10 s so the last-10-s window exists
   double fps = 30;
-  double wind_start_s = 2.0;     // blower ramp start and duration
+  double wind_start_s = 2.0;  // blower ramp start and duration
   double wind_ramp_s = 1.0;
   double pixel_noise_px = 0.2;
   double theta_noise_rad = 5e-4;
@@ -26,7 +26,7 @@ struct TestCampaign {
   // Run windbob-fit, windbob-estimate and windbob-summarize (their pipeline
   // functions) over the store, as `windbob run` would after the video stages.
   bool run_model_stages = true;
-  model::ParamsD truth;          // L = 0.60 m: string 0.58 m + radius
+  model::ParamsD truth;  // L = 0.60 m: string 0.58 m + radius
 };
 
 // The true wind of a throttle setting (the paper's span: 20 % → 1.35 m/s,

@@ -73,7 +73,8 @@ Eigen::Vector3d pivot_friction_at_bob_n(const Physics& P, const Eigen::Vector3d&
   const double x = w / kFrictionOmega_rad_s;
   // tanh(x)/x → 1 as x → 0: the torque fades in linearly at rest.
   const double ratio = x < 1e-8 ? 1.0 : std::tanh(x) / x;
-  const Eigen::Vector3d torque = -P.pivot_friction_torque_n_m * ratio * omega / kFrictionOmega_rad_s;
+  const Eigen::Vector3d torque =
+      -P.pivot_friction_torque_n_m * ratio * omega / kFrictionOmega_rad_s;
   return torque.cross(p) / L2;
 }
 

@@ -21,7 +21,8 @@ void BM_ReferenceOneMinuteFreeSwing(benchmark::State& state) {
     auto s = simulate(P, steady_wind({0, 0}), init, 60.0, 1 / 30.0);
     benchmark::DoNotOptimize(s.back().p_m);
   }
-  state.counters["sim_s_per_s"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["sim_s_per_s"] =
+      benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ReferenceOneMinuteFreeSwing)->Unit(benchmark::kMillisecond);
 
@@ -32,7 +33,8 @@ WindFn gusty_wind(double mean_m_s, double rms_fraction) {
   std::normal_distribution<double> normal(0, 1);
   const double decay = std::exp(-grid_s / 0.3), rms = rms_fraction * mean_m_s;
   double g = 0;
-  for (int i = 0; i < 70 / grid_s; ++i, g = decay * g + rms * std::sqrt(1 - decay * decay) * normal(rng))
+  for (int i = 0; i < 70 / grid_s;
+       ++i, g = decay * g + rms * std::sqrt(1 - decay * decay) * normal(rng))
     gust->push_back(g);
   return [=](double t) -> Eigen::Vector2d {
     if (t <= 1) return Eigen::Vector2d::Zero();
@@ -54,7 +56,8 @@ void BM_ReferenceOneMinuteGustyWind(benchmark::State& state) {
     auto s = simulate(P, wind, init, 60.0, 1 / 30.0);
     benchmark::DoNotOptimize(s.back().p_m);
   }
-  state.counters["sim_s_per_s"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["sim_s_per_s"] =
+      benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ReferenceOneMinuteGustyWind)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

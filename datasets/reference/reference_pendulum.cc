@@ -123,8 +123,10 @@ struct Simulator::Impl {
         tol(tolerances),
         stepper(odeint::make_dense_output(tol.absolute, tol.relative, tol.max_step_s, Stepper())),
         t_s(t0) {
-    if (!(physics.length_m > 0)) throw std::invalid_argument("reference::Simulator: length must be > 0");
-    if (!(tol.max_step_s > 0)) throw std::invalid_argument("reference::Simulator: max_step_s must be > 0");
+    if (!(physics.length_m > 0))
+      throw std::invalid_argument("reference::Simulator: length must be > 0");
+    if (!(tol.max_step_s > 0))
+      throw std::invalid_argument("reference::Simulator: max_step_s must be > 0");
     if (!(initial.p_m.z() < 0))
       throw std::invalid_argument("reference::Simulator: the bob must start below the pivot");
     // Onto the sphere |p| = L; only the tangential part of the velocity counts.
@@ -152,7 +154,8 @@ struct Simulator::Impl {
   }
 
   void advance_to(double t) {
-    if (t < t_s - 1e-12) throw std::invalid_argument("reference::Simulator::advance_to: time runs backwards");
+    if (t < t_s - 1e-12)
+      throw std::invalid_argument("reference::Simulator::advance_to: time runs backwards");
     if (t <= t_s) return;
     while (stepper.current_time() < t) stepper.do_step(std::ref(*this));
     stepper.calc_state(t, x);
@@ -187,7 +190,8 @@ const Physics& Simulator::physics() const { return impl_->physics; }
 
 std::vector<Sample> simulate(const Physics& physics, const WindFn& wind, const State& initial,
                              double duration_s, double sample_dt_s, Tolerances tol) {
-  if (!(sample_dt_s > 0)) throw std::invalid_argument("reference::simulate: sample interval must be > 0");
+  if (!(sample_dt_s > 0))
+    throw std::invalid_argument("reference::simulate: sample interval must be > 0");
   Simulator sim(physics, wind, initial, 0.0, tol);
   const long n = static_cast<long>(std::floor(duration_s / sample_dt_s + 1e-9)) + 1;
   std::vector<Sample> out;
@@ -215,12 +219,13 @@ double equilibrium_theta_rad(const Physics& physics, double wind_m_s) {
   const double f_lo = tangential(lo), f_hi = tangential(hi);
   if (f_lo == 0) return 0;
   if ((f_lo > 0) == (f_hi > 0))
-    throw std::runtime_error("reference::equilibrium_theta_rad: no equilibrium below the pivot's plane for " +
-                             std::to_string(wind_m_s) + " m/s");
+    throw std::runtime_error(
+        "reference::equilibrium_theta_rad: no equilibrium below the pivot's plane for " +
+        std::to_string(wind_m_s) + " m/s");
   boost::uintmax_t iterations = 200;
-  const auto [a, b] = boost::math::tools::toms748_solve(tangential, lo, hi, f_lo, f_hi,
-                                                        boost::math::tools::eps_tolerance<double>(52),
-                                                        iterations);
+  const auto [a, b] =
+      boost::math::tools::toms748_solve(tangential, lo, hi, f_lo, f_hi,
+                                        boost::math::tools::eps_tolerance<double>(52), iterations);
   return 0.5 * (a + b);
 }
 

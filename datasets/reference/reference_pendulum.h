@@ -61,7 +61,7 @@ struct Physics {
   // Added mass: the air the ball carries, C_a ρ V, accelerates with it; with it the
   // flow's own acceleration pushes the ball ((1 + C_a) ρ V dw/dt, Froude–Krylov).
   double added_mass_coeff = 0;
-  bool buoyancy = false;  // weight (m − ρ V) g
+  bool buoyancy = false;                 // weight (m − ρ V) g
   double linear_damping_kg_s = 0;        // viscous force −b ṗ
   double pivot_friction_torque_n_m = 0;  // Coulomb friction at the pivot
   double pivot_stiffness_n_m_rad = 0;    // restoring torque −k θ (potential ½ k θ²)
@@ -104,7 +104,7 @@ class Simulator {
   void advance_to(double t_s);
   Sample sample() const;
   double time_s() const;
-  long slack_samples() const;  // samples whose tension was < 0
+  long slack_samples() const;      // samples whose tension was < 0
   double first_slack_t_s() const;  // −1: never slack
   double min_tension_n() const;    // over the samples (the state at each advance_to)
   const Physics& physics() const;

@@ -24,7 +24,9 @@ Physics no_air() {
 }
 
 double ball_area_m2(const Physics& P) { return kPi * P.diameter_m * P.diameter_m / 4; }
-double ball_volume_m3(const Physics& P) { return kPi * P.diameter_m * P.diameter_m * P.diameter_m / 6; }
+double ball_volume_m3(const Physics& P) {
+  return kPi * P.diameter_m * P.diameter_m * P.diameter_m / 6;
+}
 
 // Times at which x crosses zero upwards; one Newton step from the nearest sample
 // (x is odd about a crossing, so the error is third order in the sample step).
@@ -63,7 +65,8 @@ double bisect(const std::function<double(double)>& f, double a, double b) {
 TEST(ReferencePendulum, SmallAnglePeriodIsTwoPiSqrtLOverG) {
   const Physics P = no_air();
   const double theta0 = 0.005;
-  const auto s = simulate(P, steady_wind({0, 0}), state_from_angles(P.length_m, theta0, 0, 0, 0), 16, 1e-3);
+  const auto s =
+      simulate(P, steady_wind({0, 0}), state_from_angles(P.length_m, theta0, 0, 0, 0), 16, 1e-3);
   const double T = measured_period_s(s);
   EXPECT_NEAR(T / (2 * kPi * std::sqrt(P.length_m / P.gravity_m_s2)), 1.0, 1e-5);
 }
@@ -72,8 +75,10 @@ TEST(ReferencePendulum, LargeAmplitudePeriodIsTheEllipticIntegral) {
   const Physics P = no_air();
   for (const double deg : {30.0, 84.0}) {
     const double theta0 = deg * kPi / 180;
-    const auto s = simulate(P, steady_wind({0, 0}), state_from_angles(P.length_m, theta0, 0, 0, 0), 20, 1e-3);
-    const double exact = 4 * std::sqrt(P.length_m / P.gravity_m_s2) * std::comp_ellint_1(std::sin(theta0 / 2));
+    const auto s =
+        simulate(P, steady_wind({0, 0}), state_from_angles(P.length_m, theta0, 0, 0, 0), 20, 1e-3);
+    const double exact =
+        4 * std::sqrt(P.length_m / P.gravity_m_s2) * std::comp_ellint_1(std::sin(theta0 / 2));
     EXPECT_NEAR(measured_period_s(s) / exact, 1.0, 1e-8) << deg << " deg";
   }
 }
@@ -82,8 +87,8 @@ TEST(ReferencePendulum, EnergyIsConservedAndTheBobStaysOnTheSphereWithoutAir) {
   const Physics P = no_air();
   // An out-of-plane start too, so both coordinates and the mass matrix's
   // coupling are exercised.
-  const auto s = simulate(P, steady_wind({0, 0}), state_from_angles(P.length_m, 84 * kPi / 180, 0.3, 0, 1.5),
-                          30, 0.01);
+  const auto s = simulate(P, steady_wind({0, 0}),
+                          state_from_angles(P.length_m, 84 * kPi / 180, 0.3, 0, 1.5), 30, 0.01);
   const auto energy = [&](const Sample& x) {
     return 0.5 * P.mass_kg * x.v_m_s.squaredNorm() + P.mass_kg * P.gravity_m_s2 * x.p_m.z();
   };
@@ -100,13 +105,14 @@ TEST(ReferencePendulum, EnergyIsConservedAndTheBobStaysOnTheSphereWithoutAir) {
 TEST(ReferencePendulum, EquilibriumAngleBalancesConstantDragAndGravity) {
   Physics P;
   for (const double W : {1.5, 4.0, 6.5}) {
-    const double expected = std::atan(0.5 * P.air_density_kg_m3 * P.drag_coefficient * ball_area_m2(P) * W * W /
-                                      (P.mass_kg * P.gravity_m_s2));
+    const double expected = std::atan(0.5 * P.air_density_kg_m3 * P.drag_coefficient *
+                                      ball_area_m2(P) * W * W / (P.mass_kg * P.gravity_m_s2));
     EXPECT_NEAR(equilibrium_theta_rad(P, W), expected, 1e-12) << W;
   }
   // The simulated ball, blown from rest, settles there.
   const double W = 4.0;
-  const auto s = simulate(P, ramped_wind({W, 0}, 0.5, 1.0), state_from_angles(P.length_m, 0, 0, 0, 0), 40, 0.05);
+  const auto s = simulate(P, ramped_wind({W, 0}, 0.5, 1.0),
+                          state_from_angles(P.length_m, 0, 0, 0, 0), 40, 0.05);
   const double theta_end = std::atan2(s.back().p_m.head<2>().norm(), -s.back().p_m.z());
   EXPECT_NEAR(theta_end, equilibrium_theta_rad(P, W), 1e-6);
   EXPECT_NEAR(s.back().p_m.y(), 0, 1e-12);
@@ -144,7 +150,8 @@ TEST(ReferencePendulum, CliftGauvinDragCurve) {
 
 // Force balance at rest in the x–z plane with the profile's factor at the
 // ball's height L (1 − cos θ): c W² f² cos θ = m g sin θ.
-double profile_equilibrium(const Physics& P, double W, const std::function<double(double)>& factor) {
+double profile_equilibrium(const Physics& P, double W,
+                           const std::function<double(double)>& factor) {
   const double c = 0.5 * P.air_density_kg_m3 * P.drag_coefficient * ball_area_m2(P);
   return bisect(
       [&](double th) {
@@ -166,14 +173,18 @@ TEST(ReferencePendulum, JetProfileLowersAndShearRaisesTheEquilibrium) {
   const double th_uniform = equilibrium_theta_rad(uniform, W);
   const double th_jet = equilibrium_theta_rad(jet, W);
   const double th_shear = equilibrium_theta_rad(sheared, W);
-  EXPECT_NEAR(th_jet, profile_equilibrium(jet, W, [](double h) { return std::exp(-h * h / (2 * 0.15 * 0.15)); }),
+  EXPECT_NEAR(th_jet,
+              profile_equilibrium(jet, W,
+                                  [](double h) { return std::exp(-h * h / (2 * 0.15 * 0.15)); }),
               1e-10);
-  EXPECT_NEAR(th_shear, profile_equilibrium(sheared, W, [](double h) { return 1 + 0.5 * h; }), 1e-10);
+  EXPECT_NEAR(th_shear, profile_equilibrium(sheared, W, [](double h) { return 1 + 0.5 * h; }),
+              1e-10);
   EXPECT_LT(th_jet, th_uniform - 0.01);
   EXPECT_GT(th_shear, th_uniform + 0.005);
 
   // The simulated ball settles at the jet's equilibrium too.
-  const auto s = simulate(jet, ramped_wind({W, 0}, 0.5, 1.0), state_from_angles(jet.length_m, 0, 0, 0, 0), 40, 0.05);
+  const auto s = simulate(jet, ramped_wind({W, 0}, 0.5, 1.0),
+                          state_from_angles(jet.length_m, 0, 0, 0, 0), 40, 0.05);
   EXPECT_NEAR(std::atan2(s.back().p_m.x(), -s.back().p_m.z()), th_jet, 1e-6);
 }
 
@@ -182,7 +193,8 @@ TEST(ReferencePendulum, StringDragAddsHalfItsMomentArm) {
   P.string_diameter_m = 0.5e-3;
   const double W = 5.0;
   const double c_ball = 0.5 * P.air_density_kg_m3 * P.drag_coefficient * ball_area_m2(P);
-  const double c_string = 0.5 * P.air_density_kg_m3 * P.string_drag_coefficient * P.string_diameter_m;
+  const double c_string =
+      0.5 * P.air_density_kg_m3 * P.string_drag_coefficient * P.string_diameter_m;
   // At rest the string sees W cos θ across it along its whole length; its
   // moment L² ∫ s ds = L²/2 acts like a force L/2 · c_s W² cos² θ at the bob.
   const double expected = bisect(
@@ -238,12 +250,14 @@ TEST(ReferencePendulum, CoulombFrictionTakesEnergyTauPerRadian) {
       const Sample& n = s[k];
       // One Newton step on ẋ; the peak value of x then follows to second order.
       const double dt = -n.v_m_s.x() / n.a_m_s2.x();
-      turning.push_back(std::asin(std::abs(n.p_m.x() + n.v_m_s.x() * dt + 0.5 * n.a_m_s2.x() * dt * dt) / L));
+      turning.push_back(
+          std::asin(std::abs(n.p_m.x() + n.v_m_s.x() * dt + 0.5 * n.a_m_s2.x() * dt * dt) / L));
     }
   }
   ASSERT_GE(turning.size(), 8u);
   for (size_t i = 1; i < turning.size(); ++i) {
-    const double tau = mgL * (std::cos(turning[i]) - std::cos(turning[i - 1])) / (turning[i] + turning[i - 1]);
+    const double tau =
+        mgL * (std::cos(turning[i]) - std::cos(turning[i - 1])) / (turning[i] + turning[i - 1]);
     EXPECT_NEAR(tau / P.pivot_friction_torque_n_m, 1.0, 2e-3) << i;
   }
 }
@@ -258,7 +272,8 @@ TEST(ReferencePendulum, FroudeKrylovForceTiltsTheBallInAnAcceleratingFlow) {
   const double a = 5.0;
   const WindFn wind = [a](double t) { return Eigen::Vector2d(a * t, 0); };
   const double rho_v = P.air_density_kg_m3 * ball_volume_m3(P);
-  const double expected = std::atan((1 + P.added_mass_coeff) * rho_v * a / ((P.mass_kg - rho_v) * P.gravity_m_s2));
+  const double expected =
+      std::atan((1 + P.added_mass_coeff) * rho_v * a / ((P.mass_kg - rho_v) * P.gravity_m_s2));
   const auto s = simulate(P, wind, state_from_angles(P.length_m, 0, 0, 0, 0), 30, 0.1);
   EXPECT_NEAR(std::atan2(s.back().p_m.x(), -s.back().p_m.z()), expected, 1e-9);
   EXPECT_GT(expected, 0.01);
@@ -268,7 +283,7 @@ TEST(ReferencePendulum, WakeCutsTheWindOnlyWhenMovingDownwind) {
   Physics wake;
   wake.wake_deficit = 0.1;
   const double W = 4.0;
-  const State fast_down = state_from_angles(wake.length_m, 0.3, 0, 2.0, 0);   // ẋ = 1.15 m/s
+  const State fast_down = state_from_angles(wake.length_m, 0.3, 0, 2.0, 0);  // ẋ = 1.15 m/s
   const State fast_up = state_from_angles(wake.length_m, 0.3, 0, -2.0, 0);
   const auto accel = [](const Physics& P, double wind, const State& s) {
     return Simulator(P, steady_wind({wind, 0}), s).sample().a_m_s2;
@@ -286,10 +301,12 @@ TEST(ReferencePendulum, TensionAtTheBottomOfASwing) {
   const double theta0 = 1.0;
   Simulator sim(P, steady_wind({0, 0}), state_from_angles(P.length_m, theta0, 0, 0, 0));
   // A quarter period of the exact pendulum brings it to the bottom.
-  const double quarter = std::sqrt(P.length_m / P.gravity_m_s2) * std::comp_ellint_1(std::sin(theta0 / 2));
+  const double quarter =
+      std::sqrt(P.length_m / P.gravity_m_s2) * std::comp_ellint_1(std::sin(theta0 / 2));
   sim.advance_to(quarter);
   EXPECT_NEAR(sim.sample().p_m.x(), 0, 1e-9);
-  EXPECT_NEAR(sim.sample().tension_n, P.mass_kg * P.gravity_m_s2 * (3 - 2 * std::cos(theta0)), 1e-9);
+  EXPECT_NEAR(sim.sample().tension_n, P.mass_kg * P.gravity_m_s2 * (3 - 2 * std::cos(theta0)),
+              1e-9);
   EXPECT_EQ(sim.slack_samples(), 0);
 }
 
@@ -299,7 +316,8 @@ TEST(ReferencePendulum, SlackStringIsCounted) {
   const Physics P;
   const double W = 10, theta = 80 * kPi / 180;
   const double c = 0.5 * P.air_density_kg_m3 * P.drag_coefficient * ball_area_m2(P);
-  const double expected = P.mass_kg * P.gravity_m_s2 * std::cos(theta) - c * W * W * std::sin(theta);
+  const double expected =
+      P.mass_kg * P.gravity_m_s2 * std::cos(theta) - c * W * W * std::sin(theta);
   ASSERT_LT(expected, 0);
   Simulator sim(P, steady_wind({W, 0}), state_from_angles(P.length_m, theta, kPi, 0, 0));
   EXPECT_NEAR(sim.sample().tension_n, expected, 1e-9);
@@ -323,7 +341,8 @@ TEST(ReferencePendulum, RefusesToPassThePivotsPlane) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("horizontal plane"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(Simulator(P, steady_wind({0, 0}), State{{0.1, 0, 0.5}, {0, 0, 0}}), std::invalid_argument);
+  EXPECT_THROW(Simulator(P, steady_wind({0, 0}), State{{0.1, 0, 0.5}, {0, 0, 0}}),
+               std::invalid_argument);
 }
 
 TEST(ReferencePendulum, AdvanceToSamplesExactlyAtTheRequestedTimes) {

@@ -50,10 +50,10 @@ std::optional<double> parse_number(std::string s, bool decimal_comma) {
 enum class TimeKind { kSeconds, kClock };
 
 std::optional<TimeKind> time_column_kind(const std::string& name) {
-  static const char* const seconds[] = {"time_s", "t_s", "time (s)", "time [s]", "seconds",
-                                        "time_sec", "elapsed_s"};
-  static const char* const clock[] = {"clock", "time", "clock_time", "timestamp", "datetime",
-                                      "date_time"};
+  static const char* const seconds[] = {"time_s",  "t_s",      "time (s)", "time [s]",
+                                        "seconds", "time_sec", "elapsed_s"};
+  static const char* const clock[] = {"clock",     "time",     "clock_time",
+                                      "timestamp", "datetime", "date_time"};
   for (const char* s : seconds)
     if (name == s) return TimeKind::kSeconds;
   for (const char* s : clock)
@@ -121,8 +121,8 @@ AnemometerLog parse_anemometer_csv(const std::string& text, const std::string& p
 
     if (!have_header) {
       have_header = true;
-      sep = line.find(',') != std::string::npos   ? ','
-            : line.find(';') != std::string::npos ? ';'
+      sep = line.find(',') != std::string::npos    ? ','
+            : line.find(';') != std::string::npos  ? ';'
             : line.find('\t') != std::string::npos ? '\t'
                                                    : ',';
       const std::vector<std::string> cols = split(line, sep);
@@ -131,7 +131,8 @@ AnemometerLog parse_anemometer_csv(const std::string& text, const std::string& p
       for (std::size_t i = 0; i < cols.size(); ++i) {
         const std::string name = lower(cols[i]);
         if (const auto k = time_column_kind(name)) {
-          if (t_idx) throw InputError(path, where, "two time columns in the header: '" + line + "'");
+          if (t_idx)
+            throw InputError(path, where, "two time columns in the header: '" + line + "'");
           t_idx = i;
           kind = *k;
         } else if (const auto unit = speed_column_unit(name)) {
@@ -140,7 +141,8 @@ AnemometerLog parse_anemometer_csv(const std::string& text, const std::string& p
             throw InputError(path, where,
                              "speed column '" + cols[i] + "' has unknown unit '" + *unit +
                                  "' (expected m/s, km/h, mph, ft/min or knots)");
-          if (s_idx) throw InputError(path, where, "two speed columns in the header: '" + line + "'");
+          if (s_idx)
+            throw InputError(path, where, "two speed columns in the header: '" + line + "'");
           s_idx = i;
           to_m_s = *factor;
           log.unit = *unit;
@@ -148,8 +150,9 @@ AnemometerLog parse_anemometer_csv(const std::string& text, const std::string& p
       }
       if (!t_idx || !s_idx)
         throw InputError(path, where,
-                         "header '" + line + "' needs a time column (time_s or clock) and a speed "
-                         "column with its unit (e.g. speed_m_s, speed_km_h)");
+                         "header '" + line +
+                             "' needs a time column (time_s or clock) and a speed "
+                             "column with its unit (e.g. speed_m_s, speed_km_h)");
       time_col = *t_idx;
       speed_col = *s_idx;
       if (kind == TimeKind::kClock) {
@@ -210,8 +213,7 @@ AnemometerLog parse_anemometer_csv(const std::string& text, const std::string& p
     std::string what = problems.front().what;
     if (problems.size() > 1) {
       what += "; " + std::to_string(problems.size() - 1) + " more bad line(s):";
-      for (std::size_t i = 1; i < problems.size() && i <= 10; ++i)
-      {
+      for (std::size_t i = 1; i < problems.size() && i <= 10; ++i) {
         what += ' ';  // (two appends: GCC 12 warns falsely on " " + to_string)
         what += std::to_string(problems[i].line);
       }

@@ -21,9 +21,9 @@ namespace windbob::anemometer {
 
 struct AnemometerLog {
   std::string path;
-  std::string unit;           // as the header spelled it, e.g. "km/h"
-  bool clock_time = false;    // the log's times were wall-clock times
-  std::vector<double> t_s;    // seconds from the video's first frame
+  std::string unit;         // as the header spelled it, e.g. "km/h"
+  bool clock_time = false;  // the log's times were wall-clock times
+  std::vector<double> t_s;  // seconds from the video's first frame
   std::vector<double> speed_m_s;
 };
 

@@ -22,11 +22,11 @@ struct UnitCase {
 
 TEST(AnemometerLog, EveryUnitConvertsToMetresPerSecond) {
   const UnitCase cases[] = {
-      {"speed_m_s", 4.35, 4.35},         {"speed_km_h", 36.0, 10.0},
-      {"speed_mph", 10.0, 4.4704},       {"speed_ft_min", 1000.0, 5.08},
+      {"speed_m_s", 4.35, 4.35},          {"speed_km_h", 36.0, 10.0},
+      {"speed_mph", 10.0, 4.4704},        {"speed_ft_min", 1000.0, 5.08},
       {"speed_knots", 10.0, 5.144444444}, {"wind (m/s)", 2.5, 2.5},
-      {"Speed [km/h]", 18.0, 5.0},       {"wind_speed_kts", 1.0, 0.514444444},
-      {"speed (ft/min)", 500.0, 2.54},   {"WIND_MPH", 1.0, 0.44704}};
+      {"Speed [km/h]", 18.0, 5.0},        {"wind_speed_kts", 1.0, 0.514444444},
+      {"speed (ft/min)", 500.0, 2.54},    {"WIND_MPH", 1.0, 0.44704}};
   for (const UnitCase& c : cases) {
     const std::string text = "time_s," + c.header + "\n0.0," + std::to_string(c.reading) +
                              "\n0.5," + std::to_string(2 * c.reading) + "\n";
@@ -58,19 +58,20 @@ TEST(AnemometerLog, ClockTimesBecomeSecondsFromTheFirstFrame) {
   EXPECT_DOUBLE_EQ(dated.t_s[0], 1.0);
   EXPECT_DOUBLE_EQ(dated.t_s[1], 6.0);
   EXPECT_NEAR(dated.speed_m_s[1], 2.0, 1e-12);
-  const AnemometerLog midnight = parse_anemometer_csv(
-      "clock,speed_m_s\n23:59:59,1\n00:00:04,2\n", "c.csv", std::string("23:59:58"));
+  const AnemometerLog midnight = parse_anemometer_csv("clock,speed_m_s\n23:59:59,1\n00:00:04,2\n",
+                                                      "c.csv", std::string("23:59:58"));
   EXPECT_DOUBLE_EQ(midnight.t_s[1], 6.0);
 }
 
 TEST(AnemometerLog, ReadsTheSyntheticGeneratorsFormats) {
   // datasets/anemometer_log.cc: "time_s" with 2 decimals, or "clock" as ISO
   // local time in whole seconds; speed columns speed_m_s … speed_knots.
-  const AnemometerLog a = parse_anemometer_csv("time_s,speed_mph\n0.00,0.0\n0.50,9.8\n", "a.csv", {});
+  const AnemometerLog a =
+      parse_anemometer_csv("time_s,speed_mph\n0.00,0.0\n0.50,9.8\n", "a.csv", {});
   EXPECT_NEAR(a.speed_m_s[1], 9.8 * 0.44704, 1e-12);
-  const AnemometerLog b = parse_anemometer_csv(
-      "clock,speed_ft_min\n2026-03-14T10:00:05,984\n2026-03-14T10:00:05,990\n", "b.csv",
-      std::string("2026-03-14T10:00:00"));
+  const AnemometerLog b =
+      parse_anemometer_csv("clock,speed_ft_min\n2026-03-14T10:00:05,984\n2026-03-14T10:00:05,990\n",
+                           "b.csv", std::string("2026-03-14T10:00:00"));
   EXPECT_DOUBLE_EQ(b.t_s[0], 5.0);
   EXPECT_DOUBLE_EQ(b.t_s[1], 5.0);  // repeated whole seconds are fine
   EXPECT_NEAR(b.speed_m_s[0], 984 * 0.00508, 1e-12);
@@ -105,11 +106,11 @@ TEST(AnemometerLog, JunkLinesAreReportedWithFileAndLineNeverDropped) {
       "time_s,speed_m_s\n"
       "0.0,3.1\n"
       "0.5,3.2\n"
-      "1.0,abc\n"         // line 4
-      "1.5\n"             // line 5
-      "2.0,3.3,9\n"       // line 6
-      "2.5,-1\n"          // line 7
-      "0.2,3.0\n");       // line 8: backwards
+      "1.0,abc\n"    // line 4
+      "1.5\n"        // line 5
+      "2.0,3.3,9\n"  // line 6
+      "2.5,-1\n"     // line 7
+      "0.2,3.0\n");  // line 8: backwards
   EXPECT_EQ(e.file(), "/logs/run40.csv");
   EXPECT_EQ(e.where(), "line 4");
   const std::string msg = e.what();
@@ -118,8 +119,9 @@ TEST(AnemometerLog, JunkLinesAreReportedWithFileAndLineNeverDropped) {
 }
 
 TEST(AnemometerLog, BadHeadersAndMissingClockAreClearErrors) {
-  EXPECT_NE(std::string(error_of("time_s,speed_furlongs\n0,1\n").what()).find("unknown unit 'furlongs'"),
-            std::string::npos);
+  EXPECT_NE(
+      std::string(error_of("time_s,speed_furlongs\n0,1\n").what()).find("unknown unit 'furlongs'"),
+      std::string::npos);
   EXPECT_NE(std::string(error_of("t,v\n0,1\n").what()).find("needs a time column"),
             std::string::npos);
   EXPECT_NE(std::string(error_of("time_s,speed_m_s,speed_mph\n0,1,2\n").what()).find("two speed"),

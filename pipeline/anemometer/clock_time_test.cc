@@ -17,14 +17,16 @@ TEST(ClockTime, ParsesTimesOfDayAndDates) {
   EXPECT_EQ(*b->day, 20799);  // 2026-12-12 is day 20799 of the Unix epoch
   EXPECT_EQ(*parse_clock_time("1970-01-01 00:00:00")->day, 0);
   EXPECT_EQ(*parse_clock_time("2000-03-01T00:00:00")->day, 11017);
-  for (const char* bad : {"7:15:03", "25:00:00", "12:60:00", "12:00:00.", "2026-13-01T00:00:00",
-                          "12:00", "noon", ""})
+  for (const char* bad :
+       {"7:15:03", "25:00:00", "12:60:00", "12:00:00.", "2026-13-01T00:00:00", "12:00", "noon", ""})
     EXPECT_FALSE(parse_clock_time(bad)) << bad;
 }
 
 TEST(ClockTime, DifferencesAcrossMidnightAndDays) {
-  EXPECT_DOUBLE_EQ(seconds_between(*parse_clock_time("23:59:50"), *parse_clock_time("00:00:10")), 20);
-  EXPECT_DOUBLE_EQ(seconds_between(*parse_clock_time("00:00:10"), *parse_clock_time("23:59:50")), -20);
+  EXPECT_DOUBLE_EQ(seconds_between(*parse_clock_time("23:59:50"), *parse_clock_time("00:00:10")),
+                   20);
+  EXPECT_DOUBLE_EQ(seconds_between(*parse_clock_time("00:00:10"), *parse_clock_time("23:59:50")),
+                   -20);
   EXPECT_DOUBLE_EQ(seconds_between(*parse_clock_time("2026-12-10T12:00:00"),
                                    *parse_clock_time("2026-12-12T12:00:01")),
                    2 * 86400 + 1);

@@ -87,7 +87,8 @@ class Campaign {
       return false;
     }
     progress_.begin(label, stage.name);
-    StageContext ctx{db, run_id, options_.force.count("all") > 0 || options_.force.count(stage.name) > 0,
+    StageContext ctx{db, run_id,
+                     options_.force.count("all") > 0 || options_.force.count(stage.name) > 0,
                      [&](std::int64_t done, std::int64_t total) {
                        if (g_stop_requests.load() > 1) throw Interrupted();
                        progress_.update(label, done, total);
@@ -220,7 +221,8 @@ DriverResult run_campaign(const std::string& manifest_path, const DriverOptions&
     if (f != "all" && !is_stage(f))
       throw InputError("--force", "", "unknown stage '" + f + "' (expected all, " + known + ")");
   if (!options.until.empty() && !is_stage(options.until))
-    throw InputError("--until", "", "unknown stage '" + options.until + "' (expected " + known + ")");
+    throw InputError("--until", "",
+                     "unknown stage '" + options.until + "' (expected " + known + ")");
   std::vector<StageEntry> stages;
   for (const auto& s : all_stages) {
     stages.push_back(s);
@@ -235,14 +237,16 @@ DriverResult run_campaign(const std::string& manifest_path, const DriverOptions&
 
   // One writer per store (store_lock.h): a second `windbob run` waits here,
   // then finds the first one's work fresh.
-  const store::StoreLock lock = store::StoreLock::acquire(result.store_path, [&](const std::string& holder) {
-    spdlog::warn("{}: in use by {}; waiting for it to finish", result.store_path, holder);
-  });
+  const store::StoreLock lock =
+      store::StoreLock::acquire(result.store_path, [&](const std::string& holder) {
+        spdlog::warn("{}: in use by {}; waiting for it to finish", result.store_path, holder);
+      });
   const store::Database db = store::Database::open(result.store_path);
   {
     store::Transaction tx(db);
-    store::put_campaign(db, {manifest.campaign, fs::absolute(manifest_path).lexically_normal().string(),
-                             read_text(manifest_path), ""});
+    store::put_campaign(db,
+                        {manifest.campaign, fs::absolute(manifest_path).lexically_normal().string(),
+                         read_text(manifest_path), ""});
     for (const auto& r : manifest.runs) store::put_run(db, run_record(r));
     tx.commit();
   }

@@ -17,10 +17,10 @@ namespace windbob::campaign {
 enum class ProgressStyle { kAuto, kTerminal, kLog };
 
 struct DriverOptions {
-  std::string store_path;        // empty: <manifest folder>/<campaign>.sqlite
+  std::string store_path;  // empty: <manifest folder>/<campaign>.sqlite
   int jobs = 1;
-  std::set<std::string> force;   // stage names, or "all"
-  std::string until;             // last stage to run (empty: all), e.g. kinematics
+  std::set<std::string> force;                    // stage names, or "all"
+  std::string until;                              // last stage to run (empty: all), e.g. kinematics
   ProgressStyle progress = ProgressStyle::kAuto;  // auto: terminal when stderr is a tty
 };
 

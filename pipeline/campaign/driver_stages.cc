@@ -4,11 +4,11 @@
 #include <stdexcept>
 
 #include "pipeline/diagnose/diagnose_stage.h"
-#include "pipeline/summary/reestimate_stage.h"
 #include "pipeline/estimate/estimate_stage.h"
-#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/fit/fit_stage.h"
 #include "pipeline/kinematics/kinematics_stage.h"
+#include "pipeline/summary/reestimate_stage.h"
+#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/video/decode_stage.h"
 #include "reports/report.h"
 #if WINDBOB_HAVE_VISION  // set by CMake once pipeline/vision exists
@@ -84,9 +84,11 @@ StageReport diagnose(const StageContext& c) {
   const auto out = diagnose::run_diagnose_stage(c.db, o);
   std::string named;
   for (const auto& r : out.record.rows)
-    if (r.verdict == "added" || r.verdict == "ambiguous") named += (named.empty() ? "" : ", ") + r.effect + " (" + r.verdict + ")";
+    if (r.verdict == "added" || r.verdict == "ambiguous")
+      named += (named.empty() ? "" : ", ") + r.effect + " (" + r.verdict + ")";
   return {out.skipped, 0, 0,
-          "final model " + out.record.final_model + (named.empty() ? ", nothing named" : ": " + named)};
+          "final model " + out.record.final_model +
+              (named.empty() ? ", nothing named" : ": " + named)};
 }
 
 // Every wind run again with the diagnosed model, beside the base estimates.
@@ -112,15 +114,15 @@ bool wind_runs(const store::RunRecord& r) { return r.kind == "wind"; }
 const std::vector<StageEntry>& driver_stages() {
   //  name          scope            after_all_runs  applies    run
   static const std::vector<StageEntry> table = {
-      {"decode",     Scope::kPerRun,   false, nullptr,   decode},
+    {"decode", Scope::kPerRun, false, nullptr, decode},
 #if WINDBOB_HAVE_VISION
-      {"track",      Scope::kPerRun,   false, nullptr,   track},
+    {"track", Scope::kPerRun, false, nullptr, track},
 #endif
-      {"kinematics", Scope::kPerRun,   true,  nullptr,   kinematics},
-      {"fit",        Scope::kCampaign, false, nullptr,   fit},
-      {"estimate",   Scope::kPerRun,   false, wind_runs, estimate},
-      {"summarize",  Scope::kCampaign, false, nullptr,   summarize},
-      {"report",     Scope::kCampaign, false, nullptr,   report},
+    {"kinematics", Scope::kPerRun, true, nullptr, kinematics},
+    {"fit", Scope::kCampaign, false, nullptr, fit},
+    {"estimate", Scope::kPerRun, false, wind_runs, estimate},
+    {"summarize", Scope::kCampaign, false, nullptr, summarize},
+    {"report", Scope::kCampaign, false, nullptr, report},
   };
   return table;
 }
@@ -128,7 +130,8 @@ const std::vector<StageEntry>& driver_stages() {
 const std::vector<StageEntry>& driver_stages_with_diagnose() {
   static const std::vector<StageEntry> table = [] {
     std::vector<StageEntry> t = driver_stages();
-    auto at = std::find_if(t.begin(), t.end(), [](const StageEntry& s) { return s.name == "report"; });
+    auto at =
+        std::find_if(t.begin(), t.end(), [](const StageEntry& s) { return s.name == "report"; });
     at = t.insert(at, {"diagnose", Scope::kCampaign, false, nullptr, diagnose});
     t.insert(at + 1, {"reestimate", Scope::kCampaign, false, nullptr, reestimate});
     return t;

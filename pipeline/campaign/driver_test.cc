@@ -34,7 +34,8 @@ Manifest write_campaign(const ScratchDir& dir, int n_frames = 45) {
     const char* id;
     RunKind kind;
     double amplitude_rad;
-  } runs[] = {{"free", RunKind::kFreeSwing, 1.2}, {"w30", RunKind::kWind, 0.15},
+  } runs[] = {{"free", RunKind::kFreeSwing, 1.2},
+              {"w30", RunKind::kWind, 0.15},
               {"w50", RunKind::kWind, 0.3}};
   for (const auto& r : runs) {
     video::testing::ClipSpec s;

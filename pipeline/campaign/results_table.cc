@@ -1,12 +1,12 @@
 #include "pipeline/campaign/results_table.h"
 
+#include "pipeline/store/database.h"
+#include "pipeline/store/estimates.h"
+#include "pipeline/store/runs.h"
 #include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/summary/direction_table.h"
 #include "pipeline/summary/quality.h"
 #include "pipeline/summary/summarize_stage.h"
-#include "pipeline/store/database.h"
-#include "pipeline/store/estimates.h"
-#include "pipeline/store/runs.h"
 
 namespace windbob::campaign {
 

@@ -40,8 +40,8 @@ std::string short_number(double v) {
 double number_in(const JsonReader& in, const std::string& key, double lo, double hi) {
   const double v = in.number(key);
   if (!(v >= lo && v <= hi))
-    in.fail(key, "expected a number in [" + short_number(lo) + ", " + short_number(hi) +
-                     "], got " + in.node()[key].dump());
+    in.fail(key, "expected a number in [" + short_number(lo) + ", " + short_number(hi) + "], got " +
+                     in.node()[key].dump());
   return v;
 }
 
@@ -60,8 +60,7 @@ std::string nonempty_string(const JsonReader& in, const std::string& key) {
 }
 
 template <size_t N>
-std::array<double, N> number_array(const JsonReader& in, const std::string& key,
-                                   const char* what) {
+std::array<double, N> number_array(const JsonReader& in, const std::string& key, const char* what) {
   const auto& v = in.node()[key];
   if (!v.is_array() || v.size() != N)
     in.fail(key, std::string("expected ") + what + ", got " + v.dump());
@@ -123,15 +122,17 @@ Apparatus read_apparatus(const JsonReader& in) {
   a.ball_mass_kg = positive(in, "ball_mass_kg", a.ball_mass_kg);
   a.ball_diameter_m = positive(in, "ball_diameter_m", a.ball_diameter_m);
   if (!in.has("string_length_m"))
-    in.fail("string_length_m", "missing (expected the free string length in metres, pivot "
-                               "to the ball's surface)");
+    in.fail("string_length_m",
+            "missing (expected the free string length in metres, pivot "
+            "to the ball's surface)");
   a.string_length_m = positive(in, "string_length_m", a.string_length_m);
   a.air_density_kg_m3 = positive(in, "air_density_kg_m3", a.air_density_kg_m3);
   a.air_viscosity_pa_s = positive(in, "air_viscosity_pa_s", a.air_viscosity_pa_s);
   a.gravity_m_s2 = positive(in, "gravity_m_s2", a.gravity_m_s2);
   a.string_length_uncertainty_m =
       uncertainty(in, "string_length_uncertainty_m", a.string_length_m, "string_length_m");
-  a.ball_mass_uncertainty_kg = uncertainty(in, "ball_mass_uncertainty_kg", a.ball_mass_kg, "ball_mass_kg");
+  a.ball_mass_uncertainty_kg =
+      uncertainty(in, "ball_mass_uncertainty_kg", a.ball_mass_kg, "ball_mass_kg");
   a.ball_diameter_uncertainty_m =
       uncertainty(in, "ball_diameter_uncertainty_m", a.ball_diameter_m, "ball_diameter_m");
   return a;
@@ -141,23 +142,30 @@ Apparatus read_apparatus(const JsonReader& in) {
 // contradict them: which one a stage used would otherwise be a guess.
 void check_against_calibration(const JsonReader& in, const Camera& c) {
   const CameraCalibration& cal = *c.calibration;
-  const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); };
+  const auto same = [](double a, double b) {
+    return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b));
+  };
   const std::string from = " (" + c.calibration_file + ")";
   if (c.focal_px && !same(*c.focal_px, cal.square_focal_px()))
-    in.fail("focal_px", "contradicts calibration_file's focal length " + std::to_string(cal.square_focal_px()) +
-                            " px" + from + ": give one of them");
-  if (c.principal_px && !(same((*c.principal_px)[0], cal.cx_px) && same((*c.principal_px)[1], cal.cy_px)))
-    in.fail("principal_px", "contradicts calibration_file's principal point" + from + ": give one of them");
+    in.fail("focal_px", "contradicts calibration_file's focal length " +
+                            std::to_string(cal.square_focal_px()) + " px" + from +
+                            ": give one of them");
+  if (c.principal_px &&
+      !(same((*c.principal_px)[0], cal.cx_px) && same((*c.principal_px)[1], cal.cy_px)))
+    in.fail("principal_px",
+            "contradicts calibration_file's principal point" + from + ": give one of them");
   if (c.distortion) {
     if (cal.fisheye) in.fail("distortion", "given beside a fisheye calibration_file" + from);
     for (size_t i = 0; i < 5; ++i)
       if (!same((*c.distortion)[i], i < cal.distortion.size() ? cal.distortion[i] : 0.0))
-        in.fail("distortion", "contradicts calibration_file's distortion_coefficients" + from + ": give one of them");
+        in.fail("distortion", "contradicts calibration_file's distortion_coefficients" + from +
+                                  ": give one of them");
   }
 }
 
 Camera read_camera(const JsonReader& in, const fs::path& dir, const ManifestReadOptions& opt) {
-  only_keys(in, {"pivot_px", "calibration_file", "focal_px", "principal_px", "distortion", "fps_uncertainty"});
+  only_keys(in, {"pivot_px", "calibration_file", "focal_px", "principal_px", "distortion",
+                 "fps_uncertainty"});
   Camera c;
   if (in.has("fps_uncertainty")) {
     c.fps_uncertainty = positive(in, "fps_uncertainty", 0);
@@ -169,17 +177,20 @@ Camera read_camera(const JsonReader& in, const fs::path& dir, const ManifestRead
   if (in.has("focal_px")) c.focal_px = positive(in, "focal_px", 0);
   if (in.has("principal_px")) {
     if (!c.focal_px)
-      in.fail("principal_px", "given without focal_px (the principal point is used only with a "
-                              "focal length in pixels)");
+      in.fail("principal_px",
+              "given without focal_px (the principal point is used only with a "
+              "focal length in pixels)");
     c.principal_px = number_array<2>(in, "principal_px", "[x, y] in pixels");
   }
   if (in.has("distortion")) {
     if (!c.focal_px)
-      in.fail("distortion", "given without focal_px (undistorting needs the focal length in pixels)");
+      in.fail("distortion",
+              "given without focal_px (undistorting needs the focal length in pixels)");
     const JsonReader d = in.child("distortion");
     only_keys(d, {"k1", "k2", "p1", "p2", "k3"});
-    c.distortion = std::array<double, 5>{d.number_or("k1", 0), d.number_or("k2", 0), d.number_or("p1", 0),
-                                         d.number_or("p2", 0), d.number_or("k3", 0)};
+    c.distortion =
+        std::array<double, 5>{d.number_or("k1", 0), d.number_or("k2", 0), d.number_or("p1", 0),
+                              d.number_or("p2", 0), d.number_or("k3", 0)};
   }
   if (in.has("calibration_file")) {
     c.calibration_file = file_path(in, "calibration_file", dir, opt.require_files);
@@ -239,9 +250,8 @@ Run read_run(const JsonReader& in, const fs::path& dir, const ManifestReadOption
   if (in.has("video_start_clock")) {
     r.video_start_clock = in.string("video_start_clock");
     if (!is_iso_clock(r.video_start_clock))
-      in.fail("video_start_clock",
-              "expected a local time \"YYYY-MM-DDTHH:MM:SS[.fff]\", got \"" +
-                  r.video_start_clock + "\"");
+      in.fail("video_start_clock", "expected a local time \"YYYY-MM-DDTHH:MM:SS[.fff]\", got \"" +
+                                       r.video_start_clock + "\"");
   }
   return r;
 }
@@ -250,8 +260,8 @@ std::string relative_to(const std::string& path, const fs::path& base_dir) {
   if (path.empty()) return path;
   const fs::path p(path);
   const fs::path base = base_dir.empty() ? fs::path(".") : base_dir;
-  const fs::path rel = fs::absolute(p).lexically_normal().lexically_relative(
-      fs::absolute(base).lexically_normal());
+  const fs::path rel =
+      fs::absolute(p).lexically_normal().lexically_relative(fs::absolute(base).lexically_normal());
   return rel.empty() ? p.string() : rel.string();
 }
 
@@ -286,8 +296,10 @@ Manifest manifest_from_json(const nlohmann::json& doc, const std::string& file,
   Manifest m;
   m.file = file;
   m.campaign = nonempty_string(in, "campaign");
-  if (!in.has("apparatus")) in.fail("apparatus", "missing (expected an object with at least "
-                                                 "string_length_m)");
+  if (!in.has("apparatus"))
+    in.fail("apparatus",
+            "missing (expected an object with at least "
+            "string_length_m)");
   m.apparatus = read_apparatus(in.child("apparatus"));
   if (in.has("camera")) m.camera = read_camera(in.child("camera"), dir, options);
   if (in.has("tracking")) m.tracking = read_tracking(in.child("tracking"));
@@ -305,14 +317,16 @@ Manifest manifest_from_json(const nlohmann::json& doc, const std::string& file,
   return m;
 }
 
-ApparatusAndCamera apparatus_and_camera_from_text(const std::string& text, const std::string& file) {
+ApparatusAndCamera apparatus_and_camera_from_text(const std::string& text,
+                                                  const std::string& file) {
   const nlohmann::json doc = JsonReader::parse_text(text, file);
   const JsonReader in(doc, file);
   in.require_object();
   ApparatusAndCamera out;
   if (in.has("apparatus")) out.apparatus = read_apparatus(in.child("apparatus"));
   if (in.has("camera"))
-    out.camera = read_camera(in.child("camera"), fs::path(file).parent_path(), {.require_files = false});
+    out.camera =
+        read_camera(in.child("camera"), fs::path(file).parent_path(), {.require_files = false});
   return out;
 }
 

@@ -51,7 +51,9 @@ struct Apparatus {
   double string_length_sigma_m() const {
     return string_length_uncertainty_m.value_or(kDefaultStringLengthUncertaintyM);
   }
-  double ball_mass_sigma_kg() const { return ball_mass_uncertainty_kg.value_or(kDefaultBallMassUncertaintyKg); }
+  double ball_mass_sigma_kg() const {
+    return ball_mass_uncertainty_kg.value_or(kDefaultBallMassUncertaintyKg);
+  }
   double ball_diameter_sigma_m() const {
     return ball_diameter_uncertainty_m.value_or(kDefaultBallDiameterUncertaintyM);
   }
@@ -96,10 +98,10 @@ struct Tracking {
 struct Run {
   std::string id;
   RunKind kind = RunKind::kWind;
-  std::optional<double> throttle_pct;   // blower throttle, 0..100
-  std::string video;                    // resolved path
-  std::string anemometer_log;           // resolved path; empty when absent
-  std::optional<double> anemometer_m_s; // single reading instead of a log
+  std::optional<double> throttle_pct;    // blower throttle, 0..100
+  std::string video;                     // resolved path
+  std::string anemometer_log;            // resolved path; empty when absent
+  std::optional<double> anemometer_m_s;  // single reading instead of a log
   // ISO-8601 local clock time of the video's first frame, e.g.
   // "2026-03-14T10:02:00"; lets a log with clock times be aligned to the video.
   std::string video_start_clock;

@@ -128,17 +128,20 @@ TEST_F(ManifestTest, ErrorsNameTheJsonPathAndWhatWasExpected) {
       {"/tracking/hsv_high", nullptr, "/tracking/hsv_high", "come together"},
       {"/runs", json::array(), "/runs", "at least one run"},
       {"/campaign", nullptr, "/campaign", "missing"},
-      {"/apparatus/string_length_uncertainty_m", 0, "/apparatus/string_length_uncertainty_m", "> 0"},
+      {"/apparatus/string_length_uncertainty_m", 0, "/apparatus/string_length_uncertainty_m",
+       "> 0"},
       {"/apparatus/string_length_uncertainty_m", 0.7, "/apparatus/string_length_uncertainty_m",
        "smaller than string_length_m (0.58), got 0.7"},
       {"/apparatus/ball_mass_uncertainty_kg", "0.1 g", "/apparatus/ball_mass_uncertainty_kg",
        "expected a number"},
       {"/apparatus/ball_mass_uncertainty_kg", 0.003, "/apparatus/ball_mass_uncertainty_kg",
        "smaller than ball_mass_kg"},
-      {"/apparatus/ball_diameter_uncertainty_m", -1e-4, "/apparatus/ball_diameter_uncertainty_m", "> 0"},
+      {"/apparatus/ball_diameter_uncertainty_m", -1e-4, "/apparatus/ball_diameter_uncertainty_m",
+       "> 0"},
       {"/apparatus/ball_diameter_uncertainty_m", 0.05, "/apparatus/ball_diameter_uncertainty_m",
        "smaller than ball_diameter_m"},
-      {"/camera/fps_uncertainty", 2, "/camera/fps_uncertainty", "fraction in (0, 0.5] (0.01 for ±1 %), got 2"},
+      {"/camera/fps_uncertainty", 2, "/camera/fps_uncertainty",
+       "fraction in (0, 0.5] (0.01 for ±1 %), got 2"},
       {"/camera/fps_uncertainty", 0, "/camera/fps_uncertainty", "> 0"},
       {"/camera/fps_uncertainty_pct", 1, "/camera/fps_uncertainty_pct", "unknown key"},
   };
@@ -295,7 +298,8 @@ TEST_F(ManifestTest, SchemaListsEveryKey) {
   doc["camera"]["fps_uncertainty"] = 0.015;
   const Manifest m = read_manifest(write(doc));
   const json written = manifest_to_json(m, dir_.string());
-  auto expect_subset = [](const json& obj, const std::set<std::string>& allowed, const std::string& where) {
+  auto expect_subset = [](const json& obj, const std::set<std::string>& allowed,
+                          const std::string& where) {
     for (const auto& [key, v] : obj.items())
       EXPECT_TRUE(allowed.count(key)) << where << "/" << key << " is written but not in the schema";
   };
@@ -306,8 +310,10 @@ TEST_F(ManifestTest, SchemaListsEveryKey) {
   for (const auto& r : written["runs"])
     expect_subset(r, keys(top["runs"]["items"]["properties"]), "/runs/i");
   // And every schema key is used by this fully populated document.
-  for (const auto& k : keys(top["apparatus"]["properties"])) EXPECT_TRUE(written["apparatus"].contains(k)) << k;
-  for (const auto& k : keys(top["camera"]["properties"])) EXPECT_TRUE(written["camera"].contains(k)) << k;
+  for (const auto& k : keys(top["apparatus"]["properties"]))
+    EXPECT_TRUE(written["apparatus"].contains(k)) << k;
+  for (const auto& k : keys(top["camera"]["properties"]))
+    EXPECT_TRUE(written["camera"].contains(k)) << k;
   std::set<std::string> run_keys;
   for (const auto& r : written["runs"])
     for (const auto& [key, v] : r.items()) run_keys.insert(key);

@@ -27,9 +27,9 @@ class JsonReader {
   const std::string& path() const { return path_; }
   bool has(const std::string& key) const { return node_->is_object() && node_->contains(key); }
 
-  JsonReader child(const std::string& key) const;     // required object member
-  JsonReader element(size_t index) const;             // array element
-  size_t array_size() const;                          // requires an array
+  JsonReader child(const std::string& key) const;  // required object member
+  JsonReader element(size_t index) const;          // array element
+  size_t array_size() const;                       // requires an array
 
   double number(const std::string& key) const;
   double number_or(const std::string& key, double fallback) const;

@@ -1,7 +1,7 @@
 #include "pipeline/diagnose/candidates.h"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 #include <set>
 
 namespace windbob::diagnose {
@@ -15,20 +15,40 @@ const std::vector<Candidate>& candidate_library() {
     // Every registered effect: a term of the model, refitted.
     for (int e = 0; e < model::kNumEffects; ++e) {
       const model::EffectInfo& info = model::effect_infos()[e];
-      out.push_back({info.id, info.magnitude, CandidateKind::refit, GlobalParam::effect(e),
+      out.push_back({info.id,
+                     info.magnitude,
+                     CandidateKind::refit,
+                     GlobalParam::effect(e),
                      info.acts_on,
                      {info.domain_min, info.domain_max, info.domain_open, info.domain_reason},
-                     PriorKind::none, info.domain_on_fitted});
+                     PriorKind::none,
+                     info.domain_on_fitted});
     }
     // Errors of what the user measured, and what the planar model cannot fit.
-    out.push_back({"length_offset", "delta_length_m", CandidateKind::refit, GlobalParam::length,
-                   "pendulum length (period)", {}, PriorKind::length});
-    out.push_back({"frame_rate", "fps_fraction", CandidateKind::refit, GlobalParam::time_scale,
+    out.push_back({"length_offset",
+                   "delta_length_m",
+                   CandidateKind::refit,
+                   GlobalParam::length,
+                   "pendulum length (period)",
+                   {},
+                   PriorKind::length});
+    out.push_back({"frame_rate",
+                   "fps_fraction",
+                   CandidateKind::refit,
+                   GlobalParam::time_scale,
                    "every time scale (period and decay alike)",
-                   {-1, inf, true, "a frame rate is positive"}, PriorKind::frame_rate});
-    out.push_back({"out_of_plane", "wind_azimuth_deg", CandidateKind::out_of_plane, GlobalParam::cd,
-                   "the ball's azimuth φ (apparent size, horizontal track)", {}});
-    out.push_back({"turbulence", "intensity", CandidateKind::turbulence, GlobalParam::cd,
+                   {-1, inf, true, "a frame rate is positive"},
+                   PriorKind::frame_rate});
+    out.push_back({"out_of_plane",
+                   "wind_azimuth_deg",
+                   CandidateKind::out_of_plane,
+                   GlobalParam::cd,
+                   "the ball's azimuth φ (apparent size, horizontal track)",
+                   {}});
+    out.push_back({"turbulence",
+                   "intensity",
+                   CandidateKind::turbulence,
+                   GlobalParam::cd,
                    "unmodelled low-frequency motion in steady wind",
                    {0, inf, false, "an RMS is not negative"}});
     return out;
@@ -66,14 +86,18 @@ MeasurementPriors::MeasurementPriors(const campaign::Apparatus& a, const campaig
 
 std::optional<double> prior_sigma(const Candidate& c, const MeasurementPriors& p) {
   switch (c.prior) {
-    case PriorKind::length: return p.length_sigma_m;
-    case PriorKind::frame_rate: return p.fps_sigma;
-    case PriorKind::none: break;
+    case PriorKind::length:
+      return p.length_sigma_m;
+    case PriorKind::frame_rate:
+      return p.fps_sigma;
+    case PriorKind::none:
+      break;
   }
   return std::nullopt;
 }
 
-Admissibility judge(const Candidate& c, double v, double sigma, const MeasurementPriors& p, double max_sigmas) {
+Admissibility judge(const Candidate& c, double v, double sigma, const MeasurementPriors& p,
+                    double max_sigmas) {
   Admissibility a;
   const Domain& d = c.domain;
   const bool below = d.open ? !(v > d.min) : !(v >= d.min);
@@ -82,8 +106,9 @@ Admissibility judge(const Candidate& c, double v, double sigma, const Measuremen
     const double bound = below ? d.min : d.max;
     if (std::isfinite(sigma) && std::abs(v - bound) <= domain_sigmas * sigma) {
       a.at_bound = true;
-      a.why = fmt::format("{} = {:.3g} ± {:.2g}: at its bound {:g} within the errors (the data do not ask for it)",
-                          c.parameter, v, sigma, bound);
+      a.why = fmt::format(
+          "{} = {:.3g} ± {:.2g}: at its bound {:g} within the errors (the data do not ask for it)",
+          c.parameter, v, sigma, bound);
     } else {
       a.physical = false;
       a.why = fmt::format("{} = {:.3g} {} {:g}: not physical ({})", c.parameter, v,
@@ -97,14 +122,18 @@ Admissibility judge(const Candidate& c, double v, double sigma, const Measuremen
   a.prior_penalty = z * z;
   if (std::abs(z) > max_sigmas) {
     a.plausible = false;
-    a.why = c.prior == PriorKind::length
-                ? fmt::format("a length offset of {:+.1f} mm is {:.1f}σ of the ±{:.1f} mm the pendulum length is "
-                              "known to (apparatus.string_length_uncertainty_m, ball_diameter_uncertainty_m): "
-                              "implausible beyond {:g}σ",
-                              1e3 * v, std::abs(z), 1e3 * *prior, max_sigmas)
-                : fmt::format("a frame-rate error of {:+.2f} % is {:.1f}σ of the ±{:.2f} % the frame rate is "
-                              "known to (camera.fps_uncertainty): implausible beyond {:g}σ",
-                              100 * v, std::abs(z), 100 * *prior, max_sigmas);
+    a.why =
+        c.prior == PriorKind::length
+            ? fmt::format(
+                  "a length offset of {:+.1f} mm is {:.1f}σ of the ±{:.1f} mm the pendulum length "
+                  "is "
+                  "known to (apparatus.string_length_uncertainty_m, ball_diameter_uncertainty_m): "
+                  "implausible beyond {:g}σ",
+                  1e3 * v, std::abs(z), 1e3 * *prior, max_sigmas)
+            : fmt::format(
+                  "a frame-rate error of {:+.2f} % is {:.1f}σ of the ±{:.2f} % the frame rate is "
+                  "known to (camera.fps_uncertainty): implausible beyond {:g}σ",
+                  100 * v, std::abs(z), 100 * *prior, max_sigmas);
   }
   return a;
 }
@@ -122,7 +151,8 @@ std::pair<double, double> fit_bounds(const Candidate& c, const model::ParamsD& m
       const double w = max_sigmas * p.fps_sigma;
       return {1 / (1 + w), w < 1 ? 1 / (1 - w) : inf};
     }
-    case PriorKind::none: break;
+    case PriorKind::none:
+      break;
   }
   // Open ends: a hair inside.
   const double lo = c.domain.open ? c.domain.min + 1e-9 : c.domain.min;
@@ -130,7 +160,8 @@ std::pair<double, double> fit_bounds(const Candidate& c, const model::ParamsD& m
   return {lo, hi};
 }
 
-double systematic_sigma(const Candidate& c, double v, const model::ParamsD& m, const MeasurementPriors& p) {
+double systematic_sigma(const Candidate& c, double v, const model::ParamsD& m,
+                        const MeasurementPriors& p) {
   if (c.global != GlobalParam::of<model::AddedMass>()) return 0;
   // Period and weight fix (1 + C_a)·ρV/m, so C_a carries the relative errors of
   // m and of V ∝ D³.
@@ -144,7 +175,8 @@ std::string separating_experiment(const std::string& a, const std::string& b) {
   if (is("added_mass", "length_offset"))
     return "measure the pivot-to-centre length directly (or swing the same ball on a second string "
            "length: a length offset shifts the period by a constant length, added mass by a "
-           "constant factor), or swing a heavier ball of the same diameter (added mass shrinks with "
+           "constant factor), or swing a heavier ball of the same diameter (added mass shrinks "
+           "with "
            "ball mass, a length offset does not)";
   if (is("added_mass", "frame_rate") || is("length_offset", "frame_rate"))
     return "film a stopwatch or an LED blinking at a known rate to check the true frame rate "

@@ -19,9 +19,9 @@
 namespace windbob::diagnose {
 
 enum class CandidateKind {
-  refit,       // a deterministic term: free one model parameter and refit
+  refit,         // a deterministic term: free one model parameter and refit
   out_of_plane,  // seen in φ, not in the planar fit
-  turbulence,  // stochastic forcing: excess low-frequency residual in wind runs
+  turbulence,    // stochastic forcing: excess low-frequency residual in wind runs
 };
 
 // Where a magnitude can lie at all, in the magnitude's unit.
@@ -40,7 +40,7 @@ struct Candidate {
   std::string parameter;  // name of the reported magnitude, with its unit
   CandidateKind kind = CandidateKind::refit;
   fit::GlobalParam global = fit::GlobalParam::cd;  // the parameter a refit frees
-  std::string acts_on;    // what it changes, for the evidence line
+  std::string acts_on;                             // what it changes, for the evidence line
   Domain domain;
   PriorKind prior = PriorKind::none;
   // The domain bounds the fitted parameter itself, not the reported magnitude

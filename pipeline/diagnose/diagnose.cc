@@ -1,8 +1,8 @@
 #include "pipeline/diagnose/diagnose.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 #include <set>
 
@@ -133,9 +133,10 @@ std::string evidence(const Candidate& c, const Disagreement& d) {
     if (m.wind_run && m.rms_rad > worst) worst = m.rms_rad, w = &m;
   if (w) {
     if (!s.empty()) s += "; ";
-    s += "worst wind run " + w->run_id + " (W " + fmt::format("{:.2f}", w->wind_m_s) + " m/s): RMS " +
-         fmt::format("{:.4f}", w->rms_rad * kDeg) + "°, period " + fmt::format("{:+.2f}", 100 * w->period_shift[0]) +
-         " %, with/against-wind asymmetry " + fmt::format("{:+.4f}", w->asymmetry_rad * kDeg) + "°";
+    s += "worst wind run " + w->run_id + " (W " + fmt::format("{:.2f}", w->wind_m_s) +
+         " m/s): RMS " + fmt::format("{:.4f}", w->rms_rad * kDeg) + "°, period " +
+         fmt::format("{:+.2f}", 100 * w->period_shift[0]) + " %, with/against-wind asymmetry " +
+         fmt::format("{:+.4f}", w->asymmetry_rad * kDeg) + "°";
   }
   (void)c;
   return s;
@@ -143,7 +144,8 @@ std::string evidence(const Candidate& c, const Disagreement& d) {
 
 // Where a residual no candidate explains lives (which runs, what shape), and
 // what kind of term would make it: the ending's message.
-std::string unexplained_signature(const Disagreement& d, const model::ParamsD& params, double ratio_limit) {
+std::string unexplained_signature(const Disagreement& d, const model::ParamsD& params,
+                                  double ratio_limit) {
   const double f0_hz = std::sqrt(params.gravity_m_s2 / params.length_m) / (2 * std::numbers::pi);
   std::vector<const RunMetrics*> carriers;
   for (const RunMetrics& m : d.runs)
@@ -163,20 +165,23 @@ std::string unexplained_signature(const Disagreement& d, const model::ParamsD& p
     if (std::isfinite(m.spectrum_peak_fraction) && m.spectrum_peak_fraction >= 0.3) {
       // Swings at large amplitude run slower than f0: a band, not a point.
       const double rel = m.spectrum_peak_hz / f0_hz;
-      const bool pendulum = (rel > 0.75 && rel < 1.15) || (rel > 1.8 && rel < 2.2) || (rel > 2.7 && rel < 3.3);
-      s += fmt::format(", a line at {:.1f} Hz with {:.0f} % of its residual power{}", m.spectrum_peak_hz,
-                       100 * m.spectrum_peak_fraction,
+      const bool pendulum =
+          (rel > 0.75 && rel < 1.15) || (rel > 1.8 && rel < 2.2) || (rel > 2.7 && rel < 3.3);
+      s += fmt::format(", a line at {:.1f} Hz with {:.0f} % of its residual power{}",
+                       m.spectrum_peak_hz, 100 * m.spectrum_peak_fraction,
                        pendulum ? " (the swing's own frequency or a harmonic)"
                                 : fmt::format(" (not the pendulum's {:.2f} Hz)", f0_hz));
       if (!pendulum) line_off_pendulum = true, line_hz = m.spectrum_peak_hz;
     }
     if (std::isfinite(m.low_frequency_fraction) && m.low_frequency_fraction >= 0.5) {
-      s += fmt::format(", {:.0f} % of it below half the pendulum frequency", 100 * m.low_frequency_fraction);
+      s += fmt::format(", {:.0f} % of it below half the pendulum frequency",
+                       100 * m.low_frequency_fraction);
       slow = true;
     }
     if (!m.wind_run && std::isfinite(m.amplitude_shift[0]) && std::isfinite(m.amplitude_shift[2])) {
       s += fmt::format(", amplitude {:+.1f}/{:+.1f}/{:+.1f} % vs model (early/middle/late)",
-                       100 * m.amplitude_shift[0], 100 * m.amplitude_shift[1], 100 * m.amplitude_shift[2]);
+                       100 * m.amplitude_shift[0], 100 * m.amplitude_shift[1],
+                       100 * m.amplitude_shift[2]);
       // The decay is wrong in a way that changes over the swing.
       decay = decay || std::abs(m.amplitude_shift[2] - m.amplitude_shift[0]) > 0.01;
     }
@@ -193,17 +198,21 @@ std::string unexplained_signature(const Disagreement& d, const model::ParamsD& p
         if (!lo || m.wind_m_s < lo->wind_m_s) lo = &m;
         if (!hi || m.wind_m_s > hi->wind_m_s) hi = &m;
       }
-    grows_with_wind = lo && hi && lo != hi && hi->rms_rad / hi->noise_rad > 1.5 * (lo->rms_rad / lo->noise_rad);
+    grows_with_wind =
+        lo && hi && lo != hi && hi->rms_rad / hi->noise_rad > 1.5 * (lo->rms_rad / lo->noise_rad);
     if (grows_with_wind) s += "; it grows with the wind speed";
   }
   std::string kind;
   if (line_off_pendulum)
-    kind = fmt::format("a periodic disturbance at {:.1f} Hz that the pendulum's equations do not make: look for a "
-                       "vibrating stand or camera, or a periodic tracking error, before adding physics",
-                       line_hz);
+    kind = fmt::format(
+        "a periodic disturbance at {:.1f} Hz that the pendulum's equations do not make: look for a "
+        "vibrating stand or camera, or a periodic tracking error, before adding physics",
+        line_hz);
   else if (grows_with_wind || (free_swing && decay))
-    kind = "a drag that depends on speed differently from the library's terms: try a Reynolds-dependent C_d "
-           "curve (the standard sphere drag curve, not a single power law)";
+    kind =
+        "a drag that depends on speed differently from the library's terms: try a "
+        "Reynolds-dependent C_d "
+        "curve (the standard sphere drag curve, not a single power law)";
   else if (wind && slow)
     kind = "slow motion in steady wind: an unsteady blower or gusts (a stochastic forcing)";
   else if (free_swing && !wind)
@@ -222,7 +231,8 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
 
   std::vector<const Candidate*> library;
   for (const Candidate& c : candidate_library())
-    if (o.effects.empty() || std::count(o.effects.begin(), o.effects.end(), c.effect)) library.push_back(&c);
+    if (o.effects.empty() || std::count(o.effects.begin(), o.effects.end(), c.effect))
+      library.push_back(&c);
 
   ModelSpec model;
   fit::FitResult current = wf.fit_full(model, nullptr);
@@ -280,11 +290,10 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
       row.rms_before_rad = current.residual_rms_rad;
       row.rms_after_rad = r.fit.residual_rms_rad;
       const double rss1 = rss(r.fit);
-      r.admissibility =
-          c->domain_on_fitted
-              ? judge(*c, e->value, e->sigma * std::sqrt(n_total / std::max(ne, 1.0)), o.priors,
-                      o.max_prior_sigmas)
-              : judge(*c, row.value, row.sigma, o.priors, o.max_prior_sigmas);
+      r.admissibility = c->domain_on_fitted
+                            ? judge(*c, e->value, e->sigma * std::sqrt(n_total / std::max(ne, 1.0)),
+                                    o.priors, o.max_prior_sigmas)
+                            : judge(*c, row.value, row.sigma, o.priors, o.max_prior_sigmas);
       r.delta_bic = ne * std::log(rss1 / rss0) + std::log(ne);
       row.prior_penalty = r.admissibility.prior_penalty;
       row.score = r.delta_bic + row.prior_penalty;
@@ -316,31 +325,39 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
     std::vector<const Refit*> group;
     if (best)
       for (const Refit& r : refits)
-        if (r.significant && r.row.score <= best->row.score + o.ambiguity_margin) group.push_back(&r);
-    const std::string ev = evidence(*find_candidate(best ? best->row.effect : "turbulence"), st.before);
+        if (r.significant && r.row.score <= best->row.score + o.ambiguity_margin)
+          group.push_back(&r);
+    const std::string ev =
+        evidence(*find_candidate(best ? best->row.effect : "turbulence"), st.before);
     for (Refit& r : refits) {
       CandidateOutcome row = r.row;
       row.step = step;
       const bool in_group = std::find(group.begin(), group.end(), &r) != group.end();
       const std::string prior =
-          row.prior_penalty > 0 ? fmt::format(" + prior {:.1f} = score {:.1f}", row.prior_penalty, row.score) : "";
+          row.prior_penalty > 0
+              ? fmt::format(" + prior {:.1f} = score {:.1f}", row.prior_penalty, row.score)
+              : "";
       const std::string head = fmt::format(
-          "{} = {:.4g} ± {:.2g}; RMS {:.4f}° → {:.4f}°, explains {:.0f} % of the excess over the noise floor, "
+          "{} = {:.4g} ± {:.2g}; RMS {:.4f}° → {:.4f}°, explains {:.0f} % of the excess over the "
+          "noise floor, "
           "ΔBIC {:.1f}{}, held-out RMS {:.4f}° → {}",
           row.parameter, row.value, row.sigma, row.rms_before_rad * kDeg, row.rms_after_rad * kDeg,
           100 * row.explained, r.delta_bic, prior, row.heldout_rms_before_rad * kDeg,
-          std::isfinite(row.heldout_rms_after_rad) ? fmt::format("{:.4f}°", row.heldout_rms_after_rad * kDeg)
-                                                   : std::string("not predicted"));
+          std::isfinite(row.heldout_rms_after_rad)
+              ? fmt::format("{:.4f}°", row.heldout_rms_after_rad * kDeg)
+              : std::string("not predicted"));
       if (!r.admissibility.admissible()) {
         row.verdict = "rejected";
         row.message = r.admissibility.why + " — " + head;
       } else if (!in_group) {
         row.verdict = "rejected";
-        row.message = head + (r.significant ? fmt::format(" (significant, but its score is {:.1f} above {}'s: "
-                                                          "clearly worse, beyond the margin of {:g})",
-                                                          row.score - best->row.score, best->row.effect,
-                                                          o.ambiguity_margin)
-                                            : " (not significant: " + r.not_significant + ")");
+        row.message =
+            head +
+            (r.significant
+                 ? fmt::format(" (significant, but its score is {:.1f} above {}'s: "
+                               "clearly worse, beyond the margin of {:g})",
+                               row.score - best->row.score, best->row.effect, o.ambiguity_margin)
+                 : " (not significant: " + r.not_significant + ")");
       } else if (group.size() == 1) {
         row.verdict = "added";
         row.message = ev + " → " + row.effect + " (acts on " + find_candidate(row.effect)->acts_on +
@@ -353,11 +370,13 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
             others += (others.empty() ? "" : "; ") + g->row.effect + ": " +
                       separating_experiment(row.effect, g->row.effect);
           }
-        row.message = ev + " → " + row.effect +
-                      fmt::format(" explains the data as well as its look-alike(s) (scores within {:g} of the "
-                                  "best, {}): ",
-                                  o.ambiguity_margin, best->row.effect) +
-                      head + ". To separate: " + others;
+        row.message =
+            ev + " → " + row.effect +
+            fmt::format(
+                " explains the data as well as its look-alike(s) (scores within {:g} of the "
+                "best, {}): ",
+                o.ambiguity_margin, best->row.effect) +
+            head + ". To separate: " + others;
       }
       st.candidates.push_back(row);
     }
@@ -419,16 +438,19 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           double scatter = 0;
           for (const RunMetrics& m : st.before.runs)
             if (m.wind_run && m.phi_mean_rad && m.n_phi >= 20)
-              scatter += std::pow(*m.phi_mean_rad - mean, 2) / std::pow(std::max(*m.phi_noise_rad, 1e-6), 2);
+              scatter += std::pow(*m.phi_mean_rad - mean, 2) /
+                         std::pow(std::max(*m.phi_noise_rad, 1e-6), 2);
           const double n_runs = sw * sw / sw2;  // effective number of runs
           const double se_runs = n_runs > 1.05 ? std::sqrt(scatter / sw / (n_runs - 1)) : 0;
           const double sigma = std::max(1 / std::sqrt(sw), se_runs);
           row.value = mean * kDeg;
           row.sigma = sigma * kDeg;
           row.score = -std::abs(mean) / sigma;
-          significant = std::abs(mean) >= o.phi_sigmas * sigma && std::abs(mean) >= o.min_azimuth_rad;
+          significant =
+              std::abs(mean) >= o.phi_sigmas * sigma && std::abs(mean) >= o.min_azimuth_rad;
           row.message = "the ball hangs out of the camera's plane in steady wind: azimuth φ = " +
-                        fmt::format("{:.2f}", row.value) + " ± " + fmt::format("{:.2f}", row.sigma) + "° over " +
+                        fmt::format("{:.2f}", row.value) + " ± " +
+                        fmt::format("{:.2f}", row.sigma) + "° over " +
                         std::to_string(runs_with_phi) + " wind run(s)";
         }
       } else {  // turbulence
@@ -441,7 +463,8 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           if (!m.wind_run) continue;
           const auto& res = current.runs[k].residual_rad;
           const size_t h = res.size() / 2;
-          std::vector<double> t(wf.samples()[k].t_s.begin() + static_cast<long>(h), wf.samples()[k].t_s.end());
+          std::vector<double> t(wf.samples()[k].t_s.begin() + static_cast<long>(h),
+                                wf.samples()[k].t_s.end());
           std::vector<double> r(res.begin() + static_cast<long>(h), res.end());
           double v = 0;
           for (double x : r) v += x * x;
@@ -450,8 +473,10 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           corr += correlation_length(r);
           gusts.push_back(estimate_gusts(current.params, m.wind_m_s, t, r, m.noise_rad));
           // Sampling error of a variance from n / correlation independent samples.
-          stat_rel.push_back(std::sqrt(0.5 * correlation_length(r) / static_cast<double>(std::max<size_t>(r.size(), 1))));
-          per_run += (per_run.empty() ? "" : ", ") + m.run_id + " " + fmt::format("{:.3f}", gusts.back().intensity);
+          stat_rel.push_back(std::sqrt(0.5 * correlation_length(r) /
+                                       static_cast<double>(std::max<size_t>(r.size(), 1))));
+          per_run += (per_run.empty() ? "" : ", ") + m.run_id + " " +
+                     fmt::format("{:.3f}", gusts.back().intensity);
         }
         if (gusts.empty()) {
           row.message = "no wind run to look for gusts in";
@@ -469,7 +494,8 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           }
           row.value = sw > 0 ? std::sqrt(swi2 / sw) : 0;
           double sd = 0;
-          for (const GustEstimate& g : gusts) sd += std::pow(g.gain_rad, 4) * std::pow(g.intensity - row.value, 2);
+          for (const GustEstimate& g : gusts)
+            sd += std::pow(g.gain_rad, 4) * std::pow(g.intensity - row.value, 2);
           const double n_runs = sw > 0 ? sw * sw / sw2 : 0;  // effective number of runs
           double stat = 0;
           for (size_t k = 0; k < gusts.size(); ++k)
@@ -479,14 +505,17 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
           // campaign may share a gust history and agree better than chance).
           row.sigma = std::max(n_runs > 1.05 ? std::sqrt(sd / sw / (n_runs - 1)) : 0.0, stat);
           row.score = -ratio;
-          significant = ratio >= o.turbulence_variance_ratio && corr > 3 &&
-                        row.value >= o.min_gust_intensity;
-          row.message = "settled wind runs keep moving: residual variance " + fmt::format("{:.1f}", ratio) +
-                        "× the measurement noise, correlated over " + fmt::format("{:.0f}", corr) +
-                        " samples; gust intensity from the residual spectrum over the pendulum's "
-                        "response (per run " + per_run + "; weighted by the runs' response to gusts): " +
-                        fmt::format("{:.3f}", row.value) + " ± " + fmt::format("{:.3f}", row.sigma) +
-                        " (a stochastic forcing: it does not shrink a deterministic residual)";
+          significant =
+              ratio >= o.turbulence_variance_ratio && corr > 3 && row.value >= o.min_gust_intensity;
+          row.message =
+              "settled wind runs keep moving: residual variance " + fmt::format("{:.1f}", ratio) +
+              "× the measurement noise, correlated over " + fmt::format("{:.0f}", corr) +
+              " samples; gust intensity from the residual spectrum over the pendulum's "
+              "response (per run " +
+              per_run +
+              "; weighted by the runs' response to gusts): " + fmt::format("{:.3f}", row.value) +
+              " ± " + fmt::format("{:.3f}", row.sigma) +
+              " (a stochastic forcing: it does not shrink a deterministic residual)";
         }
       }
       row.verdict = "rejected";
@@ -514,18 +543,22 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
     none.rms_before_rad = none.rms_after_rad = current.residual_rms_rad;
     const double floor_rad = st.before.noise_rad;
     const double ratio = floor_rad > 0 ? current.residual_rms_rad / floor_rad : INFINITY;
-    const std::string numbers = fmt::format("residual {:.4f}° = {:.1f}× the noise floor {:.4f}°",
-                                            current.residual_rms_rad * kDeg, ratio, floor_rad * kDeg);
+    const std::string numbers =
+        fmt::format("residual {:.4f}° = {:.1f}× the noise floor {:.4f}°",
+                    current.residual_rms_rad * kDeg, ratio, floor_rad * kDeg);
     if (added.count("turbulence")) {
       none.verdict = "none";
-      none.message = "no candidate is significant: what is left is the named stochastic forcing (" + numbers + ")";
+      none.message = "no candidate is significant: what is left is the named stochastic forcing (" +
+                     numbers + ")";
     } else if (ratio > o.unexplained_ratio) {
       none.verdict = "unexplained";
       none.message = "unexplained: " + numbers + "; " +
                      unexplained_signature(st.before, current.params, o.unexplained_ratio);
     } else {
       none.verdict = "none";
-      none.message = "no candidate is significant: the model explains the data to its noise floor (" + numbers + ")";
+      none.message =
+          "no candidate is significant: the model explains the data to its noise floor (" +
+          numbers + ")";
     }
     none.runs = gaps(current, nullptr);
     st.candidates.push_back(none);
@@ -538,12 +571,13 @@ Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& 
   for (const auto& e : model.effects) out.model.push_back(e);
   // The report.
   std::string& s = out.summary;
-  s += "base model: C_d = " + fmt::format("{:.4f}", out.base_fit.params.drag_coefficient) + ", residual RMS " +
-       fmt::format("{:.4f}", out.base_fit.residual_rms_rad * kDeg) + "°\n";
+  s += "base model: C_d = " + fmt::format("{:.4f}", out.base_fit.params.drag_coefficient) +
+       ", residual RMS " + fmt::format("{:.4f}", out.base_fit.residual_rms_rad * kDeg) + "°\n";
   for (const DiagnoseStep& st : out.steps) {
     s += "step " + std::to_string(st.step) + ": " + st.before.summary();
     for (const CandidateOutcome& c : st.candidates)
-      if (c.verdict != "rejected") s += "  [" + c.verdict + "] " + c.effect + ": " + c.message + "\n";
+      if (c.verdict != "rejected")
+        s += "  [" + c.verdict + "] " + c.effect + ": " + c.message + "\n";
   }
   s += "final model: ";
   for (size_t i = 0; i < out.model.size(); ++i) s += (i ? " + " : "") + out.model[i];

@@ -20,13 +20,13 @@
 namespace windbob::diagnose {
 
 struct DiagnoseRun {
-  fit::RunSamples samples;     // the fit window
-  std::vector<double> phi_rad; // out-of-plane angle at the same samples (may be empty)
+  fit::RunSamples samples;      // the fit window
+  std::vector<double> phi_rad;  // out-of-plane angle at the same samples (may be empty)
 };
 
 struct DiagnoseOptions {
-  model::ParamsD manifest;          // the apparatus as the manifest describes it
-  std::vector<std::string> effects; // candidates to try; empty: the whole library
+  model::ParamsD manifest;           // the apparatus as the manifest describes it
+  std::vector<std::string> effects;  // candidates to try; empty: the whole library
   int max_steps = 4;
   // How well the user knows the length and the frame rate (the manifest's
   // uncertainties); a fitted error of either is judged against it.
@@ -50,7 +50,7 @@ struct DiagnoseOptions {
   // white tracking noise; the correlated part of video tracking error leaves a
   // complete model at about 2× it, so the line sits at 3×.
   double unexplained_ratio = 3.0;
-  double heldout_fraction = 0.4;    // last part of every run predicted, not fitted
+  double heldout_fraction = 0.4;  // last part of every run predicted, not fitted
   // Out-of-plane: |mean φ| ≥ this many standard errors and ≥ min_azimuth.
   double phi_sigmas = 5;
   double min_azimuth_rad = 0.5 * 3.14159265358979 / 180;
@@ -75,12 +75,12 @@ struct CandidateOutcome {
   std::string parameter;  // its magnitude's name
   double value = 0, sigma = NAN;
   double rms_before_rad = 0, rms_after_rad = 0;  // pooled over the campaign
-  double score = 0;        // ΔBIC against the step's current model plus the prior (lower is better)
+  double score = 0;  // ΔBIC against the step's current model plus the prior (lower is better)
   double prior_penalty = 0;  // (value / σ_prior)², included in score
-  std::string verdict;     // added | rejected | ambiguous | none | unexplained
-  double explained = 0;    // fraction of the excess residual variance explained
+  std::string verdict;       // added | rejected | ambiguous | none | unexplained
+  double explained = 0;      // fraction of the excess residual variance explained
   double heldout_rms_before_rad = NAN, heldout_rms_after_rad = NAN;
-  std::string message;     // evidence, and the separating experiment when ambiguous
+  std::string message;  // evidence, and the separating experiment when ambiguous
   std::vector<RunGap> runs;
 };
 
@@ -98,9 +98,9 @@ struct Diagnosis {
   fit::FitResult base_fit;
   fit::FitResult final_fit;
   std::vector<DiagnoseStep> steps;
-  std::vector<std::string> named;   // every effect added, in order
-  std::vector<std::string> model;   // the final model's terms ("base", then effects)
-  std::string summary;              // human-readable report of the whole workflow
+  std::vector<std::string> named;  // every effect added, in order
+  std::vector<std::string> model;  // the final model's terms ("base", then effects)
+  std::string summary;             // human-readable report of the whole workflow
 };
 
 Diagnosis diagnose(const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& options);

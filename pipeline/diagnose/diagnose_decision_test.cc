@@ -28,13 +28,14 @@ testing::CampaignSpec small(const std::string& effect, double value) {
 }
 
 // Diagnoses and prints every row, so a failure shows the whole decision.
-Diagnosis diagnosed(const std::string& name, const std::vector<DiagnoseRun>& runs, const DiagnoseOptions& o) {
+Diagnosis diagnosed(const std::string& name, const std::vector<DiagnoseRun>& runs,
+                    const DiagnoseOptions& o) {
   Diagnosis d = diagnose(runs, o);
   std::printf("%s:\n%s", name.c_str(), d.summary.c_str());
   for (const DiagnoseStep& st : d.steps)
     for (const CandidateOutcome& c : st.candidates)
-      std::printf("  step %d %-16s %-11s value %-10.4g score %-10.1f %.200s\n", c.step, c.effect.c_str(),
-                  c.verdict.c_str(), c.value, c.score, c.message.c_str());
+      std::printf("  step %d %-16s %-11s value %-10.4g score %-10.1f %.200s\n", c.step,
+                  c.effect.c_str(), c.verdict.c_str(), c.value, c.score, c.message.c_str());
   return d;
 }
 
@@ -61,8 +62,8 @@ void expect_admissible(const Diagnosis& d) {
   for (const DiagnoseStep& st : d.steps)
     for (const CandidateOutcome& c : st.candidates) {
       if (!named(c)) continue;
-      if (c.effect == "added_mass" || c.effect == "linear_damping" || c.effect == "coulomb_friction" ||
-          c.effect == "pivot_stiffness") {
+      if (c.effect == "added_mass" || c.effect == "linear_damping" ||
+          c.effect == "coulomb_friction" || c.effect == "pivot_stiffness") {
         EXPECT_GE(c.value, 0) << "step " << c.step << " " << c.effect << ": " << c.message;
       }
       if (c.effect == "length_offset") {
@@ -82,8 +83,8 @@ void expect_continues_with_the_best(const Diagnosis& d) {
       if (!named(c) || &c == chosen) continue;
       EXPECT_LE(chosen->score, c.score) << "step " << st.step << ": went on with " << chosen->effect
                                         << " over " << c.effect << ": " << c.message;
-      EXPECT_LE(c.score, chosen->score + 10) << "step " << st.step << ": " << c.effect
-                                             << " is not a look-alike of " << chosen->effect;
+      EXPECT_LE(c.score, chosen->score + 10)
+          << "step " << st.step << ": " << c.effect << " is not a look-alike of " << chosen->effect;
     }
   }
 }
@@ -98,7 +99,8 @@ TEST(Admissibility, DomainsPriorsAndBounds) {
   EXPECT_EQ(k.why.rfind("k_n_m_rad = -0.00035 < 0: not physical (", 0), 0u) << k.why;
   // The open interval of the wake asymmetry excludes its ends.
   EXPECT_FALSE(judge(*find_candidate("wake_asymmetry"), 1.0, 1e-3, p, 4).admissible());
-  EXPECT_NE(judge(*find_candidate("wake_asymmetry"), -1.2, 1e-3, p, 4).why.find("a = -1.2 <= -1: not physical"),
+  EXPECT_NE(judge(*find_candidate("wake_asymmetry"), -1.2, 1e-3, p, 4)
+                .why.find("a = -1.2 <= -1: not physical"),
             std::string::npos);
   EXPECT_TRUE(judge(*find_candidate("wake_asymmetry"), 0.3, 1e-3, p, 4).admissible());
   // Just below zero within its own errors: at the bound, rejected, not "unphysical".
@@ -116,7 +118,8 @@ TEST(Admissibility, DomainsPriorsAndBounds) {
   // A user who knows the string only to ±1 cm admits the same offset.
   campaign::Apparatus loose;
   loose.string_length_uncertainty_m = 0.01;
-  const Admissibility l2 = judge(*find_candidate("length_offset"), -0.0238, 1e-5, MeasurementPriors(loose, {}), 4);
+  const Admissibility l2 =
+      judge(*find_candidate("length_offset"), -0.0238, 1e-5, MeasurementPriors(loose, {}), 4);
   EXPECT_TRUE(l2.admissible());
   EXPECT_NEAR(l2.prior_penalty, std::pow(0.0238 / std::hypot(0.01, 0.00025), 2), 1e-9);
   // Bounds that hold an added term admissible in later refits.
@@ -190,7 +193,8 @@ TEST(DiagnoseDecision, AResidualNoCandidateHasEndsUnexplained) {
   for (DiagnoseRun& r : runs)
     if (!r.samples.wind_run)
       for (size_t i = 0; i < r.samples.t_s.size(); ++i)
-        r.samples.theta_rad[i] += amplitude_rad * std::sin(2 * std::numbers::pi * f_hz * r.samples.t_s[i]);
+        r.samples.theta_rad[i] +=
+            amplitude_rad * std::sin(2 * std::numbers::pi * f_hz * r.samples.t_s[i]);
   const Diagnosis d = diagnosed("vibration", runs, o);
   ASSERT_FALSE(d.steps.empty());
   const CandidateOutcome& last = d.steps.back().candidates.back();

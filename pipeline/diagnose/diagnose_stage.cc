@@ -34,7 +34,8 @@ void add_metrics(std::vector<store::DiscrepancyMetric>& out, int step, const Dis
     sw += 1, sx += m.wind_m_s, sy += m.period_shift[0];
     sxx += m.wind_m_s * m.wind_m_s, sxy += m.wind_m_s * m.period_shift[0];
   }
-  if (sw >= 2 && sw * sxx - sx * sx > 0) put("", "period_shift_per_m_s", (sw * sxy - sx * sy) / (sw * sxx - sx * sx));
+  if (sw >= 2 && sw * sxx - sx * sx > 0)
+    put("", "period_shift_per_m_s", (sw * sxy - sx * sy) / (sw * sxx - sx * sx));
   static const char* thirds[] = {"early", "middle", "late"};
   for (const RunMetrics& m : d.runs) {
     put(m.run_id, "rms_rad", m.rms_rad);
@@ -82,7 +83,8 @@ store::DiagnosisRecord diagnosis_record(const Diagnosis& d) {
       r.heldout_rms_before_rad = c.heldout_rms_before_rad;
       r.heldout_rms_after_rad = c.heldout_rms_after_rad;
       r.message = c.message;
-      for (const RunGap& g : c.runs) r.runs.push_back({g.run_id, g.rms_before_rad, g.rms_after_rad});
+      for (const RunGap& g : c.runs)
+        r.runs.push_back({g.run_id, g.rms_before_rad, g.rms_after_rad});
       rec.rows.push_back(std::move(r));
     }
   }
@@ -91,11 +93,13 @@ store::DiagnosisRecord diagnosis_record(const Diagnosis& d) {
 
 DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const DiagnoseStageOptions& o) {
   const auto campaign = store::get_campaign(db);
-  if (!campaign) throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
+  if (!campaign)
+    throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
   DiagnoseOptions dopt;
   dopt.manifest = campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
   {
-    const auto known = campaign::apparatus_and_camera_from_text(campaign->manifest_json, campaign->manifest_path);
+    const auto known =
+        campaign::apparatus_and_camera_from_text(campaign->manifest_json, campaign->manifest_path);
     dopt.priors = MeasurementPriors(known.apparatus, known.camera);
   }
   dopt.effects = o.effects;
@@ -106,18 +110,24 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
 
   DiagnoseStageOutcome out;
   std::vector<std::vector<double>> phi;
-  const std::vector<fit::RunSamples> samples = fit::load_fit_runs(db, true, true, {}, &out.warnings, &phi);
+  const std::vector<fit::RunSamples> samples =
+      fit::load_fit_runs(db, true, true, {}, &out.warnings, &phi);
   if (samples.empty()) throw std::runtime_error(db.path() + ": no run with angles to diagnose");
   bool has_free = false;
   for (const auto& s : samples) has_free = has_free || !s.wind_run;
-  if (!has_free) out.warnings.push_back("no free-swing run: C_d and the wind of each run are told apart by the wind runs' dynamics alone");
+  if (!has_free)
+    out.warnings.push_back(
+        "no free-swing run: C_d and the wind of each run are told apart by the wind runs' dynamics "
+        "alone");
 
-  nlohmann::json inputs = {{"effects", o.effects}, {"max_steps", o.max_steps},
+  nlohmann::json inputs = {{"effects", o.effects},
+                           {"max_steps", o.max_steps},
                            {"apparatus", model::params_to_json(dopt.manifest)},
-                           {"priors", {{"length_sigma_m", dopt.priors.length_sigma_m},
-                                       {"fps_sigma", dopt.priors.fps_sigma},
-                                       {"ball_mass_sigma_kg", dopt.priors.ball_mass_sigma_kg},
-                                       {"ball_diameter_sigma_m", dopt.priors.ball_diameter_sigma_m}}}};
+                           {"priors",
+                            {{"length_sigma_m", dopt.priors.length_sigma_m},
+                             {"fps_sigma", dopt.priors.fps_sigma},
+                             {"ball_mass_sigma_kg", dopt.priors.ball_mass_sigma_kg},
+                             {"ball_diameter_sigma_m", dopt.priors.ball_diameter_sigma_m}}}};
   bool traceable = true;
   for (const auto& r : samples) {
     const auto k = store::latest_ok_stage_run(db, "kinematics", r.run_id);
@@ -125,7 +135,8 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
     inputs["runs"][r.run_id] = k ? k->stage_run_id : -1;
   }
   const std::string hash = params_hash(inputs);
-  if (!o.force && traceable && store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+  if (!o.force && traceable &&
+      store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
     if (auto last = store::get_diagnosis(db)) {
       out.skipped = true;
       out.record = *last;
@@ -133,13 +144,15 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
     }
   }
 
-  const std::int64_t stage_run = store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
+  const std::int64_t stage_run =
+      store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
   try {
     std::vector<DiagnoseRun> runs;
     for (size_t k = 0; k < samples.size(); ++k) runs.push_back({samples[k], phi[k]});
     const auto t0 = std::chrono::steady_clock::now();
     const Diagnosis d = diagnose(runs, dopt);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     store::DiagnosisRecord rec = diagnosis_record(d);
     rec.stage_run_id = stage_run;
@@ -157,7 +170,8 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
     std::string named;
     for (const auto& e : d.named) named += (named.empty() ? "" : ", ") + e;
     store::finish_stage_run(db, stage_run, "ok",
-                            "final model " + rec.final_model + (named.empty() ? " (nothing named)" : ""));
+                            "final model " + rec.final_model +
+                                (named.empty() ? " (nothing named)" : ""));
     tx.commit();
     out.record = store::get_diagnosis(db).value();
     return out;

@@ -29,6 +29,7 @@ struct DiagnoseStageOutcome {
 // The rows and metrics of a diagnosis as the store keeps them.
 store::DiagnosisRecord diagnosis_record(const Diagnosis& d);
 
-DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const DiagnoseStageOptions& options);
+DiagnoseStageOutcome run_diagnose_stage(const store::Database& db,
+                                        const DiagnoseStageOptions& options);
 
 }  // namespace windbob::diagnose

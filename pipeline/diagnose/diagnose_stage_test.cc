@@ -62,9 +62,14 @@ TEST_F(DiagnoseStageTest, StoresTheWholeDiagnosis) {
                            R"({"campaign": "c", "apparatus": {"string_length_m": 0.58}})", ""});
   for (const auto& r : runs) {
     const bool wind = r.samples.wind_run;
-    store::put_run(db, {r.samples.run_id, wind ? "wind" : "free_swing",
-                        wind ? std::optional<double>(50) : std::nullopt, "/v/" + r.samples.run_id + ".mp4",
-                        {}, {}, {}, {}});
+    store::put_run(db, {r.samples.run_id,
+                        wind ? "wind" : "free_swing",
+                        wind ? std::optional<double>(50) : std::nullopt,
+                        "/v/" + r.samples.run_id + ".mp4",
+                        {},
+                        {},
+                        {},
+                        {}});
     put_kinematics(db, r);
   }
 
@@ -88,7 +93,8 @@ TEST_F(DiagnoseStageTest, StoresTheWholeDiagnosis) {
   EXPECT_EQ(d->rows.back().verdict, "none");
   // Metrics of the first step, and the before/after fits for the figure.
   bool has_period = false;
-  for (const auto& m : d->metrics) has_period = has_period || (m.run_id == "free" && m.metric == "period_shift_late");
+  for (const auto& m : d->metrics)
+    has_period = has_period || (m.run_id == "free" && m.metric == "period_shift_late");
   EXPECT_TRUE(has_period);
   ASSERT_TRUE(d->base_fit_id && d->final_fit_id);
   const auto before = store::get_fit(db, *d->base_fit_id);
@@ -110,7 +116,8 @@ TEST_F(DiagnoseStageTest, BadMeasurementUncertaintyNamesFileAndKey) {
   store::Database db = store::Database::open(path());
   store::put_campaign(db, {"c", "/data/m.json",
                            R"({"campaign": "c", "apparatus": {"string_length_m": 0.58},
-                               "camera": {"fps_uncertainty": 2}})", ""});
+                               "camera": {"fps_uncertainty": 2}})",
+                           ""});
   try {
     run_diagnose_stage(db, {});
     FAIL() << "no error";

@@ -72,7 +72,8 @@ Disagreement measure_disagreement(const fit::FitResult& f, const std::vector<fit
   Disagreement d;
   double sum_sq = 0, sum_noise = 0;
   long total = 0;
-  const double f0_hz = std::sqrt(f.params.gravity_m_s2 / f.params.length_m) / (2 * std::numbers::pi);
+  const double f0_hz =
+      std::sqrt(f.params.gravity_m_s2 / f.params.length_m) / (2 * std::numbers::pi);
   for (size_t k = 0; k < runs.size(); ++k) {
     const fit::RunSamples& run = runs[k];
     const fit::RunFitResult& rf = f.runs[k];
@@ -109,7 +110,8 @@ Disagreement measure_disagreement(const fit::FitResult& f, const std::vector<fit
       double late = 0;
       for (size_t i = n / 2; i < n; ++i) late += r[i] * r[i];
       late /= static_cast<double>(n - n / 2);
-      if (m.noise_rad > 0) m.late_excess = (late - m.noise_rad * m.noise_rad) / (m.noise_rad * m.noise_rad);
+      if (m.noise_rad > 0)
+        m.late_excess = (late - m.noise_rad * m.noise_rad) / (m.noise_rad * m.noise_rad);
     }
     // Residual periodogram on the sample times (missing frames allowed).
     {
@@ -119,7 +121,8 @@ Disagreement measure_disagreement(const fit::FitResult& f, const std::vector<fit
       std::vector<double> power;
       for (double fr = df; fr <= 5.0; fr += df) {
         std::complex<double> s = 0;
-        for (size_t i = 0; i < n; ++i) s += r[i] * std::polar(1.0, -2 * std::numbers::pi * fr * run.t_s[i]);
+        for (size_t i = 0; i < n; ++i)
+          s += r[i] * std::polar(1.0, -2 * std::numbers::pi * fr * run.t_s[i]);
         const double p = std::norm(s);
         power.push_back(p);
         total_power += p;
@@ -130,7 +133,8 @@ Disagreement measure_disagreement(const fit::FitResult& f, const std::vector<fit
         m.spectrum_peak_hz = best_f;
         const long ib = std::lround(best_f / df) - 1;
         double around = 0;
-        for (long i = std::max(0L, ib - 2); i <= std::min<long>(static_cast<long>(power.size()) - 1, ib + 2); ++i)
+        for (long i = std::max(0L, ib - 2);
+             i <= std::min<long>(static_cast<long>(power.size()) - 1, ib + 2); ++i)
           around += power[static_cast<size_t>(i)];
         m.spectrum_peak_fraction = around / total_power;
         m.low_frequency_fraction = low / total_power;
@@ -174,11 +178,12 @@ std::string Disagreement::summary() const {
                   "shift %+.1f/%+.1f/%+.1f %%, residual peak %.2f Hz (%.0f %%)",
                   m.run_id.c_str(), m.wind_run ? " (wind)" : "", m.rms_rad * deg, m.noise_rad * deg,
                   100 * m.period_shift[0], 100 * m.period_shift[1], 100 * m.period_shift[2],
-                  100 * m.amplitude_shift[0], 100 * m.amplitude_shift[1], 100 * m.amplitude_shift[2],
-                  m.spectrum_peak_hz, 100 * m.spectrum_peak_fraction);
+                  100 * m.amplitude_shift[0], 100 * m.amplitude_shift[1],
+                  100 * m.amplitude_shift[2], m.spectrum_peak_hz, 100 * m.spectrum_peak_fraction);
     s += line;
     if (m.wind_run) {
-      std::snprintf(line, sizeof line, ", W %.2f m/s, with/against-wind asymmetry %+.4f°, late excess %.1f",
+      std::snprintf(line, sizeof line,
+                    ", W %.2f m/s, with/against-wind asymmetry %+.4f°, late excess %.1f",
                     m.wind_m_s, m.asymmetry_rad * deg, m.late_excess);
       s += line;
     }

@@ -29,7 +29,7 @@ struct RunMetrics {
   double asymmetry_rad = NAN;  // mean residual moving downwind − moving upwind (wind runs)
   double spectrum_peak_hz = NAN, spectrum_peak_fraction = NAN;
   double low_frequency_fraction = NAN;  // residual power below half the pendulum frequency
-  double late_excess = NAN;    // (residual variance in the last half − noise²) / noise²
+  double late_excess = NAN;  // (residual variance in the last half − noise²) / noise²
   std::optional<double> phi_mean_rad, phi_noise_rad;
   long n_phi = 0;
 };
@@ -45,7 +45,8 @@ struct Disagreement {
 
 // `phi_rad[k]` are the out-of-plane angles of run k at its sample times (empty
 // when not measured).
-Disagreement measure_disagreement(const fit::FitResult& fit, const std::vector<fit::RunSamples>& runs,
+Disagreement measure_disagreement(const fit::FitResult& fit,
+                                  const std::vector<fit::RunSamples>& runs,
                                   const std::vector<std::vector<double>>& phi_rad);
 
 // Residual noise floor (fourth differences: signal/noise_floor.h) and

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/diagnose/diagnose.h"
-#include "pipeline/fit/fit_window.h"
 #include "datasets/reference/reference_pendulum.h"
 #include "datasets/reference_physics.h"
+#include "pipeline/diagnose/diagnose.h"
+#include "pipeline/fit/fit_window.h"
 #include "pipeline/model/parameters.h"
 
 namespace windbob::diagnose::testing {
@@ -36,7 +36,7 @@ struct CampaignSpec {
 // Ornstein–Uhlenbeck gusts along the wind (RMS = intensity·W, 0.3 s correlation),
 // on a 5 ms grid, scaled by the blower's ramp.
 inline reference::WindFn gusty_wind(double W, double Wy, double start_s, double ramp_s,
-                                      double intensity, double duration_s, unsigned seed) {
+                                    double intensity, double duration_s, unsigned seed) {
   const double dt = 0.005, tau = 0.3;
   std::vector<double> g(static_cast<size_t>(duration_s / dt) + 2, 0.0);
   std::mt19937 rng(seed);
@@ -55,7 +55,8 @@ inline reference::WindFn gusty_wind(double W, double Wy, double start_s, double 
   };
 }
 
-inline std::vector<DiagnoseRun> simulated_campaign(const CampaignSpec& s, model::ParamsD* manifest_out = nullptr) {
+inline std::vector<DiagnoseRun> simulated_campaign(const CampaignSpec& s,
+                                                   model::ParamsD* manifest_out = nullptr) {
   model::ParamsD manifest;  // what the pipeline is told
   manifest.drag_coefficient = 0.45;
   reference::Physics nominal;  // the same standard ball as the manifest's defaults
@@ -63,10 +64,14 @@ inline std::vector<DiagnoseRun> simulated_campaign(const CampaignSpec& s, model:
   double time_scale = 1, azimuth = 0, turbulence = 0;
   synth::EffectValues physics_effects;
   const std::string& e = s.effect;
-  if (e == "frame_rate") time_scale = 1 / (1 + s.value);
-  else if (e == "out_of_plane") azimuth = s.value * std::numbers::pi / 180;
-  else if (e == "turbulence") turbulence = s.value;
-  else if (!e.empty()) physics_effects[e] = s.value;
+  if (e == "frame_rate")
+    time_scale = 1 / (1 + s.value);
+  else if (e == "out_of_plane")
+    azimuth = s.value * std::numbers::pi / 180;
+  else if (e == "turbulence")
+    turbulence = s.value;
+  else if (!e.empty())
+    physics_effects[e] = s.value;
   // The generator's own mapping of each effect to its physical term.
   const reference::Physics truth = synth::with_physics_effects(nominal, physics_effects);
   if (manifest_out) *manifest_out = manifest;
@@ -80,8 +85,10 @@ inline std::vector<DiagnoseRun> simulated_campaign(const CampaignSpec& s, model:
         W == 0 ? reference::steady_wind({0, 0})
                : gusty_wind(W * std::cos(azimuth), W * std::sin(azimuth), start, ramp, turbulence,
                             duration * time_scale + 1, s.seed + static_cast<unsigned>(W * 100));
-    const auto states = reference::simulate(truth, wind, reference::state_from_angles(truth.length_m, theta0, 0, 0, 0),
-                                            duration * time_scale, time_scale / s.fps);
+    const auto states =
+        reference::simulate(truth, wind,
+                            reference::state_from_angles(truth.length_m, theta0, 0, 0, 0),
+                            duration * time_scale, time_scale / s.fps);
     std::vector<double> t, th, ph;
     for (size_t k = 0; k < states.size(); ++k) {
       const Eigen::Vector3d& p = states[k].p_m;

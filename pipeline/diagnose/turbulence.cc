@@ -18,7 +18,9 @@ GustEstimate estimate_gusts(const model::ParamsD& P, double W, const std::vector
   const size_t n = r.size();
   if (n < 50 || !(std::abs(W) > 0)) return g;
   const double th = model::equilibrium_theta_rad(P, W);
-  const auto f = [&](double a, double b, double w) { return model::planar_theta_ddot<double>(P, a, b, w); };
+  const auto f = [&](double a, double b, double w) {
+    return model::planar_theta_ddot<double>(P, a, b, w);
+  };
   const double e = 1e-6;
   const double a = (f(th + e, 0, W) - f(th - e, 0, W)) / (2 * e);
   const double b = (f(th, e, W) - f(th, -e, W)) / (2 * e);
@@ -52,7 +54,8 @@ GustEstimate estimate_gusts(const model::ParamsD& P, double W, const std::vector
   double var_w = 0;
   for (double fr = df; fr <= max_factor * f0; fr += df) {
     std::complex<double> s = 0;
-    for (size_t i = 0; i < N; ++i) s += (rg[i] - mean) * std::polar(1.0, -2 * std::numbers::pi * fr * tg[i]);
+    for (size_t i = 0; i < N; ++i)
+      s += (rg[i] - mean) * std::polar(1.0, -2 * std::numbers::pi * fr * tg[i]);
     const double p = 2 * std::norm(s) / (nn * nn);
     const double w = 2 * std::numbers::pi * fr;
     const std::complex<double> h = G / std::complex<double>(-w * w - a, -w * b);

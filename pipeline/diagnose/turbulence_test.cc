@@ -29,7 +29,8 @@ Series gusty_run(double W, double intensity, unsigned seed, Keep keep) {
   const reference::Physics truth;
   const auto wind = testing::gusty_wind(W, 0, 0.0, 1.0, intensity, duration + 1, seed);
   const auto states =
-      reference::simulate(truth, wind, reference::state_from_angles(truth.length_m, 0, 0, 0, 0), duration, 1 / fps);
+      reference::simulate(truth, wind, reference::state_from_angles(truth.length_m, 0, 0, 0, 0),
+                          duration, 1 / fps);
   const double eq = reference::equilibrium_theta_rad(truth, W);
   Series s;
   for (size_t i = 0; i < states.size(); ++i) {

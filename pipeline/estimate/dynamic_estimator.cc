@@ -70,11 +70,11 @@ WindSeries estimate_dynamic(const model::ParamsD& P, const AngleHistory& h,
     int count = 0;
     for (std::size_t j = lo; j <= hi; ++j) {
       if (!usable(h, j)) continue;
-      problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<PlanarAccelerationResidual, 1, 1>(
-              new PlanarAccelerationResidual(P, h.theta_rad[j], h.theta_dot_rad_s[j],
-                                             h.theta_ddot_rad_s2[j])),
-          nullptr, &wind);
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PlanarAccelerationResidual, 1, 1>(
+                                   new PlanarAccelerationResidual(P, h.theta_rad[j],
+                                                                  h.theta_dot_rad_s[j],
+                                                                  h.theta_ddot_rad_s2[j])),
+                               nullptr, &wind);
       mean_theta += h.theta_rad[j];
       ++count;
     }

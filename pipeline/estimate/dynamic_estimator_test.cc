@@ -41,8 +41,7 @@ TEST(DynamicEstimator, WindowedSolveExactForSteadyWindAndSwingFromAnAngle) {
   const SimulatedRun run = simulate_history(spec);
   const WindSeries s = estimate_dynamic(spec.params, run.history);
   double worst = 0;
-  for (std::size_t k = 0; k < s.size(); ++k)
-    worst = std::max(worst, std::abs(s.wind_m_s[k] - 2.4));
+  for (std::size_t k = 0; k < s.size(); ++k) worst = std::max(worst, std::abs(s.wind_m_s[k] - 2.4));
   EXPECT_LT(worst, 1e-6);
   for (std::size_t k = 0; k < s.size(); ++k) {
     EXPECT_LT(s.residual[k], 1e-6);
@@ -92,7 +91,8 @@ TEST(DynamicEstimator, OnKinematicsFilteredRatesOfNoisyAngles) {
     SimulatedRun run = simulate_history(spec);
     signal::DerivativeOptions d;
     d.method = signal::DerivativeMethod::zero_phase;
-    const signal::Derivatives rates = signal::differentiate(run.history.t_s, run.history.theta_rad, d);
+    const signal::Derivatives rates =
+        signal::differentiate(run.history.t_s, run.history.theta_rad, d);
     run.history.theta_dot_rad_s = rates.first;
     run.history.theta_ddot_rad_s2 = rates.second;
     const WindSeries s = estimate_dynamic(spec.params, run.history);

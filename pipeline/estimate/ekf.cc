@@ -47,12 +47,11 @@ Propagated ekf_propagate(const model::ParamsD& P, const Vector3& x0, const Matri
   const double h = dt_s / n;
   for (int i = 0; i < n; ++i) {
     const Derivative k1 = derivative(P, s.x, s.P, s.phi, Q);
-    const Derivative k2 = derivative(P, s.x + 0.5 * h * k1.dx, s.P + 0.5 * h * k1.dP,
-                                     s.phi + 0.5 * h * k1.dphi, Q);
-    const Derivative k3 = derivative(P, s.x + 0.5 * h * k2.dx, s.P + 0.5 * h * k2.dP,
-                                     s.phi + 0.5 * h * k2.dphi, Q);
-    const Derivative k4 =
-        derivative(P, s.x + h * k3.dx, s.P + h * k3.dP, s.phi + h * k3.dphi, Q);
+    const Derivative k2 =
+        derivative(P, s.x + 0.5 * h * k1.dx, s.P + 0.5 * h * k1.dP, s.phi + 0.5 * h * k1.dphi, Q);
+    const Derivative k3 =
+        derivative(P, s.x + 0.5 * h * k2.dx, s.P + 0.5 * h * k2.dP, s.phi + 0.5 * h * k2.dphi, Q);
+    const Derivative k4 = derivative(P, s.x + h * k3.dx, s.P + h * k3.dP, s.phi + h * k3.dphi, Q);
     s.x += h / 6 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
     s.P += h / 6 * (k1.dP + 2 * k2.dP + 2 * k3.dP + k4.dP);
     s.phi += h / 6 * (k1.dphi + 2 * k2.dphi + 2 * k3.dphi + k4.dphi);
@@ -69,8 +68,8 @@ EkfPass run_ekf(const model::ParamsD& params, const AngleHistory& h, const EkfOp
 
   EkfPass pass;
   pass.options = o;
-  const NoiseEstimate noise = theta_noise(h, o.measurement_noise_rad, o.still_duration_s,
-                                          o.min_measurement_noise_rad);
+  const NoiseEstimate noise =
+      theta_noise(h, o.measurement_noise_rad, o.still_duration_s, o.min_measurement_noise_rad);
   const double r = noise.sigma_rad;
   pass.measurement_noise_rad = r;
   pass.measurement_noise_source = noise.source;

@@ -82,9 +82,9 @@ EkfPass run_ekf(const model::ParamsD& params, const AngleHistory& history,
                 const EkfOptions& options = {});
 
 // Mean normalised innovation squared (innovation² / S) over the measured
-// frames of the pass's second half (after the start-up transient): ≈ 1 when the noise settings match the data, < 1 when the process
-// noise is generous (steady wind), ≫ 1 when the model or R is too optimistic.
-// NaN without measured frames.
+// frames of the pass's second half (after the start-up transient): ≈ 1 when the noise settings
+// match the data, < 1 when the process noise is generous (steady wind), ≫ 1 when the model or R is
+// too optimistic. NaN without measured frames.
 double mean_nis(const EkfPass& pass);
 
 // The filtered W and its σ at every frame; residual = innovation, outlier =

@@ -81,8 +81,8 @@ TEST_P(EkfSteady, LastTenSecondsWithinOnePercentAndQuiet) {
   const SimulatedRun run = simulate_history(spec);
   const EkfPass pass = run_ekf(spec.params, run.history);  // R from the still start
   EXPECT_NEAR(pass.measurement_noise_rad / kNoise, 1.0, 0.35);
-  std::printf("W = %.2f: angle noise %.3g rad from %s (truth %.3g)\n", W, pass.measurement_noise_rad,
-              pass.measurement_noise_source.c_str(), kNoise);
+  std::printf("W = %.2f: angle noise %.3g rad from %s (truth %.3g)\n", W,
+              pass.measurement_noise_rad, pass.measurement_noise_source.c_str(), kNoise);
   const Stats f = last_seconds(ekf_wind(run.history, pass), 10);
   const Stats sm = last_seconds(smoothed_wind(run.history, rts_smooth(pass)), 10);
   std::printf("W = %.2f: ekf mean %.4f std %.4f; smoothed mean %.4f std %.4f (m/s)\n", W, f.mean,
@@ -171,7 +171,9 @@ TEST(Ekf, WithoutAStillStartTheNoiseComesFromTheWholeRun) {
 TEST(Ekf, TracksASlowGustAndTheSmootherDoesBetter) {
   SimulationSpec spec;
   const auto gust = [](double t) {
-    const double ramp = t < 2 ? 0.0 : t < 3 ? 0.5 - 0.5 * std::cos(std::numbers::pi * (t - 2)) : 1.0;
+    const double ramp = t < 2   ? 0.0
+                        : t < 3 ? 0.5 - 0.5 * std::cos(std::numbers::pi * (t - 2))
+                                : 1.0;
     return Eigen::Vector2d(ramp * (4.0 + 0.3 * std::sin(2 * std::numbers::pi * 0.1 * t)), 0);
   };
   spec.wind = gust;
@@ -211,7 +213,9 @@ reference::WindFn turbulent_wind(double mean_m_s, double intensity, std::uint32_
   const double a = std::exp(-dt / tau), b = rms * std::sqrt(1 - a * a);
   for (int i = 0; i < 70 / dt; ++i) gust->push_back(a * gust->back() + b * n(rng));
   return [=](double t) {
-    const double ramp = t < 2 ? 0.0 : t < 3 ? 0.5 - 0.5 * std::cos(std::numbers::pi * (t - 2)) : 1.0;
+    const double ramp = t < 2   ? 0.0
+                        : t < 3 ? 0.5 - 0.5 * std::cos(std::numbers::pi * (t - 2))
+                                : 1.0;
     const double x = std::clamp(t / dt, 0.0, static_cast<double>(gust->size() - 2));
     const std::size_t i = static_cast<std::size_t>(x);
     const double g = (*gust)[i] + (x - i) * ((*gust)[i + 1] - (*gust)[i]);
@@ -307,7 +311,8 @@ TEST(Ekf, NoiseOfTheMovingBallMakesTheFilterConsistent) {
     for (std::size_t k = pass.steps.size() / 2; k < pass.steps.size(); ++k)
       n += pass.steps[k].measured ? 1 : 0;
     const boost::math::chi_squared chi2(n);
-    return std::pair{boost::math::quantile(chi2, 0.025) / n, boost::math::quantile(chi2, 0.975) / n};
+    return std::pair{boost::math::quantile(chi2, 0.025) / n,
+                     boost::math::quantile(chi2, 0.975) / n};
   };
   int inside = 0;
   const int seeds = 8;
@@ -331,10 +336,11 @@ TEST(Ekf, NoiseOfTheMovingBallMakesTheFilterConsistent) {
     const EkfPass before = run_ekf(spec.params, run.history, told_still);
     const EkfPass after = run_ekf(spec.params, run.history);
     const auto [lo, hi] = band(after);
-    std::printf("seed %u: mean NIS told the still ball's noise %.1f, the moving ball's %.2f "
-                "(%s, %.3g rad); 95 %% band [%.2f, %.2f]\n",
-                seed, mean_nis(before), mean_nis(after), after.measurement_noise_source.c_str(),
-                after.measurement_noise_rad, lo, hi);
+    std::printf(
+        "seed %u: mean NIS told the still ball's noise %.1f, the moving ball's %.2f "
+        "(%s, %.3g rad); 95 %% band [%.2f, %.2f]\n",
+        seed, mean_nis(before), mean_nis(after), after.measurement_noise_source.c_str(),
+        after.measurement_noise_rad, lo, hi);
     EXPECT_GT(mean_nis(before), hi) << seed;
     EXPECT_EQ(after.measurement_noise_source, "moving ball") << seed;
     EXPECT_NEAR(after.measurement_noise_rad, moving_noise, 0.2 * moving_noise) << seed;

@@ -14,7 +14,9 @@ namespace {
 // and 100 m/s on θ's side (θ̈ grows with the wind pushing towards θ).
 double wind_from_equilibrium_full(const model::ParamsD& P, double theta) {
   const double side = theta < 0 ? -1.0 : 1.0;
-  auto f = [&](double w) { return side * model::planar_theta_ddot<double>(P, theta, 0.0, side * w); };
+  auto f = [&](double w) {
+    return side * model::planar_theta_ddot<double>(P, theta, 0.0, side * w);
+  };
   double lo = 0, hi = 100;
   if (f(lo) >= 0) return 0;  // stiffness or friction alone holds it there
   if (f(hi) <= 0) return std::nan("");
@@ -29,7 +31,7 @@ double wind_from_equilibrium_full(const model::ParamsD& P, double theta) {
 
 double wind_from_equilibrium(const model::ParamsD& P, double theta_rad) {
   return P.terms.base() ? model::wind_from_equilibrium_m_s(P, theta_rad)
-                             : wind_from_equilibrium_full(P, theta_rad);
+                        : wind_from_equilibrium_full(P, theta_rad);
 }
 
 WindSeries estimate_equilibrium(const model::ParamsD& P, const AngleHistory& h,

@@ -64,7 +64,8 @@ TEST(EquilibriumEstimator, WithExtraTermsInvertsTheReferenceEquilibrium) {
   for (double w : {1.35, 4.35, 6.7}) {
     const double th = reference::equilibrium_theta_rad(truth, w);
     EXPECT_NEAR(wind_from_equilibrium(P, th), w, 1e-7) << w;
-    EXPECT_GT(std::abs(model::wind_from_equilibrium_m_s(P, th) - w), 0.01) << w;  // base form is off
+    EXPECT_GT(std::abs(model::wind_from_equilibrium_m_s(P, th) - w), 0.01)
+        << w;  // base form is off
   }
 }
 

@@ -27,8 +27,8 @@ void BM_Ekf60s(benchmark::State& state) {
   const SimulatedRun& run = one_minute();
   const model::ParamsD P;
   for (auto _ : state) benchmark::DoNotOptimize(run_ekf(P, run.history));
-  state.counters["frames/s"] = benchmark::Counter(
-      static_cast<double>(run.history.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(run.history.size()),
+                                                  benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Ekf60s)->Unit(benchmark::kMillisecond);
 
@@ -44,8 +44,8 @@ void BM_Dynamic60s(benchmark::State& state) {
   const SimulatedRun& run = one_minute();
   const model::ParamsD P;
   for (auto _ : state) benchmark::DoNotOptimize(estimate_dynamic(P, run.history));
-  state.counters["frames/s"] = benchmark::Counter(
-      static_cast<double>(run.history.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(run.history.size()),
+                                                  benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Dynamic60s)->Unit(benchmark::kMillisecond);
 

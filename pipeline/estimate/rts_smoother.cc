@@ -14,8 +14,7 @@ std::vector<SmoothedState> rts_smooth(const EkfPass& pass) {
   for (std::size_t k = s.size() - 1; k-- > 0;) {
     const EkfStep& next = s[k + 1];
     // C = P_k|k Φᵀ P_pred⁻¹, via a solve with the (symmetric) predicted P.
-    const Matrix3 C =
-        next.P_pred.ldlt().solve(next.phi * s[k].P_filt).transpose();
+    const Matrix3 C = next.P_pred.ldlt().solve(next.phi * s[k].P_filt).transpose();
     out[k].x = s[k].x_filt + C * (out[k + 1].x - next.x_pred);
     Matrix3 P = s[k].P_filt + C * (out[k + 1].P - next.P_pred) * C.transpose();
     out[k].P = 0.5 * (P + P.transpose());

@@ -10,10 +10,12 @@ SimulatedRun simulate_history(const SimulationSpec& spec) {
   const reference::Physics& P = spec.truth;
   // A negative start angle is the same swing mirrored: φ = π.
   const bool mirrored = spec.theta0_rad < 0;
-  const reference::State start = reference::state_from_angles(
-      P.length_m, std::abs(spec.theta0_rad), mirrored ? std::numbers::pi : 0.0,
-      mirrored ? -spec.theta_dot0_rad_s : spec.theta_dot0_rad_s, 0.0);
-  const auto samples = reference::simulate(P, spec.wind, start, spec.duration_s, 1.0 / spec.fps, spec.tolerances);
+  const reference::State start =
+      reference::state_from_angles(P.length_m, std::abs(spec.theta0_rad),
+                                   mirrored ? std::numbers::pi : 0.0,
+                                   mirrored ? -spec.theta_dot0_rad_s : spec.theta_dot0_rad_s, 0.0);
+  const auto samples =
+      reference::simulate(P, spec.wind, start, spec.duration_s, 1.0 / spec.fps, spec.tolerances);
   std::mt19937 rng(spec.seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   SimulatedRun run;

@@ -14,8 +14,8 @@
 namespace windbob::estimate {
 
 struct SimulatedRun {
-  AngleHistory history;              // θ noisy; θ̇, θ̈ exact
-  std::vector<double> true_wind_m_s; // wind on the jet's axis at each frame
+  AngleHistory history;               // θ noisy; θ̇, θ̈ exact
+  std::vector<double> true_wind_m_s;  // wind on the jet's axis at each frame
   std::vector<double> true_theta_rad;
 };
 

@@ -94,8 +94,7 @@ double moving_theta_noise_rad(const AngleHistory& h, double still_duration_s) {
   // Once the wind has settled; the still start (which may outlast
   // still_duration_s) would pull the median towards the still ball's noise.
   const double settle_s = find_settling(h.t_s, h.theta_rad).settle_s;
-  const double from_s =
-      std::isfinite(settle_s) ? settle_s : h.t_s.front() + still_duration_s;
+  const double from_s = std::isfinite(settle_s) ? settle_s : h.t_s.front() + still_duration_s;
   std::vector<double> theta;
   for (std::size_t k = 0; k < h.size(); ++k)
     if (h.t_s[k] > from_s) theta.push_back(h.has_theta(k) ? h.theta_rad[k] : kNaN);

@@ -21,8 +21,8 @@ double robust_sigma(std::vector<double> values);
 double still_theta_noise_rad(const AngleHistory& h, double still_duration_s);
 
 // σ of θ over the whole run from second differences of consecutive frames
-// (RMS of the smallest 95 %, corrected for the trimming): an upper bound (swinging adds to it) for runs whose
-// still start has no angles. NaN when fewer than 5 such triples exist.
+// (RMS of the smallest 95 %, corrected for the trimming): an upper bound (swinging adds to it) for
+// runs whose still start has no angles. NaN when fewer than 5 such triples exist.
 double run_theta_noise_rad(const AngleHistory& h);
 
 // σ of θ while the ball moves: the robust fourth-difference noise

@@ -111,8 +111,7 @@ TEST(CalibrationLine, ExactLineAndTextbookStandardErrors) {
   }
   const double slope = sxy / sxx, intercept = ybar - slope * xbar;
   double rss = 0;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    rss += std::pow(y[i] - intercept - slope * x[i], 2);
+  for (std::size_t i = 0; i < x.size(); ++i) rss += std::pow(y[i] - intercept - slope * x[i], 2);
   const double s = std::sqrt(rss / 4);
   EXPECT_NEAR(l.slope_m_s_per_pct, slope, 1e-12);
   EXPECT_NEAR(l.intercept_m_s, intercept, 1e-10);

@@ -3,8 +3,9 @@
 namespace windbob::fit {
 
 namespace {
-constexpr std::array<std::string_view, kNumRunParams> kRunNames = {
-    "theta0_rad", "theta_dot0_rad_s", "time_offset_s", "angle_offset_rad", "wind_m_s"};
+constexpr std::array<std::string_view, kNumRunParams> kRunNames = {"theta0_rad", "theta_dot0_rad_s",
+                                                                   "time_offset_s",
+                                                                   "angle_offset_rad", "wind_m_s"};
 }  // namespace
 
 std::string_view name(GlobalParam p) {

@@ -35,7 +35,8 @@ std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_fr
   std::vector<RunSamples> out;
   for (const store::RunRecord& run : store::list_runs(db)) {
     const bool wind = run.kind == "wind";
-    if ((wind && !include_wind) || (!wind && !include_free) || !wanted(run_ids, run.run_id)) continue;
+    if ((wind && !include_wind) || (!wind && !include_free) || !wanted(run_ids, run.run_id))
+      continue;
     std::vector<store::KinematicsRow> angles;
     for (const auto& k : store::get_kinematics(db, run.run_id))
       if (k.theta_rad) angles.push_back(k);  // frames without a ball are left out
@@ -77,14 +78,15 @@ std::vector<RunSamples> load_fit_runs(const store::Database& db, bool include_fr
   return out;
 }
 
-std::pair<double, double> theoretical_cd(const FitResult& fit, const std::vector<RunSamples>& runs) {
+std::pair<double, double> theoretical_cd(const FitResult& fit,
+                                         const std::vector<RunSamples>& runs) {
   const model::ParamsD& P = fit.params;
   double w = 0, wcd = 0, wre = 0;
   for (size_t k = 0; k < runs.size(); ++k) {
     const auto& v = fit.runs[k].values;
     const double W = v[static_cast<int>(RunParam::wind)];
-    const auto s0 = model::state_from_spherical(P.length_m, v[static_cast<int>(RunParam::theta0)], 0,
-                                                v[static_cast<int>(RunParam::theta_dot0)], 0);
+    const auto s0 = model::state_from_spherical(P.length_m, v[static_cast<int>(RunParam::theta0)],
+                                                0, v[static_cast<int>(RunParam::theta_dot0)], 0);
     const double span = runs[k].t_s.back() - runs[k].t_s.front();
     for (const auto& s : model::simulate(P, model::constant_wind({W, 0}), s0, span, 0.01)) {
       const double speed = (s.v_m_s - Eigen::Vector3d(W, 0, 0)).norm();
@@ -116,7 +118,8 @@ store::FitRecord fit_record(const FitResult& fit, const std::vector<RunSamples>&
   }
   for (int i = 0; i < fit.covariance.rows(); ++i) {
     std::vector<double> row(static_cast<size_t>(fit.covariance.cols()));
-    for (int j = 0; j < fit.covariance.cols(); ++j) row[static_cast<size_t>(j)] = fit.covariance(i, j);
+    for (int j = 0; j < fit.covariance.cols(); ++j)
+      row[static_cast<size_t>(j)] = fit.covariance(i, j);
     rec.covariance.push_back(row);
   }
   for (size_t k = 0; k < runs.size(); ++k) {
@@ -139,7 +142,8 @@ store::FitRecord fit_record(const FitResult& fit, const std::vector<RunSamples>&
 
 FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& o) {
   const auto campaign = store::get_campaign(db);
-  if (!campaign) throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
+  if (!campaign)
+    throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
   FitOptions fo;
   fo.base = campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
   fo.max_step_s = o.max_step_s;
@@ -168,12 +172,14 @@ FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& 
     inputs["runs"][r.run_id] = k ? k->stage_run_id : -1;
   }
   const std::string hash = params_hash(inputs);
-  if (!o.force && traceable && store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+  if (!o.force && traceable &&
+      store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
     if (auto last = store::latest_fit(db, "base"))
       return {true, *last, "fit is fresh (inputs unchanged); skipped"};
   }
 
-  const std::int64_t stage_run = store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
+  const std::int64_t stage_run =
+      store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
   try {
     const FitResult fit = fit_trajectories(runs, fo);
     store::FitRecord rec = fit_record(fit, runs, "base");

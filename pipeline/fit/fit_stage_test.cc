@@ -48,7 +48,8 @@ TEST_F(FitStageTest, FitsDragFromTheFreeSwingAndStoresIt) {
   store::Database db = store::Database::open(path());
   store::put_campaign(db, {"c", "/m.json",
                            R"({"campaign": "c", "apparatus": {"ball_mass_kg": 0.0027,
-                               "ball_diameter_m": 0.04, "string_length_m": 0.60}})", ""});
+                               "ball_diameter_m": 0.04, "string_length_m": 0.60}})",
+                           ""});
   store::put_run(db, {"free", "free_swing", std::nullopt, "/v/free.mp4", {}, {}, {}, {}});
   store::put_run(db, {"t40", "wind", 40.0, "/v/t40.mp4", {}, {}, {}, {}});
   testing::SimulatedRun s;

@@ -33,7 +33,8 @@ TEST(FitWindow, MotionStartsAtTheRelease) {
   // Held still for 1 s first (30 frames): the window starts just before release.
   std::vector<double> t, th;
   for (int i = 0; i < 30; ++i) t.push_back(i / 30.0), th.push_back(r.theta_rad[0]);
-  for (size_t i = 0; i < r.t_s.size(); ++i) t.push_back(1.0 + r.t_s[i]), th.push_back(r.theta_rad[i]);
+  for (size_t i = 0; i < r.t_s.size(); ++i)
+    t.push_back(1.0 + r.t_s[i]), th.push_back(r.theta_rad[i]);
   const size_t k = motion_start_index(t, th);
   EXPECT_GE(k, 26u);
   EXPECT_LE(k, 31u);

@@ -14,9 +14,9 @@
 namespace windbob::fit {
 
 struct GlobalCovariance {
-  std::vector<std::string> names;            // the free globals (fit_parameters.h names)
-  std::vector<std::vector<double>> matrix;   // their covariance
-  int n_fits = 0;                            // leave-one-out fits that converged
+  std::vector<std::string> names;           // the free globals (fit_parameters.h names)
+  std::vector<std::vector<double>> matrix;  // their covariance
+  int n_fits = 0;                           // leave-one-out fits that converged
 };
 
 // Refits `options` (its base and time scale: the full fit's values, as start)

@@ -7,36 +7,38 @@
 #include <random>
 #include <string>
 
-#include "pipeline/fit/trajectory_fit.h"
 #include "datasets/reference/reference_pendulum.h"
 #include "pipeline/estimate/simulated_history.h"
+#include "pipeline/fit/trajectory_fit.h"
 
 namespace windbob::fit::testing {
 
 struct SimulatedRun {
   std::string run_id = "run";
   double theta0_rad = 0;
-  double wind_m_s = 0;        // steady wind after the ramp
-  double wind_y_m_s = 0;      // out-of-plane component
-  double wind_start_s = -1;   // < 0: wind from t = 0 without ramp
+  double wind_m_s = 0;       // steady wind after the ramp
+  double wind_y_m_s = 0;     // out-of-plane component
+  double wind_start_s = -1;  // < 0: wind from t = 0 without ramp
   double wind_ramp_s = 1.0;
   double duration_s = 30;
   double fps = 30;
   double noise_rad = 0.02 * std::acos(-1.0) / 180;
   unsigned seed = 1;
-  int drop_every = 0;         // every n-th frame missing (0: none)
-  double time_scale = 1.0;    // true time per stated time (frame-rate error)
+  int drop_every = 0;       // every n-th frame missing (0: none)
+  double time_scale = 1.0;  // true time per stated time (frame-rate error)
 };
 
 // Stated times and signed in-plane angles θ = atan2(x, −z) (+ φ = atan2(y, x')).
 inline RunSamples simulate_run_samples(const reference::Physics& truth, const SimulatedRun& s,
                                        std::vector<double>* phi_rad = nullptr) {
   const reference::WindFn wind =
-      s.wind_start_s < 0 ? reference::steady_wind({s.wind_m_s, s.wind_y_m_s})
-                         : reference::ramped_wind({s.wind_m_s, s.wind_y_m_s}, s.wind_start_s, s.wind_ramp_s);
-  const auto states = reference::simulate(truth, wind,
-                                          reference::state_from_angles(truth.length_m, s.theta0_rad, 0, 0, 0),
-                                          s.duration_s * s.time_scale, s.time_scale / s.fps);
+      s.wind_start_s < 0
+          ? reference::steady_wind({s.wind_m_s, s.wind_y_m_s})
+          : reference::ramped_wind({s.wind_m_s, s.wind_y_m_s}, s.wind_start_s, s.wind_ramp_s);
+  const auto states =
+      reference::simulate(truth, wind,
+                          reference::state_from_angles(truth.length_m, s.theta0_rad, 0, 0, 0),
+                          s.duration_s * s.time_scale, s.time_scale / s.fps);
   std::mt19937 rng(s.seed);
   std::normal_distribution<double> noise(0.0, s.noise_rad);
   RunSamples r;

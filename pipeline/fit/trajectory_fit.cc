@@ -116,10 +116,14 @@ std::unique_ptr<Problem> build(const std::vector<RunSamples>& runs, const FitOpt
   for (const auto& [p, b] : o.bounds) {
     if (!o.free_global.count(p)) continue;
     const int i = p.index;
-    if (std::isfinite(b.first)) P->problem.SetParameterLowerBound(g.data(), i, b.first);
-    else P->problem.SetParameterLowerBound(g.data(), i, -std::numeric_limits<double>::max());
-    if (std::isfinite(b.second)) P->problem.SetParameterUpperBound(g.data(), i, b.second);
-    else P->problem.SetParameterUpperBound(g.data(), i, std::numeric_limits<double>::max());
+    if (std::isfinite(b.first))
+      P->problem.SetParameterLowerBound(g.data(), i, b.first);
+    else
+      P->problem.SetParameterLowerBound(g.data(), i, -std::numeric_limits<double>::max());
+    if (std::isfinite(b.second))
+      P->problem.SetParameterUpperBound(g.data(), i, b.second);
+    else
+      P->problem.SetParameterUpperBound(g.data(), i, std::numeric_limits<double>::max());
   }
   return P;
 }
@@ -212,7 +216,8 @@ FitResult fit_trajectories(const std::vector<RunSamples>& runs, const FitOptions
     rr.run_id = runs[k].run_id;
     rr.values = r[k];
     rr.t_s = runs[k].t_s;
-    const std::vector<double> sim = simulate_run(res.params, res.time_scale, r[k], runs[k].t_s, o.max_step_s);
+    const std::vector<double> sim =
+        simulate_run(res.params, res.time_scale, r[k], runs[k].t_s, o.max_step_s);
     rr.residual_rad.resize(sim.size());
     double s = 0;
     for (size_t i = 0; i < sim.size(); ++i) {
@@ -232,7 +237,8 @@ FitResult fit_trajectories(const std::vector<RunSamples>& runs, const FitOptions
   }
   for (size_t k = 0; k < runs.size(); ++k)
     for (int i : P->free_run_idx[k]) {
-      res.estimates.push_back({std::string(name(static_cast<RunParam>(i))), runs[k].run_id, r[k][i], NAN});
+      res.estimates.push_back(
+          {std::string(name(static_cast<RunParam>(i))), runs[k].run_id, r[k][i], NAN});
     }
   const int np = static_cast<int>(res.estimates.size());
   res.covariance = Eigen::MatrixXd::Constant(np, np, NAN);

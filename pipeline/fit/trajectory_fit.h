@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 #include <map>
 #include <set>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pipeline/fit/fit_parameters.h"
@@ -20,24 +20,24 @@ namespace windbob::fit {
 // Measured angles of one run inside its fit window; times increase strictly.
 struct RunSamples {
   std::string run_id;
-  bool wind_run = false;      // false: free swing in still air (W fixed to 0)
+  bool wind_run = false;  // false: free swing in still air (W fixed to 0)
   std::vector<double> t_s;
   std::vector<double> theta_rad;
   double wind_guess_m_s = 0;  // start value of the run's wind (wind runs)
 };
 
 struct FitOptions {
-  model::ParamsD base;                   // fixed values and start values
-  double time_scale = 1.0;               // start value / fixed value
+  model::ParamsD base;      // fixed values and start values
+  double time_scale = 1.0;  // start value / fixed value
   std::set<GlobalParam> free_global = {GlobalParam::cd};
   // Lower and upper bounds of free globals, replacing the defaults (C_d in
   // [0.01, 5], L in [0.05, 10] m, time scale in [0.5, 2], C_a in [−20, 20]);
   // an infinite end is no bound. The start value must lie inside.
   std::map<GlobalParam, std::pair<double, double>> bounds;
   std::set<RunParam> free_run = {RunParam::theta0, RunParam::theta_dot0};
-  bool free_wind = true;                 // the wind of every wind run
-  double max_step_s = 1.0 / 150;         // RK4 step bound
-  double first_horizon_s = 2.0;          // continuation: 2, 4, 8, … s
+  bool free_wind = true;          // the wind of every wind run
+  double max_step_s = 1.0 / 150;  // RK4 step bound
+  double first_horizon_s = 2.0;   // continuation: 2, 4, 8, … s
   int max_iterations_per_horizon = 60;
   int num_threads = 1;
   // Warm start: each run's nuisance block (same order as the runs); empty means
@@ -50,7 +50,7 @@ struct Estimate {
   std::string name;    // parameter name (fit_parameters.h)
   std::string run_id;  // empty for a global parameter
   double value = 0;
-  double sigma = 0;    // NaN when the covariance is rank deficient
+  double sigma = 0;  // NaN when the covariance is rank deficient
 };
 
 struct RunFitResult {
@@ -68,8 +68,8 @@ struct FitResult {
   long n_samples = 0;
   bool converged = false;
   bool covariance_ok = false;
-  std::string brief_report;         // Ceres BriefReport of the final solve
-  model::ParamsD params;            // base with the fitted globals written in
+  std::string brief_report;  // Ceres BriefReport of the final solve
+  model::ParamsD params;     // base with the fitted globals written in
   double time_scale = 1.0;
   std::vector<RunFitResult> runs;
 

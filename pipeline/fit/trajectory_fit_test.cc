@@ -60,12 +60,13 @@ TEST(TrajectoryFit, FitsAFrameRateErrorAndAnExtraTerm) {
   truth.drag_coefficient = 0.44;
   truth.linear_damping_kg_s = 2e-5;
   // The camera says 30 fps but runs 1 % faster: stated times are 1 % too long.
-  const RunSamples run = simulate_samples(truth, 60 * kDeg, 0.0, 30.0, 30.0, 0.02 * kDeg, 2, 0,
-                                          1.0 / 1.01);
+  const RunSamples run =
+      simulate_samples(truth, 60 * kDeg, 0.0, 30.0, 30.0, 0.02 * kDeg, 2, 0, 1.0 / 1.01);
   FitOptions o;
   o.base = testing::base_params_of(truth);
   o.base.drag_coefficient = 0.45;
-  o.free_global = {GlobalParam::cd, GlobalParam::of<model::LinearDamping>(), GlobalParam::time_scale};
+  o.free_global = {GlobalParam::cd, GlobalParam::of<model::LinearDamping>(),
+                   GlobalParam::time_scale};
   const FitResult f = fit_trajectories({run}, o);
   EXPECT_NEAR(f.time_scale, 1.0 / 1.01, 1e-4) << f.brief_report;
   EXPECT_NEAR(f.params.terms.of<model::LinearDamping>(), 2e-5, 0.1 * 2e-5);

@@ -231,8 +231,8 @@ CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSe
     in.down = g.down();
     in.downwind_sign = g.downwind_sign;
     in.length_m = settings.length_m;
-    in.initial_depth_m = settings.intrinsics->focal_px * settings.length_m /
-                         (g.rest_px - g.pivot_px).norm();
+    in.initial_depth_m =
+        settings.intrinsics->focal_px * settings.length_m / (g.rest_px - g.pivot_px).norm();
     for (const auto& r : runs)
       if (r.kind == "free_swing")
         for (const auto& s : r.samples)
@@ -243,7 +243,8 @@ CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSe
       try {
         g.pose = fit_camera_pose(in);
       } catch (const std::invalid_argument& e) {
-        g.pose_note = std::string(e.what()) + ": the camera is taken to look square at the swing plane";
+        g.pose_note =
+            std::string(e.what()) + ": the camera is taken to look square at the swing plane";
       }
     }
   }

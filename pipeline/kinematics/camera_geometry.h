@@ -46,23 +46,24 @@ struct CameraSettings {
   // image angle about the pivot and φ is not measured.
   std::optional<Intrinsics> intrinsics;
   StillOptions still;
-  double rest_max_angle_deg = 3;  // a still start further from the vertical is no rest (a held release)
+  double rest_max_angle_deg =
+      3;  // a still start further from the vertical is no rest (a held release)
 };
 
 struct CameraGeometry {
   Eigen::Vector2d pivot_px = Eigen::Vector2d::Zero();
-  std::string pivot_source;                // manifest | fit
+  std::string pivot_source;  // manifest | fit
   std::optional<PivotFit> pivot_fit;
   // The free swing's circle and its bottom (the rest a blower-off still start
   // should sit at); radius 0 without a tracked free swing.
   double free_swing_radius_px = 0;
   std::optional<Eigen::Vector2d> free_swing_rest_px;
   Eigen::Vector2d rest_px = Eigen::Vector2d::Zero();  // campaign rest position
-  std::string vertical_source;             // wind_still_starts | free_swing_centre
+  std::string vertical_source;                        // wind_still_starts | free_swing_centre
   int downwind_sign = 1;
-  std::string downwind_source;             // manifest | wind_deflection | default
-  std::optional<CameraPose> pose;          // fitted to the free swing (intrinsics only)
-  std::string pose_note;                   // why there is none, when intrinsics were given
+  std::string downwind_source;     // manifest | wind_deflection | default
+  std::optional<CameraPose> pose;  // fitted to the free swing (intrinsics only)
+  std::string pose_note;           // why there is none, when intrinsics were given
   Eigen::Vector2d down() const { return (rest_px - pivot_px).normalized(); }
 };
 

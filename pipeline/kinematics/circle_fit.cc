@@ -64,9 +64,9 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, double huber_px
 
   ceres::Problem problem;
   for (const auto& p : points)
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<CircleResidual, 1, 2, 1>(new CircleResidual(p.x(), p.y())),
-        new ceres::HuberLoss(huber_px), c, r);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CircleResidual, 1, 2, 1>(
+                                 new CircleResidual(p.x(), p.y())),
+                             new ceres::HuberLoss(huber_px), c, r);
   const ceres::Solver::Summary summary = solve_dense(problem);
   if (!summary.IsSolutionUsable())
     throw std::invalid_argument("circle fit failed: " + summary.BriefReport());

@@ -10,9 +10,9 @@
 #include <spdlog/spdlog.h>
 
 #include "pipeline/config/manifest.h"
+#include "pipeline/core/error.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
-#include "pipeline/core/error.h"
 #include "pipeline/kinematics/camera_geometry.h"
 #include "pipeline/kinematics/lens_undistortion.h"
 #include "pipeline/kinematics/run_kinematics.h"
@@ -77,15 +77,16 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
 
   CameraSettings camera;
   if (manifest.camera.pivot_px)
-    camera.pivot_px = Eigen::Vector2d((*manifest.camera.pivot_px)[0], (*manifest.camera.pivot_px)[1]);
+    camera.pivot_px =
+        Eigen::Vector2d((*manifest.camera.pivot_px)[0], (*manifest.camera.pivot_px)[1]);
   // The lens: a calibration file, or distortion typed in beside focal_px.
   std::optional<campaign::CameraCalibration> lens_camera = manifest.camera.calibration;
   std::string lens_source = lens_camera ? "calibration_file" : "";
   camera.length_m = manifest.apparatus.length_m();
   camera.ball_radius_m = 0.5 * manifest.apparatus.ball_diameter_m;
   camera.ball_radius_sigma_m = 0.5 * manifest.apparatus.ball_diameter_sigma_m();
-  camera.length_sigma_m = std::hypot(manifest.apparatus.string_length_sigma_m(),
-                                     camera.ball_radius_sigma_m);
+  camera.length_sigma_m =
+      std::hypot(manifest.apparatus.string_length_sigma_m(), camera.ball_radius_sigma_m);
   camera.still = options.still;
   std::string principal_source;
   if (manifest.camera.focal_px) {
@@ -131,18 +132,19 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   // image size is known): a manifest gaining focal_px is never "fresh".
   inputs["lens"] = nullptr;
   if (lens_camera)
-    inputs["lens"] = {{"source", lens_source},
-                      {"k", {lens_camera->fx_px, lens_camera->fy_px, lens_camera->cx_px, lens_camera->cy_px}},
-                      {"distortion", lens_camera->distortion},
-                      {"fisheye", lens_camera->fisheye},
-                      {"image_px", {lens_camera->image_width_px, lens_camera->image_height_px}}};
+    inputs["lens"] = {
+        {"source", lens_source},
+        {"k", {lens_camera->fx_px, lens_camera->fy_px, lens_camera->cx_px, lens_camera->cy_px}},
+        {"distortion", lens_camera->distortion},
+        {"fisheye", lens_camera->fisheye},
+        {"image_px", {lens_camera->image_width_px, lens_camera->image_height_px}}};
   inputs["intrinsics"] =
       manifest.camera.focal_px
           ? nlohmann::json{{"focal_px", *manifest.camera.focal_px},
-                           {"principal_px", camera.intrinsics
-                                                ? nlohmann::json{camera.intrinsics->principal_px.x(),
-                                                                 camera.intrinsics->principal_px.y()}
-                                                : nlohmann::json(nullptr)}}
+                           {"principal_px",
+                            camera.intrinsics ? nlohmann::json{camera.intrinsics->principal_px.x(),
+                                                               camera.intrinsics->principal_px.y()}
+                                              : nlohmann::json(nullptr)}}
           : nlohmann::json(nullptr);
   std::optional<std::int64_t> own_track;
   for (const auto& r : runs) {
@@ -153,8 +155,7 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   const std::string hash = params_hash(inputs);
 
   KinematicsStageOutcome out;
-  if (!options.force &&
-      store::stage_is_fresh(db, kKinematicsStage, run_id, hash, code_version())) {
+  if (!options.force && store::stage_is_fresh(db, kKinematicsStage, run_id, hash, code_version())) {
     out.skipped = true;
     out.frames = static_cast<std::int64_t>(store::get_kinematics(db, run_id).size());
     out.message = "fresh, skipped";
@@ -169,14 +170,17 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
       throw std::runtime_error("run '" + run_id + "' has no successful track (run windbob-track)");
     if (!manifest.camera.calibration_file.empty() && !manifest.camera.calibration)
       throw InputError(manifest.camera.calibration_file, "",
-                       "calibration file not found (camera.calibration_file of " + campaign_row->manifest_path + ")");
-    if (lens_camera && lens_camera->image_width_px > 0 && this_run->video && this_run->video->width > 0 &&
+                       "calibration file not found (camera.calibration_file of " +
+                           campaign_row->manifest_path + ")");
+    if (lens_camera && lens_camera->image_width_px > 0 && this_run->video &&
+        this_run->video->width > 0 &&
         (this_run->video->width != lens_camera->image_width_px ||
          this_run->video->height != lens_camera->image_height_px))
       throw InputError(manifest.camera.calibration_file, "image_width",
                        "calibrated at " + std::to_string(lens_camera->image_width_px) + "×" +
-                           std::to_string(lens_camera->image_height_px) + " but run '" + run_id + "' is " +
-                           std::to_string(this_run->video->width) + "×" + std::to_string(this_run->video->height) +
+                           std::to_string(lens_camera->image_height_px) + " but run '" + run_id +
+                           "' is " + std::to_string(this_run->video->width) + "×" +
+                           std::to_string(this_run->video->height) +
                            ": calibrate at the resolution the runs are filmed at");
     if (manifest.camera.focal_px && !camera.intrinsics)
       throw std::runtime_error("run '" + run_id +
@@ -237,8 +241,9 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     params["downwind_source"] = geometry.downwind_source;
     if (camera.intrinsics) {
       params["perspective"] = {{"focal_px", camera.intrinsics->focal_px},
-                               {"principal_px", {camera.intrinsics->principal_px.x(),
-                                                 camera.intrinsics->principal_px.y()}},
+                               {"principal_px",
+                                {camera.intrinsics->principal_px.x(),
+                                 camera.intrinsics->principal_px.y()}},
                                {"principal_source", principal_source},
                                {"pivot_depth_m", *k.reference.pivot_depth_m},
                                {"n_grazing", k.n_grazing}};
@@ -251,30 +256,30 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     if (lens) params["lens"]["pixels"] = "undistorted";
     if (geometry.pivot_fit) {
       const PivotFit& f = *geometry.pivot_fit;
-      params["pivot_fit"] = {{"rms_px", f.circle.rms_px},
-                             {"arc_deg", f.circle.arc_deg},
-                             {"n_points", f.circle.n_points},
-                             {"radius_px", f.circle.radius_px},
-                             {"radius_sigma_px", f.radius_sigma_px},
-                             {"point_sigma_px", f.point_sigma_px},
-                             {"weight_sigma_px", f.weight_sigma_px},
-                             {"pivot_cov_px2", {f.pivot_cov_px2(0, 0), f.pivot_cov_px2(0, 1),
-                                                f.pivot_cov_px2(1, 1)}},
-                             {"radius_prior_px", f.prior ? nlohmann::json(f.prior->radius_px)
-                                                         : nlohmann::json(nullptr)},
-                             {"radius_prior_sigma_px", f.prior ? nlohmann::json(f.prior->sigma_px)
-                                                               : nlohmann::json(nullptr)},
-                             {"arc_radius_px", f.arc_radius_px ? nlohmann::json(*f.arc_radius_px)
-                                                               : nlohmann::json(nullptr)},
-                             {"arc_radius_sigma_px", f.arc_radius_sigma_px
-                                                         ? nlohmann::json(*f.arc_radius_sigma_px)
-                                                         : nlohmann::json(nullptr)},
-                             {"solver", f.circle.solver_report}};
+      params["pivot_fit"] = {
+          {"rms_px", f.circle.rms_px},
+          {"arc_deg", f.circle.arc_deg},
+          {"n_points", f.circle.n_points},
+          {"radius_px", f.circle.radius_px},
+          {"radius_sigma_px", f.radius_sigma_px},
+          {"point_sigma_px", f.point_sigma_px},
+          {"weight_sigma_px", f.weight_sigma_px},
+          {"pivot_cov_px2", {f.pivot_cov_px2(0, 0), f.pivot_cov_px2(0, 1), f.pivot_cov_px2(1, 1)}},
+          {"radius_prior_px",
+           f.prior ? nlohmann::json(f.prior->radius_px) : nlohmann::json(nullptr)},
+          {"radius_prior_sigma_px",
+           f.prior ? nlohmann::json(f.prior->sigma_px) : nlohmann::json(nullptr)},
+          {"arc_radius_px",
+           f.arc_radius_px ? nlohmann::json(*f.arc_radius_px) : nlohmann::json(nullptr)},
+          {"arc_radius_sigma_px", f.arc_radius_sigma_px ? nlohmann::json(*f.arc_radius_sigma_px)
+                                                        : nlohmann::json(nullptr)},
+          {"solver", f.circle.solver_report}};
     }
-    if (check) params["camera_check"] = {{"radial_px", check->radial_px},
-                                         {"tangential_px", check->tangential_px},
-                                         {"tolerance_px", check->tolerance_px},
-                                         {"moved", check->moved}};
+    if (check)
+      params["camera_check"] = {{"radial_px", check->radial_px},
+                                {"tangential_px", check->tangential_px},
+                                {"tolerance_px", check->tolerance_px},
+                                {"moved", check->moved}};
     std::optional<store::CameraPoseRecord> pose_row;
     constexpr double kDegPerRad = 180 / std::numbers::pi;
     if (geometry.pose) {
@@ -289,7 +294,9 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
       r.rms_px = p.rms_px;
       r.n_points = p.n_points;
       pose_row = r;
-      params["pose"] = {{"solver", p.solver_report}, {"rms_px", p.rms_px}, {"n_points", p.n_points}};
+      params["pose"] = {{"solver", p.solver_report},
+                        {"rms_px", p.rms_px},
+                        {"n_points", p.n_points}};
     } else if (camera.intrinsics) {
       store::CameraPoseRecord r;
       r.source = "square";
@@ -313,18 +320,16 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     std::snprintf(line, sizeof line,
                   "%lld frames, θ on %lld; pivot (%.2f, %.2f) px from %s, rest "
                   "from %s, downwind %+d (%s), %.1f px/m",
-                  static_cast<long long>(out.frames),
-                  static_cast<long long>(n_theta), ref.pivot_x_px, ref.pivot_y_px,
-                  ref.pivot_source.c_str(), k.reference.rest_source.c_str(), ref.downwind_sign,
+                  static_cast<long long>(out.frames), static_cast<long long>(n_theta),
+                  ref.pivot_x_px, ref.pivot_y_px, ref.pivot_source.c_str(),
+                  k.reference.rest_source.c_str(), ref.downwind_sign,
                   geometry.downwind_source.c_str(), *ref.pixels_per_m);
     out.message = line;
     if (geometry.pivot_fit) {
       const PivotFit& f = *geometry.pivot_fit;
-      std::snprintf(line, sizeof line,
-                    " (σ %.2f, %.2f px; arc %.1f°, radius %.1f ± %.1f px%s)",
+      std::snprintf(line, sizeof line, " (σ %.2f, %.2f px; arc %.1f°, radius %.1f ± %.1f px%s)",
                     f.pivot_sigma_x_px(), f.pivot_sigma_y_px(), f.circle.arc_deg,
-                    f.circle.radius_px, f.radius_sigma_px,
-                    f.prior ? ", with the ball's size" : "");
+                    f.circle.radius_px, f.radius_sigma_px, f.prior ? ", with the ball's size" : "");
       out.message += line;
     }
     if (geometry.pivot_fit && geometry.pivot_fit->prior_tension_sigmas() > 3) {
@@ -333,8 +338,8 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                     "the arc alone gives a radius of %.1f ± %.1f px, the ball's size %.1f ± %.1f "
                     "px (%.1fσ apart): check apparatus.ball_diameter_m and string_length_m, or "
                     "give camera.pivot_px",
-                    *f.arc_radius_px, *f.arc_radius_sigma_px, f.prior->radius_px,
-                    f.prior->sigma_px, f.prior_tension_sigmas());
+                    *f.arc_radius_px, *f.arc_radius_sigma_px, f.prior->radius_px, f.prior->sigma_px,
+                    f.prior_tension_sigmas());
       out.message += std::string("; warning: ") + line;
       spdlog::warn("run {}: {}", run_id, line);
     }
@@ -355,10 +360,9 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
         std::snprintf(line, sizeof line,
                       "; camera pose from the free swing: pan %.2f ± %.2f°, tilt %.2f ± %.2f°, "
                       "pivot depth %.4f ± %.4f m (%.2f px rms)",
-                      p.pan_rad * kDegPerRad, p.pan_sigma_rad * kDegPerRad,
-                      p.tilt_rad * kDegPerRad, p.tilt_sigma_rad * kDegPerRad,
-                      p.pivot_depth_m,
-                      p.pivot_depth_sigma_m, p.rms_px);
+                      p.pan_rad * kDegPerRad, p.pan_sigma_rad * kDegPerRad, p.tilt_rad * kDegPerRad,
+                      p.tilt_sigma_rad * kDegPerRad, p.pivot_depth_m, p.pivot_depth_sigma_m,
+                      p.rms_px);
         out.message += line;
       } else if (!geometry.pose_note.empty()) {
         out.message += "; " + geometry.pose_note;

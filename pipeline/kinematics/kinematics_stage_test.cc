@@ -50,8 +50,8 @@ class KinematicsStageTest : public ::testing::Test {
                                campaign::manifest_to_json(m, dir_.string()).dump(), ""});
     for (const auto& r : runs_) {
       store::put_run(*db_, {r.track.run_id, r.track.kind, std::nullopt,
-                            (dir_ / (r.track.run_id + ".mp4")).string(), std::nullopt,
-                            std::nullopt, std::nullopt, std::nullopt});
+                            (dir_ / (r.track.run_id + ".mp4")).string(), std::nullopt, std::nullopt,
+                            std::nullopt, std::nullopt});
       track(r.track);
     }
   }
@@ -95,7 +95,8 @@ TEST_F(KinematicsStageTest, StoresAnglesAgainstTruthWithReferenceAndFilter) {
     const auto rows = store::get_kinematics(*db_, r.track.run_id);
     ASSERT_EQ(rows.size(), r.theta_true_rad.size());
     double ss = 0;
-    for (size_t i = 0; i < rows.size(); ++i) ss += std::pow(*rows[i].theta_rad - r.theta_true_rad[i], 2);
+    for (size_t i = 0; i < rows.size(); ++i)
+      ss += std::pow(*rows[i].theta_rad - r.theta_true_rad[i], 2);
     EXPECT_LT(std::sqrt(ss / rows.size()) / kDeg, 0.015) << r.track.run_id;
     EXPECT_FALSE(rows[5].phi_rad);
     const auto ref = store::get_reference(*db_, r.track.run_id);
@@ -132,7 +133,8 @@ TEST_F(KinematicsStageTest, FailureKeepsThePreviousResults) {
   run_kinematics_stage(*db_, "w60");
   const auto before = store::get_kinematics(*db_, "w60");
   // Without the free swing's track the pivot cannot be found.
-  db_->prepare("UPDATE stage_run SET status = 'failed' WHERE stage = 'track' AND run_id = 'free'").run();
+  db_->prepare("UPDATE stage_run SET status = 'failed' WHERE stage = 'track' AND run_id = 'free'")
+      .run();
   try {
     run_kinematics_stage(*db_, "w60");
     FAIL() << "expected an error";

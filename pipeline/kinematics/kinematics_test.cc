@@ -14,8 +14,8 @@ namespace windbob::kinematics {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-using testing::SyntheticCamera;
 using testing::synthetic_run;
+using testing::SyntheticCamera;
 
 double rms_deg(const std::vector<AngleSample>& got, const std::vector<double>& truth,
                size_t from = 0) {
@@ -37,7 +37,7 @@ TEST(CircleFit, FindsThePivotFromAFreeSwingArc) {
   EXPECT_NEAR(fit.centre_px.y(), cam.pivot_y_px, 0.05);
   EXPECT_NEAR(fit.radius_px, 0.62 * cam.pixels_per_m, 0.05);
   EXPECT_NEAR(fit.rms_px, cam.noise_px * std::sqrt(1.0), 0.03);  // radial noise σ
-  EXPECT_GT(fit.arc_deg, 150);  // ±84° decaying over 6 s
+  EXPECT_GT(fit.arc_deg, 150);                                   // ±84° decaying over 6 s
 }
 
 TEST(CircleFit, RefusesANarrowArc) {

@@ -36,8 +36,8 @@ PerspectiveSolver::PerspectiveSolver(const Intrinsics& intrinsics, const Eigen::
   side_cam_ << d.y(), -d.x(), 0;
   // World y in camera coordinates, B R ŷ (the square camera: sign · optical axis).
   const Eigen::Vector3d ry = rotation_.col(1);
-  plane_normal_cam_ = sign_ * ry.x() * side_cam_ + sign_ * ry.y() * Eigen::Vector3d(0, 0, 1) -
-                      ry.z() * down_cam_;
+  plane_normal_cam_ =
+      sign_ * ry.x() * side_cam_ + sign_ * ry.y() * Eigen::Vector3d(0, 0, 1) - ry.z() * down_cam_;
 }
 
 BallPosition PerspectiveSolver::solve(const Eigen::Vector2d& px) const {
@@ -69,8 +69,8 @@ BallPosition PerspectiveSolver::solve(const Eigen::Vector2d& px) const {
   const Eigen::Vector3d q_m(sign_ * r.dot(side_cam_), sign_ * r.z(), -r.dot(down_cam_));
   out.p_m = rotation_.transpose() * q_m;
   out.theta_xz_rad = std::atan2(out.p_m.x(), -out.p_m.z());
-  out.phi_rad = out.grazing ? std::numeric_limits<double>::quiet_NaN()
-                            : std::atan2(out.p_m.y(), out.p_m.x());
+  out.phi_rad =
+      out.grazing ? std::numeric_limits<double>::quiet_NaN() : std::atan2(out.p_m.y(), out.p_m.x());
   return out;
 }
 

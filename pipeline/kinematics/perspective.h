@@ -78,10 +78,10 @@ class PerspectiveSolver {
   Eigen::Vector3d to_camera(const Eigen::Vector3d& p_m) const;
 
   Intrinsics k_;
-  Eigen::Vector3d pivot_cam_;          // pivot in camera coordinates (x right, y down, z forward)
-  Eigen::Vector3d down_cam_, side_cam_; // world −z and world x·sign in camera coordinates
+  Eigen::Vector3d pivot_cam_;            // pivot in camera coordinates (x right, y down, z forward)
+  Eigen::Vector3d down_cam_, side_cam_;  // world −z and world x·sign in camera coordinates
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();  // R of the pose
-  Eigen::Vector3d plane_normal_cam_;   // B R ŷ: the swing plane's normal
+  Eigen::Vector3d plane_normal_cam_;                        // B R ŷ: the swing plane's normal
   int sign_ = 1;
   double length_m_ = 0;
 };

@@ -60,7 +60,8 @@ Errors errors(const store::Database& db, const synth::RunTruth& truth) {
 }
 
 TEST(PerspectiveStage, OutOfPlaneBallGivesThetaXzAndPhi) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_kinpersp_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("windbob_kinpersp_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   synth::CampaignSpec spec;
@@ -85,8 +86,9 @@ TEST(PerspectiveStage, OutOfPlaneBallGivesThetaXzAndPhi) {
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0, 0.1);  // px; ≈ the tracker's at quarter scale
   for (const auto& t : truths) {
-    store::put_run(db, {t.spec.id, "wind", t.spec.throttle_pct, (dir / (t.spec.id + ".mp4")).string(),
-                        std::nullopt, std::nullopt, std::nullopt, std::nullopt});
+    store::put_run(db,
+                   {t.spec.id, "wind", t.spec.throttle_pct, (dir / (t.spec.id + ".mp4")).string(),
+                    std::nullopt, std::nullopt, std::nullopt, std::nullopt});
     store::Transaction tx(db);
     auto ins = db.prepare(
         "INSERT INTO detection (run_id, frame, t_s, cx_px, cy_px, radius_px, score, status) "
@@ -104,13 +106,14 @@ TEST(PerspectiveStage, OutOfPlaneBallGivesThetaXzAndPhi) {
   std::map<std::string, Errors> with;
   for (const auto& t : truths) {
     const auto out = run_kinematics_stage(db, t.spec.id);
-    EXPECT_NE(out.message.find("perspective: f 416.0 px, principal (240.0, 135.0) px from manifest"),
+    EXPECT_NE(out.message.find(
+                  "perspective: f 416.0 px, principal (240.0, 135.0) px from manifest"),
               std::string::npos)
         << out.message;
     const Errors e = with[t.spec.id] = errors(db, t);
-    std::printf("%s with intrinsics: θ RMS %.4f° on %d frames; φ error mean %+.3f° rms %.3f° on %d\n",
-                t.spec.id.c_str(), e.theta_rms_deg, e.n_theta, e.phi_mean_deg, e.phi_rms_deg,
-                e.n_phi);
+    std::printf(
+        "%s with intrinsics: θ RMS %.4f° on %d frames; φ error mean %+.3f° rms %.3f° on %d\n",
+        t.spec.id.c_str(), e.theta_rms_deg, e.n_theta, e.phi_mean_deg, e.phi_rms_deg, e.n_phi);
     EXPECT_EQ(e.n_theta, static_cast<int>(t.frames.size()));
     // 0.1 px at 0.6 m × 325 px/m is 0.03°; depth noise adds about half of it.
     EXPECT_LT(e.theta_rms_deg, 0.05) << t.spec.id;

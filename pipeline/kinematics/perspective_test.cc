@@ -88,7 +88,7 @@ TEST(PerspectiveSolver, ImageAngleAboutThePivotIsBiasedOffThePlaneTheSolveIsNot)
   const Eigen::Vector3d off(rxz * std::sin(20 * kDeg), y, -rxz * std::cos(20 * kDeg));
   const double image_in = image_angle_rad(pivot, {0, 1}, cam.project(in_plane));
   const double image_off = image_angle_rad(pivot, {0, 1}, cam.project(off));
-  EXPECT_NEAR(image_in, 20 * kDeg, 1e-9);              // in the plane: exact
+  EXPECT_NEAR(image_in, 20 * kDeg, 1e-9);                   // in the plane: exact
   EXPECT_GT(std::abs(image_off - 20 * kDeg), 0.05 * kDeg);  // off it: perspective
   const BallPosition b = solver.solve(cam.project(off));
   EXPECT_NEAR(b.theta_xz_rad, 20 * kDeg, 1e-9);

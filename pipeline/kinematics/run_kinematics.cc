@@ -43,7 +43,8 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign
   if (camera.pivot_fit && ref.length_px > 0) {
     const Eigen::Vector2d along = (ref.rest_px - camera.pivot_px).normalized();
     ref.theta_scale_sigma =
-        std::sqrt(std::max(0.0, along.dot(camera.pivot_fit->pivot_cov_px2 * along))) / ref.length_px;
+        std::sqrt(std::max(0.0, along.dot(camera.pivot_fit->pivot_cov_px2 * along))) /
+        ref.length_px;
   }
 
   const Eigen::Vector2d down = (ref.rest_px - camera.pivot_px).normalized();

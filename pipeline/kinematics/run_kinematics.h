@@ -28,13 +28,13 @@ namespace windbob::kinematics {
 struct RunReference {
   Eigen::Vector2d rest_px = Eigen::Vector2d::Zero();
   std::optional<double> rest_radius_px;
-  std::string rest_source;  // still_start | campaign
-  double length_px = 0;     // pivot to rest
-  double pixels_per_m = 0;  // length_px / L
-  std::optional<double> pivot_depth_m;  // camera → swing plane, with intrinsics
-  std::optional<Eigen::Vector3d> camera_centre_m;  // in the pivot frame, with intrinsics
+  std::string rest_source;                             // still_start | campaign
+  double length_px = 0;                                // pivot to rest
+  double pixels_per_m = 0;                             // length_px / L
+  std::optional<double> pivot_depth_m;                 // camera → swing plane, with intrinsics
+  std::optional<Eigen::Vector3d> camera_centre_m;      // in the pivot frame, with intrinsics
   Eigen::Vector2d pivot_px = Eigen::Vector2d::Zero();  // this run's (shifted when moved)
-  std::optional<CameraShiftCheck> camera_check;       // wind runs with a still start
+  std::optional<CameraShiftCheck> camera_check;        // wind runs with a still start
   // Relative 1σ of θ left by the fitted pivot's σ along the vertical (θ ∝ 1/L
   // in pixels for small angles); nothing for a manifest pivot.
   std::optional<double> theta_scale_sigma;
@@ -44,7 +44,8 @@ struct AngleSample {
   std::int64_t frame = 0;
   double t_s = 0;
   double theta_rad = 0, theta_dot_rad_s = 0, theta_ddot_rad_s2 = 0, phi_rad = 0;  // NaN: none
-  Eigen::Vector3d p_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  // with intrinsics
+  Eigen::Vector3d p_m =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  // with intrinsics
 };
 
 struct RunKinematics {

@@ -52,7 +52,8 @@ std::optional<StillStart> find_still_start(const std::vector<BallSample>& sample
   if (s.duration_s < options.min_still_s) return std::nullopt;
   double ss = 0;
   for (size_t k = s.begin; k < s.end; ++k)
-    if (samples[k].seen) ss += std::pow(samples[k].x_px - s.x_px, 2) + std::pow(samples[k].y_px - s.y_px, 2);
+    if (samples[k].seen)
+      ss += std::pow(samples[k].x_px - s.x_px, 2) + std::pow(samples[k].y_px - s.y_px, 2);
   s.noise_px = std::sqrt(ss / n);
   return s;
 }

@@ -21,9 +21,9 @@ struct StillOptions {
 };
 
 struct StillStart {
-  size_t begin = 0, end = 0;   // sample indices [begin, end) averaged
+  size_t begin = 0, end = 0;                 // sample indices [begin, end) averaged
   double x_px = 0, y_px = 0, radius_px = 0;  // mean position and radius
-  double noise_px = 0;         // std of the positions about the mean
+  double noise_px = 0;                       // std of the positions about the mean
   double duration_s = 0;
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 // Test helper: ball tracks with known truth, by simulating the model and
 // projecting through a side-on camera (optionally held still at the initial
-// state first, as a hand holds a free swing before releasing it) with a given pivot, scale, roll, downwind
-// direction and detection noise (seeded).
+// state first, as a hand holds a free swing before releasing it) with a given pivot, scale, roll,
+// downwind direction and detection noise (seeded).
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +18,8 @@ namespace windbob::kinematics::testing {
 struct SyntheticCamera {
   double pivot_x_px = 960, pivot_y_px = 100;
   double pixels_per_m = 1200;
-  double roll_rad = 0;       // image rotated by this about the pivot
-  int downwind_sign = 1;     // +1: wind blows towards image +x
+  double roll_rad = 0;    // image rotated by this about the pivot
+  int downwind_sign = 1;  // +1: wind blows towards image +x
   double noise_px = 0.1;
   double radius_px = 24;
 };
@@ -36,9 +36,10 @@ inline SyntheticRun synthetic_run(const std::string& id, const std::string& kind
   model::ParamsD params;
   params.length_m = 0.62;
   const auto wind = model::ramped_wind({wind_m_s, 0}, wind_start_s, 1.0);
-  const auto samples = model::simulate(
-      params, wind, model::state_from_spherical(params.length_m, theta0_rad, 0, 0, 0), duration_s,
-      1.0 / fps);
+  const auto samples =
+      model::simulate(params, wind,
+                      model::state_from_spherical(params.length_m, theta0_rad, 0, 0, 0), duration_s,
+                      1.0 / fps);
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0, cam.noise_px);
   SyntheticRun out;
@@ -63,8 +64,8 @@ inline SyntheticRun synthetic_run(const std::string& id, const std::string& kind
     out.track.samples.push_back(b);
     // Truth θ signed downwind: planar motion along x, θ > 0 where x > 0.
     out.theta_true_rad.push_back(std::atan2(m.p_m.x(), -m.p_m.z()));
-    out.theta_dot_true_rad_s.push_back(
-        (m.p_m.z() * m.v_m_s.x() - m.p_m.x() * m.v_m_s.z()) / m.p_m.squaredNorm() * -1.0);
+    out.theta_dot_true_rad_s.push_back((m.p_m.z() * m.v_m_s.x() - m.p_m.x() * m.v_m_s.z()) /
+                                       m.p_m.squaredNorm() * -1.0);
   }
   return out;
 }

@@ -52,7 +52,8 @@ SmallOscillation small_oscillation(const ParamsD& P, double W) {
 double large_amplitude_period_s(const ParamsD& P, double amplitude_rad) {
   if (!(amplitude_rad > 0 && amplitude_rad < std::numbers::pi))
     throw std::invalid_argument("amplitude must lie in (0, π)");
-  return 4 * std::sqrt(P.length_m / P.gravity_m_s2) * std::comp_ellint_1(std::sin(amplitude_rad / 2));
+  return 4 * std::sqrt(P.length_m / P.gravity_m_s2) *
+         std::comp_ellint_1(std::sin(amplitude_rad / 2));
 }
 
 double reynolds_number(const ParamsD& P, double speed_m_s) {

@@ -19,9 +19,9 @@ double wind_from_equilibrium_m_s(const ParamsD& params, double theta_rad);
 // Linearised motion about equilibrium, δθ̈ + 2σ δθ̇ + ω0² δθ = 0 (base model).
 struct SmallOscillation {
   double theta_eq_rad = 0;
-  double omega0_rad_s = 0;  // sqrt(g / (L cos θ_eq))
-  double sigma_1_s = 0;     // (c / 2m) W (1 + cos² θ_eq)
-  double omega_d_rad_s = 0; // sqrt(ω0² − σ²), 0 when overdamped
+  double omega0_rad_s = 0;   // sqrt(g / (L cos θ_eq))
+  double sigma_1_s = 0;      // (c / 2m) W (1 + cos² θ_eq)
+  double omega_d_rad_s = 0;  // sqrt(ω0² − σ²), 0 when overdamped
 };
 SmallOscillation small_oscillation(const ParamsD& params, double wind_m_s);
 

@@ -19,7 +19,8 @@ void BM_SimulateOneMinuteFreeSwing(benchmark::State& state) {
     auto s = simulate(P, constant_wind({0, 0}), init, 60.0, 1 / 30.0);
     benchmark::DoNotOptimize(s.back().theta_rad);
   }
-  state.counters["sim_s_per_s"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["sim_s_per_s"] =
+      benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_SimulateOneMinuteFreeSwing)->Unit(benchmark::kMillisecond);
 

@@ -63,9 +63,7 @@ struct Params {
     return T(4.0 / 3.0 * std::numbers::pi) * radius_m() * radius_m() * radius_m();
   }
   // c = ½ ρ C_d A, so that F_D = −c |u| u.
-  T drag_constant_kg_m() const {
-    return T(0.5) * air_density_kg_m3 * drag_coefficient * area_m2();
-  }
+  T drag_constant_kg_m() const { return T(0.5) * air_density_kg_m3 * drag_coefficient * area_m2(); }
   // Mass that accelerates: the ball plus the air it drags along.
   T inertial_mass_kg() const { return ball_mass_kg + effects_inertial_mass_kg(*this); }
   // Mass that gravity pulls on, less buoyancy when that term is on.

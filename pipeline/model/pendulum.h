@@ -65,8 +65,7 @@ Vec3<T> cartesian_acceleration(const Params<T>& P, const Vec3<T>& p, const Vec3<
 
 // String tension T = n·F + m|ṗ|²/L; negative means the string went slack.
 template <typename T>
-T string_tension_n(const Params<T>& P, const Vec3<T>& p, const Vec3<T>& v,
-                   const Vec2<T>& wind) {
+T string_tension_n(const Params<T>& P, const Vec3<T>& p, const Vec3<T>& v, const Vec2<T>& wind) {
   const Vec3<T> F = external_force(P, p, v, wind);
   const Vec3<T> n = p / p.norm();
   return n.dot(F) + P.inertial_mass_kg() * v.squaredNorm() / p.norm();
@@ -75,9 +74,8 @@ T string_tension_n(const Params<T>& P, const Vec3<T>& p, const Vec3<T>& v,
 // Spherical (textbook) form. Singular at θ = 0 where φ is undefined; use the
 // Cartesian form to simulate, this one to check it.
 template <typename T>
-void spherical_acceleration(const Params<T>& P, const T& theta, const T& phi,
-                            const T& theta_dot, const T& phi_dot, const Vec2<T>& wind,
-                            T* theta_ddot, T* phi_ddot) {
+void spherical_acceleration(const Params<T>& P, const T& theta, const T& phi, const T& theta_dot,
+                            const T& phi_dot, const Vec2<T>& wind, T* theta_ddot, T* phi_ddot) {
   using std::cos;
   using std::sin;
   const T st = sin(theta), ct = cos(theta), sp = sin(phi), cp = cos(phi);

@@ -35,11 +35,11 @@ Eigen::Vector3d spherical_as_cartesian(const ParamsD& P, double th, double ph, d
   // p = L n(θ, φ); differentiate twice numerically-free via the chain rule.
   const double L = P.length_m, st = std::sin(th), ct = std::cos(th), sp = std::sin(ph),
                cp = std::cos(ph);
-  const Eigen::Vector3d n_th(ct * cp, ct * sp, st);          // ∂n/∂θ
-  const Eigen::Vector3d n_ph(-st * sp, st * cp, 0);          // ∂n/∂φ
-  const Eigen::Vector3d n_thth(-st * cp, -st * sp, ct);      // ∂²n/∂θ²
-  const Eigen::Vector3d n_thph(-ct * sp, ct * cp, 0);        // ∂²n/∂θ∂φ
-  const Eigen::Vector3d n_phph(-st * cp, -st * sp, 0);       // ∂²n/∂φ²
+  const Eigen::Vector3d n_th(ct * cp, ct * sp, st);      // ∂n/∂θ
+  const Eigen::Vector3d n_ph(-st * sp, st * cp, 0);      // ∂n/∂φ
+  const Eigen::Vector3d n_thth(-st * cp, -st * sp, ct);  // ∂²n/∂θ²
+  const Eigen::Vector3d n_thph(-ct * sp, ct * cp, 0);    // ∂²n/∂θ∂φ
+  const Eigen::Vector3d n_phph(-st * cp, -st * sp, 0);   // ∂²n/∂φ²
   return L * (n_th * thdd + n_ph * phdd + n_thth * thd * thd + 2 * n_thph * thd * phd +
               n_phph * phd * phd);
 }

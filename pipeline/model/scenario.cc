@@ -42,7 +42,8 @@ Scenario preset_scenario(const std::string& name) {
     s.duration_s = 30;
   } else if (name == "conical_orbit") {
     s.theta0_rad = 30 * kDeg;
-    s.phi_dot0_rad_s = std::sqrt(s.params.gravity_m_s2 / (s.params.length_m * std::cos(s.theta0_rad)));
+    s.phi_dot0_rad_s =
+        std::sqrt(s.params.gravity_m_s2 / (s.params.length_m * std::cos(s.theta0_rad)));
     s.duration_s = 20;
   } else if (name == "out_of_plane_wind") {
     s.theta0_rad = 30 * kDeg;
@@ -92,10 +93,9 @@ void write_simulation_csv(std::ostream& out, const std::vector<Sample>& samples)
   out << kSimulationCsvHeader << '\n';
   out.precision(10);
   for (const Sample& s : samples) {
-    out << s.t_s << ',' << s.p_m.x() << ',' << s.p_m.y() << ',' << s.p_m.z() << ','
-        << s.theta_rad << ',' << s.phi_rad << ',' << s.theta_dot_rad_s << ','
-        << s.phi_dot_rad_s << ',' << s.wind_m_s.x() << ',' << s.wind_m_s.y() << ','
-        << s.tension_n << '\n';
+    out << s.t_s << ',' << s.p_m.x() << ',' << s.p_m.y() << ',' << s.p_m.z() << ',' << s.theta_rad
+        << ',' << s.phi_rad << ',' << s.theta_dot_rad_s << ',' << s.phi_dot_rad_s << ','
+        << s.wind_m_s.x() << ',' << s.wind_m_s.y() << ',' << s.tension_n << '\n';
   }
 }
 

@@ -122,8 +122,8 @@ void Simulator::advance_to(double t_s) {
 Sample Simulator::sample() const { return make_sample(params_, t_s_, state_, wind_(t_s_)); }
 
 std::vector<Sample> simulate(const ParamsD& params, const WindFunction& wind,
-                             const CartesianState& initial, double duration_s,
-                             double sample_dt_s, double max_step_s, SlackReport* slack) {
+                             const CartesianState& initial, double duration_s, double sample_dt_s,
+                             double max_step_s, SlackReport* slack) {
   if (!(sample_dt_s > 0)) throw std::invalid_argument("sample interval must be > 0");
   Simulator sim(params, wind, initial, 0.0, max_step_s);
   const long n = static_cast<long>(std::floor(duration_s / sample_dt_s + 1e-9)) + 1;

@@ -41,8 +41,8 @@ Sample make_sample(const ParamsD& params, double t_s, const CartesianState& s,
                    const Eigen::Vector2d& wind_m_s);
 
 struct SlackReport {
-  long slack_steps = 0;          // integration steps that ended with T < 0
-  double first_slack_t_s = -1;   // −1: never slack
+  long slack_steps = 0;         // integration steps that ended with T < 0
+  double first_slack_t_s = -1;  // −1: never slack
   double min_tension_n = 0;
 };
 
@@ -74,8 +74,7 @@ class Simulator {
 
 // Samples at t0 + k·dt for k = 0..floor(duration/dt).
 std::vector<Sample> simulate(const ParamsD& params, const WindFunction& wind,
-                             const CartesianState& initial, double duration_s,
-                             double sample_dt_s, double max_step_s = 1e-3,
-                             SlackReport* slack = nullptr);
+                             const CartesianState& initial, double duration_s, double sample_dt_s,
+                             double max_step_s = 1e-3, SlackReport* slack = nullptr);
 
 }  // namespace windbob::model

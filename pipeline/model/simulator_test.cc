@@ -45,8 +45,8 @@ constexpr double kFine_s = 1e-3;
 TEST(Simulator, SmallAngleSwingHasPeriodTwoPiRootLOverG) {
   const ParamsD P = no_drag();
   const double theta0 = 0.01;
-  const auto s = simulate(P, constant_wind({0, 0}), state_from_spherical(P.length_m, theta0, 0, 0, 0),
-                          20.0, kFine_s);
+  const auto s = simulate(P, constant_wind({0, 0}),
+                          state_from_spherical(P.length_m, theta0, 0, 0, 0), 20.0, kFine_s);
   const double period = mean_period(upward_crossings(s, 0.0));
   const double expected = 2 * std::numbers::pi * std::sqrt(P.length_m / P.gravity_m_s2);
   // The finite amplitude adds θ0²/16 ≈ 6e-6; crossings are interpolated to ~1e-7 s.
@@ -69,7 +69,8 @@ TEST(Simulator, EnergyIsConservedWithoutDragAndConstraintHeldOver60s) {
   // A genuinely 3-D swing: out-of-plane velocity, passing near the bottom.
   const CartesianState init = state_from_spherical(P.length_m, 1.2, 0.3, 0.5, 1.1);
   const auto energy = [&](const Sample& s) {
-    return 0.5 * P.ball_mass_kg * s.v_m_s.squaredNorm() + P.ball_mass_kg * P.gravity_m_s2 * s.p_m.z();
+    return 0.5 * P.ball_mass_kg * s.v_m_s.squaredNorm() +
+           P.ball_mass_kg * P.gravity_m_s2 * s.p_m.z();
   };
   const auto s = simulate(P, constant_wind({0, 0}), init, 60.0, 0.01);
   const double e0 = energy(s.front());
@@ -101,9 +102,9 @@ TEST(Simulator, SmallOscillationFrequencyAndDecayMatchTheLinearisation) {
   for (double W : {1.35, 3.0, 6.7}) {
     const SmallOscillation lin = small_oscillation(P, W);
     const double amp = 2e-3;
-    const auto s = simulate(P, constant_wind({W, 0}),
-                            state_from_spherical(P.length_m, lin.theta_eq_rad + amp, 0, 0, 0),
-                            8.0, kFine_s);
+    const auto s =
+        simulate(P, constant_wind({W, 0}),
+                 state_from_spherical(P.length_m, lin.theta_eq_rad + amp, 0, 0, 0), 8.0, kFine_s);
     const auto cross = upward_crossings(s, lin.theta_eq_rad);
     ASSERT_GE(cross.size(), 3u);
     const double omega_d = 2 * std::numbers::pi / mean_period(cross);
@@ -173,8 +174,9 @@ TEST(Simulator, SlackStringIsReported) {
   EXPECT_LT(slack.min_tension_n, 0);
   // The free swing from 84° never goes slack.
   SlackReport ok;
-  simulate(P, constant_wind({0, 0}), state_from_spherical(P.length_m, 84 * std::numbers::pi / 180, 0, 0, 0),
-           5.0, 0.01, 1e-3, &ok);
+  simulate(P, constant_wind({0, 0}),
+           state_from_spherical(P.length_m, 84 * std::numbers::pi / 180, 0, 0, 0), 5.0, 0.01, 1e-3,
+           &ok);
   EXPECT_EQ(ok.slack_steps, 0);
 }
 

@@ -23,15 +23,15 @@ DerivativeMethod derivative_method_from_string(const std::string& name);  // inv
 
 struct DerivativeOptions {
   DerivativeMethod method = DerivativeMethod::forward_difference_lowpass;
-  double cutoff_hz = 5.0;        // well above a pendulum's ~0.6 Hz, below sensor noise
-  int min_segment_samples = 5;   // shorter runs between gaps get no derivatives
+  double cutoff_hz = 5.0;          // well above a pendulum's ~0.6 Hz, below sensor noise
+  int min_segment_samples = 5;     // shorter runs between gaps get no derivatives
   int zero_phase_pad_samples = 0;  // 0: one period of the cutoff
 };
 
 struct Derivatives {
-  std::vector<double> first;   // same length as the input, NaN in gaps
+  std::vector<double> first;  // same length as the input, NaN in gaps
   std::vector<double> second;
-  double sample_rate_hz = 0;   // the rate the filter was designed for
+  double sample_rate_hz = 0;  // the rate the filter was designed for
 };
 
 // t_s strictly increasing; x the same length (NaN marks a missing sample).

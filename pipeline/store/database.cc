@@ -54,7 +54,8 @@ Statement& Statement::bind(int i, std::int64_t v) {
   return *this;
 }
 Statement& Statement::bind(int i, const std::string& v) {
-  if (sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT) != SQLITE_OK)
+  if (sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT) !=
+      SQLITE_OK)
     fail("binding parameter " + std::to_string(i));
   return *this;
 }
@@ -101,7 +102,8 @@ std::optional<std::string> Statement::column_optional_text(int c) const {
 
 Database Database::open(const std::string& path) {
   sqlite3* db = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  const int rc =
+      sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   if (rc != SQLITE_OK) {
     const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
@@ -117,14 +119,17 @@ Database Database::open(const std::string& path) {
 }
 
 Database Database::open_existing(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw StoreError(path + ": no such store (run `windbob run MANIFEST` first)");
+  if (!std::filesystem::exists(path))
+    throw StoreError(path + ": no such store (run `windbob run MANIFEST` first)");
   return open(path);
 }
 
 Database::~Database() {
   if (db_) sqlite3_close_v2(db_);
 }
-Database::Database(Database&& o) noexcept : db_(o.db_), path_(std::move(o.path_)) { o.db_ = nullptr; }
+Database::Database(Database&& o) noexcept : db_(o.db_), path_(std::move(o.path_)) {
+  o.db_ = nullptr;
+}
 Database& Database::operator=(Database&& o) noexcept {
   if (this != &o) {
     if (db_) sqlite3_close_v2(db_);
@@ -143,7 +148,8 @@ void Database::exec(std::string_view sql) const {
   if (sqlite3_exec(db_, s.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string msg = err ? err : "unknown error";
     sqlite3_free(err);
-    throw StoreError(path_ + ": " + msg + " in '" + s.substr(0, 200) + "'" + storage_problem(path_));
+    throw StoreError(path_ + ": " + msg + " in '" + s.substr(0, 200) + "'" +
+                     storage_problem(path_));
   }
 }
 

@@ -64,8 +64,10 @@ TEST_F(StoreTest, EstimatesOfAnOlderStoreBecomeTheBaseModel) {
       }
     const char* rows =
         "INSERT INTO run (run_id, kind, video_path) VALUES ('w30', 'wind', '/v/w30.mp4');"
-        "INSERT INTO estimate (run_id, method, frame, t_s, wind_m_s) VALUES ('w30', 'ekf', 0, 0, 2.5);"
-        "INSERT INTO estimate_info (run_id, method, params_json, options_json, n_frames, n_estimates, "
+        "INSERT INTO estimate (run_id, method, frame, t_s, wind_m_s) VALUES ('w30', 'ekf', 0, 0, "
+        "2.5);"
+        "INSERT INTO estimate_info (run_id, method, params_json, options_json, n_frames, "
+        "n_estimates, "
         "n_outliers) VALUES ('w30', 'ekf', '{}', '{}', 1, 1, 0);"
         "INSERT INTO summary (run_id, method, window_s, t_begin_s, t_end_s, mean_m_s, n) "
         "VALUES ('w30', 'ekf', 10, 0, 10, 2.5, 1);"
@@ -78,7 +80,8 @@ TEST_F(StoreTest, EstimatesOfAnOlderStoreBecomeTheBaseModel) {
   Database db = Database::open(file);
   EXPECT_EQ(db.schema_version(), Database::latest_schema_version());
   for (const char* table : {"estimate", "estimate_info", "summary", "calibration"}) {
-    Statement st = db.prepare(std::string("SELECT model, count(*) FROM ") + table + " GROUP BY model");
+    Statement st =
+        db.prepare(std::string("SELECT model, count(*) FROM ") + table + " GROUP BY model");
     ASSERT_TRUE(st.step()) << table;
     EXPECT_EQ(st.column_text(0), "base") << table;
     EXPECT_EQ(st.column_int(1), 1) << table;

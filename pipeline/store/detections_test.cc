@@ -13,7 +13,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(DetectionsTest, RoundTripKeepsMissingCentresNullAndReplaces) {
-  const fs::path p = fs::temp_directory_path() / ("windbob_det_" + std::to_string(::getpid()) + ".sqlite");
+  const fs::path p =
+      fs::temp_directory_path() / ("windbob_det_" + std::to_string(::getpid()) + ".sqlite");
   fs::remove(p);
   {
     Database db = Database::open(p.string());
@@ -44,7 +45,8 @@ TEST(DetectionsTest, RoundTripKeepsMissingCentresNullAndReplaces) {
     bad.status = "maybe";
     EXPECT_THROW(replace_detections(db, "r1", {bad}), StoreError);
 
-    put_tracking_settings(db, "r1", TrackingSettings{"auto", {150, 80, 60}, {5, 255, 255}, "libav:h264", "{}"});
+    put_tracking_settings(
+        db, "r1", TrackingSettings{"auto", {150, 80, 60}, {5, 255, 255}, "libav:h264", "{}"});
     const auto s = get_tracking_settings(db, "r1");
     ASSERT_TRUE(s);
     EXPECT_EQ(s->colour_source, "auto");

@@ -12,8 +12,9 @@ std::optional<double> finite(const std::optional<double>& v) {
 }  // namespace
 
 void replace_diagnosis(const Database& db, const DiagnosisRecord& d) {
-  db.exec("DELETE FROM discrepancy; DELETE FROM discrepancy_run; DELETE FROM discrepancy_metric; "
-          "DELETE FROM discrepancy_info;");
+  db.exec(
+      "DELETE FROM discrepancy; DELETE FROM discrepancy_run; DELETE FROM discrepancy_metric; "
+      "DELETE FROM discrepancy_info;");
   Statement info = db.prepare(
       "INSERT INTO discrepancy_info (diagnosis_id, created_at, stage_run_id, base_fit_id, "
       "final_fit_id, final_model, summary, elapsed_s) VALUES (1, ?, ?, ?, ?, ?, ?, ?)");
@@ -59,7 +60,8 @@ std::optional<DiagnosisRecord> get_diagnosis(const Database& db) {
   d.summary = info.column_text(5);
   d.elapsed_s = info.column_optional_double(6);
   Statement rows = db.prepare(
-      "SELECT step, effect, parameter, value, sigma, rms_before_rad, rms_after_rad, score, verdict, "
+      "SELECT step, effect, parameter, value, sigma, rms_before_rad, rms_after_rad, score, "
+      "verdict, "
       "explained, heldout_rms_before_rad, heldout_rms_after_rad, message FROM discrepancy "
       "ORDER BY step, rowid");
   Statement gaps = db.prepare(
@@ -82,11 +84,12 @@ std::optional<DiagnosisRecord> get_diagnosis(const Database& db) {
     r.message = rows.column_text(12);
     gaps.reset();
     gaps.bind_all(r.step, r.effect);
-    while (gaps.step()) r.runs.push_back({gaps.column_text(0), gaps.column_double(1), gaps.column_double(2)});
+    while (gaps.step())
+      r.runs.push_back({gaps.column_text(0), gaps.column_double(1), gaps.column_double(2)});
     d.rows.push_back(std::move(r));
   }
-  Statement metrics = db.prepare(
-      "SELECT step, run_id, metric, value FROM discrepancy_metric ORDER BY step, rowid");
+  Statement metrics =
+      db.prepare("SELECT step, run_id, metric, value FROM discrepancy_metric ORDER BY step, rowid");
   while (metrics.step())
     d.metrics.push_back({static_cast<int>(metrics.column_int(0)), metrics.column_text(1),
                          metrics.column_text(2), metrics.column_optional_double(3)});

@@ -13,8 +13,7 @@ constexpr const char* kMethodOrder =
 
 void replace_estimates(const Database& db, const EstimateInfo& info,
                        const std::vector<EstimateRow>& rows) {
-  Statement del =
-      db.prepare("DELETE FROM estimate WHERE run_id = ? AND model = ? AND method = ?");
+  Statement del = db.prepare("DELETE FROM estimate WHERE run_id = ? AND model = ? AND method = ?");
   del.bind_all(info.run_id, info.model, info.method);
   del.run();
   Statement ins = db.prepare(
@@ -51,8 +50,7 @@ std::vector<EstimateRow> get_estimates(const Database& db, const std::string& ru
 }
 
 std::optional<EstimateInfo> get_estimate_info(const Database& db, const std::string& run_id,
-                                              const std::string& method,
-                                              const std::string& model) {
+                                              const std::string& method, const std::string& model) {
   Statement st = db.prepare(
       "SELECT stage_run_id, fit_id, params_json, options_json, n_frames, n_estimates, n_outliers "
       "FROM estimate_info WHERE run_id = ? AND model = ? AND method = ?");
@@ -124,8 +122,7 @@ void replace_anemometer(const Database& db, const std::string& run_id,
 }
 
 std::vector<AnemometerReading> get_anemometer(const Database& db, const std::string& run_id) {
-  Statement st =
-      db.prepare("SELECT t_s, speed_m_s FROM anemometer WHERE run_id = ? ORDER BY idx");
+  Statement st = db.prepare("SELECT t_s, speed_m_s FROM anemometer WHERE run_id = ? ORDER BY idx");
   st.bind_all(run_id);
   std::vector<AnemometerReading> out;
   while (st.step()) out.push_back({st.column_optional_double(0), st.column_double(1)});
@@ -150,9 +147,9 @@ void replace_summaries(const Database& db, const std::vector<SummaryRecord>& sum
   for (const SummaryRecord& r : summaries) {
     std::optional<std::string> suspect;
     for (const std::string& why : r.suspect) suspect = suspect ? *suspect + "; " + why : why;
-    s.bind_all(r.run_id, model, r.method, r.window_s, r.t_begin_s, r.t_end_s, r.mean_m_s,
-               r.std_m_s, r.n, r.anemometer_mean_m_s, r.anemometer_std_m_s, r.anemometer_n,
-               r.u_scatter_m_s, r.u_model_m_s, r.u_angle_m_s, r.u_m_s, r.settle_s, r.coverage,
+    s.bind_all(r.run_id, model, r.method, r.window_s, r.t_begin_s, r.t_end_s, r.mean_m_s, r.std_m_s,
+               r.n, r.anemometer_mean_m_s, r.anemometer_std_m_s, r.anemometer_n, r.u_scatter_m_s,
+               r.u_model_m_s, r.u_angle_m_s, r.u_m_s, r.settle_s, r.coverage,
                static_cast<std::int64_t>(r.window_short ? 1 : 0), r.dir_mean_deg, r.dir_std_deg,
                r.corrupt_frames, r.ekf_mean_nis, r.ekf_nis_low, r.ekf_nis_high, r.outlier_share,
                suspect);

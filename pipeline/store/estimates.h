@@ -117,7 +117,8 @@ void replace_summaries(const Database& db, const std::vector<SummaryRecord>& sum
                        const std::vector<CalibrationRecord>& calibrations,
                        const std::string& model = kBaseModel);
 // One model's rows: by throttle (through run), then method order as in estimate_methods.
-std::vector<SummaryRecord> list_summaries(const Database& db, const std::string& model = kBaseModel);
+std::vector<SummaryRecord> list_summaries(const Database& db,
+                                          const std::string& model = kBaseModel);
 std::vector<CalibrationRecord> list_calibrations(const Database& db,
                                                  const std::string& model = kBaseModel);
 

@@ -66,7 +66,8 @@ TEST_F(EstimatesStoreTest, EstimatesRoundTripAndAreReplaced) {
   EXPECT_EQ(estimate_methods(db, "w30"),
             (std::vector<std::string>{"equilibrium", "dynamic", "ekf", "ekf_smoothed"}));
   // The method name is checked by the schema.
-  EXPECT_THROW(replace_estimates(db, {"w30", "guess", {}, {}, "{}", "{}", 0, 0, 0}, {{0, 0.0, 1.0, 0.1, {}, false}}),
+  EXPECT_THROW(replace_estimates(db, {"w30", "guess", {}, {}, "{}", "{}", 0, 0, 0},
+                                 {{0, 0.0, 1.0, 0.1, {}, false}}),
                StoreError);
 
   db.exec("DELETE FROM run WHERE run_id = 'w30'");
@@ -84,9 +85,13 @@ TEST_F(EstimatesStoreTest, AnemometerSummariesAndCalibrationRoundTrip) {
   replace_anemometer(db, "w60", {std::nullopt, "m/s", false}, {{std::nullopt, 4.3}});
   EXPECT_FALSE(get_anemometer(db, "w60")[0].t_s);
 
-  SummaryRecord s60{"w60", "ekf", 10, 50, 60, 4.3, 0.05, 301, 4.2, std::nullopt, 1, 0.01, 0.02, 0.025, 0.03};
-  SummaryRecord s30{"w30", "ekf_smoothed", 10, 50, 60, 2.3, 0.01, 301, std::nullopt, std::nullopt, 0, {}, {}, {}, {}};
-  SummaryRecord s30b{"w30", "equilibrium", 10, 50, 60, std::nullopt, std::nullopt, 0, 2.1, 0.1, 11, {}, {}, {}, {}};
+  SummaryRecord s60{"w60", "ekf",        10, 50,   60,   4.3,   0.05, 301,
+                    4.2,   std::nullopt, 1,  0.01, 0.02, 0.025, 0.03};
+  SummaryRecord s30{"w30",        "ekf_smoothed", 10, 50, 60, 2.3, 0.01, 301,
+                    std::nullopt, std::nullopt,   0,  {}, {}, {},  {}};
+  SummaryRecord s30b{"w30", "equilibrium", 10,  50, 60, std::nullopt, std::nullopt,
+                     0,     2.1,           0.1, 11, {}, {},           {},
+                     {}};
   CalibrationRecord c{"ekf", 10, 2, 0.075, std::nullopt, 0.5, std::nullopt, std::nullopt, 0.0};
   replace_summaries(db, {s60, s30, s30b}, {c});
   auto got = list_summaries(db);

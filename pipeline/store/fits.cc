@@ -7,12 +7,15 @@ namespace windbob::store {
 
 namespace {
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 nlohmann::json params_to_json(const std::vector<FitParam>& ps) {
   nlohmann::json j = nlohmann::json::object();
   for (const FitParam& p : ps)
-    j[p.param] = {{"value", p.value}, {"sigma", p.sigma ? number_or_null(*p.sigma) : nlohmann::json()}};
+    j[p.param] = {{"value", p.value},
+                  {"sigma", p.sigma ? number_or_null(*p.sigma) : nlohmann::json()}};
   return j;
 }
 
@@ -44,7 +47,8 @@ std::int64_t insert_fit(const Database& db, const FitRecord& f) {
   }
   Statement info = db.prepare(
       "INSERT INTO fit_info (model, created_at, stage_run_id, params_json, covariance_json, "
-      "solver_report, converged, n_samples, cd_theory, reynolds) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "solver_report, converged, n_samples, cd_theory, reynolds) VALUES (?, ?, ?, ?, ?, ?, ?, ?, "
+      "?, ?)");
   info.bind_all(f.model, utc_now_iso8601(), f.stage_run_id, f.params_json, cov.dump(),
                 f.solver_report, f.converged ? 1 : 0, f.n_samples, f.cd_theory, f.reynolds);
   info.run();
@@ -55,7 +59,10 @@ std::int64_t insert_fit(const Database& db, const FitRecord& f) {
       "VALUES (?, ?, ?, ?, ?, ?, ?)");
   for (const FitParam& p : f.params) {
     row.bind_all(id, f.model, p.param, p.value);
-    if (p.sigma && std::isfinite(*p.sigma)) row.bind(5, *p.sigma); else row.bind_null(5);
+    if (p.sigma && std::isfinite(*p.sigma))
+      row.bind(5, *p.sigma);
+    else
+      row.bind_null(5);
     row.bind(6, f.cost).bind(7, f.residual_rms_rad);
     row.run();
   }
@@ -96,10 +103,12 @@ std::optional<FitRecord> get_fit(const Database& db, std::int64_t fit_id) {
   f.reynolds = info.column_optional_double(9);
 
   Statement rows = db.prepare(
-      "SELECT param, value, sigma, cost, residual_rms_rad FROM fit WHERE fit_id = ? ORDER BY rowid");
+      "SELECT param, value, sigma, cost, residual_rms_rad FROM fit WHERE fit_id = ? ORDER BY "
+      "rowid");
   rows.bind_all(fit_id);
   while (rows.step()) {
-    f.params.push_back({rows.column_text(0), rows.column_double(1), rows.column_optional_double(2)});
+    f.params.push_back(
+        {rows.column_text(0), rows.column_double(1), rows.column_optional_double(2)});
     f.cost = rows.column_double(3);
     f.residual_rms_rad = rows.column_double(4);
   }

@@ -33,8 +33,8 @@ struct FitRecord {
   std::vector<FitParam> params;  // global parameters: the rows of `fit`
   double cost = 0;
   double residual_rms_rad = 0;
-  std::string params_json;  // full model parameters (model::params_to_json)
-  std::vector<std::string> covariance_params;  // names, e.g. "cd", "wind_m_s@t40"
+  std::string params_json;                      // full model parameters (model::params_to_json)
+  std::vector<std::string> covariance_params;   // names, e.g. "cd", "wind_m_s@t40"
   std::vector<std::vector<double>> covariance;  // NaN entries stored as null
   std::string solver_report;
   bool converged = false;

@@ -34,8 +34,7 @@ struct ColumnInfo {
 std::vector<ColumnInfo> table_columns(const Database& db, const std::string& table) {
   Statement st = db.prepare("PRAGMA table_info(" + quoted(table) + ")");
   std::vector<ColumnInfo> cols;
-  while (st.step())
-    cols.push_back({st.column_text(1), static_cast<int>(st.column_int(5))});
+  while (st.step()) cols.push_back({st.column_text(1), static_cast<int>(st.column_int(5))});
   return cols;
 }
 

@@ -13,8 +13,7 @@ void put_campaign(const Database& db, const CampaignRecord& c) {
 }
 
 std::optional<CampaignRecord> get_campaign(const Database& db) {
-  Statement st =
-      db.prepare("SELECT name, manifest_path, manifest_json, updated_at FROM campaign");
+  Statement st = db.prepare("SELECT name, manifest_path, manifest_json, updated_at FROM campaign");
   if (!st.step()) return std::nullopt;
   return CampaignRecord{st.column_text(0), st.column_text(1), st.column_text(2), st.column_text(3)};
 }

@@ -46,7 +46,7 @@ struct RunRecord {
 // the video path changed (then they are cleared: the old timeline is stale).
 void put_run(const Database& db, const RunRecord& run);
 std::optional<RunRecord> get_run(const Database& db, const std::string& run_id);
-std::vector<RunRecord> list_runs(const Database& db);  // by kind, throttle, id
+std::vector<RunRecord> list_runs(const Database& db);       // by kind, throttle, id
 std::vector<RunRecord> list_wind_runs(const Database& db);  // by throttle, id
 void set_video_info(const Database& db, const std::string& run_id, const VideoInfo& info);
 

@@ -61,8 +61,8 @@ bool stage_is_fresh(const Database& db, const std::string& stage,
 }
 
 std::vector<StageRun> list_stage_runs(const Database& db) {
-  Statement st = db.prepare(std::string("SELECT ") + kColumns +
-                            " FROM stage_run ORDER BY stage_run_id");
+  Statement st =
+      db.prepare(std::string("SELECT ") + kColumns + " FROM stage_run ORDER BY stage_run_id");
   std::vector<StageRun> out;
   while (st.step()) out.push_back(read_row(st));
   return out;

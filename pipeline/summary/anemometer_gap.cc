@@ -18,7 +18,8 @@ ByRun by_run(const std::vector<store::SummaryRecord>& summaries) {
   return out;
 }
 
-const store::SummaryRecord* find(const ByRun& m, const std::string& run, const std::string& method) {
+const store::SummaryRecord* find(const ByRun& m, const std::string& run,
+                                 const std::string& method) {
   const auto r = m.find(run);
   if (r == m.end()) return nullptr;
   const auto s = r->second.find(method);
@@ -47,7 +48,8 @@ std::string signed_cell(const std::optional<double>& v) {
 GapComparison compare_anemometer_gap(const std::vector<store::RunRecord>& runs,
                                      const std::vector<store::SummaryRecord>& base,
                                      const std::vector<store::SummaryRecord>& diagnosed,
-                                     const std::string& diagnosed_model, const std::string& method) {
+                                     const std::string& diagnosed_model,
+                                     const std::string& method) {
   GapComparison out;
   out.method = method;
   out.diagnosed_model = diagnosed.empty() ? "" : diagnosed_model;
@@ -76,7 +78,8 @@ GapComparison compare_anemometer_gap(const std::vector<store::RunRecord>& runs,
       gap_u = std::hypot(s->u_m_s.value_or(0), row.anemometer_u_m_s);
     };
     fill(sb, row.base_m_s, row.base_u_m_s, row.gap_base_m_s, row.gap_base_u_m_s);
-    fill(sd, row.diagnosed_m_s, row.diagnosed_u_m_s, row.gap_diagnosed_m_s, row.gap_diagnosed_u_m_s);
+    fill(sd, row.diagnosed_m_s, row.diagnosed_u_m_s, row.gap_diagnosed_m_s,
+         row.gap_diagnosed_u_m_s);
     const auto& gap = out.diagnosed_model.empty() ? row.gap_base_m_s : row.gap_diagnosed_m_s;
     const auto& gap_u = out.diagnosed_model.empty() ? row.gap_base_u_m_s : row.gap_diagnosed_u_m_s;
     row.left_over = gap && std::abs(*gap) > kGapCoverageFactor * gap_u.value_or(0);
@@ -98,8 +101,8 @@ std::string format_model_comparison(const std::vector<store::RunRecord>& runs,
                                     const std::vector<store::CalibrationRecord>& diagnosed_cal,
                                     const std::string& model, const std::string& gap_method) {
   std::string out;
-  const double window = base.empty() ? (diagnosed.empty() ? 0 : diagnosed.front().window_s)
-                                     : base.front().window_s;
+  const double window =
+      base.empty() ? (diagnosed.empty() ? 0 : diagnosed.front().window_s) : base.front().window_s;
   const ByRun b = by_run(base), d = by_run(diagnosed);
   out += fmt::format(
       "wind (m/s) with the base model -> with {}, mean over the last {:.0f} s, at the ball's "
@@ -114,15 +117,16 @@ std::string format_model_comparison(const std::vector<store::RunRecord>& runs,
     for (int m = 0; m < 4; ++m) {
       const store::SummaryRecord* sb = find(b, r.run_id, kMethods[m]);
       const store::SummaryRecord* sd = find(d, r.run_id, kMethods[m]);
-      cols[m] = cell(sb ? sb->mean_m_s : std::nullopt) + " -> " + cell(sd ? sd->mean_m_s : std::nullopt);
+      cols[m] =
+          cell(sb ? sb->mean_m_s : std::nullopt) + " -> " + cell(sd ? sd->mean_m_s : std::nullopt);
       if (sb) any = sb;
       if (!any && sd) any = sd;
     }
     std::string anem = "—";
     if (any && any->anemometer_mean_m_s)
-      anem = any->anemometer_std_m_s
-                 ? fmt::format("{:.2f} ± {:.2f}", *any->anemometer_mean_m_s, *any->anemometer_std_m_s)
-                 : fmt::format("{:.2f}", *any->anemometer_mean_m_s);
+      anem = any->anemometer_std_m_s ? fmt::format("{:.2f} ± {:.2f}", *any->anemometer_mean_m_s,
+                                                   *any->anemometer_std_m_s)
+                                     : fmt::format("{:.2f}", *any->anemometer_mean_m_s);
     out += fmt::format("{:<10} {:>8} {:>15} {:>15} {:>15} {:>15} {:>15}\n", r.run_id,
                        r.throttle_pct ? fmt::format("{:.0f} %", *r.throttle_pct) : "—", cols[0],
                        cols[1], cols[2], cols[3], anem);
@@ -131,12 +135,12 @@ std::string format_model_comparison(const std::vector<store::RunRecord>& runs,
   if (!base_cal.empty() || !diagnosed_cal.empty())
     out += "calibration: wind = intercept + slope · throttle, base -> " + model + "\n";
   auto line = [](const store::CalibrationRecord& c) {
-    return fmt::format("slope {:.4f}{} m/s per %, intercept {:.3f}{} m/s, rms {:.3f} m/s",
-                       c.slope_m_s_per_pct,
-                       c.slope_sigma_m_s_per_pct ? fmt::format(" ± {:.4f}", *c.slope_sigma_m_s_per_pct) : "",
-                       c.intercept_m_s,
-                       c.intercept_sigma_m_s ? fmt::format(" ± {:.3f}", *c.intercept_sigma_m_s) : "",
-                       c.residual_rms_m_s);
+    return fmt::format(
+        "slope {:.4f}{} m/s per %, intercept {:.3f}{} m/s, rms {:.3f} m/s", c.slope_m_s_per_pct,
+        c.slope_sigma_m_s_per_pct ? fmt::format(" ± {:.4f}", *c.slope_sigma_m_s_per_pct) : "",
+        c.intercept_m_s,
+        c.intercept_sigma_m_s ? fmt::format(" ± {:.3f}", *c.intercept_sigma_m_s) : "",
+        c.residual_rms_m_s);
   };
   for (const char* m : kMethods) {
     const store::CalibrationRecord *cb = nullptr, *cd = nullptr;
@@ -149,7 +153,8 @@ std::string format_model_comparison(const std::vector<store::RunRecord>& runs,
     out += fmt::format("  {:<13} {:<6} {}\n", "", "diag.", cd ? line(*cd) : "—");
   }
   for (const auto& c : base_cal)
-    if (c.method == "anemometer") out += fmt::format("  {:<13} {:<6} {}\n", "anemometer", "", line(c));
+    if (c.method == "anemometer")
+      out += fmt::format("  {:<13} {:<6} {}\n", "anemometer", "", line(c));
 
   const GapComparison g = compare_anemometer_gap(runs, base, diagnosed, model, gap_method);
   if (g.rows.empty()) return out;
@@ -171,17 +176,20 @@ std::string format_model_comparison(const std::vector<store::RunRecord>& runs,
   for (const char* m : kMethods) {
     const GapComparison gm = compare_anemometer_gap(runs, base, diagnosed, model, m);
     if (gm.base.n == 0) continue;
-    out += fmt::format("  {:<13} mean gap {:+.3f} -> {:+.3f} m/s, RMS {:.3f} -> {:.3f} m/s ({} runs)\n", m,
-                       gm.base.mean_m_s, gm.diagnosed.mean_m_s, gm.base.rms_m_s,
-                       gm.diagnosed.rms_m_s, gm.base.n);
+    out += fmt::format(
+        "  {:<13} mean gap {:+.3f} -> {:+.3f} m/s, RMS {:.3f} -> {:.3f} m/s ({} runs)\n", m,
+        gm.base.mean_m_s, gm.diagnosed.mean_m_s, gm.base.rms_m_s, gm.diagnosed.rms_m_s, gm.base.n);
   }
   std::string left;
   for (const GapRow& r : g.rows)
     if (r.left_over && r.gap_diagnosed_m_s)
-      left += fmt::format("{}{} {:+.2f} m/s (U = {:.2f})", left.empty() ? "" : ", ", r.run_id,
-                          *r.gap_diagnosed_m_s, kGapCoverageFactor * r.gap_diagnosed_u_m_s.value_or(0));
-  out += left.empty() ? fmt::format("  with {} every {} gap lies within its expanded uncertainty "
-                                    "(k = 2)\n", model, gap_method)
+      left +=
+          fmt::format("{}{} {:+.2f} m/s (U = {:.2f})", left.empty() ? "" : ", ", r.run_id,
+                      *r.gap_diagnosed_m_s, kGapCoverageFactor * r.gap_diagnosed_u_m_s.value_or(0));
+  out += left.empty() ? fmt::format(
+                            "  with {} every {} gap lies within its expanded uncertainty "
+                            "(k = 2)\n",
+                            model, gap_method)
                       : "  left over beyond the expanded uncertainty (k = 2): " + left + "\n";
   return out;
 }

@@ -54,12 +54,11 @@ GapComparison compare_anemometer_gap(const std::vector<store::RunRecord>& runs,
 // The user's tables: estimates base → diagnosed per run and method beside the
 // anemometer, both models' calibration lines, the gap per run for `gap_method`,
 // the gap's mean and RMS for every method, and what is left over.
-std::string format_model_comparison(const std::vector<store::RunRecord>& runs,
-                                    const std::vector<store::SummaryRecord>& base,
-                                    const std::vector<store::CalibrationRecord>& base_calibrations,
-                                    const std::vector<store::SummaryRecord>& diagnosed,
-                                    const std::vector<store::CalibrationRecord>& diagnosed_calibrations,
-                                    const std::string& diagnosed_model,
-                                    const std::string& gap_method = "ekf");
+std::string format_model_comparison(
+    const std::vector<store::RunRecord>& runs, const std::vector<store::SummaryRecord>& base,
+    const std::vector<store::CalibrationRecord>& base_calibrations,
+    const std::vector<store::SummaryRecord>& diagnosed,
+    const std::vector<store::CalibrationRecord>& diagnosed_calibrations,
+    const std::string& diagnosed_model, const std::string& gap_method = "ekf");
 
 }  // namespace windbob::estimate

@@ -42,8 +42,8 @@ TEST(AnemometerGap, GapsTheirUncertaintyAndWhatIsLeftOver) {
   EXPECT_NEAR(*a.gap_base_m_s, -0.23, 1e-12);
   EXPECT_NEAR(*a.gap_diagnosed_m_s, -0.02, 1e-12);
   EXPECT_NEAR(*a.gap_diagnosed_u_m_s, 0.05, 1e-12);  // √(0.03² + 0.04²)
-  EXPECT_FALSE(a.left_over);                          // 0.02 < 2 · 0.05
-  EXPECT_TRUE(g.rows[1].left_over);                   // 0.12 > 0.10
+  EXPECT_FALSE(a.left_over);                         // 0.02 < 2 · 0.05
+  EXPECT_TRUE(g.rows[1].left_over);                  // 0.12 > 0.10
   EXPECT_NEAR(g.base.mean_m_s, -(0.23 + 0.68) / 2, 1e-12);
   EXPECT_NEAR(g.base.rms_m_s, std::sqrt((0.23 * 0.23 + 0.68 * 0.68) / 2), 1e-12);
   EXPECT_NEAR(g.diagnosed.mean_m_s, -(0.02 + 0.12) / 2, 1e-12);

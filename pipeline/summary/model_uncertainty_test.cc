@@ -17,8 +17,8 @@ TEST(ModelUncertainty, DragCoefficientAloneGivesHalfItsRelativeError) {
   const model::ParamsD P;  // base model
   const double w = 4.35, sigma_cd = 0.01;
   // At fixed θ, W ∝ C_d^(-1/2): σ_W = W σ_Cd / (2 C_d).
-  const double u = wind_sigma_from_fit(P, w, {"cd", "wind_m_s@t40"},
-                                       {{sigma_cd * sigma_cd, 0.0}, {0.0, 1.0}});
+  const double u =
+      wind_sigma_from_fit(P, w, {"cd", "wind_m_s@t40"}, {{sigma_cd * sigma_cd, 0.0}, {0.0, 1.0}});
   EXPECT_NEAR(u, w * sigma_cd / (2 * P.drag_coefficient), 1e-6);
 }
 
@@ -47,10 +47,11 @@ TEST(ModelUncertainty, CorrelationsAndIgnoredTermsCount) {
   const double j_cd = (wind_at(s_cd, 0) - wind_at(-s_cd, 0)) / (2 * s_cd);
   const double j_s = (wind_at(0, s_shear) - wind_at(0, -s_shear)) / (2 * s_shear);
   const double c = rho * s_cd * s_shear;
-  const double expected = std::sqrt(j_cd * j_cd * s_cd * s_cd + j_s * j_s * s_shear * s_shear +
-                                    2 * j_cd * j_s * c);
-  const std::vector<std::vector<double>> C = {
-      {s_cd * s_cd, c, 0}, {c, s_shear * s_shear, 0}, {0, 0, 1e-4}};
+  const double expected =
+      std::sqrt(j_cd * j_cd * s_cd * s_cd + j_s * j_s * s_shear * s_shear + 2 * j_cd * j_s * c);
+  const std::vector<std::vector<double>> C = {{s_cd * s_cd, c, 0},
+                                              {c, s_shear * s_shear, 0},
+                                              {0, 0, 1e-4}};
   const double u = wind_sigma_from_fit(P, w, {"cd", "wind_shear_per_m", "time_scale"}, C);
   EXPECT_NEAR(u, expected, 1e-3 * expected);
   // s > 0: the raised ball feels w (1 + s h) > w, so less wind at rest holds it there.

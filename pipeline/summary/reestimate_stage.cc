@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -116,11 +116,13 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
   if (!diagnosis)
     throw std::runtime_error(db.path() + ": no diagnosis in the store; run windbob-diagnose first");
   if (!diagnosis->final_fit_id)
-    throw std::runtime_error(db.path() + ": the diagnosis has no final fit; run windbob-diagnose again");
+    throw std::runtime_error(db.path() +
+                             ": the diagnosis has no final fit; run windbob-diagnose again");
   const auto fit = store::get_fit(db, *diagnosis->final_fit_id);
   if (!fit)
     throw std::runtime_error(db.path() + ": the diagnosis's final fit " +
-                             std::to_string(*diagnosis->final_fit_id) + " is missing; run windbob-diagnose again");
+                             std::to_string(*diagnosis->final_fit_id) +
+                             " is missing; run windbob-diagnose again");
 
   const std::vector<store::RunRecord> runs = store::list_wind_runs(db);
 
@@ -143,13 +145,15 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
 
   ReestimateOutcome out;
   out.model = diagnosis->final_model;
-  if (!o.force && traceable && store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+  if (!o.force && traceable &&
+      store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
     out.skipped = true;
     out.message = "estimates with " + out.model + " are fresh (inputs unchanged); skipped";
     return out;
   }
 
-  const std::int64_t stage_run = store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
+  const std::int64_t stage_run =
+      store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
   try {
     if (out.model == store::kBaseModel) {
       store::Transaction tx(db);
@@ -180,8 +184,9 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
         estimates[i] = estimate_run(P, on_true_clock(h, time_scale), o.methods);
         ok[i] = true;
         frames += h.size();
-        out.runs.push_back({runs[i].run_id, RunOutcome::Status::kOk,
-                            fmt::format("EKF ends at {:.3f} m/s", estimates[i].ekf.wind_m_s.back())});
+        out.runs.push_back(
+            {runs[i].run_id, RunOutcome::Status::kOk,
+             fmt::format("EKF ends at {:.3f} m/s", estimates[i].ekf.wind_m_s.back())});
       } catch (const std::exception& e) {
         out.runs.push_back({runs[i].run_id, RunOutcome::Status::kFailed, e.what()});
       }
@@ -214,20 +219,22 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
     const std::map<std::string, double> model_choice = model_choice_uncertainty(*diagnosis);
     double covariance_scale = 1;
     int last_step = 0;
-    for (const store::DiscrepancyMetric& m : diagnosis->metrics) last_step = std::max(last_step, m.step);
+    for (const store::DiscrepancyMetric& m : diagnosis->metrics)
+      last_step = std::max(last_step, m.step);
     for (const store::DiscrepancyMetric& m : diagnosis->metrics)
       if (m.step == last_step && m.run_id.empty() && m.metric == "n_eff" && m.value && *m.value > 0)
         covariance_scale = std::max(1.0, static_cast<double>(fit->n_samples) / *m.value);
-    out.summaries =
-        summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale, &jackknife, &model_choice);
+    out.summaries = summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale,
+                                    &jackknife, &model_choice);
     store::replace_summaries(db, out.summaries.summaries, out.summaries.calibrations, out.model);
     store::replace_summary_budget(db, out.summaries.budget, out.model);
     std::size_t failed = 0;
     for (const RunOutcome& r : out.runs) failed += r.status == RunOutcome::Status::kFailed;
-    out.message = fmt::format("{} wind run(s) estimated again with {}{}, {} summaries, {} failed",
-                              runs.size() - failed, out.model,
-                              time_scale != 1.0 ? fmt::format(" (time scale {:.5f})", time_scale) : "",
-                              out.summaries.summaries.size(), failed);
+    out.message =
+        fmt::format("{} wind run(s) estimated again with {}{}, {} summaries, {} failed",
+                    runs.size() - failed, out.model,
+                    time_scale != 1.0 ? fmt::format(" (time scale {:.5f})", time_scale) : "",
+                    out.summaries.summaries.size(), failed);
     out.message += jackknife_note;
     std::string full = out.message;
     for (const RunOutcome& r : out.runs)

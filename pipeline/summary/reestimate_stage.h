@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "pipeline/estimate/estimate_stage.h"
-#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/discrepancy.h"
+#include "pipeline/summary/summarize_stage.h"
 
 namespace windbob::estimate {
 

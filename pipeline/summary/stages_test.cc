@@ -12,14 +12,14 @@
 #include "pipeline/core/error.h"
 #include "pipeline/estimate/estimate_stage.h"
 #include "pipeline/estimate/simulated_history.h"
-#include "pipeline/store/discrepancy.h"
-#include "pipeline/summary/reestimate_stage.h"
-#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/model/params_json.h"
+#include "pipeline/store/discrepancy.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
 #include "pipeline/store/summary_budget.h"
+#include "pipeline/summary/reestimate_stage.h"
+#include "pipeline/summary/summarize_stage.h"
 
 namespace windbob::estimate {
 namespace {
@@ -97,7 +97,7 @@ TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
   for (const RunOutcome& o : outcomes) EXPECT_EQ(o.status, RunOutcome::Status::kOk) << o.message;
 
   const auto ekf = store::get_estimates(db, "w50", "ekf");
-  ASSERT_EQ(ekf.size(), 751u);  // 25 s at 30 fps, every frame
+  ASSERT_EQ(ekf.size(), 751u);                 // 25 s at 30 fps, every frame
   EXPECT_TRUE(ekf[100].wind_m_s.has_value());  // predicted through the lost frame
   EXPECT_FALSE(store::get_estimates(db, "w50", "equilibrium")[100].wind_m_s.has_value());
   EXPECT_EQ(store::estimate_methods(db, "w50"),
@@ -184,7 +184,9 @@ TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {
   ASSERT_EQ(s.calibrations.size(), 5u);
   for (const store::CalibrationRecord& c : s.calibrations) {
     EXPECT_EQ(c.n_runs, 4);  // the short run too
-    const double tol = c.method == "anemometer" ? 0.004 : c.method == "equilibrium" ? 0.002 : 0.0005;
+    const double tol = c.method == "anemometer"    ? 0.004
+                       : c.method == "equilibrium" ? 0.002
+                                                   : 0.0005;
     EXPECT_NEAR(c.slope_m_s_per_pct, 0.075, tol) << c.method;
     EXPECT_TRUE(c.slope_sigma_m_s_per_pct.has_value());
   }
@@ -319,14 +321,16 @@ TEST_F(StagesTest, ReestimateUsesTheFinalFitBesideTheBaseRows) {
         ++compared;
       }
   EXPECT_EQ(compared, 3);
-  EXPECT_EQ(store::list_calibrations(db, out.model).size(), 4u);  // the methods; the anemometer's is base's
+  EXPECT_EQ(store::list_calibrations(db, out.model).size(),
+            4u);  // the methods; the anemometer's is base's
   // Each diagnosed summary keeps its budget, and the budget is its u.
   const auto budget = store::list_summary_budget(db, out.model);
   ASSERT_FALSE(budget.empty());
   for (const auto& x : diag) {
     double u2 = 0;
     for (const auto& row : budget)
-      if (row.run_id == x.run_id && row.method == x.method && row.u_m_s) u2 += *row.u_m_s * *row.u_m_s;
+      if (row.run_id == x.run_id && row.method == x.method && row.u_m_s)
+        u2 += *row.u_m_s * *row.u_m_s;
     if (x.u_m_s) {
       EXPECT_NEAR(std::sqrt(u2), *x.u_m_s, 1e-9 + 1e-6 * *x.u_m_s) << x.run_id << " " << x.method;
     }
@@ -361,7 +365,6 @@ TEST(OnTrueClock, TimesAndRatesFollowTheTimeScale) {
   EXPECT_THROW(on_true_clock(h, 0), std::invalid_argument);
 }
 
-
 // Three look-alikes the diagnosis could not tell apart at step 1; the final
 // model kept the first. Winds 5.0 / 5.3 / 4.7 m/s on one run: the choice's u is
 // √((0² + 0.3² + 0.3²) / 3). A second, unambiguous step adds nothing; a run the
@@ -370,9 +373,9 @@ TEST(ModelChoice, IsTheRmsOfTheLookAlikesWindsAboutTheChosenOne) {
   store::DiagnosisRecord d;
   d.final_model = "base + added_mass + wind_shear";
   const std::string p = store::kLookAlikeWindMetric;
-  d.metrics = {{1, "t30", p + "added_mass", 5.0},    {1, "t30", p + "length_offset", 5.3},
-               {1, "t30", p + "frame_rate", 4.7},    {1, "t40", p + "length_offset", 6.0},
-               {1, "", "rms_rad", 0.001},            {2, "t30", "wind_m_s", 5.0}};
+  d.metrics = {{1, "t30", p + "added_mass", 5.0}, {1, "t30", p + "length_offset", 5.3},
+               {1, "t30", p + "frame_rate", 4.7}, {1, "t40", p + "length_offset", 6.0},
+               {1, "", "rms_rad", 0.001},         {2, "t30", "wind_m_s", 5.0}};
   const auto u = model_choice_uncertainty(d);
   ASSERT_EQ(u.size(), 1u);
   EXPECT_NEAR(u.at("t30"), std::sqrt((0.09 + 0.09) / 3), 1e-12);

@@ -7,22 +7,22 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/anemometer/anemometer_log.h"
+#include "pipeline/config/manifest.h"
+#include "pipeline/core/json_reader.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/core/version.h"
 #include "pipeline/estimate/calibration_line.h"
 #include "pipeline/estimate/settled_window.h"
 #include "pipeline/estimate/window_summary.h"
-#include "pipeline/core/json_reader.h"
-#include "pipeline/summary/model_uncertainty.h"
-#include "pipeline/summary/quality.h"
-#include "pipeline/summary/uncertainty_budget.h"
-#include "pipeline/config/manifest.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
-#include "pipeline/store/summary_budget.h"
 #include "pipeline/store/stage_runs.h"
+#include "pipeline/store/summary_budget.h"
+#include "pipeline/summary/model_uncertainty.h"
+#include "pipeline/summary/quality.h"
+#include "pipeline/summary/uncertainty_budget.h"
 
 namespace windbob::estimate {
 namespace {
@@ -128,7 +128,8 @@ ModelSummaries summarize_model(
     const std::vector<store::TrackedBall> balls = store::tracked_balls(db, run.run_id);
     bool window_reported = false;
     for (const std::string& method : methods) {
-      const std::vector<store::EstimateRow> rows = store::get_estimates(db, run.run_id, method, model);
+      const std::vector<store::EstimateRow> rows =
+          store::get_estimates(db, run.run_id, method, model);
       if (rows.empty()) continue;
       std::vector<double> t, w;
       for (const store::EstimateRow& r : rows) {
@@ -175,7 +176,8 @@ ModelSummaries summarize_model(
             b.status == "corrupt" && b.t_s >= window.begin_s && b.t_s <= window.end_s ? 1 : 0;
       if (method == "ekf" || method == "ekf_smoothed") {
         if (const auto info = store::get_estimate_info(db, run.run_id, method, model)) {
-          const nlohmann::json ekf = nlohmann::json::parse(info->options_json).value("ekf", nlohmann::json());
+          const nlohmann::json ekf =
+              nlohmann::json::parse(info->options_json).value("ekf", nlohmann::json());
           if (ekf.contains("mean_nis") && ekf["mean_nis"].is_number()) {
             rec.ekf_mean_nis = ekf["mean_nis"].get<double>();
             if (const auto band = nis_band(ekf.value("nis_samples", std::int64_t{0}))) {
@@ -367,7 +369,8 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
   }
   const std::string hash = params_hash(inputs);
   SummarizeOutcome out;
-  if (!o.force && traceable && store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+  if (!o.force && traceable &&
+      store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
     out.skipped = true;
     out.summaries = store::list_summaries(db);
     out.calibrations = store::list_calibrations(db);
@@ -376,7 +379,8 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     return out;
   }
 
-  const std::int64_t stage_run = store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
+  const std::int64_t stage_run =
+      store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
   try {
     std::map<std::string, RunAnemometer> anemometers;
     std::map<std::string, std::vector<store::AnemometerReading>> readings;
@@ -392,8 +396,10 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     out.budget = std::move(m.budget);
 
     char msg[200];
-    std::snprintf(msg, sizeof msg, "%zu summaries over the last %.1f s after settling, %zu calibration lines, %zu warning(s)",
-                  out.summaries.size(), o.window_s, out.calibrations.size(), out.warnings.size());
+    std::snprintf(
+        msg, sizeof msg,
+        "%zu summaries over the last %.1f s after settling, %zu calibration lines, %zu warning(s)",
+        out.summaries.size(), o.window_s, out.calibrations.size(), out.warnings.size());
     out.message = msg;
     std::string full = out.message;
     for (const std::string& w : out.warnings) full += "; " + w;
@@ -528,14 +534,16 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
   for (const store::CalibrationRecord& c : calibrations) {
     char slope[64], icpt[64];
     if (c.slope_sigma_m_s_per_pct)
-      std::snprintf(slope, sizeof slope, "%.4f ± %.4f", c.slope_m_s_per_pct, *c.slope_sigma_m_s_per_pct);
+      std::snprintf(slope, sizeof slope, "%.4f ± %.4f", c.slope_m_s_per_pct,
+                    *c.slope_sigma_m_s_per_pct);
     else
       std::snprintf(slope, sizeof slope, "%.4f", c.slope_m_s_per_pct);
     if (c.intercept_sigma_m_s)
       std::snprintf(icpt, sizeof icpt, "%.3f ± %.3f", c.intercept_m_s, *c.intercept_sigma_m_s);
     else
       std::snprintf(icpt, sizeof icpt, "%.3f", c.intercept_m_s);
-    std::snprintf(line, sizeof line, "  %-13s slope %s m/s per %%, intercept %s m/s, rms %.3f m/s (%lld runs)\n",
+    std::snprintf(line, sizeof line,
+                  "  %-13s slope %s m/s per %%, intercept %s m/s, rms %.3f m/s (%lld runs)\n",
                   c.method.c_str(), slope, icpt, c.residual_rms_m_s,
                   static_cast<long long>(c.n_runs));
     out += line;

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/summary/model_uncertainty.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
-#include "pipeline/store/summary_budget.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/summary_budget.h"
+#include "pipeline/summary/model_uncertainty.h"
 
 namespace windbob::estimate {
 

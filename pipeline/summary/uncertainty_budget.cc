@@ -45,7 +45,8 @@ UncertaintyBudget uncertainty_budget(const model::ParamsD& P, const BudgetInputs
                      in.length_fitted ? 0.0 : dw_dl * in.string_length_sigma_m});
   const double dw_dfps = sensitivity(P, W, "time_scale", in.fps_sigma);
   b.lines.push_back({"frame_rate", in.fps_sigma, "1", dw_dfps, dw_dfps * in.fps_sigma});
-  if (in.model_choice_m_s > 0) b.lines.push_back({"model_choice", kNaN, "", kNaN, in.model_choice_m_s});
+  if (in.model_choice_m_s > 0)
+    b.lines.push_back({"model_choice", kNaN, "", kNaN, in.model_choice_m_s});
 
   double u2 = 0;
   for (const BudgetLine& l : b.lines)

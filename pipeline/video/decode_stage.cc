@@ -56,12 +56,13 @@ StageSummary run_decode(const store::Database& db, const std::string& run_id,
     sum.frames = tl.info.n_frames;
     sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sum.frames_per_s = sum.seconds > 0 ? sum.frames / sum.seconds : 0;
-    sum.message = fmt::format("{} frames {}x{} {} at {:.3f} fps, {:.2f} s", tl.info.n_frames,
-                              tl.info.width, tl.info.height, tl.info.codec, tl.info.fps,
-                              tl.info.duration_s);
+    sum.message =
+        fmt::format("{} frames {}x{} {} at {:.3f} fps, {:.2f} s", tl.info.n_frames, tl.info.width,
+                    tl.info.height, tl.info.codec, tl.info.fps, tl.info.duration_s);
     if (tl.n_hidden)
       sum.message += fmt::format("; edit list hides {} of {} frames", tl.n_hidden, tl.n_packets);
-    if (tl.rotation_cw_deg) sum.message += fmt::format("; turned {} deg clockwise", tl.rotation_cw_deg);
+    if (tl.rotation_cw_deg)
+      sum.message += fmt::format("; turned {} deg clockwise", tl.rotation_cw_deg);
     if (tl.frame_rate_varies())
       sum.message += fmt::format("; variable rate {:.2f}-{:.2f} fps", tl.fps_min, tl.fps_max);
     store::Transaction tx(db);

@@ -35,7 +35,9 @@ ClipSpec coded_clip(int width, int height, int n_frames) {
   s.radius_px = 8;
   s.frame_code = true;
   s.clutter_area = cv::Rect(0, height / 2, width, height / 2);  // clear of the code
-  s.centre_px = [=](double t) { return cv::Point2d(0.3 * width + 0.3 * width * t / 3, 0.4 * height); };
+  s.centre_px = [=](double t) {
+    return cv::Point2d(0.3 * width + 0.3 * width * t / 3, 0.4 * height);
+  };
   return s;
 }
 
@@ -87,7 +89,8 @@ Timeline expect_shown(const std::string& path, const ClipTruth& truth, const Sho
   EXPECT_EQ(tl.frames.size(), static_cast<size_t>(want.n)) << path;
   const double t0 = truth.t_s.at(want.first);
   for (size_t i = 0; i < tl.frames.size() && i < static_cast<size_t>(want.n); ++i)
-    EXPECT_NEAR(tl.frames[i].t_s, truth.t_s.at(want.first + i) - t0, want.time_tolerance_s) << path << " frame " << i;
+    EXPECT_NEAR(tl.frames[i].t_s, truth.t_s.at(want.first + i) - t0, want.time_tolerance_s)
+        << path << " frame " << i;
 
   auto src = open_frame_source(path);
   YuvFrame f;
@@ -171,7 +174,8 @@ TEST_P(RotationTest, PortraitPhoneVideoIsShownUpright) {
 
   // The oracle for the turn's direction is a player, not this code: ffmpeg
   // turns by the display matrix on its own.
-  const std::string cmd = "ffmpeg -loglevel error -i '" + dir / "r.mp4" + "' -frames:v 1 -f rawvideo -pix_fmt yuv420p -";
+  const std::string cmd = "ffmpeg -loglevel error -i '" + dir / "r.mp4" +
+                          "' -frames:v 1 -f rawvideo -pix_fmt yuv420p -";
   FILE* pipe = popen(cmd.c_str(), "r");
   ASSERT_TRUE(pipe);
   cv::Mat i420(160 * 3 / 2, 96, CV_8UC1);
@@ -228,7 +232,8 @@ class OtherFormatsTest : public ::testing::TestWithParam<Format> {};
 
 TEST_P(OtherFormatsTest, DecodedThroughTheSamePath) {
   const Format& fmt = GetParam();
-  if (!synth::have_encoder(fmt.codec)) GTEST_SKIP() << "this libavcodec has no " << fmt.codec << " encoder";
+  if (!synth::have_encoder(fmt.codec))
+    GTEST_SKIP() << "this libavcodec has no " << fmt.codec << " encoder";
   ScratchDir dir;
   synth::EncoderOptions enc;
   enc.codec = fmt.codec;
@@ -241,13 +246,12 @@ TEST_P(OtherFormatsTest, DecodedThroughTheSamePath) {
   EXPECT_EQ(open_frame_source(dir / fmt.file)->name(), "libav:" + fmt.decoder);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Codecs, OtherFormatsTest,
-    ::testing::Values(Format{"hevc_mp4", "libx265", "a.mp4", "hevc", 1e-6},
-                      Format{"mjpeg_avi", "mjpeg", "a.avi", "mjpeg", 1e-6},
-                      // WebM stores milliseconds.
-                      Format{"vp9_webm", "libvpx-vp9", "a.webm", "vp9", 1e-3}),
-    [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Codecs, OtherFormatsTest,
+                         ::testing::Values(Format{"hevc_mp4", "libx265", "a.mp4", "hevc", 1e-6},
+                                           Format{"mjpeg_avi", "mjpeg", "a.avi", "mjpeg", 1e-6},
+                                           // WebM stores milliseconds.
+                                           Format{"vp9_webm", "libvpx-vp9", "a.webm", "vp9", 1e-3}),
+                         [](const auto& info) { return info.param.name; });
 
 TEST(TimelineFormatsTest, ImageSequenceFramesInOrder) {
   ScratchDir dir;

@@ -19,7 +19,8 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& path,
                                                const SourceOptions& options = {});
 
 // The two implementations, for tests and benchmarks that want one explicitly.
-std::unique_ptr<FrameSource> open_libav_source(const std::string& path, const SourceOptions& options);
+std::unique_ptr<FrameSource> open_libav_source(const std::string& path,
+                                               const SourceOptions& options);
 std::unique_ptr<FrameSource> open_opencv_source(const std::string& path);
 
 }  // namespace windbob::video

@@ -16,7 +16,8 @@ namespace {
 
 bool has_image_extension(const fs::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" ||
          ext == ".tiff";
 }
@@ -25,7 +26,8 @@ bool has_image_extension(const fs::path& p) {
 bool natural_less(const std::string& a, const std::string& b) {
   size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
+        std::isdigit(static_cast<unsigned char>(b[j]))) {
       size_t ie = i, je = j;
       while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
       while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
@@ -61,10 +63,13 @@ bool has_one_number_field(const std::string& pattern) {
   for (size_t i = 0; i < pattern.size(); ++i) {
     if (pattern[i] != '%') continue;
     if (++i < pattern.size() && pattern[i] == '%') continue;
-    while (i < pattern.size() && std::string_view("-+ #0").find(pattern[i]) != std::string_view::npos) ++i;
+    while (i < pattern.size() &&
+           std::string_view("-+ #0").find(pattern[i]) != std::string_view::npos)
+      ++i;
     if (!digits(i)) return false;
     if (i < pattern.size() && pattern[i] == '.' && !digits(++i)) return false;
-    if (i >= pattern.size() || std::string_view("diu").find(pattern[i]) == std::string_view::npos) return false;
+    if (i >= pattern.size() || std::string_view("diu").find(pattern[i]) == std::string_view::npos)
+      return false;
     ++fields;
   }
   return fields == 1;
@@ -89,14 +94,17 @@ std::vector<std::string> list_image_sequence(const std::string& path) {
     for (const auto& e : fs::directory_iterator(path))
       if (e.is_regular_file() && has_image_extension(e.path())) files.push_back(e.path().string());
     std::sort(files.begin(), files.end(), natural_less);
-    if (files.empty()) throw InputError(path, "", "directory holds no image files (png, jpg, bmp, tif)");
+    if (files.empty())
+      throw InputError(path, "", "directory holds no image files (png, jpg, bmp, tif)");
     return files;
   }
   if (path.find('%') == std::string::npos)
-    throw InputError(path, "", "not an image sequence (a directory or a printf pattern like img_%05d.png)");
-  if (!has_one_number_field(path))
     throw InputError(path, "",
-                     "a pattern needs exactly one frame-number field such as %05d (and %% for a literal %)");
+                     "not an image sequence (a directory or a printf pattern like img_%05d.png)");
+  if (!has_one_number_field(path))
+    throw InputError(
+        path, "",
+        "a pattern needs exactly one frame-number field such as %05d (and %% for a literal %)");
   int first = -1;
   for (int n = 0; n <= 9 && first < 0; ++n)
     if (fs::exists(format_pattern(path, n))) first = n;

@@ -29,13 +29,16 @@ class LibavSource : public FrameSource {
     if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
     AVFormatContext* raw = nullptr;
     int rc = avformat_open_input(&raw, path.c_str(), nullptr, nullptr);
-    if (rc < 0) throw InputError(path, "", "not a video FFmpeg can read (" + av_error_string(rc) + ")");
+    if (rc < 0)
+      throw InputError(path, "", "not a video FFmpeg can read (" + av_error_string(rc) + ")");
     fmt_.reset(raw);
     rc = avformat_find_stream_info(fmt_.get(), nullptr);
-    if (rc < 0) throw InputError(path, "", "cannot read stream information (" + av_error_string(rc) + ")");
+    if (rc < 0)
+      throw InputError(path, "", "cannot read stream information (" + av_error_string(rc) + ")");
     const AVCodec* codec = nullptr;
     stream_ = av_find_best_stream(fmt_.get(), AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
-    if (stream_ < 0 || !codec) throw InputError(path, "", "no video stream with a decoder FFmpeg has");
+    if (stream_ < 0 || !codec)
+      throw InputError(path, "", "no video stream with a decoder FFmpeg has");
     ctx_ = avcodec_alloc_context3(codec);
     avcodec_parameters_to_context(ctx_, fmt_->streams[stream_]->codecpar);
     ctx_->thread_count = opt.decoder_threads;
@@ -46,7 +49,10 @@ class LibavSource : public FrameSource {
     ctx_->flags |= AV_CODEC_FLAG_OUTPUT_CORRUPT;
     ctx_->err_recognition |= AV_EF_CRCCHECK;  // the "err_detect" option
     rc = avcodec_open2(ctx_, codec, nullptr);
-    if (rc < 0) throw InputError(path, "", "cannot open the " + std::string(codec->name) + " decoder (" + av_error_string(rc) + ")");
+    if (rc < 0)
+      throw InputError(path, "",
+                       "cannot open the " + std::string(codec->name) + " decoder (" +
+                           av_error_string(rc) + ")");
     name_ = std::string("libav:") + codec->name;
     rotation_cw_deg_ = display_rotation_cw_deg(fmt_->streams[stream_], path);
     frame_ = av_frame_alloc();
@@ -77,7 +83,8 @@ class LibavSource : public FrameSource {
       }
       if (rc == AVERROR_EOF) return false;
       if (rc != AVERROR(EAGAIN))
-        throw InputError(path_, "frame " + std::to_string(count_), "decoding failed (" + av_error_string(rc) + ")");
+        throw InputError(path_, "frame " + std::to_string(count_),
+                         "decoding failed (" + av_error_string(rc) + ")");
       feed();
     }
   }
@@ -96,7 +103,8 @@ class LibavSource : public FrameSource {
         return;
       }
       if (rc < 0)
-        throw InputError(path_, "frame " + std::to_string(count_), "read error (" + av_error_string(rc) + "): truncated or damaged file");
+        throw InputError(path_, "frame " + std::to_string(count_),
+                         "read error (" + av_error_string(rc) + "): truncated or damaged file");
       if (pkt_->stream_index != stream_) {
         av_packet_unref(pkt_);
         continue;
@@ -106,7 +114,8 @@ class LibavSource : public FrameSource {
       // A damaged packet loses its frame(s): the track stage finds them missing
       // from the timeline and marks them corrupt.
       if (sent < 0 && sent != AVERROR_INVALIDDATA && sent != AVERROR(EAGAIN))
-        throw InputError(path_, "frame " + std::to_string(count_), "decoder refused a packet (" + av_error_string(sent) + ")");
+        throw InputError(path_, "frame " + std::to_string(count_),
+                         "decoder refused a packet (" + av_error_string(sent) + ")");
       return;
     }
   }
@@ -124,7 +133,8 @@ class LibavSource : public FrameSource {
     const bool bt709 = frame_->colorspace == AVCOL_SPC_BT709;
     const bool planar_yuv8 = d && d->nb_components == 3 && (d->flags & AV_PIX_FMT_FLAG_PLANAR) &&
                              !(d->flags & AV_PIX_FMT_FLAG_RGB) && d->comp[0].depth == 8 &&
-                             d->comp[0].plane == 0 && d->comp[1].plane == 1 && d->comp[2].plane == 2;
+                             d->comp[0].plane == 0 && d->comp[1].plane == 1 &&
+                             d->comp[2].plane == 2;
     const int w = frame_->width, h = frame_->height;
     if (planar_yuv8) {
       const int cw = AV_CEIL_RSHIFT(w, d->log2_chroma_w), ch = AV_CEIL_RSHIFT(h, d->log2_chroma_h);
@@ -139,11 +149,14 @@ class LibavSource : public FrameSource {
     }
     // Anything else (NV12, RGB, 10-bit, grey) goes through swscale to 4:4:4 —
     // a whole-frame conversion, so slower, but correct.
-    sws_ = sws_getCachedContext(sws_, w, h, fmt, w, h, AV_PIX_FMT_YUV444P, SWS_POINT, nullptr, nullptr, nullptr);
-    if (!sws_) throw InputError(path_, "frame " + std::to_string(out.index), "unsupported pixel format");
+    sws_ = sws_getCachedContext(sws_, w, h, fmt, w, h, AV_PIX_FMT_YUV444P, SWS_POINT, nullptr,
+                                nullptr, nullptr);
+    if (!sws_)
+      throw InputError(path_, "frame " + std::to_string(out.index), "unsupported pixel format");
     for (cv::Mat* m : {&y_, &u_, &v_}) m->create(h, w, CV_8UC1);
     uint8_t* dst[4] = {y_.data, u_.data, v_.data, nullptr};
-    int stride[4] = {static_cast<int>(y_.step), static_cast<int>(u_.step), static_cast<int>(v_.step), 0};
+    int stride[4] = {static_cast<int>(y_.step), static_cast<int>(u_.step),
+                     static_cast<int>(v_.step), 0};
     sws_scale(sws_, frame_->data, frame_->linesize, 0, h, dst, stride);
     out.y = y_;
     out.u = u_;
@@ -183,7 +196,8 @@ class LibavSource : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> open_libav_source(const std::string& path, const SourceOptions& options) {
+std::unique_ptr<FrameSource> open_libav_source(const std::string& path,
+                                               const SourceOptions& options) {
   return std::make_unique<LibavSource>(path, options);
 }
 

@@ -28,9 +28,9 @@ namespace {
 const std::int32_t* display_matrix(const AVStream* st) {
 #if LIBAVFORMAT_VERSION_INT >= AV_VERSION_INT(60, 15, 100)
   // FFmpeg 6.1 moved stream side data into the codec parameters.
-  const AVPacketSideData* sd = av_packet_side_data_get(st->codecpar->coded_side_data,
-                                                       st->codecpar->nb_coded_side_data,
-                                                       AV_PKT_DATA_DISPLAYMATRIX);
+  const AVPacketSideData* sd =
+      av_packet_side_data_get(st->codecpar->coded_side_data, st->codecpar->nb_coded_side_data,
+                              AV_PKT_DATA_DISPLAYMATRIX);
   if (!sd || sd->size < 9 * sizeof(std::int32_t)) return nullptr;
   return reinterpret_cast<const std::int32_t*>(sd->data);
 #else
@@ -48,7 +48,8 @@ int display_rotation_cw_deg(const AVStream* st, const std::string& path) {
   if (const std::int32_t* m = display_matrix(st)) {
     // The matrix's 2x2 part in 16.16 fixed point: a negative determinant mirrors.
     const double det = static_cast<double>(m[0]) * m[4] - static_cast<double>(m[1]) * m[3];
-    if (det < 0) throw InputError(path, "", "mirrored display matrix (flipped video) is not supported");
+    if (det < 0)
+      throw InputError(path, "", "mirrored display matrix (flipped video) is not supported");
     const double ccw_deg = av_display_rotation_get(m);
     if (std::isnan(ccw_deg)) return 0;
     cw_deg = -ccw_deg;

@@ -23,13 +23,17 @@ class OpenCvSource : public FrameSource {
       throw InputError(path, "", "neither FFmpeg nor OpenCV can open it as a video");
     }
   }
-  std::string name() const override { return files_.empty() ? "opencv:videocapture" : "opencv:image_sequence"; }
+  std::string name() const override {
+    return files_.empty() ? "opencv:videocapture" : "opencv:image_sequence";
+  }
 
   bool next(YuvFrame& out) override {
     if (!files_.empty()) {
       if (next_ >= files_.size()) return false;
       bgr_ = cv::imread(files_[next_], cv::IMREAD_COLOR);
-      if (bgr_.empty()) throw InputError(files_[next_], "", "unreadable image (frame " + std::to_string(next_) + ")");
+      if (bgr_.empty())
+        throw InputError(files_[next_], "",
+                         "unreadable image (frame " + std::to_string(next_) + ")");
     } else if (!cap_.read(bgr_) || bgr_.empty()) {
       return false;
     }
@@ -37,8 +41,8 @@ class OpenCvSource : public FrameSource {
     if (bgr_.size() != size_)
       throw InputError(files_.empty() ? path_ : files_[next_], "",
                        "frame " + std::to_string(next_) + " is " + std::to_string(bgr_.cols) + "x" +
-                           std::to_string(bgr_.rows) + ", the first was " + std::to_string(size_.width) +
-                           "x" + std::to_string(size_.height));
+                           std::to_string(bgr_.rows) + ", the first was " +
+                           std::to_string(size_.width) + "x" + std::to_string(size_.height));
     cv::cvtColor(bgr_, ycrcb_, cv::COLOR_BGR2YCrCb);
     cv::split(ycrcb_, planes_);
     out.index = static_cast<std::int64_t>(next_);
@@ -71,7 +75,8 @@ std::unique_ptr<FrameSource> open_opencv_source(const std::string& path) {
   return std::make_unique<OpenCvSource>(path);
 }
 
-std::unique_ptr<FrameSource> open_frame_source(const std::string& path, const SourceOptions& options) {
+std::unique_ptr<FrameSource> open_frame_source(const std::string& path,
+                                               const SourceOptions& options) {
   if (is_image_sequence(path)) return open_opencv_source(path);
   try {
     return open_libav_source(path, options);

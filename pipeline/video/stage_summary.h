@@ -13,11 +13,11 @@ using ProgressFn = std::function<void(std::int64_t frames_done, std::int64_t fra
 
 struct StageSummary {
   std::string stage, run_id;
-  bool skipped = false;        // fresh: same inputs, parameters and code version
-  std::int64_t frames = 0;     // frames processed (or in the stored result when skipped)
-  double seconds = 0;          // wall time of the work
+  bool skipped = false;     // fresh: same inputs, parameters and code version
+  std::int64_t frames = 0;  // frames processed (or in the stored result when skipped)
+  double seconds = 0;       // wall time of the work
   double frames_per_s = 0;
-  std::string message;         // one line for logs
+  std::string message;  // one line for logs
 };
 
 }  // namespace windbob::video

@@ -22,9 +22,10 @@ cv::Mat make_background(const ClipSpec& s, cv::RNG& rng) {
     }
   if (s.clutter) {
     // Off-pink objects: red, orange, purple, skin, brown, blue, green.
-    const cv::Scalar colours[] = {{30, 30, 200}, {0, 140, 255}, {150, 40, 110}, {140, 170, 220},
-                                  {40, 70, 120}, {200, 120, 40}, {60, 160, 60}, {200, 60, 110}};
-    const cv::Rect area = s.clutter_area.empty() ? cv::Rect(0, 0, s.width, s.height) : s.clutter_area;
+    const cv::Scalar colours[] = {{30, 30, 200}, {0, 140, 255},  {150, 40, 110}, {140, 170, 220},
+                                  {40, 70, 120}, {200, 120, 40}, {60, 160, 60},  {200, 60, 110}};
+    const cv::Rect area =
+        s.clutter_area.empty() ? cv::Rect(0, 0, s.width, s.height) : s.clutter_area;
     for (int i = 0; i < 14; ++i) {
       const cv::Scalar c = colours[i % 8];
       const cv::Point p(area.x + rng.uniform(0, area.width), area.y + rng.uniform(0, area.height));
@@ -53,7 +54,8 @@ cv::Vec3f ball_colour(const cv::Scalar& base, double dx, double dy) {
   const double gx = dx + 0.35, gy = dy + 0.4;
   const double glare = std::exp(-(gx * gx + gy * gy) / (2 * 0.08 * 0.08));
   cv::Vec3f c;
-  for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(base[k] * shade * (1 - glare) + 250 * glare);
+  for (int k = 0; k < 3; ++k)
+    c[k] = static_cast<float>(base[k] * shade * (1 - glare) + 250 * glare);
   return c;
 }
 
@@ -74,7 +76,8 @@ void draw_frame_code(cv::Mat& bgr, int k) {
 int read_frame_code(const cv::Mat& y) {
   if (y.cols < kCodeX + (kCodeBits + 2) * kCodeCell || y.rows < kCodeY + kCodeCell) return -1;
   const auto cell = [&](int c) {
-    return cv::mean(y(cv::Rect(kCodeX + c * kCodeCell + 1, kCodeY + 1, kCodeCell - 2, kCodeCell - 2)))[0];
+    return cv::mean(
+        y(cv::Rect(kCodeX + c * kCodeCell + 1, kCodeY + 1, kCodeCell - 2, kCodeCell - 2)))[0];
   };
   const double white = cell(0), black = cell(1);
   if (white - black < 100) return -1;
@@ -96,7 +99,8 @@ ClipTruth render_clip(const ClipSpec& s, const std::function<void(int, const cv:
   const int ss = 4;  // supersamples per axis
   cv::Mat frame, out;
   for (int k = 0; k < s.n_frames; ++k) {
-    const double t = s.frame_times_s.empty() ? k / s.fps : s.frame_times_s.at(static_cast<size_t>(k));
+    const double t =
+        s.frame_times_s.empty() ? k / s.fps : s.frame_times_s.at(static_cast<size_t>(k));
     const cv::Point2d c = s.centre_px(t);
     truth.t_s.push_back(t);
     truth.centre_px.push_back(c);
@@ -115,9 +119,10 @@ ClipTruth render_clip(const ClipSpec& s, const std::function<void(int, const cv:
       y1 = std::max(y1, p.y + r + 2);
     }
     frame = background.clone();
-    const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0))),
-                                  cv::Point(static_cast<int>(std::ceil(x1)), static_cast<int>(std::ceil(y1)))) &
-                         cv::Rect(0, 0, s.width, s.height);
+    const cv::Rect box =
+        cv::Rect(cv::Point(static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0))),
+                 cv::Point(static_cast<int>(std::ceil(x1)), static_cast<int>(std::ceil(y1)))) &
+        cv::Rect(0, 0, s.width, s.height);
     for (int y = box.y; y < box.br().y; ++y)
       for (int x = box.x; x < box.br().x; ++x) {
         cv::Vec3f acc(0, 0, 0);
@@ -144,9 +149,11 @@ ClipTruth render_clip(const ClipSpec& s, const std::function<void(int, const cv:
     if (!s.occluder.empty()) {
       cv::rectangle(frame, s.occluder, cv::Scalar(70, 75, 80), cv::FILLED);
       // Any part of the ball, at any moment of the exposure, behind the post.
-      const cv::Rect2d o(s.occluder.x - 0.5, s.occluder.y - 0.5, s.occluder.width, s.occluder.height);
+      const cv::Rect2d o(s.occluder.x - 0.5, s.occluder.y - 0.5, s.occluder.width,
+                         s.occluder.height);
       for (const auto& p : pos) {
-        const double nx = std::clamp(p.x, o.x, o.x + o.width), ny = std::clamp(p.y, o.y, o.y + o.height);
+        const double nx = std::clamp(p.x, o.x, o.x + o.width),
+                     ny = std::clamp(p.y, o.y, o.y + o.height);
         behind = behind || std::hypot(p.x - nx, p.y - ny) < r;
       }
     }
@@ -177,7 +184,8 @@ ClipTruth write_mp4(const ClipSpec& s, const std::string& path, int crf, bool fa
   return truth;
 }
 
-ClipTruth write_video(const ClipSpec& s, const std::string& path, const synth::EncoderOptions& options) {
+ClipTruth write_video(const ClipSpec& s, const std::string& path,
+                      const synth::EncoderOptions& options) {
   const int rot = options.display_rotation_cw_deg;
   const bool quarter = rot == 90 || rot == 270;
   const int stored_w = quarter ? s.height : s.width, stored_h = quarter ? s.width : s.height;
@@ -188,10 +196,14 @@ ClipTruth write_video(const ClipSpec& s, const std::string& path, const synth::E
   cv::Mat stored, i420;
   const ClipTruth truth = render_clip(s, [&](int k, const cv::Mat& bgr) {
     // What the sensor recorded: the shown picture turned back.
-    if (rot == 90) cv::rotate(bgr, stored, cv::ROTATE_90_COUNTERCLOCKWISE);
-    else if (rot == 180) cv::rotate(bgr, stored, cv::ROTATE_180);
-    else if (rot == 270) cv::rotate(bgr, stored, cv::ROTATE_90_CLOCKWISE);
-    else stored = bgr;
+    if (rot == 90)
+      cv::rotate(bgr, stored, cv::ROTATE_90_COUNTERCLOCKWISE);
+    else if (rot == 180)
+      cv::rotate(bgr, stored, cv::ROTATE_180);
+    else if (rot == 270)
+      cv::rotate(bgr, stored, cv::ROTATE_90_CLOCKWISE);
+    else
+      stored = bgr;
     cv::cvtColor(stored, i420, cv::COLOR_BGR2YUV_I420);
     if (s.frame_times_s.empty())
       writer.write(i420);
@@ -215,9 +227,10 @@ std::function<cv::Point2d(double)> pendulum_path(cv::Point2d pivot, double lengt
                                                  double amplitude_rad, double period_s,
                                                  double rest_s) {
   return [=](double t) {
-    const double theta = t < rest_s ? 0.0
-                                    : amplitude_rad * std::sin(2 * M_PI * (t - rest_s) / period_s);
-    return cv::Point2d(pivot.x + length_px * std::sin(theta), pivot.y + length_px * std::cos(theta));
+    const double theta =
+        t < rest_s ? 0.0 : amplitude_rad * std::sin(2 * M_PI * (t - rest_s) / period_s);
+    return cv::Point2d(pivot.x + length_px * std::sin(theta),
+                       pivot.y + length_px * std::cos(theta));
   };
 }
 

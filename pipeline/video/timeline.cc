@@ -10,8 +10,8 @@
 #include <tuple>
 #include <utility>
 
-#include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "pipeline/core/error.h"
 #include "pipeline/video/image_sequence.h"
@@ -55,7 +55,8 @@ void check_file(const std::string& path) {
 }
 
 Timeline image_sequence_timeline(const std::string& path, const TimelineOptions& opt) {
-  if (!(opt.image_sequence_fps > 0)) throw InputError(path, "", "image sequence needs a frame rate > 0");
+  if (!(opt.image_sequence_fps > 0))
+    throw InputError(path, "", "image sequence needs a frame rate > 0");
   const auto files = list_image_sequence(path);
   Timeline tl;
   Checksum sum;
@@ -63,9 +64,11 @@ Timeline image_sequence_timeline(const std::string& path, const TimelineOptions&
   for (size_t i = 0; i < files.size(); ++i) {
     std::ifstream f(files[i], std::ios::binary);
     buf.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-    if (buf.empty()) throw InputError(files[i], "", "empty image file (frame " + std::to_string(i) + ")");
+    if (buf.empty())
+      throw InputError(files[i], "", "empty image file (frame " + std::to_string(i) + ")");
     if (!cv::haveImageReader(files[i]))
-      throw InputError(files[i], "", "not an image OpenCV can read (frame " + std::to_string(i) + ")");
+      throw InputError(files[i], "",
+                       "not an image OpenCV can read (frame " + std::to_string(i) + ")");
     sum.add(buf.data(), buf.size());
     tl.frames.push_back({static_cast<std::int64_t>(i), static_cast<std::int64_t>(i),
                          static_cast<double>(i) / opt.image_sequence_fps});
@@ -128,11 +131,13 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
   AVFormatContext* raw = nullptr;
   int rc = avformat_open_input(&raw, path.c_str(), nullptr, nullptr);
   if (rc < 0)
-    throw InputError(path, "", "not a video FFmpeg can read (" + av_error_string(rc) +
-                                   "; a truncated MP4 loses its index and reads like this)");
+    throw InputError(path, "",
+                     "not a video FFmpeg can read (" + av_error_string(rc) +
+                         "; a truncated MP4 loses its index and reads like this)");
   std::unique_ptr<AVFormatContext, FormatContextCloser> fmt(raw);
   rc = avformat_find_stream_info(fmt.get(), nullptr);
-  if (rc < 0) throw InputError(path, "", "cannot read stream information (" + av_error_string(rc) + ")");
+  if (rc < 0)
+    throw InputError(path, "", "cannot read stream information (" + av_error_string(rc) + ")");
   const int vs = av_find_best_stream(fmt.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
   if (vs < 0) throw InputError(path, "", "contains no video stream");
   const AVStream* st = fmt->streams[vs];
@@ -170,7 +175,8 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
         const std::int64_t t = pkt->pts != AV_NOPTS_VALUE ? pkt->pts : pkt->dts;
         if (t == AV_NOPTS_VALUE) {
           av_packet_free(&pkt);
-          throw InputError(path, "packet " + std::to_string(n_packets - 1), "video packet without a timestamp");
+          throw InputError(path, "packet " + std::to_string(n_packets - 1),
+                           "video packet without a timestamp");
         }
         pts.push_back(t);
         last_duration = pkt->duration;
@@ -181,8 +187,10 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
   }
   av_packet_free(&pkt);
   if (pts.empty())
-    throw InputError(path, "", n_packets ? "its edit list presents none of its " + std::to_string(n_packets) + " frames"
-                                         : std::string("video stream holds no frames"));
+    throw InputError(path, "",
+                     n_packets ? "its edit list presents none of its " + std::to_string(n_packets) +
+                                     " frames"
+                               : std::string("video stream holds no frames"));
 
   std::sort(pts.begin(), pts.end());
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
@@ -197,12 +205,14 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
   const int indexed = avformat_index_get_entries_count(st);
   if (indexed > 0 && indexed < declared) declared = indexed;
   if (declared > 0 && n_packets < declared)
-    throw InputError(path, "", "truncated: the container declares " + std::to_string(declared) +
-                                   " frames but only " + std::to_string(n_packets) + " are in the file");
+    throw InputError(path, "",
+                     "truncated: the container declares " + std::to_string(declared) +
+                         " frames but only " + std::to_string(n_packets) + " are in the file");
   tl.n_packets = n_packets;
   tl.frames.reserve(pts.size());
   for (std::int64_t i = 0; i < n; ++i)
-    tl.frames.push_back({i, pts[static_cast<size_t>(i)], (pts[static_cast<size_t>(i)] - pts[0]) * tb});
+    tl.frames.push_back(
+        {i, pts[static_cast<size_t>(i)], (pts[static_cast<size_t>(i)] - pts[0]) * tb});
   const double span_s = tl.frames.back().t_s;
   double fps = n > 1 ? (n - 1) / span_s : av_q2d(st->avg_frame_rate);
   if (!(fps > 0) || !std::isfinite(fps)) fps = av_q2d(st->r_frame_rate);
@@ -213,19 +223,22 @@ Timeline read_timeline(const std::string& path, const TimelineOptions& opt) {
   tl.info.width = quarter_turn ? par->height : par->width;
   tl.info.height = quarter_turn ? par->width : par->height;
   tl.info.n_frames = n;
-  tl.info.duration_s = (max_end - pts[0]) * tb > span_s ? (max_end - pts[0]) * tb : span_s + frame_s;
+  tl.info.duration_s =
+      (max_end - pts[0]) * tb > span_s ? (max_end - pts[0]) * tb : span_s + frame_s;
   // With an edit list the stream's duration is the edit's: the presented span.
   if (st->duration != AV_NOPTS_VALUE && st->duration > 0) {
     const double declared_s = st->duration * tb;
     if (tl.info.duration_s < 0.95 * declared_s - 2 * frame_s)
-      throw InputError(path, "", "truncated: the stream declares " + std::to_string(declared_s) +
-                                     " s but its frames end at " + std::to_string(tl.info.duration_s) + " s");
+      throw InputError(path, "",
+                       "truncated: the stream declares " + std::to_string(declared_s) +
+                           " s but its frames end at " + std::to_string(tl.info.duration_s) + " s");
   }
   std::tie(tl.fps_min, tl.fps_max) = windowed_rate_range(tl.frames, fps);
   if (tl.frame_rate_varies())
-    spdlog::warn("{}: variable frame rate: {:.2f} to {:.2f} fps over {:.2f} s windows (mean {:.3f} fps); "
-                 "frame times come from the timestamps",
-                 path, tl.fps_min, tl.fps_max, rate_window_frames(n, fps) / fps, fps);
+    spdlog::warn(
+        "{}: variable frame rate: {:.2f} to {:.2f} fps over {:.2f} s windows (mean {:.3f} fps); "
+        "frame times come from the timestamps",
+        path, tl.fps_min, tl.fps_max, rate_window_frames(n, fps) / fps, fps);
   const AVCodecDescriptor* cd = avcodec_descriptor_get(par->codec_id);
   tl.info.codec = cd ? cd->name : "unknown";
   tl.info.checksum = sum.hex();

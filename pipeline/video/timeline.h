@@ -33,7 +33,7 @@ struct TimelineOptions {
 };
 
 struct Timeline {
-  store::VideoInfo info;  // fps is the mean rate of the timeline
+  store::VideoInfo info;                 // fps is the mean rate of the timeline
   std::vector<store::FrameTime> frames;  // presentation order, t_s from the first frame
   std::int64_t n_packets = 0;            // video packets in the file, presented or not
   std::int64_t n_hidden = 0;             // of which the edit list hides

@@ -68,7 +68,8 @@ TEST(TimelineTest, VariableFrameRateFollowsTimestampsNotFrameCount) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const Timeline tl = read_timeline(dir / "vfr.mkv");
   ASSERT_EQ(tl.frames.size(), 20u);
-  for (int i = 0; i < 20; ++i) EXPECT_NEAR(tl.frames[i].t_s, i / 30.0 + (i >= 10 ? 0.1 : 0.0), 2e-3) << i;
+  for (int i = 0; i < 20; ++i)
+    EXPECT_NEAR(tl.frames[i].t_s, i / 30.0 + (i >= 10 ? 0.1 : 0.0), 2e-3) << i;
   EXPECT_NEAR(tl.info.fps, 19 / (19 / 30.0 + 0.1), 0.05);
 }
 

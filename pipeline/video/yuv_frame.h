@@ -15,9 +15,9 @@ namespace windbob::video {
 enum class YuvMatrix { kBt601Limited, kBt709Limited, kBt601Full, kBt709Full };
 
 struct YuvFrame {
-  std::int64_t index = 0;           // position in the run's timeline (0-based)
-  std::optional<std::int64_t> pts;  // stream timestamp, when the source has one
-  cv::Mat y, u, v;                  // CV_8UC1; u and v at chroma resolution
+  std::int64_t index = 0;                      // position in the run's timeline (0-based)
+  std::optional<std::int64_t> pts;             // stream timestamp, when the source has one
+  cv::Mat y, u, v;                             // CV_8UC1; u and v at chroma resolution
   int chroma_shift_x = 1, chroma_shift_y = 1;  // log2 of the chroma subsampling
   YuvMatrix matrix = YuvMatrix::kBt601Limited;
   // The decoder reported this frame damaged: a bitstream error, concealed

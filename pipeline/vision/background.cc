@@ -36,12 +36,14 @@ void StaticBackground::init(const std::vector<video::YuvFrame>& frames, const Ch
   known_ = cv::Mat(first.y.size(), CV_8U, cv::Scalar(255));
   const cv::Point ball(cvRound(ball_px.x), cvRound(ball_px.y));
   cv::circle(known_, ball, static_cast<int>(std::ceil(exclude_px)), cv::Scalar(0), cv::FILLED);
-  if (pivot_px) cv::line(known_, cv::Point(cvRound(pivot_px->x), cvRound(pivot_px->y)), ball, cv::Scalar(0), 9);
+  if (pivot_px)
+    cv::line(known_, cv::Point(cvRound(pivot_px->x), cvRound(pivot_px->y)), ball, cv::Scalar(0), 9);
   finish(chroma, siting);
 }
 
-void StaticBackground::init_moving(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma,
-                                   ChromaSiting siting, const std::vector<std::optional<cv::Point2d>>& ball_px,
+void StaticBackground::init_moving(const std::vector<video::YuvFrame>& frames,
+                                   const ChromaModel& chroma, ChromaSiting siting,
+                                   const std::vector<std::optional<cv::Point2d>>& ball_px,
                                    double exclude_px, const std::optional<cv::Point2d>& pivot_px) {
   known_.release();
   tinted_.release();
@@ -61,7 +63,8 @@ void StaticBackground::init_moving(const std::vector<video::YuvFrame>& frames, c
     cv::Mat ey(f.y.size(), CV_8U, cv::Scalar(0));
     const cv::Point ball(cvRound(ball_px[k]->x), cvRound(ball_px[k]->y));
     cv::circle(ey, ball, static_cast<int>(std::ceil(exclude_px)), cv::Scalar(255), cv::FILLED);
-    if (pivot_px) cv::line(ey, cv::Point(cvRound(pivot_px->x), cvRound(pivot_px->y)), ball, cv::Scalar(255), 9);
+    if (pivot_px)
+      cv::line(ey, cv::Point(cvRound(pivot_px->x), cvRound(pivot_px->y)), ball, cv::Scalar(255), 9);
     cv::Mat ec;
     cv::resize(ey, ec, f.u.size(), 0, 0, cv::INTER_AREA);
     ex_c.push_back(ec > 0);

@@ -24,17 +24,19 @@ namespace windbob::vision {
 
 class StaticBackground {
  public:
-  // From still frames (chroma coverage measured with the ball's model), leaving out the disc of radius exclude_px around the
-  // ball and, when the pivot is known, the string (a band along pivot → ball).
-  void init(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma, ChromaSiting siting,
-            cv::Point2d ball_px, double exclude_px, const std::optional<cv::Point2d>& pivot_px);
+  // From still frames (chroma coverage measured with the ball's model), leaving out the disc of
+  // radius exclude_px around the ball and, when the pivot is known, the string (a band along pivot
+  // → ball).
+  void init(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma,
+            ChromaSiting siting, cv::Point2d ball_px, double exclude_px,
+            const std::optional<cv::Point2d>& pivot_px);
   // From frames spread over a run whose ball moves (no still stretch): the
   // per-pixel median of the frames, each without the disc of radius
   // exclude_px around its ball (ball_px, one per frame; nullopt = not found,
   // the frame is not used) and its string; known where enough frames saw it.
-  void init_moving(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma, ChromaSiting siting,
-                   const std::vector<std::optional<cv::Point2d>>& ball_px, double exclude_px,
-                   const std::optional<cv::Point2d>& pivot_px);
+  void init_moving(const std::vector<video::YuvFrame>& frames, const ChromaModel& chroma,
+                   ChromaSiting siting, const std::vector<std::optional<cv::Point2d>>& ball_px,
+                   double exclude_px, const std::optional<cv::Point2d>& pivot_px);
   bool empty() const { return known_.empty(); }
   // Whether every pixel of r (image coordinates, inside the frame) is known.
   bool known(const cv::Rect& r) const;
@@ -50,9 +52,9 @@ class StaticBackground {
 
  private:
   void finish(const ChromaModel& chroma, ChromaSiting siting);  // the coverage planes of mean_
-  video::YuvFrame mean_;  // owns its planes
-  cv::Mat known_;         // CV_8U, 255 where seen
-  cv::Mat tinted_;        // CV_8U, 255 where seen and of a chroma that shifts the ball's
+  video::YuvFrame mean_;                                        // owns its planes
+  cv::Mat known_;                                               // CV_8U, 255 where seen
+  cv::Mat tinted_;  // CV_8U, 255 where seen and of a chroma that shifts the ball's
   static constexpr double kAlphaScale = 4096, kPerpScale = 128;  // fixed point
   cv::Mat alpha_q_, perp_q_;  // CV_16S: the mean's raw alpha and perp
   cv::Mat gated_, mask_;      // scratch for init

@@ -6,14 +6,16 @@
 
 namespace windbob::vision {
 
-std::vector<Blob> find_blobs(const cv::Mat& mask, double min_area_px, cv::Point2d offset, double scale) {
+std::vector<Blob> find_blobs(const cv::Mat& mask, double min_area_px, cv::Point2d offset,
+                             double scale) {
   static const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
   cv::Mat closed, labels, stats, centroids;
   cv::morphologyEx(mask, closed, cv::MORPH_CLOSE, kernel);
   const int n = cv::connectedComponentsWithStats(closed, labels, stats, centroids, 8, CV_32S);
   std::vector<Blob> out;
   const auto to_image = [&](double x, double y) {
-    return cv::Point2d(offset.x + scale * x + (scale - 1) / 2, offset.y + scale * y + (scale - 1) / 2);
+    return cv::Point2d(offset.x + scale * x + (scale - 1) / 2,
+                       offset.y + scale * y + (scale - 1) / 2);
   };
   for (int i = 1; i < n; ++i) {
     if (stats.at<int>(i, cv::CC_STAT_AREA) < min_area_px) continue;
@@ -36,7 +38,8 @@ std::vector<Blob> find_blobs(const cv::Mat& mask, double min_area_px, cv::Point2
     b.mask_area_px = b.area_px;
     b.centre_px = to_image(box.x + m.m10 / m.m00, box.y + m.m01 / m.m00);
     const double a = m.mu20 / m.m00, c = m.mu02 / m.m00, bxy = m.mu11 / m.m00;
-    const double mid = (a + c) / 2, dev = std::sqrt(std::max(0.0, (a - c) * (a - c) / 4 + bxy * bxy));
+    const double mid = (a + c) / 2,
+                 dev = std::sqrt(std::max(0.0, (a - c) * (a - c) / 4 + bxy * bxy));
     // A uniform disc of radius r has variance r²/4 along every axis; 1/12 is
     // the variance a pixel adds by itself.
     b.r_major_px = 2 * std::sqrt(std::max(0.0, mid + dev - 1.0 / 12)) * scale;
@@ -47,7 +50,8 @@ std::vector<Blob> find_blobs(const cv::Mat& mask, double min_area_px, cv::Point2
     b.solidity = hull_area > 0 ? std::min(1.0, cv::contourArea(contours[best]) / hull_area) : 0;
     b.bbox = cv::Rect(static_cast<int>(std::lround(offset.x + scale * box.x)),
                       static_cast<int>(std::lround(offset.y + scale * box.y)),
-                      static_cast<int>(std::ceil(box.width * scale)), static_cast<int>(std::ceil(box.height * scale)));
+                      static_cast<int>(std::ceil(box.width * scale)),
+                      static_cast<int>(std::ceil(box.height * scale)));
     b.touches_edge = box.x == 0 || box.y == 0 || box.br().x == mask.cols || box.br().y == mask.rows;
     out.push_back(std::move(b));
   }
@@ -65,7 +69,8 @@ std::optional<cv::Vec3d> hough_circle(const Blob& blob, double r_min_px, double 
   // third of the smallest circle's circumference.
   const int r_min = std::max(1, static_cast<int>(std::floor(r_min_px / s)));
   cv::HoughCircles(img, circles, cv::HOUGH_GRADIENT, 1.0, std::max(4.0, 2 * r_max_px / s), 100,
-                   std::max(6.0, 0.3 * 2 * CV_PI * r_min), r_min, static_cast<int>(std::ceil(r_max_px / s)));
+                   std::max(6.0, 0.3 * 2 * CV_PI * r_min), r_min,
+                   static_cast<int>(std::ceil(r_max_px / s)));
   if (circles.empty()) return std::nullopt;
   const cv::Vec3f c = circles.front();
   // Back to image coordinates: undo the padding and the bbox offset.

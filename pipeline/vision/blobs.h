@@ -13,14 +13,14 @@
 namespace windbob::vision {
 
 struct Blob {
-  cv::Point2d centre_px;          // image coordinates (pixel centres at integers)
-  double area_px = 0;             // after hole filling
+  cv::Point2d centre_px;                  // image coordinates (pixel centres at integers)
+  double area_px = 0;                     // after hole filling
   double r_minor_px = 0, r_major_px = 0;  // 2 sqrt(eigenvalues of the second moments)
-  double solidity = 0;            // area / convex hull area
-  cv::Rect bbox;                  // image coordinates
-  bool touches_edge = false;      // reaches the border of the searched region
-  cv::Mat filled;                 // the filled component in mask pixels (bbox at mask scale)
-  double scale = 1;               // image pixels per mask pixel
+  double solidity = 0;                    // area / convex hull area
+  cv::Rect bbox;                          // image coordinates
+  bool touches_edge = false;              // reaches the border of the searched region
+  cv::Mat filled;    // the filled component in mask pixels (bbox at mask scale)
+  double scale = 1;  // image pixels per mask pixel
   // area_px is the ball's total coverage (refined): π r² however blurred.
   bool coverage_area = false;
   double mask_area_px = 0;  // the filled mask's area (kept when area_px is refined)

@@ -65,7 +65,8 @@ std::optional<ColourCalibration> calibrate_colour(const std::vector<video::YuvFr
   std::vector<cv::Vec3b> pixels;
   cv::Mat bgr, hsv;
   for (const auto& f : frames) {
-    const cv::Rect roi = cv::Rect(static_cast<int>(ball.centre_px.x - r - 2), static_cast<int>(ball.centre_px.y - r - 2),
+    const cv::Rect roi = cv::Rect(static_cast<int>(ball.centre_px.x - r - 2),
+                                  static_cast<int>(ball.centre_px.y - r - 2),
                                   static_cast<int>(2 * r + 5), static_cast<int>(2 * r + 5)) &
                          cv::Rect(0, 0, f.width(), f.height());
     yuv_roi_to_bgr(f, roi, bgr, p.siting);

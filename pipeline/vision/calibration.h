@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "pipeline/vision/tracker_params.h"
 #include "pipeline/video/yuv_frame.h"
+#include "pipeline/vision/tracker_params.h"
 
 namespace windbob::vision {
 

@@ -24,12 +24,13 @@ cv::Matx34f yuv_to_bgr_matrix(video::YuvMatrix m) {
       ky = 1, bu = 1.772f, gu = -0.344136f, gv = -0.714136f, rv = 1.402f, y0 = 0;
       break;
   }
-  return cv::Matx34f(ky, bu, 0, -ky * y0 - 128 * bu,               //
-                     ky, gu, gv, -ky * y0 - 128 * (gu + gv),       //
+  return cv::Matx34f(ky, bu, 0, -ky * y0 - 128 * bu,          //
+                     ky, gu, gv, -ky * y0 - 128 * (gu + gv),  //
                      ky, 0, rv, -ky * y0 - 128 * rv);
 }
 
-void convert(const cv::Mat& y, const cv::Mat& u, const cv::Mat& v, video::YuvMatrix m, cv::Mat& bgr) {
+void convert(const cv::Mat& y, const cv::Mat& u, const cv::Mat& v, video::YuvMatrix m,
+             cv::Mat& bgr) {
   cv::Mat yuv;
   const cv::Mat planes[3] = {y, u, v};
   cv::merge(planes, 3, yuv);
@@ -68,11 +69,13 @@ void upsample_chroma(const video::YuvFrame& f, const cv::Rect& roi, ChromaSiting
 }  // namespace
 
 bool HsvRange::contains(const cv::Vec3b& p) const {
-  const bool h_ok = hue_wraps() ? (p[0] >= low[0] || p[0] <= high[0]) : (p[0] >= low[0] && p[0] <= high[0]);
+  const bool h_ok =
+      hue_wraps() ? (p[0] >= low[0] || p[0] <= high[0]) : (p[0] >= low[0] && p[0] <= high[0]);
   return h_ok && p[1] >= low[1] && p[1] <= high[1] && p[2] >= low[2] && p[2] <= high[2];
 }
 
-void yuv_roi_to_bgr(const video::YuvFrame& f, const cv::Rect& roi, cv::Mat& bgr, ChromaSiting siting) {
+void yuv_roi_to_bgr(const video::YuvFrame& f, const cv::Rect& roi, cv::Mat& bgr,
+                    ChromaSiting siting) {
   const cv::Mat y = f.y(roi);
   if (f.chroma_shift_x == 0 && f.chroma_shift_y == 0) {
     convert(y, f.u(roi), f.v(roi), f.matrix, bgr);
@@ -97,8 +100,9 @@ void yuv_frame_to_bgr_half(const video::YuvFrame& f, cv::Mat& bgr) {
   convert(y, u, v, f.matrix, bgr);
 }
 
-void chroma_alpha(const video::YuvFrame& f, const cv::Rect& roi, const ChromaModel& m, cv::Mat& alpha,
-                  cv::Mat& mask, ChromaSiting siting, cv::Mat* raw_alpha, cv::Mat* perp_out) {
+void chroma_alpha(const video::YuvFrame& f, const cv::Rect& roi, const ChromaModel& m,
+                  cv::Mat& alpha, cv::Mat& mask, ChromaSiting siting, cv::Mat* raw_alpha,
+                  cv::Mat* perp_out) {
   cv::Mat u8, v8, u, v;
   upsample_chroma(f, roi, siting, u8, v8);
   const double n2 = m.du * m.du + m.dv * m.dv;
@@ -115,13 +119,16 @@ void chroma_alpha(const video::YuvFrame& f, const cv::Rect& roi, const ChromaMod
 }
 
 double black_luma(const video::YuvFrame& f) {
-  return f.matrix == video::YuvMatrix::kBt601Limited || f.matrix == video::YuvMatrix::kBt709Limited ? 16 : 0;
+  return f.matrix == video::YuvMatrix::kBt601Limited || f.matrix == video::YuvMatrix::kBt709Limited
+             ? 16
+             : 0;
 }
 
 ChromaModel chroma_model_from_hsv(const HsvRange& r) {
   double h = r.hue_wraps() ? (r.low[0] + r.high[0] + 180) / 2 : (r.low[0] + r.high[0]) / 2;
   if (h >= 180) h -= 180;
-  const cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(h, (r.low[1] + r.high[1]) / 2, (r.low[2] + r.high[2]) / 2));
+  const cv::Mat hsv(1, 1, CV_8UC3,
+                    cv::Scalar(h, (r.low[1] + r.high[1]) / 2, (r.low[2] + r.high[2]) / 2));
   cv::Mat bgr, ycrcb;
   cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
   cv::cvtColor(bgr, ycrcb, cv::COLOR_BGR2YCrCb);
@@ -157,7 +164,8 @@ ChromaModel fit_chroma_model(const std::vector<video::YuvFrame>& frames, cv::Poi
   std::vector<double> mag;
   for (const auto& s : samples) mag.push_back(std::hypot(s[0], s[1]));
   std::vector<double> sorted = mag;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                   sorted.end());
   const double median = sorted[sorted.size() / 2];
   cv::Vec2d sum(0, 0);
   int n = 0;
@@ -182,7 +190,8 @@ ChromaModel fit_chroma_model(const std::vector<video::YuvFrame>& frames, cv::Poi
       if (a > 0.2) ratio.push_back(lumas[i] / a);
     }
   if (!ratio.empty()) {
-    std::nth_element(ratio.begin(), ratio.begin() + static_cast<long>(ratio.size() / 2), ratio.end());
+    std::nth_element(ratio.begin(), ratio.begin() + static_cast<long>(ratio.size() / 2),
+                     ratio.end());
     m.luma_per_alpha = ratio[ratio.size() / 2];
   }
   return m;
@@ -194,8 +203,10 @@ void hsv_mask(const cv::Mat& hsv, const HsvRange& r, cv::Mat& mask) {
     return;
   }
   cv::Mat upper;
-  cv::inRange(hsv, cv::Scalar(r.low[0], r.low[1], r.low[2]), cv::Scalar(180, r.high[1], r.high[2]), mask);
-  cv::inRange(hsv, cv::Scalar(0, r.low[1], r.low[2]), cv::Scalar(r.high[0], r.high[1], r.high[2]), upper);
+  cv::inRange(hsv, cv::Scalar(r.low[0], r.low[1], r.low[2]), cv::Scalar(180, r.high[1], r.high[2]),
+              mask);
+  cv::inRange(hsv, cv::Scalar(0, r.low[1], r.low[2]), cv::Scalar(r.high[0], r.high[1], r.high[2]),
+              upper);
   mask |= upper;
 }
 

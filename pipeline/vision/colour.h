@@ -47,9 +47,9 @@ namespace windbob::vision {
 // the edge where it truly is. perp (distance from the ball's chroma line) keeps
 // out other hues.
 struct ChromaModel {
-  double du = 0, dv = 0;           // ball chroma offset (Cb − 128, Cr − 128)
-  double alpha_threshold = 0.45;   // mask: alpha at least this
-  double perp_tolerance = 10;      // and at most this far off the line (chroma units)
+  double du = 0, dv = 0;          // ball chroma offset (Cb − 128, Cr − 128)
+  double alpha_threshold = 0.45;  // mask: alpha at least this
+  double perp_tolerance = 10;     // and at most this far off the line (chroma units)
   // Luma above black per unit alpha of the ball's own pixels: shading scales
   // the ball's luma and chroma alike, so with the background's luma this turns
   // (alpha, luma) into a coverage that shading does not bias. 0 = unknown.
@@ -57,8 +57,8 @@ struct ChromaModel {
   double norm() const { return std::hypot(du, dv); }
 };
 
-// alpha (CV_32F, coverage estimate; 0 off the ball's chroma line) and mask (CV_8U 0/255) of roi (luma pixels),
-// chroma upsampled bilinearly to full resolution with the given siting.
+// alpha (CV_32F, coverage estimate; 0 off the ball's chroma line) and mask (CV_8U 0/255) of roi
+// (luma pixels), chroma upsampled bilinearly to full resolution with the given siting.
 void chroma_alpha(const video::YuvFrame& frame, const cv::Rect& roi, const ChromaModel& model,
                   cv::Mat& alpha, cv::Mat& mask, ChromaSiting siting = {},
                   cv::Mat* raw_alpha = nullptr,  // alpha before zeroing other hues

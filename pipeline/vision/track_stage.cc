@@ -3,9 +3,9 @@
 #include <chrono>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <spdlog/spdlog.h>
 
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
@@ -51,13 +51,14 @@ std::optional<nlohmann::json> stored_manifest(const store::Database& db) {
 
 // Whether the ball stays put over the first frames: the centroid of the
 // range's mask around where it starts moves less than still_max_motion_px.
-bool first_frames_still(const std::vector<video::YuvFrame>& first, const HsvRange& range, cv::Point2d start_px,
-                        double radius_px, const TrackerParams& p) {
+bool first_frames_still(const std::vector<video::YuvFrame>& first, const HsvRange& range,
+                        cv::Point2d start_px, double radius_px, const TrackerParams& p) {
   if (first.size() < 2 || radius_px <= 0) return false;
   const double half = 2 * radius_px + 4;
-  const cv::Rect roi = cv::Rect(static_cast<int>(start_px.x - half), static_cast<int>(start_px.y - half),
-                                static_cast<int>(2 * half) + 1, static_cast<int>(2 * half) + 1) &
-                       cv::Rect(0, 0, first.front().width(), first.front().height());
+  const cv::Rect roi =
+      cv::Rect(static_cast<int>(start_px.x - half), static_cast<int>(start_px.y - half),
+               static_cast<int>(2 * half) + 1, static_cast<int>(2 * half) + 1) &
+      cv::Rect(0, 0, first.front().width(), first.front().height());
   if (roi.empty()) return false;
   std::optional<cv::Point2d> c0;
   cv::Mat bgr, hsv, mask;
@@ -76,12 +77,14 @@ bool first_frames_still(const std::vector<video::YuvFrame>& first, const HsvRang
 
 // sqrt(area / π) of the chroma mask's blob nearest to centre_px, in a box of
 // a few radii around it.
-std::optional<double> mask_radius_px(const video::YuvFrame& frame, cv::Point2d centre_px, double radius_px,
-                                     const ChromaModel& chroma, ChromaSiting siting) {
+std::optional<double> mask_radius_px(const video::YuvFrame& frame, cv::Point2d centre_px,
+                                     double radius_px, const ChromaModel& chroma,
+                                     ChromaSiting siting) {
   const double half = 2 * radius_px + 6;
-  const cv::Rect roi = cv::Rect(static_cast<int>(centre_px.x - half), static_cast<int>(centre_px.y - half),
-                                static_cast<int>(2 * half) + 1, static_cast<int>(2 * half) + 1) &
-                       cv::Rect(0, 0, frame.width(), frame.height());
+  const cv::Rect roi =
+      cv::Rect(static_cast<int>(centre_px.x - half), static_cast<int>(centre_px.y - half),
+               static_cast<int>(2 * half) + 1, static_cast<int>(2 * half) + 1) &
+      cv::Rect(0, 0, frame.width(), frame.height());
   cv::Mat alpha, mask;
   chroma_alpha(frame, roi, chroma, alpha, mask, siting);
   std::optional<double> r;
@@ -133,8 +136,9 @@ std::optional<HsvRange> manifest_hsv_range(const store::Database& db) {
   return r;
 }
 
-TrackResult track_video(const std::string& video_path, const std::vector<store::FrameTime>& timeline,
-                      const std::optional<HsvRange>& given, const TrackOptions& opt) {
+TrackResult track_video(const std::string& video_path,
+                        const std::vector<store::FrameTime>& timeline,
+                        const std::optional<HsvRange>& given, const TrackOptions& opt) {
   const auto n = static_cast<std::int64_t>(timeline.size());
   std::vector<store::Detection> dets(timeline.size());
   std::vector<bool> decoded(timeline.size(), false);  // the decoder returned the frame
@@ -147,7 +151,8 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   // The first frames are kept for colour calibration, then tracked like the rest.
   std::vector<video::YuvFrame> first;
   video::YuvFrame f;
-  while (static_cast<int>(first.size()) < std::max(1, opt.params.calibration_frames) && source->next(f))
+  while (static_cast<int>(first.size()) < std::max(1, opt.params.calibration_frames) &&
+         source->next(f))
     first.push_back(clone(f));
   if (first.empty()) throw InputError(video_path, "", "no frame could be decoded");
 
@@ -161,7 +166,8 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   // first frames, or first frames that are not still.
   std::vector<video::YuvFrame> samples;
   const auto run_samples = [&]() -> const std::vector<video::YuvFrame>& {
-    if (samples.empty()) samples = sample_run_frames(video_path, n, params.run_sample_frames, opt.source);
+    if (samples.empty())
+      samples = sample_run_frames(video_path, n, params.run_sample_frames, opt.source);
     return samples;
   };
   std::optional<SwingingObject> swinging;
@@ -171,12 +177,14 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
     range = *given;
     settings.colour_source = "manifest";
     const auto acq = acquire_ball(first.front(), range, params);
-    chroma = acq ? fit_chroma_model(first, acq->ball.centre_px, acq->ball.r_area_px(), params.siting)
-                 : chroma_model_from_hsv(range);
+    chroma =
+        acq ? fit_chroma_model(first, acq->ball.centre_px, acq->ball.r_area_px(), params.siting)
+            : chroma_model_from_hsv(range);
     chroma.alpha_threshold = params.alpha_threshold;
     tracker.emplace(range, chroma, params);
     if (acq) {
-      tracker->seed(first.front().index, acq->ball.centre_px, acq->ball.r_area_px(), acq->others_px);
+      tracker->seed(first.front().index, acq->ball.centre_px, acq->ball.r_area_px(),
+                    acq->others_px);
       seed_px = acq->ball.centre_px;
     }
   } else if (const auto cal = calibrate_colour(first, params)) {
@@ -191,14 +199,16 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   } else {
     swinging = find_swinging_object(run_samples(), params);
     if (!swinging)
-      throw InputError(video_path, "tracking",
-                       "no round pink ball in the first frames and no object swinging over the run (is the "
-                       "ball still, or out of the picture?); give tracking.hsv_low and tracking.hsv_high in "
-                       "the manifest");
+      throw InputError(
+          video_path, "tracking",
+          "no round pink ball in the first frames and no object swinging over the run (is the "
+          "ball still, or out of the picture?); give tracking.hsv_low and tracking.hsv_high in "
+          "the manifest");
     range = swinging->range;
     const video::YuvFrame& sharp = samples[static_cast<size_t>(swinging->sharpest)];
-    chroma = fit_chroma_model({sharp}, *swinging->centres_px[static_cast<size_t>(swinging->sharpest)],
-                              swinging->radius_px, params.siting);
+    chroma =
+        fit_chroma_model({sharp}, *swinging->centres_px[static_cast<size_t>(swinging->sharpest)],
+                         swinging->radius_px, params.siting);
     chroma.alpha_threshold = params.alpha_threshold;
     if (!swinging->round) {
       // Only part of the bob is coloured: its outline is not the coloured
@@ -207,23 +217,30 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
     }
     settings.colour_source = "auto";
     colour_method = swinging->round ? "motion" : "motion, coloured part's centroid";
-    spdlog::info("{}: no pink ball in the first frames; the swinging object, seen in {} of {} frames over the "
-                 "run, is {} (radius {:.1f} px, H {:.0f}-{:.0f}){}",
-                 video_path, swinging->n_seen, samples.size(), swinging->round ? "round" : "partly coloured",
-                 swinging->radius_px, range.low[0], range.high[0],
-                 swinging->round ? "" : ": tracking its coloured part's centroid");
+    spdlog::info(
+        "{}: no pink ball in the first frames; the swinging object, seen in {} of {} frames over "
+        "the "
+        "run, is {} (radius {:.1f} px, H {:.0f}-{:.0f}){}",
+        video_path, swinging->n_seen, samples.size(), swinging->round ? "round" : "partly coloured",
+        swinging->radius_px, range.low[0], range.high[0],
+        swinging->round ? "" : ": tracking its coloured part's centroid");
     tracker.emplace(range, chroma, params);
     const auto acq = acquire_ball(first.front(), range, params);
-    if (acq) seed_px = acq->ball.centre_px;
-    else if (swinging->centres_px.front()) seed_px = *swinging->centres_px.front();  // samples start at frame 0
+    if (acq)
+      seed_px = acq->ball.centre_px;
+    else if (swinging->centres_px.front())
+      seed_px = *swinging->centres_px.front();  // samples start at frame 0
     // The radius where the track starts, as the tracker measures it (its
     // chroma mask at full resolution), not as the search's coarser
     // difference mask does (perspective changes it along the swing).
     std::optional<double> radius_px;
-    if (seed_px) radius_px = mask_radius_px(first.front(), *seed_px, swinging->radius_px, chroma, params.siting);
+    if (seed_px)
+      radius_px =
+          mask_radius_px(first.front(), *seed_px, swinging->radius_px, chroma, params.siting);
     if (!radius_px)
-      radius_px = mask_radius_px(sharp, *swinging->centres_px[static_cast<size_t>(swinging->sharpest)],
-                                 swinging->radius_px, chroma, params.siting);
+      radius_px =
+          mask_radius_px(sharp, *swinging->centres_px[static_cast<size_t>(swinging->sharpest)],
+                         swinging->radius_px, chroma, params.siting);
     if (seed_px)
       tracker->seed(first.front().index, *seed_px, radius_px.value_or(swinging->radius_px),
                     acq ? acq->others_px : std::vector<cv::Point2d>{});
@@ -231,7 +248,8 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   // Still first frames show the scene behind the ball and calibrate the
   // centre; a run that starts in motion learns the scene from frames spread
   // over it, and the centre at the swing's turning points.
-  const bool still = seed_px && first_frames_still(first, range, *seed_px, tracker->radius_px(), params);
+  const bool still =
+      seed_px && first_frames_still(first, range, *seed_px, tracker->radius_px(), params);
   if (still) {
     tracker->calibrate_centre(first);
     tracker->learn_background(first);
@@ -247,8 +265,9 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
       }
     }
     const bool learnt = tracker->learn_background_moving(frames, ball_px);
-    spdlog::info("{}: the first frames are not still; the scene {} learnt from {} frames over the run", video_path,
-                 learnt ? "is" : "could not be", frames.size());
+    spdlog::info(
+        "{}: the first frames are not still; the scene {} learnt from {} frames over the run",
+        video_path, learnt ? "is" : "could not be", frames.size());
   }
   samples.clear();
   BallTracker* tracker_ptr = &*tracker;
@@ -297,13 +316,16 @@ TrackResult track_video(const std::string& video_path, const std::vector<store::
   first.clear();
   while (source->next(f)) handle(f);
   if (unmatched)
-    throw InputError(video_path, "",
-                     fmt::format("{} decoded frames (the first at pts {}) are not in its timeline of {} "
-                                 "frames (changed since windbob-decode? run it again)",
-                                 unmatched, *first_unmatched_pts, n));
+    throw InputError(
+        video_path, "",
+        fmt::format("{} decoded frames (the first at pts {}) are not in its timeline of {} "
+                    "frames (changed since windbob-decode? run it again)",
+                    unmatched, *first_unmatched_pts, n));
   if (done < n * 9 / 10)
-    throw InputError(video_path, "", fmt::format("decoded only {} of the {} frames of its timeline "
-                                                      "(changed since windbob-decode? run it again)", done, n));
+    throw InputError(video_path, "",
+                     fmt::format("decoded only {} of the {} frames of its timeline "
+                                 "(changed since windbob-decode? run it again)",
+                                 done, n));
   if (opt.progress) opt.progress(done, n);
   for (std::int64_t i = 0; i < n; ++i)
     if (!decoded[static_cast<size_t>(i)]) {
@@ -376,15 +398,16 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
     sum.frames = done;
     sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sum.frames_per_s = sum.seconds > 0 ? done / sum.seconds : 0;
-    sum.message = fmt::format("{} frames: {} ok ({:.2f}%), {} occluded, {} lost, {} rejected, {} corrupt; "
-                              "{} full-frame searches; {:.0f} frames/s; colour {} H {:.0f}-{:.0f}; {}",
-                              n, n_ok, n ? 100.0 * n_ok / n : 0.0, n_occluded, n_lost, n_rejected, n_corrupt,
-                              res.full_searches, sum.frames_per_s, res.colour_method,
-                              range.low[0], range.high[0],
-                              res.still_start ? "still start" : "in motion from the start (scene from the run)");
+    sum.message = fmt::format(
+        "{} frames: {} ok ({:.2f}%), {} occluded, {} lost, {} rejected, {} corrupt; "
+        "{} full-frame searches; {:.0f} frames/s; colour {} H {:.0f}-{:.0f}; {}",
+        n, n_ok, n ? 100.0 * n_ok / n : 0.0, n_occluded, n_lost, n_rejected, n_corrupt,
+        res.full_searches, sum.frames_per_s, res.colour_method, range.low[0], range.high[0],
+        res.still_start ? "still start" : "in motion from the start (scene from the run)");
     if (n_corrupt) {
       const std::string what = fmt::format(
-          "{} of {} frames damaged in the file ({} flagged by the decoder, {} not decodable, {} predicted "
+          "{} of {} frames damaged in the file ({} flagged by the decoder, {} not decodable, {} "
+          "predicted "
           "from a damaged frame before the next keyframe): not tracked, no angle",
           n_corrupt, n, res.corrupt.flagged, res.corrupt.missing, res.corrupt.predicted);
       spdlog::warn("{}: {}", run->video_path, what);
@@ -393,16 +416,19 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
     settings.hsv_low = {range.low[0], range.low[1], range.low[2]};
     settings.hsv_high = {range.high[0], range.high[1], range.high[2]};
     nlohmann::json pj = to_json(options.params);
-    pj["chroma_model"] = {{"du", res.chroma.du}, {"dv", res.chroma.dv},
+    pj["chroma_model"] = {{"du", res.chroma.du},
+                          {"dv", res.chroma.dv},
                           {"alpha_threshold", res.chroma.alpha_threshold},
                           {"perp_tolerance", res.chroma.perp_tolerance},
                           {"luma_per_alpha", res.chroma.luma_per_alpha}};
     pj["colour_method"] = res.colour_method;
     pj["still_start"] = res.still_start;
-    pj["centre_bias_px"] = res.centre_bias_px ? nlohmann::json{res.centre_bias_px->x, res.centre_bias_px->y}
-                                              : nlohmann::json();
-    pj["alpha_bias_px"] = res.alpha_bias_px ? nlohmann::json{res.alpha_bias_px->x, res.alpha_bias_px->y}
-                                            : nlohmann::json();
+    pj["centre_bias_px"] = res.centre_bias_px
+                               ? nlohmann::json{res.centre_bias_px->x, res.centre_bias_px->y}
+                               : nlohmann::json();
+    pj["alpha_bias_px"] = res.alpha_bias_px
+                              ? nlohmann::json{res.alpha_bias_px->x, res.alpha_bias_px->y}
+                              : nlohmann::json();
     settings.params_json = pj.dump();
 
     store::Transaction tx(db);

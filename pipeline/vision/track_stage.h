@@ -52,16 +52,18 @@ struct TrackResult {
   bool still_start = false;  // the first frames were still (else the scene came from the whole run)
   ChromaModel chroma;
   std::int64_t frames_decoded = 0, full_searches = 0;
-  // The weighted centres' calibrated offsets (coverage, chroma alone) (TrackerParams::calibrated_centre), if any.
+  // The weighted centres' calibrated offsets (coverage, chroma alone)
+  // (TrackerParams::calibrated_centre), if any.
   std::optional<cv::Point2d> centre_bias_px, alpha_bias_px;
-  std::int64_t weighted_frames = 0;  // frames centred by them
+  std::int64_t weighted_frames = 0;           // frames centred by them
   std::int64_t static_background_frames = 0;  // of which against the learnt scene
   CorruptCounts corrupt;
 };
 
 // The work of run_track without the store: track the ball in a video whose
 // decode timeline is given. range: nullopt = calibrate automatically.
-TrackResult track_video(const std::string& video_path, const std::vector<store::FrameTime>& timeline,
+TrackResult track_video(const std::string& video_path,
+                        const std::vector<store::FrameTime>& timeline,
                         const std::optional<HsvRange>& range, const TrackOptions& options);
 
 video::StageSummary run_track(const store::Database& db, const std::string& run_id,

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "datasets/video_encoder.h"
 #include "pipeline/core/error.h"
 #include "pipeline/store/detections.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
-#include "datasets/video_encoder.h"
 #include "pipeline/video/decode_stage.h"
 #include "pipeline/video/test_clip.h"
 #include "pipeline/video/test_files.h"
@@ -91,8 +91,10 @@ TEST(TrackStageTest, ManifestColourRangeIsUsed) {
   const std::string video_path = dir / "run.mp4";
   video::testing::write_mp4(clip(12), video_path);
   store::Database db = store::Database::open(dir / "s.sqlite");
-  store::put_campaign(db, store::CampaignRecord{"c", dir / "m.json",
-                                                R"({"tracking": {"hsv_low": [150, 70, 60], "hsv_high": [179, 255, 255]}})", ""});
+  store::put_campaign(
+      db, store::CampaignRecord{
+              "c", dir / "m.json",
+              R"({"tracking": {"hsv_low": [150, 70, 60], "hsv_high": [179, 255, 255]}})", ""});
   store::put_run(db, store::RunRecord{"w", "wind", 30.0, video_path, {}, {}, {}, {}});
   const auto range = manifest_hsv_range(db);
   ASSERT_TRUE(range);
@@ -123,7 +125,8 @@ TEST(TrackStageTest, DecodedFramesOutsideTheTimelineAreAnError) {
     ADD_FAILURE() << "frames at other times accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), video_path);
-    EXPECT_NE(std::string(e.what()).find("not in its timeline of 20 frames"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not in its timeline of 20 frames"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -196,7 +199,8 @@ TEST_P(RecordedVideoTrackTest, DecodeAndTrackAgreeFrameForFrame) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, RecordedVideoTrackTest,
-                         ::testing::Values(RecordedCase{"trimmed", 8, 70}, RecordedCase{"portrait", 0, 60},
+                         ::testing::Values(RecordedCase{"trimmed", 8, 70},
+                                           RecordedCase{"portrait", 0, 60},
                                            RecordedCase{"vfr", 0, 60}),
                          [](const auto& info) { return info.param.name; });
 

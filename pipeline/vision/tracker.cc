@@ -32,7 +32,8 @@ struct RingResiduals {
 template <class Predict>
 RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, const cv::Mat& luma,
                              const cv::Mat& alpha, Predict&& predict, double lim_l, double lim_a,
-                             std::vector<float>* res_l = nullptr, std::vector<float>* res_a = nullptr) {
+                             std::vector<float>* res_l = nullptr,
+                             std::vector<float>* res_a = nullptr) {
   double sq_l = 0, sq_a = 0;
   int k = 0;
   if (res_l) res_l->clear();
@@ -65,7 +66,8 @@ double max_radius(const TrackerParams& p, const video::YuvFrame& f) {
 double blob_hue(const cv::Mat& hsv_half, const Blob& b, cv::Point2d offset) {
   double sx = 0, sy = 0;
   const cv::Rect box(static_cast<int>((b.bbox.x - offset.x) / b.scale),
-                     static_cast<int>((b.bbox.y - offset.y) / b.scale), b.filled.cols, b.filled.rows);
+                     static_cast<int>((b.bbox.y - offset.y) / b.scale), b.filled.cols,
+                     b.filled.rows);
   for (int y = 0; y < b.filled.rows; ++y)
     for (int x = 0; x < b.filled.cols; ++x) {
       if (!b.filled.at<uchar>(y, x)) continue;
@@ -85,11 +87,13 @@ double radial_spread_px(const Blob& b) {
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(b.filled.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   if (contours.empty()) return 1e9;
-  const auto& c = *std::max_element(contours.begin(), contours.end(),
-                                    [](const auto& a, const auto& z) { return a.size() < z.size(); });
+  const auto& c =
+      *std::max_element(contours.begin(), contours.end(),
+                        [](const auto& a, const auto& z) { return a.size() < z.size(); });
   std::vector<double> d;
   for (const auto& p : c)
-    d.push_back(std::hypot(b.bbox.x + p.x * b.scale - b.centre_px.x, b.bbox.y + p.y * b.scale - b.centre_px.y));
+    d.push_back(std::hypot(b.bbox.x + p.x * b.scale - b.centre_px.x,
+                           b.bbox.y + p.y * b.scale - b.centre_px.y));
   double mean = 0, sq = 0;
   for (double v : d) mean += v;
   mean /= d.size();
@@ -134,7 +138,8 @@ std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvR
         b.elongation() > 1.3 || b.touches_edge)
       continue;
     const auto c = hough_circle(b, 0.75 * b.r_minor_px, 1.25 * b.r_major_px + 1);
-    if (!c || distance({(*c)[0], (*c)[1]}, b.centre_px) > std::max(2.0, 0.2 * b.r_minor_px)) continue;
+    if (!c || distance({(*c)[0], (*c)[1]}, b.centre_px) > std::max(2.0, 0.2 * b.r_minor_px))
+      continue;
     round.push_back(b.centre_px);
     double dh = std::abs(blob_hue(hsv, b, {0, 0}) - p.prior_hue);
     dh = std::min(dh, 180 - dh);
@@ -148,7 +153,8 @@ std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvR
       if (d.y <= 0)
         score -= 10;
       else if (p.length_in_ball_radii)
-        score -= 10 * std::abs(std::hypot(d.x, d.y) / (*p.length_in_ball_radii * b.r_area_px()) - 1);
+        score -=
+            10 * std::abs(std::hypot(d.x, d.y) / (*p.length_in_ball_radii * b.r_area_px()) - 1);
       else
         score -= 5 * std::abs(std::atan2(d.x, d.y));
     }
@@ -163,8 +169,8 @@ std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvR
   return best;
 }
 
-std::optional<cv::Point2d> luma_circle_centre(const video::YuvFrame& frame, cv::Point2d c0, double r,
-                                              double* radius_px) {
+std::optional<cv::Point2d> luma_circle_centre(const video::YuvFrame& frame, cv::Point2d c0,
+                                              double r, double* radius_px) {
   const cv::Mat& Y = frame.y;
   const auto sample = [&](cv::Point2d p) {
     const int x0 = static_cast<int>(std::floor(p.x)), y0 = static_cast<int>(std::floor(p.y));
@@ -172,7 +178,8 @@ std::optional<cv::Point2d> luma_circle_centre(const video::YuvFrame& frame, cv::
     const double fx = p.x - x0, fy = p.y - y0;
     const uchar* a = Y.ptr<uchar>(y0);
     const uchar* b = Y.ptr<uchar>(y0 + 1);
-    return (1 - fy) * ((1 - fx) * a[x0] + fx * a[x0 + 1]) + fy * ((1 - fx) * b[x0] + fx * b[x0 + 1]);
+    return (1 - fy) * ((1 - fx) * a[x0] + fx * a[x0 + 1]) +
+           fy * ((1 - fx) * b[x0] + fx * b[x0 + 1]);
   };
   // Levels a little inside and outside the edge; the edge is searched between.
   const double a = std::clamp(0.15 * r, 1.0, 3.0), step = 0.25;
@@ -238,7 +245,8 @@ std::optional<cv::Point2d> luma_circle_centre(const video::YuvFrame& frame, cv::
   return c;
 }
 
-BallTracker::BallTracker(const HsvRange& range, const ChromaModel& chroma, const TrackerParams& params)
+BallTracker::BallTracker(const HsvRange& range, const ChromaModel& chroma,
+                         const TrackerParams& params)
     : range_(range), chroma_(chroma), params_(params) {}
 
 void BallTracker::seed(std::int64_t frame, cv::Point2d centre, double radius,
@@ -277,13 +285,15 @@ bool BallTracker::near_distractor(cv::Point2d p) const {
   return false;
 }
 
-BallTracker::Found BallTracker::judge(const Blob& b, const video::YuvFrame& frame, double speed) const {
+BallTracker::Found BallTracker::judge(const Blob& b, const video::YuvFrame& frame,
+                                      double speed) const {
   Found f;
   f.blob = b;
   const double r = radius_px_ > 0 ? radius_px_ : b.r_minor_px;
   const cv::Rect image(0, 0, frame.width(), frame.height());
   // Part of the ball outside the image: its centroid is not the centre.
-  if (b.bbox.x <= 0 || b.bbox.y <= 0 || b.bbox.br().x >= image.width || b.bbox.br().y >= image.height) {
+  if (b.bbox.x <= 0 || b.bbox.y <= 0 || b.bbox.br().x >= image.width ||
+      b.bbox.br().y >= image.height) {
     f.kind = Found::kPartial;
     return f;
   }
@@ -334,9 +344,11 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
   chroma_alpha(frame, roi, chroma_, alpha_, mask_, params_.siting, &raw_alpha_);
   // A background with some of the ball's chroma (brown, purple) would widen
   // the mask on its side.
-  if (params_.static_background) background_.unmix(roi, chroma_.alpha_threshold, raw_alpha_, alpha_, mask_);
+  if (params_.static_background)
+    background_.unmix(roi, chroma_.alpha_threshold, raw_alpha_, alpha_, mask_);
   const double r = radius_px_ > 0 ? radius_px_ : params_.min_radius_px;
-  auto blobs = find_blobs(mask_, 0.25 * CV_PI * r * r, {static_cast<double>(roi.x), static_cast<double>(roi.y)}, 1);
+  auto blobs = find_blobs(mask_, 0.25 * CV_PI * r * r,
+                          {static_cast<double>(roi.x), static_cast<double>(roi.y)}, 1);
   const Blob* best = nullptr;
   for (const Blob& b : blobs) {
     if (near_distractor(b.centre_px)) continue;
@@ -347,7 +359,8 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
   const bool at_roi_edge = best->touches_edge;
   if (at_roi_edge && may_grow) {
     const int m = static_cast<int>(std::ceil(2 * r)) + 4;
-    const cv::Rect grown(best->bbox.x - m, best->bbox.y - m, best->bbox.width + 2 * m, best->bbox.height + 2 * m);
+    const cv::Rect grown(best->bbox.x - m, best->bbox.y - m, best->bbox.width + 2 * m,
+                         best->bbox.height + 2 * m);
     return search_roi(frame, grown | roi, best->centre_px, false);
   }
   // How fast the ball moves: from the track, or from this blob's jump (a
@@ -368,9 +381,11 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     std::optional<cv::Point2d> c;
     ring_disturbed_ = false;
     if (centre_bias_[rim])
-      if (const auto wc = weighted_centre(frame, *best, speed, false, rim)) c = *wc - *centre_bias_[rim];
+      if (const auto wc = weighted_centre(frame, *best, speed, false, rim))
+        c = *wc - *centre_bias_[rim];
     if (!c && alpha_bias_[rim])
-      if (const auto wc = weighted_centre(frame, *best, speed, true, rim)) c = *wc - *alpha_bias_[rim];
+      if (const auto wc = weighted_centre(frame, *best, speed, true, rim))
+        c = *wc - *alpha_bias_[rim];
     if (c) {
       // It moves the mask's centroid by what shading x blur biased it, no more.
       if (distance(*c, best->centre_px) <= std::max(1.0, 0.04 * r) + 0.03 * speed) {
@@ -471,7 +486,8 @@ Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFra
     for (int y = 0; y < den.rows; ++y) {
       float* dp = den.ptr<float>(y);
       for (int x = 0; x < den.cols; ++x) {
-        dp[x] = static_cast<float>(pl[0] + pl[1] * x + pl[2] * y - k * (pa[0] + pa[1] * x + pa[2] * y));
+        dp[x] =
+            static_cast<float>(pl[0] + pl[1] * x + pl[2] * y - k * (pa[0] + pa[1] * x + pa[2] * y));
         den_min = std::min(den_min, static_cast<double>(dp[x]));
       }
     }
@@ -506,8 +522,8 @@ Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFra
   return out;
 }
 
-bool BallTracker::background_planes(const cv::Rect& outer, double band, double ring, const cv::Mat& A,
-                                    bool chroma_only) {
+bool BallTracker::background_planes(const cv::Rect& outer, double band, double ring,
+                                    const cv::Mat& A, bool chroma_only) {
   // Background luma and chroma coverage: planes fitted to the ring, twice (the
   // second time without what the first fit leaves far off: an edge in the
   // background, the string).
@@ -531,10 +547,12 @@ bool BallTracker::background_planes(const cv::Rect& outer, double band, double r
       ba += v * static_cast<double>(a);
       ++n;
     });
-    if (n < 20 || !cv::solve(ata, bl, pl, cv::DECOMP_CHOLESKY) || !cv::solve(ata, ba, pa, cv::DECOMP_CHOLESKY))
+    if (n < 20 || !cv::solve(ata, bl, pl, cv::DECOMP_CHOLESKY) ||
+        !cv::solve(ata, ba, pa, cv::DECOMP_CHOLESKY))
       return false;
-    const RingResiduals res = ring_residuals(w_dist_, band, ring, w_luma_, A, planes, lim_l, lim_a,
-                                             pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr);
+    const RingResiduals res =
+        ring_residuals(w_dist_, band, ring, w_luma_, A, planes, lim_l, lim_a,
+                       pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr);
     if (pass == 1) {
       // Cluttered: the planes say nothing about what is under the ball.
       if (n < 0.8 * n_ring || (!chroma_only && res.rms_l > params_.max_background_luma_rms) ||
@@ -560,7 +578,8 @@ bool BallTracker::background_planes(const cv::Rect& outer, double band, double r
   return true;
 }
 
-bool BallTracker::static_background_under(const cv::Rect& outer, double band, double ring, const cv::Mat& A) {
+bool BallTracker::static_background_under(const cv::Rect& outer, double band, double ring,
+                                          const cv::Mat& A) {
   if (!params_.static_background || !background_.known(outer)) return false;
   background_.at(outer, w_bl_, w_ba_, w_bp_);
   // One gain for the frame's lighting (flicker scales luma above black and the
@@ -568,7 +587,9 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
   // ring must match the still frames' scene (else something moved in: a
   // shadow, an occluder).
   double g = 1, lim_l = 1e9, lim_a = 1e9;
-  const auto scene = [&](int x, int y) { return cv::Vec2d(g * w_bl_.at<float>(y, x), g * w_ba_.at<float>(y, x)); };
+  const auto scene = [&](int x, int y) {
+    return cv::Vec2d(g * w_bl_.at<float>(y, x), g * w_ba_.at<float>(y, x));
+  };
   for (int pass = 0; pass < 2; ++pass) {
     double s_lb = 0, s_bb = 0;
     int n = 0, n_ring = 0, n_benign = 0;
@@ -586,9 +607,11 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
         const double dperp = w_perp_.at<float>(y, x) - g * w_bp_.at<float>(y, x);
         const double c = da / std::max(0.3, 1 - p[1]);
         const double mix_luma = p[0] - c * (p[0] - chroma_.luma_per_alpha);
-        const bool ball_spill = chroma_.luma_per_alpha > 0 && c > 0 && c <= 1 && std::abs(l - mix_luma) <= lim_l &&
+        const bool ball_spill = chroma_.luma_per_alpha > 0 && c > 0 && c <= 1 &&
+                                std::abs(l - mix_luma) <= lim_l &&
                                 std::abs(dperp) <= chroma_.perp_tolerance;
-        const bool shadow = std::abs(da) <= lim_a && dl < 0 && l > 0.4 * p[0] && std::abs(dperp) <= 3;
+        const bool shadow =
+            std::abs(da) <= lim_a && dl < 0 && l > 0.4 * p[0] && std::abs(dperp) <= 3;
         n_benign += ball_spill || shadow;
         return;
       }
@@ -604,10 +627,12 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
     }
     if (n < 20 || !(s_bb > 0)) return false;
     g = s_lb / s_bb;
-    const RingResiduals res = ring_residuals(w_dist_, band, ring, w_luma_, A, scene, lim_l, lim_a,
-                                             pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr);
+    const RingResiduals res =
+        ring_residuals(w_dist_, band, ring, w_luma_, A, scene, lim_l, lim_a,
+                       pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr);
     if (pass == 1) {
-      if (res.rms_l > params_.max_background_luma_rms || res.rms_a > params_.max_background_alpha_rms) {
+      if (res.rms_l > params_.max_background_luma_rms ||
+          res.rms_a > params_.max_background_alpha_rms) {
         ring_disturbed_ = true;  // (most of the ring, even, unlike the still scene)
         return false;
       }
@@ -624,7 +649,8 @@ bool BallTracker::static_background_under(const cv::Rect& outer, double band, do
 }
 
 std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& frame, const Blob& b,
-                                                        double speed, bool chroma_only, bool rim_only) {
+                                                        double speed, bool chroma_only,
+                                                        bool rim_only) {
   const double r = radius_px_ > 0 ? radius_px_ : b.r_minor_px;
   // A band around the mask: the mask's threshold cuts a blurred ball's faint
   // ends, so the band reaches past them; a ring around it for the background.
@@ -639,7 +665,8 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
   const cv::Mat& A = chroma_only ? w_alpha_ : w_raw_;
   cv::Mat filled = cv::Mat::zeros(outer.size(), CV_8UC1);
   if (b.scale != 1) return std::nullopt;
-  b.filled.copyTo(filled(cv::Rect(b.bbox.x - outer.x, b.bbox.y - outer.y, b.filled.cols, b.filled.rows)));
+  b.filled.copyTo(
+      filled(cv::Rect(b.bbox.x - outer.x, b.bbox.y - outer.y, b.filled.cols, b.filled.rows)));
   cv::distanceTransform(~filled, w_dist_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   // The background under the ball, luma and chroma coverage (w_bl_, w_ba_): the
   // static one where the still first frames saw all of it, else planes fitted
@@ -655,8 +682,10 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
   const double cx = outer.width / 2.0, cy = outer.height / 2.0;
   // Rim only: the mask's interior, 2 px in from its edge, counts as covered.
   static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
-  if (rim_only) cv::erode(filled, w_inner_, k5);
-  else w_inner_ = cv::Mat::zeros(outer.size(), CV_8U);
+  if (rim_only)
+    cv::erode(filled, w_inner_, k5);
+  else
+    w_inner_ = cv::Mat::zeros(outer.size(), CV_8U);
   for (int y = 0; y < outer.height; ++y) {
     const float* lp = w_luma_.ptr<float>(y);
     const float* ap = A.ptr<float>(y);
@@ -670,7 +699,8 @@ std::optional<cv::Point2d> BallTracker::weighted_centre(const video::YuvFrame& f
       if (dp[x] > band) continue;
       const double B = blp[x], aB = bap[x];
       double w = ap[x] - aB;  // chroma alone: luma's background is cluttered
-      if (ip[x]) w = 1;
+      if (ip[x])
+        w = 1;
       else if (!chroma_only) {
         const double den = B - k * aB;
         if (den >= 10) {
@@ -715,8 +745,10 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
   int seen = 0;
   for (const auto& f : frames) {
     const double half = 2 * radius_px_ + 8;
-    const cv::Rect roi(static_cast<int>(std::floor(c0.x - half)), static_cast<int>(std::floor(c0.y - half)),
-                       static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
+    const cv::Rect roi(static_cast<int>(std::floor(c0.x - half)),
+                       static_cast<int>(std::floor(c0.y - half)),
+                       static_cast<int>(std::ceil(2 * half)) + 1,
+                       static_cast<int>(std::ceil(2 * half)) + 1);
     const Found found = search_roi(f, roi, c0, true);
     if (found.kind != Found::kBall) continue;
     const auto lc = luma_circle_centre(f, found.blob.centre_px, radius_px_);
@@ -750,8 +782,9 @@ void BallTracker::calibrate_in_flight(const video::YuvFrame& frame, const Blob& 
   // beside clutter, say) but the scene it swings through is learnt: calibrate
   // it at the turning points, where the ball is momentarily sharp, against its
   // luma outline, as on still frames.
-  if (in_calibration_ || centre_bias_[1] || !params_.calibrated_centre || params_.coverage_weighted_centre ||
-      background_.empty() || radius_px_ < params_.calibrated_centre_min_radius_px ||
+  if (in_calibration_ || centre_bias_[1] || !params_.calibrated_centre ||
+      params_.coverage_weighted_centre || background_.empty() ||
+      radius_px_ < params_.calibrated_centre_min_radius_px ||
       !(speed <= params_.in_flight_calibration_max_speed_px))
     return;
   const auto lc = luma_circle_centre(frame, b.centre_px, radius_px_);
@@ -786,7 +819,8 @@ bool BallTracker::learn_background_moving(const std::vector<video::YuvFrame>& fr
                                           const std::vector<std::optional<cv::Point2d>>& ball_px) {
   if (!params_.static_background || radius_px_ <= 0) return false;
   // A wider margin than for a still ball: a moving one is blurred along its path.
-  background_.init_moving(frames, chroma_, params_.siting, ball_px, 2 * radius_px_ + 6, params_.pivot_px);
+  background_.init_moving(frames, chroma_, params_.siting, ball_px, 2 * radius_px_ + 6,
+                          params_.pivot_px);
   return !background_.empty();
 }
 
@@ -804,8 +838,9 @@ store::Detection BallTracker::accept(std::int64_t frame, const Blob& b) {
   }
   const double fill = b.mask_area_px / (CV_PI * radius_px_ * radius_px_);
   d.score = std::clamp((1 - std::abs(1 - fill)) * b.solidity, 0.0, 1.0);
-  if (!history_.empty()) last_speed_ = distance(b.centre_px, history_.back().centre) /
-                                       std::max<std::int64_t>(1, frame - history_.back().frame);
+  if (!history_.empty())
+    last_speed_ = distance(b.centre_px, history_.back().centre) /
+                  std::max<std::int64_t>(1, frame - history_.back().frame);
   history_.push_back({frame, b.centre_px});
   if (history_.size() > 3) history_.erase(history_.begin());
   missed_ = 0;
@@ -818,12 +853,13 @@ store::Detection BallTracker::process(const video::YuvFrame& frame) {
   const auto predicted = predict(frame.index, &speed);
   if (predicted) {
     last_speed_ = std::max(last_speed_, 0.0);
-  const double half = params_.roi_radii * radius_px_ * (1 + 0.25 * missed_) +
+    const double half = params_.roi_radii * radius_px_ * (1 + 0.25 * missed_) +
                         params_.roi_speed_factor * std::max(speed, last_speed_) * (1 + missed_) +
                         params_.roi_extra_px * (1 + missed_);
     const cv::Rect roi(static_cast<int>(std::floor(predicted->x - half)),
                        static_cast<int>(std::floor(predicted->y - half)),
-                       static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
+                       static_cast<int>(std::ceil(2 * half)) + 1,
+                       static_cast<int>(std::ceil(2 * half)) + 1);
     const Found f = search_roi(frame, roi, *predicted, true);
     if (f.kind == Found::kBall) return accept(frame.index, f.blob);
     // Not a credible ball near the prediction: say why, unless this has gone on
@@ -848,22 +884,27 @@ store::Detection BallTracker::process(const video::YuvFrame& frame) {
   std::vector<const Blob*> order;
   for (const Blob& b : blobs) {
     if (near_distractor(b.centre_px)) continue;
-    if (radius_px_ > 0 && (b.r_minor_px < 0.6 * radius_px_ || b.r_minor_px > 1.5 * radius_px_)) continue;
-    if (radius_px_ <= 0 && (b.r_minor_px < params_.min_radius_px || b.r_major_px > max_radius(params_, frame))) continue;
+    if (radius_px_ > 0 && (b.r_minor_px < 0.6 * radius_px_ || b.r_minor_px > 1.5 * radius_px_))
+      continue;
+    if (radius_px_ <= 0 &&
+        (b.r_minor_px < params_.min_radius_px || b.r_major_px > max_radius(params_, frame)))
+      continue;
     if (tracking) {
       const double gate = 4 * radius_px_ + 2 * std::max(speed, last_speed_) * (missed_ + 1) + 20;
       if (distance(b.centre_px, *predicted) > gate) continue;
     }
     order.push_back(&b);
   }
-  const cv::Point2d ref = predicted ? *predicted : cv::Point2d(frame.width() / 2.0, frame.height() / 2.0);
+  const cv::Point2d ref =
+      predicted ? *predicted : cv::Point2d(frame.width() / 2.0, frame.height() / 2.0);
   std::sort(order.begin(), order.end(), [&](const Blob* a, const Blob* b) {
     return distance(a->centre_px, ref) < distance(b->centre_px, ref);
   });
   for (const Blob* b : order) {
     const double m = 1.5 * std::max(r, b->r_minor_px) + 6;
     const cv::Rect roi(static_cast<int>(b->bbox.x - m), static_cast<int>(b->bbox.y - m),
-                       static_cast<int>(b->bbox.width + 2 * m), static_cast<int>(b->bbox.height + 2 * m));
+                       static_cast<int>(b->bbox.width + 2 * m),
+                       static_cast<int>(b->bbox.height + 2 * m));
     const Found f = search_roi(frame, roi, b->centre_px, true);
     if (f.kind == Found::kBall) {
       if (!tracking) history_.clear();  // a new track: old motion says nothing

@@ -35,8 +35,8 @@ std::optional<Acquisition> acquire_ball(const video::YuvFrame& frame, const HsvR
 // (local levels, so shading does not move it), then a least-squares circle
 // with outliers (the string, clutter) dropped. nullopt when too few rays see an
 // edge. radius_px (if given) gets the circle's radius.
-std::optional<cv::Point2d> luma_circle_centre(const video::YuvFrame& frame, cv::Point2d c0, double r,
-                                              double* radius_px = nullptr);
+std::optional<cv::Point2d> luma_circle_centre(const video::YuvFrame& frame, cv::Point2d c0,
+                                              double r, double* radius_px = nullptr);
 
 class BallTracker {
  public:
@@ -84,7 +84,8 @@ class BallTracker {
     enum Kind { kNothing, kBall, kPartial, kRejected } kind = kNothing;
     Blob blob;
   };
-  Found search_roi(const video::YuvFrame& frame, cv::Rect roi, cv::Point2d predicted, bool may_grow);
+  Found search_roi(const video::YuvFrame& frame, cv::Rect roi, cv::Point2d predicted,
+                   bool may_grow);
   Found judge(const Blob& b, const video::YuvFrame& frame, double speed) const;
   std::optional<cv::Point2d> predict(std::int64_t frame, double* speed_px_per_frame) const;
   bool near_distractor(cv::Point2d p) const;
@@ -109,13 +110,14 @@ class BallTracker {
   // the calibrated offset); nullopt when the background there is not smooth.
   // chroma_only: the chroma coverage alone (luma's background cluttered).
   // rim_only: the mask's interior counts as covered (an unblurred ball).
-  std::optional<cv::Point2d> weighted_centre(const video::YuvFrame& frame, const Blob& b, double speed,
-                                             bool chroma_only, bool rim_only);
+  std::optional<cv::Point2d> weighted_centre(const video::YuvFrame& frame, const Blob& b,
+                                             double speed, bool chroma_only, bool rim_only);
   // The background under the ball in w_bl_, w_ba_ (luma, alpha over outer):
   // from the learnt scene, or planes fitted to the ring (w_dist_ in (band,
   // band + ring]); false when neither holds there.
   bool static_background_under(const cv::Rect& outer, double band, double ring, const cv::Mat& A);
-  bool background_planes(const cv::Rect& outer, double band, double ring, const cv::Mat& A, bool chroma_only);
+  bool background_planes(const cv::Rect& outer, double band, double ring, const cv::Mat& A,
+                         bool chroma_only);
   StaticBackground background_;
   bool ring_disturbed_ = false;  // set by static_background_under
   std::int64_t static_background_frames_ = 0;
@@ -124,7 +126,8 @@ class BallTracker {
   bool calibrated_ = false;
   bool in_calibration_ = false;
   void calibrate_in_flight(const video::YuvFrame& frame, const Blob& b, double speed);
-  std::vector<cv::Point2d> flight_offsets_[2];  // weighted centre − outline centre at turning points
+  std::vector<cv::Point2d>
+      flight_offsets_[2];  // weighted centre − outline centre at turning points
   std::int64_t weighted_frames_ = 0, weighted_failed_ = 0, weighted_disagreed_ = 0;
   cv::Mat w_alpha_, w_raw_, w_mask_, w_luma_, w_dist_, w_bl_, w_ba_, w_bp_, w_perp_, w_inner_;
   std::vector<float> res_l_, res_a_;  // scratch for weighted_centre

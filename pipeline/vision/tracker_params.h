@@ -11,7 +11,7 @@
 namespace windbob::vision {
 
 struct TrackerParams {
-  double min_radius_px = 4;        // smaller blobs are never the ball
+  double min_radius_px = 4;           // smaller blobs are never the ball
   double max_radius_fraction = 0.25;  // of the frame height
   // A complete ball: filled area at least this fraction of π r² (less = partly
   // hidden), minor-axis radius within this relative tolerance of the track's
@@ -21,8 +21,9 @@ struct TrackerParams {
   double radius_tolerance = 0.12;
   double min_solidity = 0.9;
   double max_radial_spread_radii = 0.05;
-  double max_asymmetry = 0.065;  // area fraction unlike its 180° turn (blurred or not)  // outline's RMS deviation from a circle (at least 0.6 px)
-  double blur_elongation = 1.15;        // above: blurred, Hough check skipped
+  double max_asymmetry = 0.065;   // area fraction unlike its 180° turn (blurred or not)  //
+                                  // outline's RMS deviation from a circle (at least 0.6 px)
+  double blur_elongation = 1.15;  // above: blurred, Hough check skipped
   // Region of interest around the predicted centre: half-size =
   // roi_radii * r + roi_speed_factor * speed + roi_extra_px (grows while missing).
   double roi_radii = 1.8;
@@ -139,7 +140,8 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"motion_min_solidity", p.motion_min_solidity},
           {"motion_max_elongation", p.motion_max_elongation},
           {"motion_round_elongation", p.motion_round_elongation},
-          {"pivot_px", p.pivot_px ? nlohmann::json{p.pivot_px->x, p.pivot_px->y} : nlohmann::json()},
+          {"pivot_px",
+           p.pivot_px ? nlohmann::json{p.pivot_px->x, p.pivot_px->y} : nlohmann::json()},
           {"length_in_ball_radii",
            p.length_in_ball_radii ? nlohmann::json(*p.length_in_ball_radii) : nlohmann::json()},
           {"chroma_siting_px", {p.siting.x_px, p.siting.y_px}}};

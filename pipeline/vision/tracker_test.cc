@@ -77,11 +77,12 @@ TrackResult track(const std::string& path, const std::optional<HsvRange>& range 
 }
 
 void report(const char* what, const Errors& e, const TrackResult& r) {
-  std::printf("[%s] visible %d, detected %d, hidden %d, ok on hidden %d, centre error rms %.3f px, "
-              "max %.3f px, full-frame searches %lld, range H %.0f-%.0f S>=%.0f V>=%.0f\n",
-              what, e.visible, e.detected_visible, e.hidden, e.ok_on_hidden, e.rms_px, e.max_px,
-              static_cast<long long>(r.full_searches), r.range.low[0], r.range.high[0],
-              r.range.low[1], r.range.low[2]);
+  std::printf(
+      "[%s] visible %d, detected %d, hidden %d, ok on hidden %d, centre error rms %.3f px, "
+      "max %.3f px, full-frame searches %lld, range H %.0f-%.0f S>=%.0f V>=%.0f\n",
+      what, e.visible, e.detected_visible, e.hidden, e.ok_on_hidden, e.rms_px, e.max_px,
+      static_cast<long long>(r.full_searches), r.range.low[0], r.range.high[0], r.range.low[1],
+      r.range.low[2]);
 }
 
 TEST(TrackerTest, CentreAccuracyAgainstTruthWithMotionBlurAndCompression) {
@@ -152,7 +153,8 @@ TEST(TrackerTest, OccludedFramesAreFlaggedNeverInvented) {
     if (!truth.hidden[i]) continue;
     const auto& d = r.detections[i];
     // More than half the ball behind the post at the frame time.
-    const double inside_px = std::min(truth.centre_px[i].x - (post.x - 0.5), (post.br().x - 0.5) - truth.centre_px[i].x);
+    const double inside_px =
+        std::min(truth.centre_px[i].x - (post.x - 0.5), (post.br().x - 0.5) - truth.centre_px[i].x);
     if (inside_px > 0) {
       ++mostly_hidden;
       EXPECT_NE(d.status, "ok") << "frame " << i;
@@ -160,11 +162,12 @@ TEST(TrackerTest, OccludedFramesAreFlaggedNeverInvented) {
     } else if (d.status == "ok") {
       // Known limit: a blurred ball with a sliver behind the post can pass.
       ++partly_ok;
-      partly_max_px = std::max(partly_max_px, std::hypot(*d.cx_px - truth.centre_px[i].x, *d.cy_px - truth.centre_px[i].y));
+      partly_max_px = std::max(partly_max_px, std::hypot(*d.cx_px - truth.centre_px[i].x,
+                                                         *d.cy_px - truth.centre_px[i].y));
     }
   }
-  std::printf("[occluder] mostly hidden %d, partly hidden but ok %d (max error %.2f px)\n", mostly_hidden,
-              partly_ok, partly_max_px);
+  std::printf("[occluder] mostly hidden %d, partly hidden but ok %d (max error %.2f px)\n",
+              mostly_hidden, partly_ok, partly_max_px);
   EXPECT_GE(mostly_hidden, 3);
   EXPECT_LT(partly_max_px, 2.0);
 }
@@ -172,7 +175,7 @@ TEST(TrackerTest, OccludedFramesAreFlaggedNeverInvented) {
 TEST(TrackerTest, PinkDistractorAndOffPinkObjectsAreIgnored) {
   ScratchDir dir;
   ClipSpec s = swing();
-  s.pink_distractor = true;  // a pink bar, same colour as the ball
+  s.pink_distractor = true;                   // a pink bar, same colour as the ball
   s.clutter_area = cv::Rect(0, 0, 640, 200);  // red, orange, violet, skin objects nearer
   s.seed = 5;
   const ClipTruth truth = video::testing::write_mp4(s, dir / "distract.mp4");
@@ -217,7 +220,8 @@ TEST(TrackerTest, AcquisitionPicksTheBallAtTheStringsLengthNotTheDiscBelowThePiv
   ScratchDir dir;
   const cv::Point2d pivot(320, 40);
   const double r_ball = 12, length_radii = 30, angle = 84 * CV_PI / 180;
-  const cv::Point2d ball = pivot + length_radii * r_ball * cv::Point2d(std::sin(angle), std::cos(angle));
+  const cv::Point2d ball =
+      pivot + length_radii * r_ball * cv::Point2d(std::sin(angle), std::cos(angle));
   const cv::Point2d disc = pivot + cv::Point2d(0, 250);
   cv::Mat bgr(480, 720, CV_8UC3, cv::Scalar(170, 175, 180));
   cv::circle(bgr, cv::Point(cvRound(disc.x * 16), cvRound(disc.y * 16)), 20 * 16,

@@ -77,13 +77,18 @@ int main(int argc, char** argv) {
   std::string video, truth_path, run_id = "free", manifest_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--video" && i + 1 < argc) video = argv[++i];
-    else if (a == "--truth" && i + 1 < argc) truth_path = argv[++i];
-    else if (a == "--run" && i + 1 < argc) run_id = argv[++i];
-    else if (a == "--manifest" && i + 1 < argc) manifest_path = argv[++i];
+    if (a == "--video" && i + 1 < argc)
+      video = argv[++i];
+    else if (a == "--truth" && i + 1 < argc)
+      truth_path = argv[++i];
+    else if (a == "--run" && i + 1 < argc)
+      run_id = argv[++i];
+    else if (a == "--manifest" && i + 1 < argc)
+      manifest_path = argv[++i];
     // --benchmark_* (from scripts/bench.sh) and anything else: ignored.
   }
-  const fs::path work = fs::temp_directory_path() / ("windbob_video_bench_" + std::to_string(getpid()));
+  const fs::path work =
+      fs::temp_directory_path() / ("windbob_video_bench_" + std::to_string(getpid()));
   fs::create_directories(work);
   if (video.empty()) {
     video = (work / "swing1080.mp4").string();
@@ -101,11 +106,13 @@ int main(int argc, char** argv) {
   if (!manifest_path.empty()) {
     const auto m = nlohmann::json::parse(std::ifstream(manifest_path));
     if (m.contains("camera") && m["camera"].contains("pivot_px"))
-      pivot = cv::Point2d(m["camera"]["pivot_px"][0].get<double>(), m["camera"]["pivot_px"][1].get<double>());
+      pivot = cv::Point2d(m["camera"]["pivot_px"][0].get<double>(),
+                          m["camera"]["pivot_px"][1].get<double>());
   }
   const std::string half = (work / "half.mp4").string();
   const std::string cut = "ffmpeg -hide_banner -loglevel error -y -i '" + video + "' -t " +
-                          std::to_string(video::read_timeline(video).info.duration_s / 2) + " -c copy '" + half + "'";
+                          std::to_string(video::read_timeline(video).info.duration_s / 2) +
+                          " -c copy '" + half + "'";
   if (std::system(cut.c_str()) != 0) std::fprintf(stderr, "cannot cut the half video\n");
 
   const std::string ffmpeg = "ffmpeg -hide_banner -loglevel error -i '" + video + "' -f null -";
@@ -113,7 +120,8 @@ int main(int argc, char** argv) {
   long rss_full = 0;
   for (int rep = 0; rep < 2; ++rep) {
     const Run f = in_child([&] { return std::system(ffmpeg.c_str()) == 0 ? 0 : 1; });
-    const Run o = in_child([&] { return decode_and_track(video, (work / "s.sqlite").string(), pivot); });
+    const Run o =
+        in_child([&] { return decode_and_track(video, (work / "s.sqlite").string(), pivot); });
     if (f.status || o.status) {
       std::printf("FAILED (ffmpeg status %d, windbob status %d)\n", f.status, o.status);
       return 1;
@@ -125,12 +133,16 @@ int main(int argc, char** argv) {
   const auto tl = video::read_timeline(video);
   std::printf("video: %s (%dx%d, %lld frames)\n", video.c_str(), tl.info.width, tl.info.height,
               static_cast<long long>(tl.info.n_frames));
-  std::printf("ffmpeg -f null:        %7.2f s  (%.0f frames/s)\n", best_ffmpeg, tl.info.n_frames / best_ffmpeg);
-  std::printf("windbob decode+track:  %7.2f s  (%.0f frames/s)\n", best_ours, tl.info.n_frames / best_ours);
+  std::printf("ffmpeg -f null:        %7.2f s  (%.0f frames/s)\n", best_ffmpeg,
+              tl.info.n_frames / best_ffmpeg);
+  std::printf("windbob decode+track:  %7.2f s  (%.0f frames/s)\n", best_ours,
+              tl.info.n_frames / best_ours);
   std::printf("ratio decode+track / ffmpeg = %.3f  (target <= 1.3)\n", best_ours / best_ffmpeg);
-  const Run h = in_child([&] { return decode_and_track(half, (work / "h.sqlite").string(), pivot); });
+  const Run h =
+      in_child([&] { return decode_and_track(half, (work / "h.sqlite").string(), pivot); });
   std::printf("peak memory: half video %.1f MB, whole video %.1f MB (flat: ratio %.3f)\n",
-              h.max_rss_kb / 1024.0, rss_full / 1024.0, static_cast<double>(rss_full) / std::max(1L, h.max_rss_kb));
+              h.max_rss_kb / 1024.0, rss_full / 1024.0,
+              static_cast<double>(rss_full) / std::max(1L, h.max_rss_kb));
 
   if (!truth_path.empty()) {
     // Centre and angle errors against the generator's truth.
@@ -151,7 +163,8 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < dets.size() && i < fr["cx_px"].size(); ++i) {
       const bool occ = fr["occluded"][i].get<bool>();
       const double tx = fr["cx_px"][i], ty = fr["cy_px"][i], tr = fr["radius_px"][i];
-      const bool inside = tx - tr >= 0 && ty - tr >= 0 && tx + tr < tl.info.width && ty + tr < tl.info.height;
+      const bool inside =
+          tx - tr >= 0 && ty - tr >= 0 && tx + tr < tl.info.width && ty + tr < tl.info.height;
       if (occ) {
         ++occluded;
         ok_on_occluded += dets[i].status == "ok";
@@ -170,11 +183,16 @@ int main(int argc, char** argv) {
         sq_theta += (tm - tt) * (tm - tt);
       }
     }
-    std::printf("run %s: detected %ld of %ld visible frames (%.3f%%, target >= 99.5%%), %ld ok on %ld "
-                "occluded (target 0)\n", run_id.c_str(), found, visible, 100.0 * found / std::max(1L, visible),
-                ok_on_occluded, occluded);
-    std::printf("run %s: centre error rms %.3f px, max %.3f px", run_id.c_str(), std::sqrt(sq / std::max(1L, found)), max_px);
-    if (pivot) std::printf("; angle error from tracking alone (true pivot) rms %.4f deg", std::sqrt(sq_theta / std::max(1L, found)) * 180 / M_PI);
+    std::printf(
+        "run %s: detected %ld of %ld visible frames (%.3f%%, target >= 99.5%%), %ld ok on %ld "
+        "occluded (target 0)\n",
+        run_id.c_str(), found, visible, 100.0 * found / std::max(1L, visible), ok_on_occluded,
+        occluded);
+    std::printf("run %s: centre error rms %.3f px, max %.3f px", run_id.c_str(),
+                std::sqrt(sq / std::max(1L, found)), max_px);
+    if (pivot)
+      std::printf("; angle error from tracking alone (true pivot) rms %.4f deg",
+                  std::sqrt(sq_theta / std::max(1L, found)) * 180 / M_PI);
     std::printf("\n");
   }
   fs::remove_all(work);

@@ -1,8 +1,8 @@
 // windbob-decode: records each run's frame timeline (packet timestamps), size,
 // frame count, codec and checksum in the store — a cheap pass, no pixels decoded.
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "pipeline/video/decode_stage.h"
 #include "stages/common/each_run.h"
@@ -10,8 +10,9 @@
 
 int main(int argc, char** argv) {
   using namespace windbob;
-  CLI::App app{"Read the frame timeline of every run's video (or of one run) into the store.\n"
-               "Skips runs whose video, options and code are unchanged since the last success."};
+  CLI::App app{
+      "Read the frame timeline of every run's video (or of one run) into the store.\n"
+      "Skips runs whose video, options and code are unchanged since the last success."};
   std::string store_path, run_id;
   video::DecodeOptions opt;
   app.add_option("--store", store_path, "the campaign's SQLite store")->required();
@@ -25,8 +26,9 @@ int main(int argc, char** argv) {
   try {
     const auto lock = stages::lock_store(store_path);  // one writer per store
     const store::Database db = store::Database::open_existing(store_path);
-    return stages::for_each_run(db, run_id, "decode",
-                               [&](const std::string& id) { return video::run_decode(db, id, opt).message; });
+    return stages::for_each_run(db, run_id, "decode", [&](const std::string& id) {
+      return video::run_decode(db, id, opt).message;
+    });
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

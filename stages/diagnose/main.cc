@@ -6,9 +6,9 @@
 // then estimates every wind run again with the diagnosed model (rows beside the
 // base ones in estimate, summary and calibration).
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <spdlog/spdlog.h>
 
 #include "pipeline/diagnose/candidates.h"
 #include "pipeline/diagnose/diagnose_stage.h"

@@ -2,9 +2,9 @@
 // paper's three methods (equilibrium, dynamic, EKF) and an RTS smoother, with
 // the newest fitted model. Writes tables estimate and estimate_info.
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <spdlog/spdlog.h>
 
 #include "pipeline/estimate/estimate_stage.h"
 #include "stages/common/store_lock.h"
@@ -25,9 +25,11 @@ int main(int argc, char** argv) {
   estimate::EstimateStageOptions o;
   estimate::EkfOptions& e = o.methods.ekf;
   app.add_option("--store", store_path, "the campaign's SQLite store")->required();
-  app.add_option("--run", o.run_ids, "estimate only these runs (repeatable; default: every wind run)");
-  app.add_option("--cd", o.drag_coefficient,
-                 "use this drag coefficient with the manifest's apparatus instead of the newest fit");
+  app.add_option("--run", o.run_ids,
+                 "estimate only these runs (repeatable; default: every wind run)");
+  app.add_option(
+      "--cd", o.drag_coefficient,
+      "use this drag coefficient with the manifest's apparatus instead of the newest fit");
   app.add_option("--still-s", e.still_duration_s,
                  "length of the still start (ball at rest) that measures the noise, s")
       ->capture_default_str();
@@ -41,7 +43,8 @@ int main(int argc, char** argv) {
   app.add_option("--accel-noise", e.accel_noise_rad2_s3,
                  "EKF: spectral density of unmodelled angular acceleration, (rad/s²)²·s")
       ->capture_default_str();
-  app.add_option("--initial-wind", e.initial_wind_m_s, "EKF: prior wind, m/s")->capture_default_str();
+  app.add_option("--initial-wind", e.initial_wind_m_s, "EKF: prior wind, m/s")
+      ->capture_default_str();
   app.add_option("--initial-wind-sigma", e.initial_wind_sigma_m_s, "EKF: prior wind σ, m/s")
       ->capture_default_str();
   app.add_option("--gate", e.gate_sigma,

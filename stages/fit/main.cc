@@ -3,9 +3,9 @@
 // angle history to the measured one, and stores the fit beside the theoretical
 // C_d(Re) of a smooth sphere.
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <spdlog/spdlog.h>
 
 #include "pipeline/fit/fit_stage.h"
 #include "stages/common/store_lock.h"

@@ -3,9 +3,9 @@
 // the free swing's arc, θ from the true vertical (θ > 0 downwind), θ̇ and θ̈ by
 // differencing and a 2nd-order Butterworth low-pass.
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <spdlog/spdlog.h>
 
 #include "pipeline/kinematics/kinematics_stage.h"
 #include "pipeline/store/runs.h"

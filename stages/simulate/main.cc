@@ -1,23 +1,27 @@
 // windbob-simulate: runs a scenario (JSON file or named preset) of the pendulum
 // model and writes the trajectory as CSV.
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
-#include <spdlog/spdlog.h>
 
 #include "pipeline/model/scenario.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
-  CLI::App app{"Simulate the ball-on-a-string pendulum in wind and write a CSV trajectory:\n"
-               "  " + std::string(model::kSimulationCsvHeader)};
+  CLI::App app{
+      "Simulate the ball-on-a-string pendulum in wind and write a CSV trajectory:\n"
+      "  " +
+      std::string(model::kSimulationCsvHeader)};
   std::string spec_path, preset, out_path;
   bool list = false;
-  app.add_option("spec", spec_path, "scenario JSON (params, initial, wind, duration_s, sample_rate_hz)")
+  app.add_option("spec", spec_path,
+                 "scenario JSON (params, initial, wind, duration_s, sample_rate_hz)")
       ->check(CLI::ExistingFile);
-  app.add_option("--preset", preset, "named scenario: planar_wind, large_swing, conical_orbit, "
-                                     "out_of_plane_wind, fig7");
+  app.add_option("--preset", preset,
+                 "named scenario: planar_wind, large_swing, conical_orbit, "
+                 "out_of_plane_wind, fig7");
   app.add_option("--out", out_path, "CSV file to write (default: standard output)");
   app.add_flag("--list-presets", list, "print the preset names and exit");
   CLI11_PARSE(app, argc, argv);
@@ -32,18 +36,20 @@ int main(int argc, char** argv) {
                 << app.help();
       return 2;
     }
-    const model::Scenario sc = preset.empty()
-        ? model::scenario_from_json(JsonReader(JsonReader::parse_file(spec_path), spec_path))
-        : model::preset_scenario(preset);
+    const model::Scenario sc =
+        preset.empty()
+            ? model::scenario_from_json(JsonReader(JsonReader::parse_file(spec_path), spec_path))
+            : model::preset_scenario(preset);
 
     model::SlackReport slack;
     const auto samples = model::simulate(sc.params, sc.wind(), sc.initial_state(), sc.duration_s,
                                          1.0 / sc.sample_rate_hz, sc.max_step_s, &slack);
     if (slack.slack_steps > 0) {
-      spdlog::warn("string went slack in {} integration steps (first at t = {:.3f} s, minimum "
-                   "tension {:.3g} N); the model keeps the string taut, so the trajectory "
-                   "after that is not physical",
-                   slack.slack_steps, slack.first_slack_t_s, slack.min_tension_n);
+      spdlog::warn(
+          "string went slack in {} integration steps (first at t = {:.3f} s, minimum "
+          "tension {:.3g} N); the model keeps the string taut, so the trajectory "
+          "after that is not physical",
+          slack.slack_steps, slack.first_slack_t_s, slack.min_tension_n);
     }
     if (out_path.empty()) {
       model::write_simulation_csv(std::cout, samples);

@@ -2,12 +2,12 @@
 // the run's last seconds beside the anemometer, and the throttle → wind
 // calibration line per method. Prints the per-throttle table.
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <spdlog/spdlog.h>
 
-#include "pipeline/summary/summarize_stage.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/summary/summarize_stage.h"
 #include "stages/common/store_lock.h"
 
 int main(int argc, char** argv) {

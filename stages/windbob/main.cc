@@ -4,16 +4,16 @@
 // `windbob STAGE ARGS...` runs the stage's own executable, windbob-STAGE, with
 // ARGS (as `git` runs its commands), so one name on PATH reaches every stage.
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 #include <string_view>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "pipeline/campaign/driver.h"
@@ -32,7 +32,8 @@ struct StageCommand {
 };
 constexpr StageCommand kStageCommands[] = {
     {"init", "write a starting manifest from a folder of videos and anemometer logs"},
-    {"calibrate", "the camera's focal length, principal point and lens distortion from a chessboard"},
+    {"calibrate",
+     "the camera's focal length, principal point and lens distortion from a chessboard"},
     {"decode", "read each run's frame timeline from its video into the store"},
     {"track", "find the ball in every frame of each decoded run"},
     {"kinematics", "turn the ball centres into θ, θ̇, θ̈ (and φ) per frame"},
@@ -106,7 +107,8 @@ int main(int argc, char** argv) {
       "when every stage of every run succeeded.");
   // Listed for --help only: main() has handed these to windbob-NAME already.
   for (const auto& c : kStageCommands)
-    app.add_subcommand(c.name, c.summary)->group("Stages (windbob NAME ARGS runs windbob-NAME ARGS)");
+    app.add_subcommand(c.name, c.summary)
+        ->group("Stages (windbob NAME ARGS runs windbob-NAME ARGS)");
   std::string manifest;
   campaign::DriverOptions o;
   o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -120,8 +122,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   std::string names;
   for (const auto& s : campaign::driver_stages_with_diagnose()) names += " " + s.name;
-  run->add_option("--force", force,
-                  "redo a stage even when fresh (repeatable): all," + names);
+  run->add_option("--force", force, "redo a stage even when fresh (repeatable): all," + names);
   run->add_option("--until", o.until, "stop after this stage (e.g. kinematics)");
   run->add_flag("--plain", plain, "plain log lines even on a terminal");
   bool strict = false;
@@ -145,8 +146,10 @@ int main(int argc, char** argv) {
   try {
     for (const char* s : {"diagnose", "reestimate"})
       diagnose = diagnose || o.until == s || o.force.count(s);
-    const campaign::DriverResult r = campaign::run_campaign(
-        manifest, o, diagnose ? campaign::driver_stages_with_diagnose() : campaign::driver_stages());
+    const campaign::DriverResult r =
+        campaign::run_campaign(manifest, o,
+                               diagnose ? campaign::driver_stages_with_diagnose()
+                                        : campaign::driver_stages());
     int counts[4] = {0, 0, 0, 0};
     for (const auto& s : r.outcomes) ++counts[static_cast<int>(s.status)];
     spdlog::info("store {}: {} done, {} fresh, {} failed, {} not run{}", r.store_path, counts[0],

@@ -33,7 +33,8 @@ std::vector<RunAccuracy> angle_accuracy(const store::Database& db, const std::st
         continue;
       }
       ++a.frames_with_theta;
-      const double e = (*r.theta_rad - theta_true.at(r.frame).get<double>()) * 180 / std::numbers::pi;
+      const double e =
+          (*r.theta_rad - theta_true.at(r.frame).get<double>()) * 180 / std::numbers::pi;
       ss += e * e;
       a.theta_max_deg = std::max(a.theta_max_deg, std::abs(e));
     }
@@ -100,7 +101,8 @@ std::vector<TargetCheck> check_targets(const std::vector<RunAccuracy>& angles,
     out.push_back(at_most(a.run_id + " detections on the " + std::to_string(a.frames_occluded) +
                               " occluded frames",
                           a.theta_on_occluded, 0, ""));
-    out.push_back(at_most(a.run_id + " pivot error", a.pivot_error_px, t.max_pivot_error_px, " px"));
+    out.push_back(
+        at_most(a.run_id + " pivot error", a.pivot_error_px, t.max_pivot_error_px, " px"));
   }
   if (wind) {
     const double cd_rel = wind->cd_fitted ? *wind->cd_fitted / wind->cd_true - 1 : NAN;
@@ -111,7 +113,8 @@ std::vector<TargetCheck> check_targets(const std::vector<RunAccuracy>& angles,
       const double rel = e.ekf_mean_m_s ? *e.ekf_mean_m_s / e.truth_mean_m_s - 1 : NAN;
       out.push_back(at_most(e.run_id + " EKF last-" + fmt("%g", e.window_s) + " s mean " +
                                 (e.ekf_mean_m_s ? fmt("%.4f", *e.ekf_mean_m_s) : "missing") +
-                                " vs true " + fmt("%.4f", e.truth_mean_m_s) + " m/s: |relative error|",
+                                " vs true " + fmt("%.4f", e.truth_mean_m_s) +
+                                " m/s: |relative error|",
                             std::abs(rel) * 100, 100 * t.max_ekf_rel_error, " %"));
       // The target is the last 10 s; a summary over another window is not it.
       out.push_back({e.run_id + " EKF summary window", e.window_s, "= 10 s", e.window_s == 10});

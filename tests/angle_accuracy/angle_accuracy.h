@@ -53,9 +53,9 @@ struct Targets {
 };
 
 struct TargetCheck {
-  std::string what;      // e.g. "t40 theta rms"
-  double measured = 0;   // NaN when nothing was measured (a miss)
-  std::string target;    // e.g. "<= 0.02 deg"
+  std::string what;     // e.g. "t40 theta rms"
+  double measured = 0;  // NaN when nothing was measured (a miss)
+  std::string target;   // e.g. "<= 0.02 deg"
   bool met = false;
 };
 

@@ -11,7 +11,8 @@ PixelAccuracy pixel_accuracy(const std::vector<store::Detection>& dets, const nl
   PixelAccuracy a;
   a.run_id = run.at("id").get<std::string>();
   a.kind = run.at("kind").get<std::string>();
-  const double px = camera.at("pivot_px").at(0).get<double>(), py = camera.at("pivot_px").at(1).get<double>();
+  const double px = camera.at("pivot_px").at(0).get<double>(),
+               py = camera.at("pivot_px").at(1).get<double>();
   const double W = camera.at("width_px").get<double>(), H = camera.at("height_px").get<double>();
   const auto& f = run.at("frames");
   const auto& cx = f.at("cx_px");
@@ -20,7 +21,8 @@ PixelAccuracy pixel_accuracy(const std::vector<store::Detection>& dets, const nl
   const auto& occ = f.at("occluded");
   std::vector<const store::Detection*> by_frame(cx.size(), nullptr);
   for (const auto& d : dets)
-    if (d.frame >= 0 && d.frame < static_cast<std::int64_t>(by_frame.size())) by_frame[d.frame] = &d;
+    if (d.frame >= 0 && d.frame < static_cast<std::int64_t>(by_frame.size()))
+      by_frame[d.frame] = &d;
   double sq = 0, sq_angle = 0, sum_t = 0, sum_r = 0, sum_rad = 0;
   int n_rad = 0;
   for (size_t i = 0; i < cx.size(); ++i) {
@@ -36,7 +38,8 @@ PixelAccuracy pixel_accuracy(const std::vector<store::Detection>& dets, const nl
     if (tx - tr < 0 || ty - tr < 0 || tx + tr > W - 1 || ty + tr > H - 1) continue;
     ++a.visible;
     if (!ok) {
-      if (a.missed.size() < 8) a.missed.emplace_back(static_cast<std::int64_t>(i), d ? d->status : "none");
+      if (a.missed.size() < 8)
+        a.missed.emplace_back(static_cast<std::int64_t>(i), d ? d->status : "none");
       continue;
     }
     ++a.found;
@@ -47,8 +50,10 @@ PixelAccuracy pixel_accuracy(const std::vector<store::Detection>& dets, const nl
     const double rx = tx - px, ry = ty - py, n = std::hypot(rx, ry);
     sum_r += (ex * rx + ey * ry) / n;
     sum_t += (ex * ry - ey * rx) / n;
-    const double da = std::remainder(std::atan2(*d->cx_px - px, *d->cy_px - py) - std::atan2(rx, ry),
-                                     2 * std::numbers::pi) * 180 / std::numbers::pi;
+    const double da =
+        std::remainder(std::atan2(*d->cx_px - px, *d->cy_px - py) - std::atan2(rx, ry),
+                       2 * std::numbers::pi) *
+        180 / std::numbers::pi;
     sq_angle += da * da;
     a.angle_max_deg = std::max(a.angle_max_deg, std::abs(da));
     if (d->radius_px) {

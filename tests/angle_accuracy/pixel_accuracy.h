@@ -29,7 +29,7 @@ struct PixelAccuracy {
 
 // One run: detections (indexed by frame) against the run's truth object (an
 // element of truth.json's "runs"); pivot, width and height from its "camera".
-PixelAccuracy pixel_accuracy(const std::vector<store::Detection>& detections, const nlohmann::json& run,
-                             const nlohmann::json& camera);
+PixelAccuracy pixel_accuracy(const std::vector<store::Detection>& detections,
+                             const nlohmann::json& run, const nlohmann::json& camera);
 
 }  // namespace windbob::testing

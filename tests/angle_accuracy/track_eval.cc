@@ -20,7 +20,9 @@ using namespace windbob;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: windbob_track_eval CAMPAIGN_DIR [--runs a,b] [--coverage 0|1] [--siting X,Y] [--csv DIR]\n");
+    std::fprintf(stderr,
+                 "usage: windbob_track_eval CAMPAIGN_DIR [--runs a,b] [--coverage 0|1] [--siting "
+                 "X,Y] [--csv DIR]\n");
     return 2;
   }
   const std::string dir = argv[1];
@@ -30,23 +32,34 @@ int main(int argc, char** argv) {
   std::string siting;  // "x,y" in luma pixels
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--runs") runs_arg = v;
-    else if (a == "--coverage") coverage = std::stoi(v);
-    else if (a == "--csv") csv_dir = v;
-    else if (a == "--siting") siting = v;
-    else if (a == "--calibrated") calibrated = std::stoi(v);
-    else if (a == "--chroma-weight") chroma_weight = std::stod(v);
-    else if (a == "--alpha-rms") alpha_rms = std::stod(v);
-    else if (a == "--luma-rms") luma_rms = std::stod(v);
-    else if (a == "--static-background") static_bg = std::stoi(v);
-    else if (a == "--rim-speed") rim_speed = std::stod(v);
+    if (a == "--runs")
+      runs_arg = v;
+    else if (a == "--coverage")
+      coverage = std::stoi(v);
+    else if (a == "--csv")
+      csv_dir = v;
+    else if (a == "--siting")
+      siting = v;
+    else if (a == "--calibrated")
+      calibrated = std::stoi(v);
+    else if (a == "--chroma-weight")
+      chroma_weight = std::stod(v);
+    else if (a == "--alpha-rms")
+      alpha_rms = std::stod(v);
+    else if (a == "--luma-rms")
+      luma_rms = std::stod(v);
+    else if (a == "--static-background")
+      static_bg = std::stoi(v);
+    else if (a == "--rim-speed")
+      rim_speed = std::stod(v);
   }
   try {
     const nlohmann::json truth = JsonReader::parse_file(dir + "/truth.json");
     const auto& cam = truth.at("camera");
     const auto db = store::Database::open_existing(dir + "/windbob-synthetic.sqlite");
     vision::TrackOptions opt;
-    opt.params.pivot_px = cv::Point2d(cam["pivot_px"][0].get<double>(), cam["pivot_px"][1].get<double>());
+    opt.params.pivot_px =
+        cv::Point2d(cam["pivot_px"][0].get<double>(), cam["pivot_px"][1].get<double>());
     opt.params.length_in_ball_radii = vision::manifest_length_in_ball_radii(db);
     if (coverage >= 0) opt.params.coverage_weighted_centre = coverage;
     if (calibrated >= 0) opt.params.calibrated_centre = calibrated;
@@ -61,23 +74,31 @@ int main(int argc, char** argv) {
     }
     for (const auto& run : truth.at("runs")) {
       const std::string id = run["id"];
-      if (!runs_arg.empty() && ("," + runs_arg + ",").find("," + id + ",") == std::string::npos) continue;
+      if (!runs_arg.empty() && ("," + runs_arg + ",").find("," + id + ",") == std::string::npos)
+        continue;
       const auto timeline = store::get_frames(db, id);
       const auto res = vision::track_video(dir + "/" + run["video"].get<std::string>(), timeline,
                                            std::nullopt, opt);
       const auto a = testing::pixel_accuracy(res.detections, run, cam);
-      std::printf("%-5s found %4d/%4d (%.2f%%) on-occluded %d/%d  centre rms %.3f max %.2f px  "
-                  "tang %+.3f rad %+.3f radius %+.3f px  angle rms %.4f max %.4f deg\n",
-                  id.c_str(), a.found, a.visible, 100.0 * a.found / std::max(1, a.visible),
-                  a.found_on_occluded, a.occluded, a.centre_rms_px, a.centre_max_px, a.tangential_mean_px,
-                  a.radial_mean_px, a.radius_mean_err_px, a.angle_rms_deg, a.angle_max_deg);
+      std::printf(
+          "%-5s found %4d/%4d (%.2f%%) on-occluded %d/%d  centre rms %.3f max %.2f px  "
+          "tang %+.3f rad %+.3f radius %+.3f px  angle rms %.4f max %.4f deg\n",
+          id.c_str(), a.found, a.visible, 100.0 * a.found / std::max(1, a.visible),
+          a.found_on_occluded, a.occluded, a.centre_rms_px, a.centre_max_px, a.tangential_mean_px,
+          a.radial_mean_px, a.radius_mean_err_px, a.angle_rms_deg, a.angle_max_deg);
       std::printf("      weighted centre on %lld frames (%lld on the learnt background)\n",
-                  static_cast<long long>(res.weighted_frames), static_cast<long long>(res.static_background_frames));
-      if (res.centre_bias_px) std::printf("      coverage centre bias %+.3f %+.3f px\n", res.centre_bias_px->x, res.centre_bias_px->y);
-      if (res.alpha_bias_px) std::printf("      chroma centre bias %+.3f %+.3f px\n", res.alpha_bias_px->x, res.alpha_bias_px->y);
+                  static_cast<long long>(res.weighted_frames),
+                  static_cast<long long>(res.static_background_frames));
+      if (res.centre_bias_px)
+        std::printf("      coverage centre bias %+.3f %+.3f px\n", res.centre_bias_px->x,
+                    res.centre_bias_px->y);
+      if (res.alpha_bias_px)
+        std::printf("      chroma centre bias %+.3f %+.3f px\n", res.alpha_bias_px->x,
+                    res.alpha_bias_px->y);
       if (!a.missed.empty()) {
         std::printf("      missed:");
-        for (const auto& [fr, st] : a.missed) std::printf(" %lld:%s", static_cast<long long>(fr), st.c_str());
+        for (const auto& [fr, st] : a.missed)
+          std::printf(" %lld:%s", static_cast<long long>(fr), st.c_str());
         std::printf("\n");
       }
       // Bias by speed (true centre's motion per frame), tangential/radial.
@@ -104,14 +125,16 @@ int main(int argc, char** argv) {
           b[0] += 1, b[1] += et, b[2] += er, b[3] += et * et, b[4] += er * er;
         }
         if (csv.is_open())
-          csv << i << "," << d.status << "," << (d.cx_px ? *d.cx_px : NAN) << "," << (d.cy_px ? *d.cy_px : NAN)
-              << "," << (d.radius_px ? *d.radius_px : NAN) << "," << tx << "," << ty << ","
-              << f["radius_px"][i].get<double>() << "," << vx << "," << vy << "," << et << "," << er << "\n";
+          csv << i << "," << d.status << "," << (d.cx_px ? *d.cx_px : NAN) << ","
+              << (d.cy_px ? *d.cy_px : NAN) << "," << (d.radius_px ? *d.radius_px : NAN) << ","
+              << tx << "," << ty << "," << f["radius_px"][i].get<double>() << "," << vx << "," << vy
+              << "," << et << "," << er << "\n";
       }
       if (run["kind"] == "free_swing")
         for (const auto& [v, b] : bins)
-          std::printf("      speed %3d-%3d n=%3.0f tang %+.2f (rms %.2f) radial %+.2f (rms %.2f)\n", v, v + 20, b[0],
-                      b[1] / b[0], std::sqrt(b[3] / b[0]), b[2] / b[0], std::sqrt(b[4] / b[0]));
+          std::printf("      speed %3d-%3d n=%3.0f tang %+.2f (rms %.2f) radial %+.2f (rms %.2f)\n",
+                      v, v + 20, b[0], b[1] / b[0], std::sqrt(b[3] / b[0]), b[2] / b[0],
+                      std::sqrt(b[4] / b[0]));
       std::fflush(stdout);
     }
   } catch (const std::exception& e) {

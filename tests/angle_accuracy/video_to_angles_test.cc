@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -36,7 +35,8 @@ std::vector<synth::RunSpec> default_runs(const std::vector<std::string>& ids) {
 }
 
 // The named stages of `windbob run` (decode, track, kinematics, …) over a manifest.
-campaign::DriverResult run_stages(const std::string& manifest, const std::vector<std::string>& names) {
+campaign::DriverResult run_stages(const std::string& manifest,
+                                  const std::vector<std::string>& names) {
   std::vector<campaign::StageEntry> stages;
   for (const auto& s : campaign::driver_stages())
     if (std::find(names.begin(), names.end(), s.name) != names.end()) stages.push_back(s);
@@ -111,9 +111,9 @@ TEST(VideoToAngles, LearntBackgroundTracksOverTheBookshelf) {
       opt.params.static_background = learnt;
       const auto res = vision::track_video(video, store::get_frames(db, id), std::nullopt, opt);
       acc[learnt] = testing::pixel_accuracy(res.detections, run, cam);
-      std::printf("%s, %s: found %d of %d, pixel angle RMS %.4f deg, centre RMS %.3f px\n", id.c_str(),
-                  learnt ? "learnt background" : "planes only", acc[learnt].found, acc[learnt].visible,
-                  acc[learnt].angle_rms_deg, acc[learnt].centre_rms_px);
+      std::printf("%s, %s: found %d of %d, pixel angle RMS %.4f deg, centre RMS %.3f px\n",
+                  id.c_str(), learnt ? "learnt background" : "planes only", acc[learnt].found,
+                  acc[learnt].visible, acc[learnt].angle_rms_deg, acc[learnt].centre_rms_px);
     }
     EXPECT_GE(acc[1].found, acc[0].found) << id;
     EXPECT_GE(acc[1].found, 0.9 * acc[1].visible) << id;
@@ -178,7 +178,8 @@ TEST(VideoToAngles, FreeSwingPivotFitWithoutAManifestPivot) {
   ASSERT_TRUE(result.ok());
   const auto db = store::Database::open_existing(result.store_path);
   for (const auto& a : testing::angle_accuracy(db, generated.truth)) {
-    std::printf("%s: pivot %.3f px off, θ RMS %.4f°\n", a.run_id.c_str(), a.pivot_error_px, a.theta_rms_deg);
+    std::printf("%s: pivot %.3f px off, θ RMS %.4f°\n", a.run_id.c_str(), a.pivot_error_px,
+                a.theta_rms_deg);
     EXPECT_LT(a.pivot_error_px, 0.6) << a.run_id;  // target 1 px
   }
 }

@@ -31,8 +31,8 @@ TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
   bool has_track = false;
   for (const auto& s : campaign::driver_stages()) has_track = has_track || s.name == "track";
   ASSERT_TRUE(has_track) << "windbob run has no track stage";
-  const fs::path dir = fs::temp_directory_path() /
-                       ("windbob_campaign_report_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("windbob_campaign_report_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   // 12 s runs: the still start, the blower's ramp and a 10 s summary window.
@@ -41,9 +41,9 @@ TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
                             (dir / "synth.log").string() + "' 2>&1";
   ASSERT_EQ(std::system(synth.c_str()), 0) << synth;
   const fs::path store_path = dir / "c.sqlite";
-  const std::string run = std::string(WINDBOB_BIN) + " run '" + (dir / "c" / "manifest.json").string() +
-                          "' --store '" + store_path.string() + "' --jobs 2 --plain > '" +
-                          (dir / "run.log").string() + "' 2>&1";
+  const std::string run =
+      std::string(WINDBOB_BIN) + " run '" + (dir / "c" / "manifest.json").string() + "' --store '" +
+      store_path.string() + "' --jobs 2 --plain > '" + (dir / "run.log").string() + "' 2>&1";
   const int rc = std::system(run.c_str());
   std::ifstream log(dir / "run.log");
   std::stringstream log_text;
@@ -53,12 +53,12 @@ TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
   // windbob run ended with the report beside the store.
   const fs::path report_dir = dir / "c_report";
   ASSERT_TRUE(fs::exists(report_dir / "index.html")) << log_text.str();
-  for (const char* stem : {"fig07_simulated_estimators", "fig09_free_swing_fit",
-                           "fig10_pixel_track", "fig11_angles", "fig12a_throttle_histories",
-                           "fig12b_equilibrium_angle", "fig13_run_estimators",
-                           "fig14_estimates_vs_anemometer", "anemometer_gap",
-                           // the manifest gives intrinsics: the 3-D estimates' top view
-                           "wind_direction"})
+  for (const char* stem :
+       {"fig07_simulated_estimators", "fig09_free_swing_fit", "fig10_pixel_track", "fig11_angles",
+        "fig12a_throttle_histories", "fig12b_equilibrium_angle", "fig13_run_estimators",
+        "fig14_estimates_vs_anemometer", "anemometer_gap",
+        // the manifest gives intrinsics: the 3-D estimates' top view
+        "wind_direction"})
     for (const char* ext : {".png", ".svg", ".dat", ".gp"}) {
       const fs::path p = report_dir / "figures" / (std::string(stem) + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
@@ -96,8 +96,8 @@ TEST(CampaignReport, SyntheticCampaignThroughWindbobRunGetsEveryFigure) {
   const ReportResult r = run_report(db, options);
   EXPECT_EQ(r.figures_drawn, 10);
   EXPECT_EQ(r.figures_failed, 0);
-  for (const char* t : {"campaign", "run", "detection", "kinematics", "fit", "estimate",
-                        "summary", "stage_run"})
+  for (const char* t :
+       {"campaign", "run", "detection", "kinematics", "fit", "estimate", "summary", "stage_run"})
     EXPECT_TRUE(fs::exists(r.dir / "csv" / (std::string(t) + ".csv"))) << t;
   const std::string stage_csv = [&] {
     std::ifstream f(r.dir / "csv" / "stage_run.csv");

@@ -26,11 +26,11 @@
 #include <sstream>
 #include <string>
 
-#include "pipeline/summary/anemometer_gap.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/discrepancy.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/summary/anemometer_gap.h"
 #include "tests/support/wind_truth.h"
 
 namespace {
@@ -52,7 +52,8 @@ std::string slurp(const fs::path& p) {
 
 TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   const std::string bin = WINDBOB_BIN_DIR;
-  const fs::path dir = fs::temp_directory_path() / ("windbob_closed_loop_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("windbob_closed_loop_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const double half_width_m = 0.15;
   run(bin + "/windbob-synth --out " + dir.string() +
@@ -71,11 +72,13 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   // The jet is named first, with its half-width.
   const store::DiscrepancyRow* jet = nullptr;
   for (const auto& r : diagnosis->rows)
-    if (r.step == 1 && r.effect == "jet_profile" && (r.verdict == "added" || r.verdict == "ambiguous"))
+    if (r.step == 1 && r.effect == "jet_profile" &&
+        (r.verdict == "added" || r.verdict == "ambiguous"))
       jet = &r;
   ASSERT_NE(jet, nullptr) << diagnosis->summary;
   ASSERT_TRUE(jet->value.has_value());
-  EXPECT_NEAR(*jet->value, half_width_m, 0.03 * half_width_m) << jet->message;  // measured 0.7 % wide
+  EXPECT_NEAR(*jet->value, half_width_m, 0.03 * half_width_m)
+      << jet->message;  // measured 0.7 % wide
 
   const std::string model = diagnosis->final_model;
   ASSERT_NE(model, store::kBaseModel);
@@ -85,30 +88,33 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   const auto diag = store::list_summaries(db, model);
 
   const auto j = windbob::testing::judge_winds(diag, windbob::testing::true_wind_last10s(truth),
-                                      {"equilibrium", "ekf", "ekf_smoothed"});
+                                               {"equilibrium", "ekf", "ekf_smoothed"});
   for (const auto& s : j.skipped) std::printf("[ skipped  ] %s\n", s.c_str());
   for (const auto& v : j.judged) {
     const store::SummaryRecord* d = windbob::testing::find_summary(diag, v.run_id, v.method);
     const store::SummaryRecord* b = windbob::testing::find_summary(base, v.run_id, v.method);
     ASSERT_TRUE(d && b && b->mean_m_s) << v.run_id << " " << v.method;
-    std::printf("[ wind     ] %s %-12s true %.3f  base %.3f  diagnosed %.3f ± %.3f (%.1f u; u: scatter %.3f, "
-                "model %.3f, angle %.3f)\n",
-                v.run_id.c_str(), v.method.c_str(), v.true_m_s, *b->mean_m_s, v.mean_m_s, v.u_m_s, v.z(),
-                d->u_scatter_m_s.value_or(NAN), d->u_model_m_s.value_or(NAN), d->u_angle_m_s.value_or(NAN));
+    std::printf(
+        "[ wind     ] %s %-12s true %.3f  base %.3f  diagnosed %.3f ± %.3f (%.1f u; u: scatter "
+        "%.3f, "
+        "model %.3f, angle %.3f)\n",
+        v.run_id.c_str(), v.method.c_str(), v.true_m_s, *b->mean_m_s, v.mean_m_s, v.u_m_s, v.z(),
+        d->u_scatter_m_s.value_or(NAN), d->u_model_m_s.value_or(NAN), d->u_angle_m_s.value_or(NAN));
   }
   // The corrected estimates meet the truth as their u says (the base model
   // misses t70 by about 100 u): none beyond 3u, at most one run beyond 2u.
   const auto c = windbob::testing::coverage_of(j.judged);
-  std::printf("[ coverage ] %d runs: %d within 1 u, %d within 2 u, %d beyond 3 u\n", c.runs, c.within_1u,
-              c.within_2u, c.beyond_3u);
+  std::printf("[ coverage ] %d runs: %d within 1 u, %d within 2 u, %d beyond 3 u\n", c.runs,
+              c.within_1u, c.within_2u, c.beyond_3u);
   EXPECT_TRUE(windbob::testing::honest_coverage(c))
       << c.runs - c.within_2u << " runs beyond 2u, " << c.beyond_3u << " beyond 3u";
   EXPECT_GE(c.runs, 5) << "fewer than five wind runs could be judged";
 
-  const estimate::GapComparison g = estimate::compare_anemometer_gap(runs, base, diag, model, "ekf");
+  const estimate::GapComparison g =
+      estimate::compare_anemometer_gap(runs, base, diag, model, "ekf");
   for (const estimate::GapRow& r : g.rows) {
-    std::printf("[ gap      ] %s: base %+.3f (U %.3f)  diagnosed %+.3f (U %.3f)\n", r.run_id.c_str(),
-                r.gap_base_m_s.value_or(NAN), 2 * r.gap_base_u_m_s.value_or(NAN),
+    std::printf("[ gap      ] %s: base %+.3f (U %.3f)  diagnosed %+.3f (U %.3f)\n",
+                r.run_id.c_str(), r.gap_base_m_s.value_or(NAN), 2 * r.gap_base_u_m_s.value_or(NAN),
                 r.gap_diagnosed_m_s.value_or(NAN), 2 * r.gap_diagnosed_u_m_s.value_or(NAN));
     if (!r.throttle_pct || *r.throttle_pct < 60) continue;
     ASSERT_TRUE(r.gap_base_m_s && r.gap_diagnosed_m_s);
@@ -130,8 +136,8 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().filename().string().ends_with("_report")) report = e.path();
   ASSERT_FALSE(report.empty());
-  for (const char* f : {"fig14_estimates_vs_anemometer.png", "fig14_estimates_vs_anemometer_diagnosed.png",
-                        "anemometer_gap.png"})
+  for (const char* f : {"fig14_estimates_vs_anemometer.png",
+                        "fig14_estimates_vs_anemometer_diagnosed.png", "anemometer_gap.png"})
     EXPECT_TRUE(fs::exists(report / "figures" / f)) << f;
   EXPECT_NE(slurp(report / "index.html").find("EKF " + model), std::string::npos);
 

@@ -18,8 +18,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 
 #include "pipeline/store/database.h"
@@ -49,7 +49,9 @@ struct HiddenCase {
   double value;
 };
 
-void PrintTo(const HiddenCase& c, std::ostream* os) { *os << (c.effect.empty() ? "none" : c.effect); }
+void PrintTo(const HiddenCase& c, std::ostream* os) {
+  *os << (c.effect.empty() ? "none" : c.effect);
+}
 
 // A hidden length offset is an error in what the user measured: the campaign
 // must say the string is known no better than that (the default ±2 mm makes
@@ -75,7 +77,8 @@ void check_diagnosis(const HiddenCase& c, const std::string& store) {
   for (const auto& r : d->rows)
     if (r.verdict == "added" || r.verdict == "ambiguous") named.push_back(&r);
   if (c.effect.empty()) {
-    EXPECT_TRUE(named.empty()) << "named " << named.front()->effect << ": " << named.front()->message;
+    EXPECT_TRUE(named.empty()) << "named " << named.front()->effect << ": "
+                               << named.front()->message;
     EXPECT_EQ(d->rows.back().verdict, "none");
   } else {
     ASSERT_FALSE(named.empty()) << d->summary;
@@ -117,10 +120,11 @@ void check_corrected_winds(const fs::path& dir, const std::string& store) {
     std::printf("[ wind     ] %s %-12s true %.3f  %s %.3f ± %.3f  (%.1f u)\n", v.run_id.c_str(),
                 v.method.c_str(), v.true_m_s, model.c_str(), v.mean_m_s, v.u_m_s, v.z());
   const auto c = windbob::testing::coverage_of(j.judged);
-  std::printf("[ coverage ] %d runs: %d within 1 u, %d within 2 u, %d beyond 3 u\n", c.runs, c.within_1u,
-              c.within_2u, c.beyond_3u);
-  EXPECT_TRUE(windbob::testing::honest_coverage(c)) << model << ": " << c.runs - c.within_2u
-                                                    << " runs beyond 2u, " << c.beyond_3u << " beyond 3u";
+  std::printf("[ coverage ] %d runs: %d within 1 u, %d within 2 u, %d beyond 3 u\n", c.runs,
+              c.within_1u, c.within_2u, c.beyond_3u);
+  EXPECT_TRUE(windbob::testing::honest_coverage(c))
+      << model << ": " << c.runs - c.within_2u << " runs beyond 2u, " << c.beyond_3u
+      << " beyond 3u";
   EXPECT_GE(c.runs, 3) << "fewer than three wind runs could be judged";
 }
 
@@ -149,20 +153,23 @@ TEST_P(HiddenEffect, IsNamedWithItsMagnitude) {
   fs::remove_all(dir);
   std::string synth = bin + "/windbob-synth --out " + dir.string() + " --scale " +
                       env_or("WINDBOB_SLOW_SCALE", kDefaultScale) + " --duration-s " +
-                      env_or("WINDBOB_SLOW_DURATION_S", kDefaultDuration) + " --seed 7 --effect turbulence=0";
+                      env_or("WINDBOB_SLOW_DURATION_S", kDefaultDuration) +
+                      " --seed 7 --effect turbulence=0";
   if (!c.effect.empty() && c.effect != "turbulence") {
     char v[64];
     std::snprintf(v, sizeof v, "%.10g", c.value);
     synth += " --effect " + c.effect + "=" + v;
   }
-  if (c.effect == "turbulence") synth = synth.replace(synth.find("turbulence=0"), 12, "turbulence=0.03");
+  if (c.effect == "turbulence")
+    synth = synth.replace(synth.find("turbulence=0"), 12, "turbulence=0.03");
   const std::string store = (dir / "campaign.sqlite").string();
   const double t_synth = run_timed(synth + " > " + (dir.string() + ".synth.log") + " 2>&1");
   state_uncertainty(c, dir);
-  const double t_video = run_timed(bin + "/windbob run " + (dir / "manifest.json").string() + " --store " + store +
-                                   " --plain > " + dir.string() + ".run.log 2>&1");
-  const double t_diag = run_timed(bin + "/windbob-diagnose --store " + store + " > " + dir.string() +
-                                  ".diagnose.log 2>&1");
+  const double t_video =
+      run_timed(bin + "/windbob run " + (dir / "manifest.json").string() + " --store " + store +
+                " --plain > " + dir.string() + ".run.log 2>&1");
+  const double t_diag = run_timed(bin + "/windbob-diagnose --store " + store + " > " +
+                                  dir.string() + ".diagnose.log 2>&1");
   std::printf("[ timing   ] %s: synth %.0f s, windbob run %.0f s, diagnose %.0f s\n",
               c.effect.empty() ? "none" : c.effect.c_str(), t_synth, t_video, t_diag);
 
@@ -186,7 +193,8 @@ TEST_P(HiddenEffect, IsNamedFromTrueAngles) {
                       env_or("WINDBOB_SLOW_DURATION_S", "40") + " --seed 7";
   char v[64];
   std::snprintf(v, sizeof v, "%.10g", c.value);
-  synth += c.effect == "turbulence" ? std::string(" --effect turbulence=") + v : std::string(" --effect turbulence=0");
+  synth += c.effect == "turbulence" ? std::string(" --effect turbulence=") + v
+                                    : std::string(" --effect turbulence=0");
   if (!c.effect.empty() && c.effect != "turbulence") synth += " --effect " + c.effect + "=" + v;
   const std::string store = (dir / "campaign.sqlite").string();
   run_timed(synth + " > " + dir.string() + ".synth.log 2>&1");
@@ -206,17 +214,21 @@ TEST_P(HiddenEffect, IsNamedFromTrueAngles) {
       std::vector<windbob::store::KinematicsRow> rows;
       for (size_t i = 0; i < f.at("frame").size(); ++i) {
         const std::int64_t frame = f.at("frame")[i].get<std::int64_t>();
-        rows.push_back({frame, static_cast<double>(frame) / fps,
-                        f.at("theta_xz_rad")[i].get<double>() + noise(rng), {}, {},
+        rows.push_back({frame,
+                        static_cast<double>(frame) / fps,
+                        f.at("theta_xz_rad")[i].get<double>() + noise(rng),
+                        {},
+                        {},
                         f.at("phi_rad")[i].get<double>() + 10 * noise(rng)});
       }
       windbob::store::replace_kinematics(db, r.at("id").get<std::string>(), rows);
     }
     tx.commit();
   }
-  const double t_diag = run_timed(bin + "/windbob-diagnose --store " + store + " > " + dir.string() +
-                                  ".diagnose.log 2>&1");
-  std::printf("[ timing   ] %s: diagnose %.0f s\n", c.effect.empty() ? "none" : c.effect.c_str(), t_diag);
+  const double t_diag = run_timed(bin + "/windbob-diagnose --store " + store + " > " +
+                                  dir.string() + ".diagnose.log 2>&1");
+  std::printf("[ timing   ] %s: diagnose %.0f s\n", c.effect.empty() ? "none" : c.effect.c_str(),
+              t_diag);
   check_diagnosis(c, store);
   if (env_or("WINDBOB_SLOW_KEEP", "0") != "1") fs::remove_all(dir);
 }

@@ -30,14 +30,17 @@ double largest_difference_rad(const model::ParamsD& P, double theta0_rad, double
   R.string_diameter_m = kDiameter_m;
   R.string_drag_coefficient = model::StringDrag::kStringCd;
   const Eigen::Vector2d w(wind_m_s, 0);
-  const auto a = model::simulate(P, model::ramped_wind(w, 1.0, 1.0),
-                                 model::state_from_spherical(P.length_m, theta0_rad, 0, 0, 0), 20, 0.01);
-  const auto b = reference::simulate(R, reference::ramped_wind(w, 1.0, 1.0),
-                                     reference::state_from_angles(R.length_m, theta0_rad, 0, 0, 0), 20, 0.01);
+  const auto a =
+      model::simulate(P, model::ramped_wind(w, 1.0, 1.0),
+                      model::state_from_spherical(P.length_m, theta0_rad, 0, 0, 0), 20, 0.01);
+  const auto b =
+      reference::simulate(R, reference::ramped_wind(w, 1.0, 1.0),
+                          reference::state_from_angles(R.length_m, theta0_rad, 0, 0, 0), 20, 0.01);
   double largest = 0;
   for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
     const Eigen::Vector3d nb = b[k].p_m.normalized();
-    largest = std::max(largest, std::abs(a[k].theta_rad - std::atan2(nb.head<2>().norm(), -nb.z())));
+    largest =
+        std::max(largest, std::abs(a[k].theta_rad - std::atan2(nb.head<2>().norm(), -nb.z())));
   }
   return largest;
 }
@@ -48,8 +51,8 @@ TEST(StringDrag, AgreesWithTheReferenceSimulator) {
   for (const auto& [theta0_rad, wind_m_s] : {std::pair{0.6, 0.0}, std::pair{0.0, 5.0}}) {
     const double d_with = largest_difference_rad(with, theta0_rad, wind_m_s);
     const double d_without = largest_difference_rad(without, theta0_rad, wind_m_s);
-    std::printf("θ0 %.1f rad, wind %.0f m/s: with the term %.2e rad, without %.2e rad\n", theta0_rad,
-                wind_m_s, d_with, d_without);
+    std::printf("θ0 %.1f rad, wind %.0f m/s: with the term %.2e rad, without %.2e rad\n",
+                theta0_rad, wind_m_s, d_with, d_without);
     EXPECT_LT(d_with, 1e-4);
     EXPECT_GT(d_without, 100 * d_with);
   }

@@ -18,8 +18,8 @@
 
 #include "datasets/generate.h"
 #include "pipeline/store/database.h"
-#include "pipeline/store/estimates.h"
 #include "pipeline/store/detections.h"
+#include "pipeline/store/estimates.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
 #include "tests/support/run_command.h"
@@ -44,8 +44,9 @@ std::string read_text(const fs::path& p) {
 // onto the tolerance. (The encoder stays the webcam-like default; a B-frame
 // preset changes the compression noise by as much.)
 void run_steady_campaign(bool recorded) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("windbob_e2e_" + std::string(recorded ? "recorded_" : "") + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("windbob_e2e_" + std::string(recorded ? "recorded_" : "") + std::to_string(::getpid()));
   fs::remove_all(dir);
   synth::CampaignSpec spec;
   spec.scale = 0.25;
@@ -110,13 +111,16 @@ void run_steady_campaign(bool recorded) {
       const auto frames = store::get_frames(db, run.spec.id);
       ASSERT_EQ(frames.size(), run.frames.size()) << run.spec.id;
       for (size_t k = 0; k < frames.size(); k += 37)
-        EXPECT_NEAR(frames[k].t_s, run.frames[k].t_s - run.frames[0].t_s, 1e-6) << run.spec.id << " frame " << k;
+        EXPECT_NEAR(frames[k].t_s, run.frames[k].t_s - run.frames[0].t_s, 1e-6)
+            << run.spec.id << " frame " << k;
     }
   }
   fs::remove_all(dir);
 }
 
-TEST(EndToEnd, SteadyQuarterScaleCampaignGivesTrueWindsAndPrintsThem) { run_steady_campaign(false); }
+TEST(EndToEnd, SteadyQuarterScaleCampaignGivesTrueWindsAndPrintsThem) {
+  run_steady_campaign(false);
+}
 
 TEST(EndToEnd, PhoneRecordedTrimmedCampaignGivesTheSameWinds) { run_steady_campaign(true); }
 

@@ -96,13 +96,16 @@ TEST_P(Mismatch, EveryEstimatorIsBiasedAsTheForceBalancePredicts) {
     const double predicted_m_s =
         wind_a_base_model_infers_m_s(spec.params, reference::equilibrium_theta_rad(spec.truth, W));
 
-    const estimate::EkfPass pass = estimate::run_ekf(spec.params, run.history, matched_ekf_options());
+    const estimate::EkfPass pass =
+        estimate::run_ekf(spec.params, run.history, matched_ekf_options());
     const double t0 = spec.duration_s - 10;
     const double ekf = mean_after(estimate::ekf_wind(run.history, pass), t0);
-    const double rts = mean_after(estimate::smoothed_wind(run.history, estimate::rts_smooth(pass)), t0);
+    const double rts =
+        mean_after(estimate::smoothed_wind(run.history, estimate::rts_smooth(pass)), t0);
     const double eq = mean_after(estimate::estimate_equilibrium(spec.params, run.history), t0);
-    std::printf("%s, W = %.2f: predicted %.4f (bias %+.2f %%); ekf %.4f, rts %.4f, equilibrium %.4f\n",
-                GetParam().name, W, predicted_m_s, 100 * (predicted_m_s / W - 1), ekf, rts, eq);
+    std::printf(
+        "%s, W = %.2f: predicted %.4f (bias %+.2f %%); ekf %.4f, rts %.4f, equilibrium %.4f\n",
+        GetParam().name, W, predicted_m_s, 100 * (predicted_m_s / W - 1), ekf, rts, eq);
     // The bias is real (≥ 0.5 %), and each estimator lands on the prediction
     // within a fifth of a percent — far closer than to the truth.
     EXPECT_GT(std::abs(predicted_m_s / W - 1), 0.005) << W;
@@ -112,16 +115,15 @@ TEST_P(Mismatch, EveryEstimatorIsBiasedAsTheForceBalancePredicts) {
 
 INSTANTIATE_TEST_SUITE_P(
     Truths, Mismatch,
-    ::testing::Values(
-        MismatchCase{"drag coefficient 2 % above what the estimator is told",
-                     [](reference::Physics& p) { p.drag_coefficient *= 1.02; }},
-        MismatchCase{"C_d on the standard sphere curve",
-                     [](reference::Physics& p) {
-                       p.drag_law.kind = reference::DragLaw::Kind::kSphereCurve;
-                       p.drag_law.scale = 1.0;
-                     }},
-        MismatchCase{"a 0.5 mm string dragged by the wind",
-                     [](reference::Physics& p) { p.string_diameter_m = 0.5e-3; }}),
+    ::testing::Values(MismatchCase{"drag coefficient 2 % above what the estimator is told",
+                                   [](reference::Physics& p) { p.drag_coefficient *= 1.02; }},
+                      MismatchCase{"C_d on the standard sphere curve",
+                                   [](reference::Physics& p) {
+                                     p.drag_law.kind = reference::DragLaw::Kind::kSphereCurve;
+                                     p.drag_law.scale = 1.0;
+                                   }},
+                      MismatchCase{"a 0.5 mm string dragged by the wind",
+                                   [](reference::Physics& p) { p.string_diameter_m = 0.5e-3; }}),
     [](const auto& info) { return std::to_string(info.index); });
 
 TEST(EstimatorsVsReference, WithTheTruthToldTheEstimatesAreUnbiased) {
@@ -132,9 +134,12 @@ TEST(EstimatorsVsReference, WithTheTruthToldTheEstimatesAreUnbiased) {
     spec.theta_noise_rad = kNoise_rad;
     spec.seed = static_cast<std::uint32_t>(100 * W);
     const SimulatedRun run = estimate::simulate_history(spec);
-    const estimate::EkfPass pass = estimate::run_ekf(spec.params, run.history, matched_ekf_options());
+    const estimate::EkfPass pass =
+        estimate::run_ekf(spec.params, run.history, matched_ekf_options());
     EXPECT_NEAR(mean_after(estimate::ekf_wind(run.history, pass), 30), W, 0.002 * W) << W;
-    EXPECT_NEAR(mean_after(estimate::estimate_equilibrium(spec.params, run.history), 30), W, 0.002 * W) << W;
+    EXPECT_NEAR(mean_after(estimate::estimate_equilibrium(spec.params, run.history), 30), W,
+                0.002 * W)
+        << W;
   }
 }
 
@@ -157,12 +162,13 @@ TEST(EstimatorsVsReference, AWrongMassIsAbsorbedByTheFittedDragAndTheWindStaysRi
   free.noise_rad = kNoise_rad;
   fit::FitOptions fo;
   fo.base = told;
-  const fit::FitResult f = fit::fit_trajectories({fit::testing::simulate_run_samples(truth, free)}, fo);
+  const fit::FitResult f =
+      fit::fit_trajectories({fit::testing::simulate_run_samples(truth, free)}, fo);
   const fit::Estimate* cd = f.find("cd");
   ASSERT_NE(cd, nullptr) << f.brief_report;
   const double cd_predicted = truth.drag_coefficient * told.ball_mass_kg / truth.mass_kg;
-  std::printf("fitted C_d %.5f ± %.5f, predicted %.5f (truth %.3f)\n", cd->value, cd->sigma, cd_predicted,
-              truth.drag_coefficient);
+  std::printf("fitted C_d %.5f ± %.5f, predicted %.5f (truth %.3f)\n", cd->value, cd->sigma,
+              cd_predicted, truth.drag_coefficient);
   EXPECT_NEAR(cd->value, cd_predicted, 0.004 * cd_predicted);
 
   told.drag_coefficient = cd->value;
@@ -197,8 +203,8 @@ struct Coverage {
   double two() const { return static_cast<double>(within_2) / n; }
   std::string line() const {
     char b[160];
-    std::snprintf(b, sizeof b, "1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s)", 100 * one(),
-                  100 * two(), std::sqrt(sq_error / n), std::sqrt(sq_sigma / n));
+    std::snprintf(b, sizeof b, "1σ %.0f %%, 2σ %.0f %% (rms error %.2g, rms σ %.2g m/s)",
+                  100 * one(), 100 * two(), std::sqrt(sq_error / n), std::sqrt(sq_sigma / n));
     return b;
   }
 };
@@ -256,7 +262,8 @@ TEST(EstimatorsVsReference, InGustsTheFilterSigmaCoversTheWindItTracks) {
     for (std::uint32_t seed = 1; seed <= 40; ++seed) {
       SimulationSpec spec;
       spec.duration_s = 30;
-      spec.wind = diagnose::testing::gusty_wind(W, 0, 2.0, 1.0, intensity, spec.duration_s + 1, seed);
+      spec.wind =
+          diagnose::testing::gusty_wind(W, 0, 2.0, 1.0, intensity, spec.duration_s + 1, seed);
       spec.theta_noise_rad = kNoise_rad;
       spec.seed = seed * 104729 + static_cast<std::uint32_t>(W * 10);
       spec.tolerances.absolute = spec.tolerances.relative = 1e-8;

@@ -59,8 +59,10 @@ class FuzzInputs : public ::testing::TestWithParam<Harness> {};
 // The video seeds are made at test time (no video is kept in the tree).
 std::vector<fs::path> video_seeds() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("windbob-fuzz-video-seeds-" + std::to_string(::getpid()));
-    const std::string cmd = "bash '" + std::string(WINDBOB_FUZZ_DIR) + "/make_video_seeds.sh' '" + d.string() + "'";
+    const fs::path d =
+        fs::temp_directory_path() / ("windbob-fuzz-video-seeds-" + std::to_string(::getpid()));
+    const std::string cmd =
+        "bash '" + std::string(WINDBOB_FUZZ_DIR) + "/make_video_seeds.sh' '" + d.string() + "'";
     if (std::system(cmd.c_str()) != 0) ADD_FAILURE() << "could not make the video seeds: " << cmd;
     return d;
   }();

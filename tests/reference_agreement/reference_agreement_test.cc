@@ -46,15 +46,17 @@ struct Disagreement {
 Disagreement compare(const model::ParamsD& P, const reference::Physics& R, const Motion& m) {
   const auto model_wind =
       m.ramp ? model::ramped_wind(m.wind_m_s, 1.0, 1.0) : model::constant_wind(m.wind_m_s);
-  const auto ref_wind = m.ramp ? reference::ramped_wind(m.wind_m_s, 1.0, 1.0) : reference::steady_wind(m.wind_m_s);
-  const auto a = model::simulate(
-      P, model_wind,
-      model::state_from_spherical(P.length_m, m.theta0_rad, m.phi0_rad, m.theta_dot_rad_s, m.phi_dot_rad_s),
-      kDuration_s, kSampleDt_s);
-  const auto b = reference::simulate(
-      R, ref_wind,
-      reference::state_from_angles(R.length_m, m.theta0_rad, m.phi0_rad, m.theta_dot_rad_s, m.phi_dot_rad_s),
-      kDuration_s, kSampleDt_s);
+  const auto ref_wind =
+      m.ramp ? reference::ramped_wind(m.wind_m_s, 1.0, 1.0) : reference::steady_wind(m.wind_m_s);
+  const auto a = model::simulate(P, model_wind,
+                                 model::state_from_spherical(P.length_m, m.theta0_rad, m.phi0_rad,
+                                                             m.theta_dot_rad_s, m.phi_dot_rad_s),
+                                 kDuration_s, kSampleDt_s);
+  const auto b =
+      reference::simulate(R, ref_wind,
+                          reference::state_from_angles(R.length_m, m.theta0_rad, m.phi0_rad,
+                                                       m.theta_dot_rad_s, m.phi_dot_rad_s),
+                          kDuration_s, kSampleDt_s);
   EXPECT_EQ(a.size(), b.size());
   Disagreement d;
   for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
@@ -75,16 +77,16 @@ const Motion kConical{0.4, 0.3, 0, 2.5, {3, 1.2}};
 TEST(ReferenceAgreement, BaseModelAgreesToIntegrationAccuracy) {
   const model::ParamsD P;
   const reference::Physics R = physics_of(P);
-  for (const auto& [name, motion] : {std::pair{"free swing from 84 deg", kFreeSwing84},
-                                     std::pair{"small swing", kSmallSwing},
-                                     std::pair{"wind ramp to 5 m/s", kWindRamp5},
-                                     std::pair{"conical, out-of-plane wind", kConical}}) {
+  for (const auto& [name, motion] :
+       {std::pair{"free swing from 84 deg", kFreeSwing84}, std::pair{"small swing", kSmallSwing},
+        std::pair{"wind ramp to 5 m/s", kWindRamp5},
+        std::pair{"conical, out-of-plane wind", kConical}}) {
     const Disagreement d = compare(P, R, motion);
     // Measured: ≤ 2e-9 rad (the model's 1 ms RK4 dominates).
     EXPECT_LT(d.theta_rad, 1e-7) << name;
     EXPECT_LT(d.direction_rad, 1e-7) << name;
-    std::printf("base, %s: max |dtheta| = %.2e rad, max angle between strings = %.2e rad\n", name, d.theta_rad,
-                d.direction_rad);
+    std::printf("base, %s: max |dtheta| = %.2e rad, max angle between strings = %.2e rad\n", name,
+                d.theta_rad, d.direction_rad);
   }
 }
 
@@ -109,7 +111,8 @@ const EffectCase kEffects[] = {
        R.wind_profile.shear_per_m = 0.5;
      },
      1e-7},
-    {"Gaussian jet", [](model::ParamsD& P) { P.terms.of<model::JetProfile>() = 1 / (2 * 0.15 * 0.15); },
+    {"Gaussian jet",
+     [](model::ParamsD& P) { P.terms.of<model::JetProfile>() = 1 / (2 * 0.15 * 0.15); },
      [](reference::Physics& R) {
        R.wind_profile.kind = reference::WindProfile::Kind::kGaussian;
        R.wind_profile.half_width_m = 0.15;
@@ -122,8 +125,8 @@ const EffectCase kEffects[] = {
        R.drag_law.reference_re = model::kReynoldsRef;
      },
      1e-7},
-    {"length", [](model::ParamsD& P) { P.length_m = 0.61; }, [](reference::Physics& R) { R.length_m = 0.61; },
-     1e-7},
+    {"length", [](model::ParamsD& P) { P.length_m = 0.61; },
+     [](reference::Physics& R) { R.length_m = 0.61; }, 1e-7},
 };
 
 TEST(ReferenceAgreement, SharedEffectsAgreeClosely) {
@@ -136,14 +139,14 @@ TEST(ReferenceAgreement, SharedEffectsAgreeClosely) {
     // The reference adds the Froude–Krylov force while the wind changes; the
     // model has no such term, so compare added mass in a steady wind only.
     if (R.added_mass_coeff != 0) wind.ramp = false;
-    for (const auto& [name, motion] : {std::pair{"free swing from 84 deg", kFreeSwing84}, std::pair{"wind", wind},
-                                       std::pair{"conical", kConical}}) {
+    for (const auto& [name, motion] : {std::pair{"free swing from 84 deg", kFreeSwing84},
+                                       std::pair{"wind", wind}, std::pair{"conical", kConical}}) {
       Motion m = motion;
       if (R.added_mass_coeff != 0) m.ramp = false;
       const Disagreement d = compare(P, R, m);
       EXPECT_LT(d.direction_rad, e.tolerance_rad) << e.name << ", " << name;
-      std::printf("%s, %s: max |dtheta| = %.2e rad, max angle between strings = %.2e rad\n", e.name, name,
-                  d.theta_rad, d.direction_rad);
+      std::printf("%s, %s: max |dtheta| = %.2e rad, max angle between strings = %.2e rad\n", e.name,
+                  name, d.theta_rad, d.direction_rad);
     }
   }
 }
@@ -158,13 +161,15 @@ TEST(ReferenceAgreement, CoulombFrictionAgreesToTheRegularisations) {
   R.pivot_friction_torque_n_m = 3e-5;
   const Disagreement swing = compare(P, R, kFreeSwing84);
   const Disagreement wind = compare(P, R, kWindRamp5);
-  std::printf("coulomb friction: free swing %.2e rad, wind %.2e rad\n", swing.direction_rad, wind.direction_rad);
+  std::printf("coulomb friction: free swing %.2e rad, wind %.2e rad\n", swing.direction_rad,
+              wind.direction_rad);
   // Swinging, the turning points are brief: measured 4.6e-6 rad over 20 s.
   EXPECT_LT(swing.direction_rad, 2e-5);
   // Settling in the wind, true Coulomb friction can hold the ball anywhere in a
   // dead band of about ±τ/(m g L) around the equilibrium; where each
   // regularisation lets it creep to inside that band differs (measured 1.3e-3 rad).
-  EXPECT_LT(wind.direction_rad, P.terms.of<model::CoulombFriction>() / (P.ball_mass_kg * P.gravity_m_s2 * P.length_m));
+  EXPECT_LT(wind.direction_rad,
+            P.terms.of<model::CoulombFriction>() / (P.ball_mass_kg * P.gravity_m_s2 * P.length_m));
   // And the friction is really acting: without it the swing differs far more.
   model::ParamsD frictionless;
   EXPECT_GT(compare(frictionless, R, kFreeSwing84).direction_rad, 10 * swing.direction_rad);

@@ -47,14 +47,15 @@ struct WindJudgement {
 // summary stores (share of the window's frames with an angle).
 inline WindJudgement judge_winds(const std::vector<store::SummaryRecord>& summaries,
                                  const std::map<std::string, double>& true_wind,
-                                 const std::vector<std::string>& methods, double min_coverage = 0.8) {
+                                 const std::vector<std::string>& methods,
+                                 double min_coverage = 0.8) {
   WindJudgement out;
   for (const auto& [run_id, w_true] : true_wind) {
     const store::SummaryRecord* ekf = find_summary(summaries, run_id, "ekf");
     const double coverage = ekf && ekf->coverage ? *ekf->coverage : 0;
     if (coverage < min_coverage) {
-      out.skipped.push_back(run_id + ": angles on " + std::to_string(int(std::lround(100 * coverage))) +
-                            " % of the window");
+      out.skipped.push_back(run_id + ": angles on " +
+                            std::to_string(int(std::lround(100 * coverage))) + " % of the window");
       continue;
     }
     for (const auto& method : methods) {
@@ -90,6 +91,8 @@ inline WindCoverage coverage_of(const std::vector<WindVerdict>& judged) {
 // What an honest u promises for a handful of runs: about 95 % within U = 2u,
 // so with five or six runs at most one outside it (a u that always covers the
 // truth is too wide), and none beyond 3u (0.3 %).
-inline bool honest_coverage(const WindCoverage& c) { return c.beyond_3u == 0 && c.within_2u >= c.runs - 1; }
+inline bool honest_coverage(const WindCoverage& c) {
+  return c.beyond_3u == 0 && c.within_2u >= c.runs - 1;
+}
 
 }  // namespace windbob::testing

@@ -164,8 +164,8 @@ std::vector<RunErrors> run_and_check(const synth::GeneratedCampaign& generated,
       EXPECT_NEAR(*ekf->mean_m_s / true_speed, std::sqrt(std::cos(run.spec.wind_yaw_deg * kDeg)),
                   0.03)
           << id;
-    out.push_back({id, theta_rms, phi_rms, *ekf3->mean_m_s / true_speed - 1,
-                   *ekf3->dir_mean_deg - true_dir});
+    out.push_back(
+        {id, theta_rms, phi_rms, *ekf3->mean_m_s / true_speed - 1, *ekf3->dir_mean_deg - true_dir});
   }
   return out;
 }
@@ -175,7 +175,8 @@ void check_campaign(double scale, double run_s, double free_s, const Tolerances&
   const fs::path dir =
       fs::temp_directory_path() / ("windbob_direction_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const auto generated = synth::generate_campaign(direction_spec(scale, run_s, free_s), dir.string());
+  const auto generated =
+      synth::generate_campaign(direction_spec(scale, run_s, free_s), dir.string());
   run_and_check(generated, generated.manifest, dir, "d", tol, name);
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
@@ -190,8 +191,8 @@ void check_campaign(double scale, double run_s, double free_s, const Tolerances&
 // twice the handled one on every wind run.
 void check_through_lens(double scale, double run_s, double free_s, const Tolerances& tol,
                         const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("windbob_lens_direction_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() /
+                       ("windbob_lens_direction_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   synth::CampaignSpec spec = direction_spec(scale, run_s, free_s);
   spec.lens_distortion = {.k1 = -0.3, .k2 = 0.1, .p1 = 1e-3, .p2 = 1e-3};
@@ -234,10 +235,11 @@ void check_through_lens(double scale, double run_s, double free_s, const Toleran
   ASSERT_EQ(with_lens.size(), without.size());
   for (size_t i = 0; i < with_lens.size(); ++i) {
     const RunErrors &a = with_lens[i], &b = without[i];
-    std::printf("%s %s: lens handled / ignored: θ_xz RMS %.4f° / %.4f°, speed %+.2f %% / %+.2f %%, "
-                "direction %+.2f° / %+.2f°\n",
-                name.c_str(), a.id.c_str(), a.theta_rms_deg, b.theta_rms_deg, 100 * a.speed_rel,
-                100 * b.speed_rel, a.dir_deg, b.dir_deg);
+    std::printf(
+        "%s %s: lens handled / ignored: θ_xz RMS %.4f° / %.4f°, speed %+.2f %% / %+.2f %%, "
+        "direction %+.2f° / %+.2f°\n",
+        name.c_str(), a.id.c_str(), a.theta_rms_deg, b.theta_rms_deg, 100 * a.speed_rel,
+        100 * b.speed_rel, a.dir_deg, b.dir_deg);
     EXPECT_GT(b.theta_rms_deg, 2 * a.theta_rms_deg) << a.id;
   }
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
@@ -248,14 +250,18 @@ void check_through_lens(double scale, double run_s, double free_s, const Toleran
 // speed 3 %, θ_xz RMS 0.15°, φ RMS 3°.
 constexpr Tolerances kSmall{0.3, 4.0, 0.03, 0.15, 3.0};
 TEST(WindDirection, SmallCampaign) { check_campaign(1.0 / 3, 16, 20, kSmall, "small"); }
-TEST(WindDirection, SmallCampaignThroughLens) { check_through_lens(1.0 / 3, 16, 20, kSmall, "small"); }
+TEST(WindDirection, SmallCampaignThroughLens) {
+  check_through_lens(1.0 / 3, 16, 20, kSmall, "small");
+}
 
 // Bench: 1080p, 30 s runs, a 45 s free swing; the target: direction within 3°,
 // speed within 2 % (φ RMS 1°), θ_xz RMS 0.05° square on and 0.02° through the
 // calibrated lens (calibration RMS within 0.3 px). The fitted tilt: within
 // 0.1° square on, 0.2° through the lens (measured 0.12° off there, 6 of its
 // σ; camera_pose.h says why that σ is a lower bound).
-TEST(WindDirection, FullScale) { check_campaign(1.0, 30, 45, {0.1, 3.0, 0.02, 0.05, 1.0}, "1080p"); }
+TEST(WindDirection, FullScale) {
+  check_campaign(1.0, 30, 45, {0.1, 3.0, 0.02, 0.05, 1.0}, "1080p");
+}
 TEST(WindDirection, FullScaleThroughLens) {
   check_through_lens(1.0, 30, 45, {0.2, 3.0, 0.02, 0.02, 1.0}, "1080p");
 }

@@ -60,8 +60,8 @@ TEST(SphericalRk4, AgreesWithTheCartesianSimulatorAwayFromThePole) {
 
 TEST(SphericalRk4, BreaksDownAtThePole) {
   const model::Scenario sc = model::preset_scenario("fig7");  // starts at θ = 0
-  const SphericalTrajectory sph = simulate_spherical(sc.params, sc.wind(), 0, 0, 0, 0, 1.0, 0.01,
-                                                     sc.max_step_s);
+  const SphericalTrajectory sph =
+      simulate_spherical(sc.params, sc.wind(), 0, 0, 0, 0, 1.0, 0.01, sc.max_step_s);
   EXPECT_DOUBLE_EQ(sph.first_non_finite_t_s, 0.01);
 }
 

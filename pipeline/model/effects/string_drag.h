@@ -65,8 +65,7 @@ struct StringDrag {
   }
 
   template <typename P, typename T>
-  static T planar_force(const P& par, const T& c, const T& theta, const T& theta_dot,
-                        const T& W) {
+  static T planar_force(const P& par, const T& c, const T& theta, const T& theta_dot, const T& W) {
     using std::cos;
     using std::sqrt;
     if (value_of(c) == 0.0) return T(0);
