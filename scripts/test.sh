@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+# Formatting first: it takes a few seconds and names each file that is off.
+bash scripts/lint.sh
 build=${WINDBOB_BUILD_DIR:-build}
 jobs=${WINDBOB_JOBS:-$(nproc)}
 # ccache (installed by setup.sh) makes a rebuild, or a second clone's build, fast.
