@@ -30,21 +30,14 @@ struct TrackerParams {
   double roi_speed_factor = 0.8;
   double roi_extra_px = 8;
   int max_missed_frames = 15;
-  // Centre from coverage-weighted moments (a luma+chroma coverage model over a
-  // band around the mask) instead of the filled mask's centroid. Better on
-  // clean, ffmpeg-encoded clips (tests: 0.26 vs 0.7 px); worse so far on
-  // windbob-synth videos, hence off by default. The mask's threshold is
-  // alpha_threshold of the ball's chroma.
-  bool coverage_weighted_centre = false;
   // Centre from coverage-weighted moments over a box around the ball (luma
   // contrast plus chroma_weight x the chroma coverage, each against a plane
   // fitted to the box's border) minus the offset those moments show on the still
   // ball of the first frames against its luma outline's centre. Shading, glare
   // and chroma siting move the moments by a fixed offset that motion blur
   // keeps, whereas they bias a thresholded mask by an amount that grows with
-  // the blur. Used unless coverage_weighted_centre; the background under the
-  // ball is the learnt one (static_background) where it is known, else planes
-  // fitted to the box's border, and where that border is cluttered the mask
+  // the blur. The background under the ball is the learnt one (static_background) where it is
+  // known, else planes fitted to the box's border, and where that border is cluttered the mask
   // centroid is the fallback.
   // Only for balls of at least calibrated_centre_min_radius_px: on smaller ones
   // (quarter scale) chroma is too coarse for it (measured: the free swing's
@@ -118,7 +111,6 @@ inline nlohmann::json to_json(const TrackerParams& p) {
           {"roi_speed_factor", p.roi_speed_factor},
           {"roi_extra_px", p.roi_extra_px},
           {"max_missed_frames", p.max_missed_frames},
-          {"coverage_weighted_centre", p.coverage_weighted_centre},
           {"calibrated_centre", p.calibrated_centre},
           {"chroma_weight", p.chroma_weight},
           {"calibrated_centre_min_radius_px", p.calibrated_centre_min_radius_px},
