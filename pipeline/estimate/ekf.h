@@ -12,18 +12,15 @@
 #include <vector>
 
 #include "pipeline/estimate/angle_history.h"
+#include "pipeline/estimate/still_noise.h"
 #include "pipeline/model/parameters.h"
 
 namespace windbob::estimate {
 
 // Defaults suit 30 fps video of the standard ball; see each line for what it
 // means physically. All are settable from windbob-estimate.
-struct EkfOptions {
-  // σ of v_k; 0 measures it on the still start, or on the whole run when the
-  // still start has no angles (theta_noise in still_noise.h).
-  double measurement_noise_rad = 0;
-  double still_duration_s = 1.5;
-  double min_measurement_noise_rad = 1e-5;  // floor for noise-free input
+// σ of v_k comes from AngleNoiseOptions (theta_noise in still_noise.h).
+struct EkfOptions : AngleNoiseOptions {
   // Spectral density of Ẇ (white): W drifts by sqrt(q·t), e.g. 0.1 m/s in 1 s
   // for the default. Larger tracks gusts faster and is noisier.
   double wind_walk_m2_s3 = 0.01;

@@ -5,16 +5,13 @@
 // planar equation: the W for which θ̈(θ, θ̇ = 0, W) = 0.
 
 #include "pipeline/estimate/angle_history.h"
+#include "pipeline/estimate/still_noise.h"
 #include "pipeline/model/parameters.h"
 
 namespace windbob::estimate {
 
-struct EquilibriumOptions {
-  // σ of θ; 0 measures it (theta_noise in still_noise.h).
-  double measurement_noise_rad = 0;
-  double still_duration_s = 1.5;
-  double min_measurement_noise_rad = 1e-5;  // floor for noise-free input
-};
+// σ of θ for the estimate's σ (theta_noise in still_noise.h).
+struct EquilibriumOptions : AngleNoiseOptions {};
 
 // The wind that holds the ball still at θ (NaN beyond 100 m/s).
 double wind_from_equilibrium(const model::ParamsD& params, double theta_rad);

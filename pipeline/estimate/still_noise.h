@@ -35,6 +35,16 @@ double run_theta_noise_rad(const AngleHistory& h);
 // consecutive angles exist.
 double moving_theta_noise_rad(const AngleHistory& h, double still_duration_s);
 
+// How an estimator learns σ of θ: told it, or measured on the run (theta_noise
+// below), never below the floor.
+struct AngleNoiseOptions {
+  // σ of θ; 0 measures it on the still start, or on the whole run when the
+  // still start has no angles.
+  double measurement_noise_rad = 0;
+  double still_duration_s = 1.5;
+  double min_measurement_noise_rad = 1e-5;  // floor for noise-free input
+};
+
 // The angle noise the estimators use and where it came from.
 struct NoiseEstimate {
   double sigma_rad = 0;
