@@ -14,18 +14,6 @@
 namespace windbob::reference {
 namespace {
 
-void BM_ReferenceOneMinuteFreeSwing(benchmark::State& state) {
-  const Physics P;
-  const State init = state_from_angles(P.length_m, 84 * std::numbers::pi / 180, 0, 0, 0);
-  for (auto _ : state) {
-    auto s = simulate(P, steady_wind({0, 0}), init, 60.0, 1 / 30.0);
-    benchmark::DoNotOptimize(s.back().p_m);
-  }
-  state.counters["sim_s_per_s"] =
-      benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
-}
-BENCHMARK(BM_ReferenceOneMinuteFreeSwing)->Unit(benchmark::kMillisecond);
-
 WindFn gusty_wind(double mean_m_s, double rms_fraction) {
   constexpr double grid_s = 0.005;
   auto gust = std::make_shared<std::vector<double>>();
@@ -46,12 +34,16 @@ WindFn gusty_wind(double mean_m_s, double rms_fraction) {
   };
 }
 
-void BM_ReferenceOneMinuteGustyWind(benchmark::State& state) {
+// Argument: 0 the free swing from 84° in still air; 1 the gusty 5 m/s run; 2 the
+// same with added mass and buoyancy (the dw/dt term).
+void BM_ReferenceOneMinute(benchmark::State& state) {
   Physics P;
-  P.drag_coefficient = 0.5;
-  if (state.range(0)) P.added_mass_coeff = 0.5, P.buoyancy = true;  // with dw/dt
-  const WindFn wind = gusty_wind(5.0, 0.03);
-  const State init = state_from_angles(P.length_m, 0, 0, 0, 0);
+  const bool free_swing = state.range(0) == 0;
+  if (!free_swing) P.drag_coefficient = 0.5;
+  if (state.range(0) == 2) P.added_mass_coeff = 0.5, P.buoyancy = true;
+  const WindFn wind = free_swing ? steady_wind({0, 0}) : gusty_wind(5.0, 0.03);
+  const double theta0_rad = free_swing ? 84 * std::numbers::pi / 180 : 0.0;
+  const State init = state_from_angles(P.length_m, theta0_rad, 0, 0, 0);
   for (auto _ : state) {
     auto s = simulate(P, wind, init, 60.0, 1 / 30.0);
     benchmark::DoNotOptimize(s.back().p_m);
@@ -59,7 +51,7 @@ void BM_ReferenceOneMinuteGustyWind(benchmark::State& state) {
   state.counters["sim_s_per_s"] =
       benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_ReferenceOneMinuteGustyWind)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReferenceOneMinute)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace windbob::reference

@@ -1,6 +1,7 @@
 #include "datasets/reference/reference_pendulum.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <boost/numeric/odeint.hpp>
@@ -193,13 +194,12 @@ std::vector<Sample> simulate(const Physics& physics, const WindFn& wind, const S
   if (!(sample_dt_s > 0))
     throw std::invalid_argument("reference::simulate: sample interval must be > 0");
   Simulator sim(physics, wind, initial, 0.0, tol);
-  const long n = static_cast<long>(std::floor(duration_s / sample_dt_s + 1e-9)) + 1;
-  std::vector<Sample> out;
-  out.reserve(static_cast<size_t>(n));
-  for (long k = 0; k < n; ++k) {
-    sim.advance_to(static_cast<double>(k) * sample_dt_s);
-    out.push_back(sim.sample());
-  }
+  std::vector<Sample> out(static_cast<size_t>(std::floor(duration_s / sample_dt_s + 1e-9)) + 1);
+  // Each sample time from its index, so no round-off accumulates in the clock.
+  std::generate(out.begin(), out.end(), [&sim, sample_dt_s, k = 0L]() mutable {
+    sim.advance_to(static_cast<double>(k++) * sample_dt_s);
+    return sim.sample();
+  });
   return out;
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -11,10 +12,11 @@ WindFn steady_wind(const Eigen::Vector2d& wind_m_s) {
 
 WindFn ramped_wind(const Eigen::Vector2d& wind_m_s, double start_s, double ramp_s) {
   return [=](double t_s) -> Eigen::Vector2d {
-    if (t_s <= start_s) return Eigen::Vector2d::Zero();
-    if (ramp_s <= 0 || t_s >= start_s + ramp_s) return wind_m_s;
+    // Progress through the ramp, 0 before it and 1 after (a zero ramp is a step).
+    const double progress =
+        ramp_s > 0 ? std::clamp((t_s - start_s) / ramp_s, 0.0, 1.0) : (t_s > start_s ? 1.0 : 0.0);
     // Half a cosine: the blower's speed and its rate both start and end smoothly.
-    return (0.5 - 0.5 * std::cos(std::numbers::pi * (t_s - start_s) / ramp_s)) * wind_m_s;
+    return (0.5 - 0.5 * std::cos(std::numbers::pi * progress)) * wind_m_s;
   };
 }
 
