@@ -26,34 +26,34 @@ void BM_SimulateRun60s(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulateRun60s)->Unit(benchmark::kMillisecond);
 
-void BM_RenderFrame1080p(benchmark::State& state) {
-  const CampaignSpec spec = bench_spec(10);
-  const RunTruth truth = simulate_run(spec, 0);
-  const PinholeCamera camera = campaign_camera(spec);
-  FrameRenderer renderer(paint_background(camera, {}), {});
+// A 10 s free swing at full size, rendered frame after frame (cycling).
+struct RenderedRun {
+  CampaignSpec spec = bench_spec(10);
+  RunTruth truth = simulate_run(spec, 0);
+  PinholeCamera camera = campaign_camera(spec);
+  FrameRenderer renderer{paint_background(camera, {}), {}};
   size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(renderer.render(frame_content(spec, camera, truth, k)).data);
+  const cv::Mat& next_frame() {
+    const cv::Mat& frame = renderer.render(frame_content(spec, camera, truth, k));
     k = (k + 1) % truth.frames.size();
+    return frame;
   }
+};
+
+void BM_RenderFrame1080p(benchmark::State& state) {
+  RenderedRun run;
+  for (auto _ : state) benchmark::DoNotOptimize(run.next_frame().data);
   state.SetItemsProcessed(state.iterations());  // frames
 }
 BENCHMARK(BM_RenderFrame1080p)->Unit(benchmark::kMillisecond);
 
 void BM_RenderAndEncodeFrame1080p(benchmark::State& state) {
-  const CampaignSpec spec = bench_spec(10);
-  const RunTruth truth = simulate_run(spec, 0);
-  const PinholeCamera camera = campaign_camera(spec);
-  FrameRenderer renderer(paint_background(camera, {}), {});
+  RenderedRun run;
   const std::string path =
       (std::filesystem::temp_directory_path() / "windbob_synth_bench.mp4").string();
   {
-    VideoWriter video(path, camera.width_px, camera.height_px, 30, 1, spec.encoder);
-    size_t k = 0;
-    for (auto _ : state) {
-      video.write(renderer.render(frame_content(spec, camera, truth, k)));
-      k = (k + 1) % truth.frames.size();
-    }
+    VideoWriter video(path, run.camera.width_px, run.camera.height_px, 30, 1, run.spec.encoder);
+    for (auto _ : state) video.write(run.next_frame());
     video.finish();
   }
   std::filesystem::remove(path);

@@ -23,36 +23,39 @@ const SimulatedRun& one_minute() {
   return run;
 }
 
-void BM_Ekf60s(benchmark::State& state) {
+// Times `estimate(params, history)` over the minute; with frames_per_s, the
+// rate in frames of video per second of CPU.
+template <typename Estimate>
+void time_minute(benchmark::State& state, Estimate&& estimate, bool frames_per_s = true) {
   const SimulatedRun& run = one_minute();
   const model::ParamsD P;
-  for (auto _ : state) benchmark::DoNotOptimize(run_ekf(P, run.history));
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(run.history.size()),
-                                                  benchmark::Counter::kIsIterationInvariantRate);
+  for (auto _ : state) benchmark::DoNotOptimize(estimate(P, run.history));
+  if (frames_per_s)
+    state.counters["frames/s"] = benchmark::Counter(static_cast<double>(run.history.size()),
+                                                    benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Ekf60s(benchmark::State& state) {
+  time_minute(state, [](const auto& P, const auto& h) { return run_ekf(P, h); });
 }
 BENCHMARK(BM_Ekf60s)->Unit(benchmark::kMillisecond);
 
 void BM_EkfAndSmoother60s(benchmark::State& state) {
-  const SimulatedRun& run = one_minute();
-  const model::ParamsD P;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(smoothed_wind(run.history, rts_smooth(run_ekf(P, run.history))));
+  const auto ekf_and_smoother = [](const auto& P, const auto& h) {
+    return smoothed_wind(h, rts_smooth(run_ekf(P, h)));
+  };
+  time_minute(state, ekf_and_smoother, false);
 }
 BENCHMARK(BM_EkfAndSmoother60s)->Unit(benchmark::kMillisecond);
 
 void BM_Dynamic60s(benchmark::State& state) {
-  const SimulatedRun& run = one_minute();
-  const model::ParamsD P;
-  for (auto _ : state) benchmark::DoNotOptimize(estimate_dynamic(P, run.history));
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(run.history.size()),
-                                                  benchmark::Counter::kIsIterationInvariantRate);
+  time_minute(state, [](const auto& P, const auto& h) { return estimate_dynamic(P, h); });
 }
 BENCHMARK(BM_Dynamic60s)->Unit(benchmark::kMillisecond);
 
 void BM_Equilibrium60s(benchmark::State& state) {
-  const SimulatedRun& run = one_minute();
-  const model::ParamsD P;
-  for (auto _ : state) benchmark::DoNotOptimize(estimate_equilibrium(P, run.history));
+  time_minute(
+      state, [](const auto& P, const auto& h) { return estimate_equilibrium(P, h); }, false);
 }
 BENCHMARK(BM_Equilibrium60s)->Unit(benchmark::kMicrosecond);
 
