@@ -86,10 +86,8 @@ void yuv_roi_to_bgr(const video::YuvFrame& f, const cv::Rect& roi, cv::Mat& bgr,
   convert(y, u, v, f.matrix, bgr);
 }
 
-void yuv_frame_to_bgr_half(const video::YuvFrame& f, cv::Mat& bgr) {
+void half_chroma(const video::YuvFrame& f, cv::Mat& u, cv::Mat& v) {
   const cv::Size half((f.y.cols + 1) / 2, (f.y.rows + 1) / 2);
-  cv::Mat y, u, v;
-  cv::resize(f.y, y, half, 0, 0, cv::INTER_AREA);
   if (f.u.size() == half) {
     u = f.u;
     v = f.v;
@@ -97,6 +95,12 @@ void yuv_frame_to_bgr_half(const video::YuvFrame& f, cv::Mat& bgr) {
     cv::resize(f.u, u, half, 0, 0, cv::INTER_AREA);
     cv::resize(f.v, v, half, 0, 0, cv::INTER_AREA);
   }
+}
+
+void yuv_frame_to_bgr_half(const video::YuvFrame& f, cv::Mat& bgr) {
+  cv::Mat y, u, v;
+  half_chroma(f, u, v);
+  cv::resize(f.y, y, u.size(), 0, 0, cv::INTER_AREA);
   convert(y, u, v, f.matrix, bgr);
 }
 

@@ -32,6 +32,9 @@ void yuv_roi_to_bgr(const video::YuvFrame& frame, const cv::Rect& roi, cv::Mat& 
                     ChromaSiting siting = {});
 // The whole frame at half resolution (luma averaged 2x2), for searching.
 void yuv_frame_to_bgr_half(const video::YuvFrame& frame, cv::Mat& bgr);
+// The frame's chroma planes at half the luma resolution: 4:2:0's own planes,
+// others resized.
+void half_chroma(const video::YuvFrame& frame, cv::Mat& u, cv::Mat& v);
 
 // 255 where an HSV image is inside the range.
 void hsv_mask(const cv::Mat& hsv, const HsvRange& range, cv::Mat& mask);

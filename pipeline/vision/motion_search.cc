@@ -8,23 +8,12 @@
 #include "pipeline/core/median.h"
 #include "pipeline/vision/blobs.h"
 #include "pipeline/vision/calibration.h"
+#include "pipeline/vision/colour.h"
 #include "pipeline/vision/temporal_median.h"
 
 namespace windbob::vision {
 
 namespace {
-
-// Chroma at half the luma resolution (what 4:2:0 stores; others resized).
-void half_chroma(const video::YuvFrame& f, cv::Mat& u, cv::Mat& v) {
-  const cv::Size half((f.y.cols + 1) / 2, (f.y.rows + 1) / 2);
-  if (f.u.size() == half) {
-    u = f.u;
-    v = f.v;
-  } else {
-    cv::resize(f.u, u, half, 0, 0, cv::INTER_AREA);
-    cv::resize(f.v, v, half, 0, 0, cv::INTER_AREA);
-  }
-}
 
 struct Candidate {
   int frame = 0;
