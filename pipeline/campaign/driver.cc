@@ -209,8 +209,9 @@ void install_stop_signal_handlers() {
 
 void clear_stop_requests() { g_stop_requests.store(0); }
 
-DriverResult run_campaign(const std::string& manifest_path, const DriverOptions& options,
+DriverResult run_campaign(const std::string& manifest_arg, const DriverOptions& options,
                           const std::vector<StageEntry>& all_stages) {
+  const std::string manifest_path = manifest_file(manifest_arg);
   std::string known;
   for (const auto& s : all_stages) known += (known.empty() ? "" : ", ") + s.name;
   auto is_stage = [&](const std::string& name) {

@@ -330,8 +330,19 @@ ApparatusAndCamera apparatus_and_camera_from_text(const std::string& text,
   return out;
 }
 
+std::string manifest_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) return path;
+  const fs::path file = fs::path(path) / "manifest.json";
+  if (!fs::exists(file, ec))
+    throw InputError(path, "",
+                     "is a folder with no manifest.json (windbob init " + path + " writes one)");
+  return file.string();
+}
+
 Manifest read_manifest(const std::string& path, const ManifestReadOptions& options) {
-  return manifest_from_json(JsonReader::parse_file(path), path, options);
+  const std::string file = manifest_file(path);
+  return manifest_from_json(JsonReader::parse_file(file), file, options);
 }
 
 nlohmann::json manifest_to_json(const Manifest& m, const std::string& base_dir) {

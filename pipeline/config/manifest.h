@@ -122,7 +122,12 @@ struct ManifestReadOptions {
   bool require_files = true;  // videos, logs and calibration files must exist
 };
 
-// Reads and validates `path`; throws windbob::InputError.
+// The manifest a path names: the path itself, or for a folder the manifest.json
+// in it (what `windbob init FOLDER` writes).
+std::string manifest_file(const std::string& path);
+
+// Reads and validates `path` (a file, or a folder with manifest.json); throws
+// windbob::InputError.
 Manifest read_manifest(const std::string& path, const ManifestReadOptions& options = {});
 // Validates an already parsed document; relative paths resolve against the folder
 // of `file`.

@@ -230,6 +230,26 @@ TEST_F(ManifestTest, BadSyntaxAndMissingFileNameTheFile) {
   EXPECT_THROW(read_manifest((dir_ / "absent.json").string()), InputError);
 }
 
+// A folder stands for its manifest.json; a folder without one is an error that
+// names the folder and says how to make one.
+TEST_F(ManifestTest, AFolderNamesTheManifestInIt) {
+  write(good());
+  const Manifest m = read_manifest(dir_.string());
+  EXPECT_EQ(m.campaign, "lab");
+  EXPECT_EQ(fs::path(m.runs[1].video), (dir_ / "videos/t40.mp4").lexically_normal());
+  EXPECT_EQ(manifest_file(dir_.string()), (dir_ / "manifest.json").string());
+  const std::string file = (dir_ / "manifest.json").string();
+  EXPECT_EQ(manifest_file(file), file);
+  try {
+    read_manifest((dir_ / "videos").string());
+    ADD_FAILURE() << "no error for a folder without manifest.json";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir_ / "videos").string());
+    EXPECT_NE(std::string(e.what()).find("no manifest.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("windbob init"), std::string::npos) << e.what();
+  }
+}
+
 // "_comment" is a note in any object; other unknown keys stay errors.
 TEST_F(ManifestTest, NotesAreAllowedEverywhere) {
   json doc = good();

@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
   o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::string> force;
   bool plain = false;
-  run->add_option("MANIFEST", manifest, "the campaign's manifest.json")->required();
+  run->add_option("MANIFEST", manifest, "the campaign's manifest.json, or the folder holding it")
+      ->required();
   run->add_option("--store", o.store_path,
                   "the SQLite store (default: next to the manifest, named after the campaign)");
   run->add_option("--jobs,-j", o.jobs, "runs processed in parallel")
