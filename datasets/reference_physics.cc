@@ -5,6 +5,23 @@
 
 #include <stdexcept>
 
+// The reference's physics as JSON, key = field name (the truth file's "physics").
+namespace windbob::reference {
+NLOHMANN_JSON_SERIALIZE_ENUM(DragLaw::Kind, {{DragLaw::Kind::kConstant, "constant"},
+                                             {DragLaw::Kind::kPowerLaw, "power_law"},
+                                             {DragLaw::Kind::kSphereCurve, "sphere_curve"}})
+NLOHMANN_JSON_SERIALIZE_ENUM(WindProfile::Kind, {{WindProfile::Kind::kUniform, "uniform"},
+                                                 {WindProfile::Kind::kLinear, "linear"},
+                                                 {WindProfile::Kind::kGaussian, "gaussian"}})
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DragLaw, kind, exponent, reference_re, scale)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(WindProfile, kind, shear_per_m, half_width_m)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Physics, mass_kg, diameter_m, length_m, air_density_kg_m3,
+                                   air_viscosity_pa_s, gravity_m_s2, drag_coefficient, drag_law,
+                                   wind_profile, added_mass_coeff, buoyancy, linear_damping_kg_s,
+                                   pivot_friction_torque_n_m, pivot_stiffness_n_m_rad, wake_deficit,
+                                   wake_speed_m_s, string_diameter_m, string_drag_coefficient)
+}  // namespace windbob::reference
+
 namespace windbob::synth {
 
 reference::Physics physics_for(const CampaignSpec& spec) {
@@ -83,40 +100,10 @@ reference::Physics with_physics_effects(reference::Physics P, const EffectValues
 }
 
 nlohmann::json physics_to_json(const reference::Physics& P) {
-  using DK = reference::DragLaw::Kind;
-  using PK = reference::WindProfile::Kind;
-  const char* law = P.drag_law.kind == DK::kConstant   ? "constant"
-                    : P.drag_law.kind == DK::kPowerLaw ? "power_law"
-                                                       : "sphere_curve";
-  const char* profile = P.wind_profile.kind == PK::kUniform  ? "uniform"
-                        : P.wind_profile.kind == PK::kLinear ? "linear"
-                                                             : "gaussian";
-  return {{"mass_kg", P.mass_kg},
-          {"diameter_m", P.diameter_m},
-          {"length_m", P.length_m},
-          {"air_density_kg_m3", P.air_density_kg_m3},
-          {"air_viscosity_pa_s", P.air_viscosity_pa_s},
-          {"gravity_m_s2", P.gravity_m_s2},
-          {"drag_coefficient", P.drag_coefficient},
-          {"drag_law",
-           {{"kind", law},
-            {"exponent", P.drag_law.exponent},
-            {"reference_re", P.drag_law.reference_re},
-            {"scale", P.drag_law.scale}}},
-          {"wind_profile",
-           {{"kind", profile},
-            {"shear_per_m", P.wind_profile.shear_per_m},
-            {"half_width_m", P.wind_profile.half_width_m}}},
-          {"added_mass_coeff", P.added_mass_coeff},
-          {"buoyancy", P.buoyancy},
-          {"froude_krylov", P.buoyancy || P.added_mass_coeff != 0},
-          {"linear_damping_kg_s", P.linear_damping_kg_s},
-          {"pivot_friction_torque_n_m", P.pivot_friction_torque_n_m},
-          {"pivot_stiffness_n_m_rad", P.pivot_stiffness_n_m_rad},
-          {"wake_deficit", P.wake_deficit},
-          {"wake_speed_m_s", P.wake_speed_m_s},
-          {"string_diameter_m", P.string_diameter_m},
-          {"string_drag_coefficient", P.string_drag_coefficient}};
+  nlohmann::json j = P;
+  // Whether the flow's acceleration pushes the ball (it does with added mass).
+  j["froude_krylov"] = P.buoyancy || P.added_mass_coeff != 0;
+  return j;
 }
 
 }  // namespace windbob::synth

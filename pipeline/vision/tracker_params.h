@@ -8,6 +8,31 @@
 
 #include "pipeline/vision/colour.h"
 
+// OpenCV's small vectors as JSON arrays, an empty optional as null.
+namespace nlohmann {
+template <>
+struct adl_serializer<cv::Vec3d> {
+  static void to_json(json& j, const cv::Vec3d& v) { j = {v[0], v[1], v[2]}; }
+  static void from_json(const json& j, cv::Vec3d& v) {
+    for (int i = 0; i < 3; ++i) v[i] = j.at(i).get<double>();
+  }
+};
+template <>
+struct adl_serializer<cv::Point2d> {
+  static void to_json(json& j, const cv::Point2d& p) { j = {p.x, p.y}; }
+  static void from_json(const json& j, cv::Point2d& p) {
+    p = {j.at(0).get<double>(), j.at(1).get<double>()};
+  }
+};
+template <typename T>
+struct adl_serializer<std::optional<T>> {
+  static void to_json(json& j, const std::optional<T>& v) { j = v ? json(*v) : json(); }
+  static void from_json(const json& j, std::optional<T>& v) {
+    v = j.is_null() ? std::nullopt : std::optional<T>(j.get<T>());
+  }
+};
+}  // namespace nlohmann
+
 namespace windbob::vision {
 
 struct TrackerParams {
@@ -20,10 +45,9 @@ struct TrackerParams {
   double min_area_fraction = 0.9;
   double radius_tolerance = 0.12;
   double min_solidity = 0.9;
-  double max_radial_spread_radii = 0.05;
-  double max_asymmetry = 0.065;   // area fraction unlike its 180° turn (blurred or not)  //
-                                  // outline's RMS deviation from a circle (at least 0.6 px)
-  double blur_elongation = 1.15;  // above: blurred, Hough check skipped
+  double max_radial_spread_radii = 0.05;  // outline's RMS deviation from a circle (≥ 0.6 px)
+  double max_asymmetry = 0.065;           // area fraction unlike its 180° turn (blurred or not)
+  double blur_elongation = 1.15;          // above: blurred, Hough check skipped
   // Region of interest around the predicted centre: half-size =
   // roi_radii * r + roi_speed_factor * speed + roi_extra_px (grows while missing).
   double roi_radii = 1.8;
@@ -98,45 +122,20 @@ struct TrackerParams {
   ChromaSiting siting{0.5, 0.5};
 };
 
-inline nlohmann::json to_json(const TrackerParams& p) {
-  return {{"min_radius_px", p.min_radius_px},
-          {"max_radius_fraction", p.max_radius_fraction},
-          {"min_area_fraction", p.min_area_fraction},
-          {"radius_tolerance", p.radius_tolerance},
-          {"min_solidity", p.min_solidity},
-          {"max_radial_spread_radii", p.max_radial_spread_radii},
-          {"max_asymmetry", p.max_asymmetry},
-          {"blur_elongation", p.blur_elongation},
-          {"roi_radii", p.roi_radii},
-          {"roi_speed_factor", p.roi_speed_factor},
-          {"roi_extra_px", p.roi_extra_px},
-          {"max_missed_frames", p.max_missed_frames},
-          {"calibrated_centre", p.calibrated_centre},
-          {"chroma_weight", p.chroma_weight},
-          {"calibrated_centre_min_radius_px", p.calibrated_centre_min_radius_px},
-          {"static_background", p.static_background},
-          {"rim_only_max_speed_radii", p.rim_only_max_speed_radii},
-          {"in_flight_calibration_max_speed_px", p.in_flight_calibration_max_speed_px},
-          {"in_flight_calibration_frames", p.in_flight_calibration_frames},
-          {"alpha_threshold", p.alpha_threshold},
-          {"max_background_luma_rms", p.max_background_luma_rms},
-          {"min_coverage_fraction", p.min_coverage_fraction},
-          {"max_background_alpha_rms", p.max_background_alpha_rms},
-          {"prior_low", {p.prior.low[0], p.prior.low[1], p.prior.low[2]}},
-          {"prior_high", {p.prior.high[0], p.prior.high[1], p.prior.high[2]}},
-          {"prior_hue", p.prior_hue},
-          {"calibration_frames", p.calibration_frames},
-          {"still_max_motion_px", p.still_max_motion_px},
-          {"run_sample_frames", p.run_sample_frames},
-          {"motion_chroma_threshold", p.motion_chroma_threshold},
-          {"motion_min_solidity", p.motion_min_solidity},
-          {"motion_max_elongation", p.motion_max_elongation},
-          {"motion_round_elongation", p.motion_round_elongation},
-          {"pivot_px",
-           p.pivot_px ? nlohmann::json{p.pivot_px->x, p.pivot_px->y} : nlohmann::json()},
-          {"length_in_ball_radii",
-           p.length_in_ball_radii ? nlohmann::json(*p.length_in_ball_radii) : nlohmann::json()},
-          {"chroma_siting_px", {p.siting.x_px, p.siting.y_px}}};
-}
+// As JSON, key = field name (nlohmann's macros, with the serializers above).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(HsvRange, low, high)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ChromaSiting, x_px, y_px)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(
+    TrackerParams, min_radius_px, max_radius_fraction, min_area_fraction, radius_tolerance,
+    min_solidity, max_radial_spread_radii, max_asymmetry, blur_elongation, roi_radii,
+    roi_speed_factor, roi_extra_px, max_missed_frames, calibrated_centre, chroma_weight,
+    calibrated_centre_min_radius_px, static_background, rim_only_max_speed_radii,
+    in_flight_calibration_max_speed_px, in_flight_calibration_frames, alpha_threshold,
+    max_background_luma_rms, min_coverage_fraction, max_background_alpha_rms, prior, prior_hue,
+    calibration_frames, still_max_motion_px, run_sample_frames, motion_chroma_threshold,
+    motion_min_solidity, motion_max_elongation, motion_round_elongation, pivot_px,
+    length_in_ball_radii, siting)
+
+inline nlohmann::json to_json(const TrackerParams& p) { return p; }
 
 }  // namespace windbob::vision
