@@ -38,9 +38,7 @@ struct DiagnoseOptions {
   // residuals, plus the prior) below −bic_threshold, at least `min_explained` of
   // the excess residual variance (over the noise floor) explained, and held-out
   // error down by `min_heldout_gain`.
-  double bic_threshold = 10;
-  double min_explained = 0.2;
-  double min_heldout_gain = 0.02;
+  double bic_threshold = 10, min_explained = 0.2, min_heldout_gain = 0.02;
   // Look-alikes: significant admissible candidates whose score is within this
   // margin of the best's explain the data equally well (10: "strong evidence"
   // on the BIC scale separates them).
@@ -52,8 +50,7 @@ struct DiagnoseOptions {
   double unexplained_ratio = 3.0;
   double heldout_fraction = 0.4;  // last part of every run predicted, not fitted
   // Out-of-plane: |mean φ| ≥ this many standard errors and ≥ min_azimuth.
-  double phi_sigmas = 5;
-  double min_azimuth_rad = 0.5 * 3.14159265358979 / 180;
+  double phi_sigmas = 5, min_azimuth_rad = 0.5 * 3.14159265358979 / 180;
   // Turbulence: settled residual variance over noise² at least this ratio.
   double turbulence_variance_ratio = 4;
   // … and a campaign intensity of at least this (below, gusts and the tracker's

@@ -83,12 +83,12 @@ struct TrackerParams {
   int in_flight_calibration_frames = 8;
   double alpha_threshold = 0.35;
   // The background around the ball must be smooth for the coverage model
-  // (RMS of the ring's luma and alpha about their fitted planes).
-  double max_background_luma_rms = 8;
+  // (RMS of the ring's luma and alpha about their fitted planes); beyond the
+  // alpha limit the track is dropped and the whole frame searched.
+  double max_background_luma_rms = 8, max_background_alpha_rms = 0.08;
   // Total coverage below this fraction of π r²: partly hidden (loose: the
   // coverage model is only approximate on small or compressed balls).
   double min_coverage_fraction = 0.6;
-  double max_background_alpha_rms = 0.08;  // then the track is dropped and the whole frame searched
   // Auto colour calibration: candidates in this broad pink box, the range then
   // fitted to the chosen ball's own pixels in the first frames.
   HsvRange prior{{140, 50, 50}, {179, 255, 255}};
@@ -103,10 +103,8 @@ struct TrackerParams {
   // what differs from the scene by more than this in |ΔCb| + |ΔCr| (8-bit
   // levels), at least this solid, at most this elongated (its coloured half,
   // or blurred); round below motion_round_elongation when sharpest.
-  double motion_chroma_threshold = 12;
-  double motion_min_solidity = 0.8;
-  double motion_max_elongation = 2.5;
-  double motion_round_elongation = 1.3;
+  double motion_chroma_threshold = 12, motion_min_solidity = 0.8;
+  double motion_max_elongation = 2.5, motion_round_elongation = 1.3;
   // Where the string hangs from (manifest camera.pivot_px), when known: the
   // ball starts at rest below it, which tells it from a pink ball elsewhere.
   std::optional<cv::Point2d> pivot_px;
