@@ -33,8 +33,22 @@ t1=$(date +%s)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:fast_unwind_on_malloc=0}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE 'slow|web' -E "$exclude" "$@"
-rc=$?
+log=$(mktemp)
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE 'slow|web' -E "$exclude" "$@" |
+  tee "$log"
+rc=${PIPESTATUS[0]}
+# The sanitizers make the code several times slower, so a test can exceed the
+# time limit it has in a plain build. A timeout is not a sanitizer finding:
+# such tests run again one at a time, and only their second result counts.
+mapfile -t timed_out < <(sed -n 's/^.*Test *#[0-9]*: \([^ ]*\) .*\*\*\*Timeout.*$/\1/p' "$log")
+if ((rc != 0 && ${#timed_out[@]})) &&
+   ! grep -q '\*\*\*Failed\|(Failed)\|\*\*\*Exception\|Not Run' "$log"; then
+  echo "sanitize: ${#timed_out[@]} test(s) timed out under load; again one at a time: ${timed_out[*]}"
+  names=$(printf '%s|' "${timed_out[@]}")
+  ctest --test-dir "$build" --output-on-failure -j 1 -R "^(${names%|})\$"
+  rc=$?
+fi
+rm -f "$log"
 t2=$(date +%s)
 echo "sanitize: build $((t1 - t0)) s, tests $((t2 - t1)) s, ctest exit $rc"
 exit $rc
