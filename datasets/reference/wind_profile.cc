@@ -12,11 +12,12 @@ WindFn steady_wind(const Eigen::Vector2d& wind_m_s) {
 
 WindFn ramped_wind(const Eigen::Vector2d& wind_m_s, double start_s, double ramp_s) {
   return [=](double t_s) -> Eigen::Vector2d {
-    // Progress through the ramp, 0 before it and 1 after (a zero ramp is a step).
-    const double progress =
-        ramp_s > 0 ? std::clamp((t_s - start_s) / ramp_s, 0.0, 1.0) : (t_s > start_s ? 1.0 : 0.0);
-    // Half a cosine: the blower's speed and its rate both start and end smoothly.
-    return (0.5 - 0.5 * std::cos(std::numbers::pi * progress)) * wind_m_s;
+    if (t_s <= start_s) return Eigen::Vector2d::Zero();
+    if (ramp_s <= 0) return wind_m_s;  // a step
+    // Half a cosine over the ramp: the blower's speed and its rate both start
+    // and end smoothly (time into the ramp, at most its length).
+    const double into_s = std::min(t_s - start_s, ramp_s);
+    return (0.5 - 0.5 * std::cos(std::numbers::pi * into_s / ramp_s)) * wind_m_s;
   };
 }
 
