@@ -1,14 +1,11 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "datasets/reference/forces.h"
 
 namespace windbob::reference {
-
-WindFn steady_wind(const Eigen::Vector2d& wind_m_s) {
-  return [wind_m_s](double) { return wind_m_s; };
-}
 
 WindFn ramped_wind(const Eigen::Vector2d& wind_m_s, double start_s, double ramp_s) {
   return [=](double t_s) -> Eigen::Vector2d {
@@ -19,6 +16,11 @@ WindFn ramped_wind(const Eigen::Vector2d& wind_m_s, double start_s, double ramp_
     const double into_s = std::min(t_s - start_s, ramp_s);
     return (0.5 - 0.5 * std::cos(std::numbers::pi * into_s / ramp_s)) * wind_m_s;
   };
+}
+
+// Steady: a step that came before any time.
+WindFn steady_wind(const Eigen::Vector2d& wind_m_s) {
+  return ramped_wind(wind_m_s, -std::numeric_limits<double>::infinity(), 0);
 }
 
 namespace detail {
