@@ -1,6 +1,6 @@
 #pragma once
-// Typed access to what windbob-track measures (schema 002): one detection per
-// frame of a run's timeline, and the settings the tracker used for the run.
+// Typed access to what windbob-track measures (schema 002): the settings the
+// tracker used for a run, and one detection per frame of the run's timeline.
 
 #include <array>
 #include <cstdint>
@@ -11,6 +11,18 @@
 #include "pipeline/store/database.h"
 
 namespace windbob::store {
+
+struct TrackingSettings {
+  std::string colour_source;  // manifest | auto
+  std::array<double, 3> hsv_low{}, hsv_high{};
+  std::string decoder;
+  std::string params_json;
+};
+
+void put_tracking_settings(const Database& db, const std::string& run_id,
+                           const TrackingSettings& settings);
+std::optional<TrackingSettings> get_tracking_settings(const Database& db,
+                                                      const std::string& run_id);
 
 // One frame's ball. status: 'ok' (centre and radius set), 'occluded' (the track
 // expected the ball inside the image but no complete ball was seen), 'lost' (no
@@ -31,17 +43,5 @@ struct Detection {
 void replace_detections(const Database& db, const std::string& run_id,
                         const std::vector<Detection>& detections);
 std::vector<Detection> get_detections(const Database& db, const std::string& run_id);
-
-struct TrackingSettings {
-  std::string colour_source;  // manifest | auto
-  std::array<double, 3> hsv_low{}, hsv_high{};
-  std::string decoder;
-  std::string params_json;
-};
-
-void put_tracking_settings(const Database& db, const std::string& run_id,
-                           const TrackingSettings& settings);
-std::optional<TrackingSettings> get_tracking_settings(const Database& db,
-                                                      const std::string& run_id);
 
 }  // namespace windbob::store
