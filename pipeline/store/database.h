@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -64,6 +66,51 @@ class Statement {
   std::optional<double> column_optional_double(int column) const;
   std::optional<std::string> column_optional_text(int column) const;
 
+  // Reads one column of the current row into `value`; NULL reads as nullopt
+  // into an optional (and as 0 or "" into anything else).
+  void read(int column, double& value) const { value = column_double(column); }
+  void read(int column, std::int64_t& value) const { value = column_int(column); }
+  void read(int column, int& value) const { value = static_cast<int>(column_int(column)); }
+  void read(int column, bool& value) const { value = column_int(column) != 0; }
+  void read(int column, std::string& value) const { value = column_text(column); }
+  template <typename T>
+  void read(int column, std::optional<T>& value) const {
+    if (is_null(column)) {
+      value.reset();
+      return;
+    }
+    T present{};
+    read(column, present);
+    value = std::move(present);
+  }
+  // Reads columns 0..n-1 of the current row into the arguments, in order: the
+  // counterpart of bind_all.
+  template <typename... Values>
+  void read_all(Values&... values) const {
+    int i = 0;
+    (read(i++, values), ...);
+  }
+
+  // Every remaining row, each a default Row filled by read_row(row).
+  template <typename Row, typename ReadRow>
+  std::vector<Row> all_rows(ReadRow read_row) {
+    std::vector<Row> rows;
+    while (step()) {
+      Row row{};
+      read_row(row);
+      rows.push_back(std::move(row));
+    }
+    return rows;
+  }
+  // The next row filled by read_row(row), or nullopt when there is none.
+  template <typename Row, typename ReadRow>
+  std::optional<Row> next_row(ReadRow read_row) {
+    if (!step()) return std::nullopt;
+    Row row{};
+    read_row(row);
+    return row;
+  }
+
  private:
   [[noreturn]] void fail(const std::string& what) const;
   sqlite3* db_;
@@ -84,6 +131,18 @@ class Database {
   Database(const Database&) = delete;
 
   Statement prepare(std::string_view sql) const;
+  // Prepares `sql` and binds every argument in order from index 1.
+  template <typename... Args>
+  Statement query(std::string_view sql, const Args&... args) const {
+    Statement st = prepare(sql);
+    st.bind_all(args...);
+    return st;
+  }
+  // Runs one statement that returns no rows (an insert, update or delete).
+  template <typename... Args>
+  void run(std::string_view sql, const Args&... args) const {
+    query(sql, args...).run();
+  }
   void exec(std::string_view sql) const;  // statements without results
   std::int64_t last_insert_rowid() const;
   int schema_version() const;

@@ -22,8 +22,32 @@ std::string quoted(const std::string& name) {
   return q + "\"";
 }
 
-double optional_or_nan(const Statement& st, int column) {
-  return st.is_null(column) ? kNaN : st.column_double(column);
+// One cell of a column-oriented history: NaN for NULL in the numbers.
+void append_cell(const Statement& st, int column, std::vector<double>& values) {
+  values.push_back(st.is_null(column) ? kNaN : st.column_double(column));
+}
+void append_cell(const Statement& st, int column, std::vector<std::int64_t>& values) {
+  values.push_back(st.column_int(column));
+}
+void append_cell(const Statement& st, int column, std::vector<std::string>& values) {
+  values.push_back(st.column_text(column));
+}
+
+// A run's rows of `table` in frame order, `columns` appended to one vector each
+// after frame and t_s.
+template <typename... Columns>
+void read_frame_history(const Database& db, const std::string& table, const std::string& run_id,
+                        const std::string& columns, std::vector<std::int64_t>& frame,
+                        std::vector<double>& t_s, std::vector<Columns>&... values) {
+  Statement st = db.query("SELECT frame, t_s, " + columns + " FROM " + table +
+                              " WHERE run_id = ? ORDER BY frame",
+                          run_id);
+  while (st.step()) {
+    int column = 0;
+    append_cell(st, column++, frame);
+    append_cell(st, column++, t_s);
+    (append_cell(st, column++, values), ...);
+  }
 }
 
 struct ColumnInfo {
@@ -44,15 +68,13 @@ std::vector<std::string> list_tables(const Database& db) {
   Statement st = db.prepare(
       "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' "
       "ORDER BY name");
-  std::vector<std::string> names;
-  while (st.step()) names.push_back(st.column_text(0));
-  return names;
+  return st.all_rows<std::string>([&](std::string& name) { st.read_all(name); });
 }
 
 bool has_table(const Database& db, const std::string& table) {
-  Statement st = db.prepare(
-      "SELECT 1 FROM sqlite_schema WHERE type = 'table' AND name = ? AND name NOT LIKE 'sqlite_%'");
-  st.bind_all(table);
+  Statement st = db.query(
+      "SELECT 1 FROM sqlite_schema WHERE type = 'table' AND name = ? AND name NOT LIKE 'sqlite_%'",
+      table);
   return st.step();
 }
 
@@ -129,68 +151,46 @@ void insert_rows(const Database& db, const TableDump& dump) {
 }
 
 RunDataCounts count_run_data(const Database& db, const std::string& run_id) {
-  Statement st = db.prepare(
+  Statement st = db.query(
       "SELECT (SELECT count(*) FROM detection WHERE run_id = ?1), "
-      "(SELECT count(*) FROM kinematics WHERE run_id = ?1 AND theta_rad IS NOT NULL)");
-  st.bind_all(run_id);
+      "(SELECT count(*) FROM kinematics WHERE run_id = ?1 AND theta_rad IS NOT NULL)",
+      run_id);
   st.step();
-  return {st.column_int(0), st.column_int(1)};
+  RunDataCounts counts;
+  st.read_all(counts.detections, counts.angles);
+  return counts;
 }
 
 PixelTrack read_pixel_track(const Database& db, const std::string& run_id) {
-  Statement st = db.prepare(
-      "SELECT frame, t_s, cx_px, cy_px, radius_px, status FROM detection WHERE run_id = ? "
-      "ORDER BY frame");
-  st.bind_all(run_id);
   PixelTrack p;
-  while (st.step()) {
-    p.frame.push_back(st.column_int(0));
-    p.t_s.push_back(st.column_double(1));
-    p.cx_px.push_back(optional_or_nan(st, 2));
-    p.cy_px.push_back(optional_or_nan(st, 3));
-    p.radius_px.push_back(optional_or_nan(st, 4));
-    p.status.push_back(st.column_text(5));
-  }
+  read_frame_history(db, "detection", run_id, "cx_px, cy_px, radius_px, status", p.frame, p.t_s,
+                     p.cx_px, p.cy_px, p.radius_px, p.status);
   return p;
 }
 
 AngleTrack read_angle_track(const Database& db, const std::string& run_id) {
-  Statement st = db.prepare(
-      "SELECT frame, t_s, theta_rad, theta_dot_rad_s, theta_ddot_rad_s2 FROM kinematics "
-      "WHERE run_id = ? ORDER BY frame");
-  st.bind_all(run_id);
   AngleTrack a;
-  while (st.step()) {
-    a.frame.push_back(st.column_int(0));
-    a.t_s.push_back(st.column_double(1));
-    a.theta_rad.push_back(optional_or_nan(st, 2));
-    a.theta_dot_rad_s.push_back(optional_or_nan(st, 3));
-    a.theta_ddot_rad_s2.push_back(optional_or_nan(st, 4));
-  }
+  read_frame_history(db, "kinematics", run_id, "theta_rad, theta_dot_rad_s, theta_ddot_rad_s2",
+                     a.frame, a.t_s, a.theta_rad, a.theta_dot_rad_s, a.theta_ddot_rad_s2);
   return a;
 }
 
 std::optional<ImageReference> read_image_reference(const Database& db, const std::string& run_id) {
-  Statement st = db.prepare(
+  Statement st = db.query(
       "SELECT rest_x_px, rest_y_px, pivot_x_px, pivot_y_px, pivot_source FROM reference "
-      "WHERE run_id = ?");
-  st.bind_all(run_id);
-  if (!st.step()) return std::nullopt;
-  return ImageReference{st.column_double(0), st.column_double(1), st.column_double(2),
-                        st.column_double(3), st.column_text(4)};
+      "WHERE run_id = ?",
+      run_id);
+  return st.next_row<ImageReference>([&](ImageReference& r) {
+    st.read_all(r.rest_x_px, r.rest_y_px, r.pivot_x_px, r.pivot_y_px, r.pivot_source);
+  });
 }
 
 std::optional<FilterDescription> read_filter_description(const Database& db,
                                                          const std::string& run_id) {
   Statement st =
-      db.prepare("SELECT method, cutoff_hz, order_n FROM kinematics_filter WHERE run_id = ?");
-  st.bind_all(run_id);
-  if (!st.step()) return std::nullopt;
-  FilterDescription f;
-  f.method = st.column_text(0);
-  f.cutoff_hz = st.column_optional_double(1);
-  if (!st.is_null(2)) f.order_n = st.column_int(2);
-  return f;
+      db.query("SELECT method, cutoff_hz, order_n FROM kinematics_filter WHERE run_id = ?", run_id);
+  return st.next_row<FilterDescription>(
+      [&](FilterDescription& f) { st.read_all(f.method, f.cutoff_hz, f.order_n); });
 }
 
 }  // namespace windbob::store
