@@ -19,9 +19,11 @@ struct Blob {
   double solidity = 0;                    // area / convex hull area
   cv::Rect bbox;                          // image coordinates
   bool touches_edge = false;              // reaches the border of the searched region
-  cv::Mat filled;           // the filled component in mask pixels (bbox at mask scale)
-  double scale = 1;         // image pixels per mask pixel
-  double mask_area_px = 0;  // the filled mask's area
+  cv::Mat filled;    // the filled component in mask pixels (bbox at mask scale)
+  double scale = 1;  // image pixels per mask pixel
+  // area_px is the ball's total coverage (refined): π r² however blurred.
+  bool coverage_area = false;
+  double mask_area_px = 0;  // the filled mask's area (kept when area_px is refined)
   double r_area_px() const { return std::sqrt(area_px / CV_PI); }
   double elongation() const { return r_minor_px > 0 ? r_major_px / r_minor_px : 1e9; }
 };

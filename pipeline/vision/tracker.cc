@@ -371,7 +371,7 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
                                 std::max<std::int64_t>(1, frame.index - history_.back().frame));
   Found f = judge(*best, frame, speed);
   if (f.kind == Found::kBall) calibrate_in_flight(frame, *best, speed);
-  if (f.kind == Found::kBall && calibrated_) {
+  if (f.kind == Found::kBall && !params_.coverage_weighted_centre && calibrated_) {
     // Coverage (luma and chroma) where the background is smooth, else chroma
     // alone where its chroma is, else the mask's centroid.
     // An unblurred ball covers its mask's interior whole: only its rim needs
@@ -399,7 +399,127 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     }
     if (ring_disturbed_) f.kind = Found::kPartial;
   }
+  if (f.kind == Found::kBall && params_.coverage_weighted_centre) {
+    f.blob = refine(*best, roi, frame, speed);
+    // Motion blur spreads the ball's coverage but keeps its total: less than
+    // π r² means part of it is hidden, more that something else joined it.
+    if (f.blob.coverage_area && radius_px_ > 0) {
+      const double full = CV_PI * radius_px_ * radius_px_;
+      if (f.blob.area_px < params_.min_coverage_fraction * full) f.kind = Found::kPartial;
+      if (f.blob.area_px > (2 - params_.min_coverage_fraction) * full) f.kind = Found::kRejected;
+    } else if (asymmetry(*best) > params_.max_asymmetry) {
+      f.kind = Found::kPartial;  // no coverage model here: the mask's shape must do
+    }
+  }
   return f;
+}
+
+Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFrame& frame,
+                         double speed) const {
+  // Subpixel: moments of each pixel's estimated coverage by the ball over the
+  // blob and a band around it (glare holes count as covered). The coverage
+  // model (below) uses luma and chroma together, so neither the ball's shading
+  // nor motion blur biases it, as they bias any threshold. A blurred ball's
+  // faint tails reach further: the band grows with the speed.
+  static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
+  const double band_px = 2 + std::min(40.0, 0.6 * speed);
+  cv::Mat filled = cv::Mat::zeros(roi.size(), CV_8UC1);
+  const cv::Rect at(b.bbox.x - roi.x, b.bbox.y - roi.y, b.filled.cols, b.filled.rows);
+  b.filled.copyTo(filled(at));
+  // Distance from the blob (linear time, whatever the band's width).
+  cv::Mat dist;
+  cv::distanceTransform(~filled, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::Mat interior, band = dist <= band_px, outer = dist <= band_px + 3;
+  cv::erode(filled, interior, k5);  // for the fallback's reference alpha
+  cv::Mat luma;
+  frame.y(roi).convertTo(luma, CV_32F, 1, -black_luma(frame));
+  // The background under the ball — its luma B and its own alpha a_B (a
+  // coloured background object projects onto the ball's chroma too) — as planes
+  // fitted to a ring around the band (a gradient left as a constant would pull
+  // the centre towards one side). With alpha = c s + (1 - c) a_B and
+  // luma = k c s + (1 - c) B: c = 1 - (luma - k alpha) / (B - k a_B).
+  const cv::Mat ring = outer & ~band;
+  cv::Matx33d ata = cv::Matx33d::zeros();
+  cv::Vec3d atb_luma(0, 0, 0), atb_alpha(0, 0, 0);
+  int n_ring = 0;
+  for (int y = 0; y < ring.rows; ++y) {
+    const uchar* rp = ring.ptr<uchar>(y);
+    const float* lp = luma.ptr<float>(y);
+    const float* ap = raw_alpha_.ptr<float>(y);
+    for (int x = 0; x < ring.cols; ++x) {
+      if (!rp[x]) continue;
+      const cv::Vec3d row(1, x, y);
+      ata += row * row.t();
+      atb_luma += row * static_cast<double>(lp[x]);
+      atb_alpha += row * static_cast<double>(ap[x]);
+      ++n_ring;
+    }
+  }
+  cv::Vec3d pl(0, 0, 0), pa(0, 0, 0);
+  const double k = chroma_.luma_per_alpha;
+  bool model_ok = k > 0 && n_ring > 20 && cv::solve(ata, atb_luma, pl, cv::DECOMP_CHOLESKY) &&
+                  cv::solve(ata, atb_alpha, pa, cv::DECOMP_CHOLESKY);
+  if (model_ok) {
+    // A cluttered ring (other objects next to the ball) breaks the planes: then
+    // the filled mask's own centroid is the safer estimate.
+    double sq_l = 0, sq_a = 0;
+    for (int y = 0; y < ring.rows; ++y) {
+      const uchar* rp = ring.ptr<uchar>(y);
+      const float* lp = luma.ptr<float>(y);
+      const float* ap = raw_alpha_.ptr<float>(y);
+      for (int x = 0; x < ring.cols; ++x) {
+        if (!rp[x]) continue;
+        const double dl = lp[x] - (pl[0] + pl[1] * x + pl[2] * y);
+        const double da = ap[x] - (pa[0] + pa[1] * x + pa[2] * y);
+        sq_l += dl * dl;
+        sq_a += da * da;
+      }
+    }
+    if (std::sqrt(sq_l / n_ring) > params_.max_background_luma_rms ||
+        std::sqrt(sq_a / n_ring) > params_.max_background_alpha_rms)
+      return b;
+  }
+  cv::Mat w;
+  if (model_ok) {
+    cv::Mat den(roi.size(), CV_32F);
+    double den_min = 1e9;
+    for (int y = 0; y < den.rows; ++y) {
+      float* dp = den.ptr<float>(y);
+      for (int x = 0; x < den.cols; ++x) {
+        dp[x] =
+            static_cast<float>(pl[0] + pl[1] * x + pl[2] * y - k * (pa[0] + pa[1] * x + pa[2] * y));
+        den_min = std::min(den_min, static_cast<double>(dp[x]));
+      }
+    }
+    // A background the ball barely stands out from: fall back to alpha alone.
+    model_ok = den_min > 15;
+    if (model_ok) w = 1.0 - (luma - raw_alpha_ * k) / den;
+  }
+  if (!model_ok) {
+    const double a_ref = std::max(chroma_.alpha_threshold, cv::mean(alpha_, interior & mask_)[0]);
+    w = alpha_ * (1.0 / a_ref);
+  }
+  // No clamping to [0, 1]: noise and a background gradient then cancel across
+  // the band instead of piling up on one side.
+  cv::min(w, 1.5, w);
+  cv::max(w, -0.5, w);
+  w.setTo(0, ~band);
+  w.setTo(1, filled & ~mask_);  // glare holes: covered by the ball
+  const cv::Moments m = cv::moments(w, false);
+  Blob out = b;
+  if (m.m00 > 0) {
+    const cv::Point2d c(roi.x + m.m10 / m.m00, roi.y + m.m01 / m.m00);
+    // The refinement moves the centre by a fraction of a pixel (more when the
+    // blur has biased the mask), never by much.
+    if (distance(c, b.centre_px) <= std::max(1.5, 0.1 * b.r_minor_px) + 0.06 * speed) {
+      out.centre_px = c;
+      if (model_ok) {
+        out.area_px = m.m00;
+        out.coverage_area = true;
+      }
+    }
+  }
+  return out;
 }
 
 bool BallTracker::background_planes(const cv::Rect& outer, double band, double ring,
@@ -611,7 +731,7 @@ bool BallTracker::calibrate_centre(const std::vector<video::YuvFrame>& frames) {
     alpha_bias_[rim].reset();
   }
   calibrated_ = false;
-  if (!params_.calibrated_centre || history_.empty() ||
+  if (!params_.calibrated_centre || params_.coverage_weighted_centre || history_.empty() ||
       radius_px_ < params_.calibrated_centre_min_radius_px)
     return false;
   in_calibration_ = true;
@@ -662,7 +782,8 @@ void BallTracker::calibrate_in_flight(const video::YuvFrame& frame, const Blob& 
   // beside clutter, say) but the scene it swings through is learnt: calibrate
   // it at the turning points, where the ball is momentarily sharp, against its
   // luma outline, as on still frames.
-  if (in_calibration_ || centre_bias_[1] || !params_.calibrated_centre || background_.empty() ||
+  if (in_calibration_ || centre_bias_[1] || !params_.calibrated_centre ||
+      params_.coverage_weighted_centre || background_.empty() ||
       radius_px_ < params_.calibrated_centre_min_radius_px ||
       !(speed <= params_.in_flight_calibration_max_speed_px))
     return;

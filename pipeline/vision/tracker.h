@@ -105,6 +105,7 @@ class BallTracker {
   std::int64_t full_searches_ = 0;
   double last_speed_ = 0;
   cv::Mat alpha_, raw_alpha_, mask_;  // scratch, reused
+  Blob refine(const Blob& b, const cv::Rect& roi, const video::YuvFrame& frame, double speed) const;
   // Coverage-weighted centre of the ball over a box around the blob (raw, before
   // the calibrated offset); nullopt when the background there is not smooth.
   // chroma_only: the chroma coverage alone (luma's background cluttered).

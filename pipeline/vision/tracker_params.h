@@ -54,13 +54,21 @@ struct TrackerParams {
   double roi_speed_factor = 0.8;
   double roi_extra_px = 8;
   int max_missed_frames = 15;
+  // Centre from coverage-weighted moments (a luma+chroma coverage model over a
+  // band around the mask) instead of the calibrated centre below; its coverage
+  // also gives the ball's whole area however blurred. Off by default: the
+  // calibrated centre is the more exact on windbob-synth's videos, this one on
+  // clean, lightly compressed clips. The mask's threshold is alpha_threshold
+  // of the ball's chroma.
+  bool coverage_weighted_centre = false;
   // Centre from coverage-weighted moments over a box around the ball (luma
   // contrast plus chroma_weight x the chroma coverage, each against a plane
   // fitted to the box's border) minus the offset those moments show on the still
   // ball of the first frames against its luma outline's centre. Shading, glare
   // and chroma siting move the moments by a fixed offset that motion blur
   // keeps, whereas they bias a thresholded mask by an amount that grows with
-  // the blur. The background under the ball is the learnt one (static_background) where it is
+  // the blur. Used unless coverage_weighted_centre; the background under the
+  // ball is the learnt one (static_background) where it is
   // known, else planes fitted to the box's border, and where that border is cluttered the mask
   // centroid is the fallback.
   // Only for balls of at least calibrated_centre_min_radius_px: on smaller ones
@@ -126,8 +134,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ChromaSiting, x_px, y_px)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(
     TrackerParams, min_radius_px, max_radius_fraction, min_area_fraction, radius_tolerance,
     min_solidity, max_radial_spread_radii, max_asymmetry, blur_elongation, roi_radii,
-    roi_speed_factor, roi_extra_px, max_missed_frames, calibrated_centre, chroma_weight,
-    calibrated_centre_min_radius_px, static_background, rim_only_max_speed_radii,
+    roi_speed_factor, roi_extra_px, max_missed_frames, coverage_weighted_centre, calibrated_centre,
+    chroma_weight, calibrated_centre_min_radius_px, static_background, rim_only_max_speed_radii,
     in_flight_calibration_max_speed_px, in_flight_calibration_frames, alpha_threshold,
     max_background_luma_rms, min_coverage_fraction, max_background_alpha_rms, prior, prior_hue,
     calibration_frames, still_max_motion_px, run_sample_frames, motion_chroma_threshold,

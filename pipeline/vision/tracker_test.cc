@@ -63,8 +63,15 @@ Errors compare(const TrackResult& r, const ClipTruth& truth) {
   return e;
 }
 
+// The coverage-weighted centre, which these clips' subpixel bounds are for.
+TrackOptions coverage_options() {
+  TrackOptions o;
+  o.params.coverage_weighted_centre = true;
+  return o;
+}
+
 TrackResult track(const std::string& path, const std::optional<HsvRange>& range = {},
-                  const TrackOptions& opt = {}) {
+                  const TrackOptions& opt = coverage_options()) {
   const auto tl = video::read_timeline(path);
   return track_video(path, tl.frames, range, opt);
 }
@@ -81,23 +88,27 @@ void report(const char* what, const Errors& e, const TrackResult& r) {
 TEST(TrackerTest, CentreAccuracyAgainstTruthWithMotionBlurAndCompression) {
   ScratchDir dir;
   const ClipTruth truth = video::testing::write_mp4(swing(), dir / "swing.mp4");
-  // The default: the weighted centre calibrated on the still first frames.
   const TrackResult r = track(dir / "swing.mp4");
   const Errors e = compare(r, truth);
-  report("h264, calibrated weighted centre", e, r);
+  report("h264", e, r);
   EXPECT_EQ(e.detected_visible, e.visible);
-  EXPECT_LT(e.rms_px, 0.4);
+  EXPECT_LT(e.rms_px, 0.35);
   EXPECT_LT(e.max_px, 1.0);
   EXPECT_EQ(r.full_searches, 0);  // the region of interest never lost it
   for (const auto& d : r.detections) EXPECT_NEAR(*d.radius_px, 14, 1.5) << d.frame;
-  // The plain filled-mask centroid finds every frame too, less exactly.
+  // The default (weighted centre calibrated on the still first frames) finds
+  // every frame too, as exactly; the plain filled-mask centroid less so.
+  const Errors e_cal = compare(track(dir / "swing.mp4", {}, TrackOptions{}), truth);
+  report("h264, calibrated weighted centre", e_cal, r);
+  EXPECT_EQ(e_cal.detected_visible, e_cal.visible);
+  EXPECT_LT(e_cal.rms_px, 0.4);
   TrackOptions mask;
   mask.params.calibrated_centre = false;
   const Errors e_mask = compare(track(dir / "swing.mp4", {}, mask), truth);
   report("h264, mask centroid", e_mask, r);
   EXPECT_EQ(e_mask.detected_visible, e_mask.visible);
   EXPECT_LT(e_mask.rms_px, 1.0);
-  EXPECT_LT(e.rms_px, 0.8 * e_mask.rms_px);
+  EXPECT_LT(e_cal.rms_px, 0.8 * e_mask.rms_px);
 }
 
 TEST(TrackerTest, SubpixelCentreOnLosslessFramesIsUnbiasedByShadingAndBlur) {
@@ -107,17 +118,22 @@ TEST(TrackerTest, SubpixelCentreOnLosslessFramesIsUnbiasedByShadingAndBlur) {
   const ClipTruth truth = video::testing::write_png_sequence(s, dir / "seq");
   const TrackResult r = track(dir / "seq");
   const Errors e = compare(r, truth);
-  report("png, calibrated weighted centre", e, r);
+  report("png", e, r);
   EXPECT_EQ(r.settings.decoder, "opencv:image_sequence");
   EXPECT_EQ(e.detected_visible, e.visible);
-  EXPECT_LT(e.rms_px, 0.35);
+  EXPECT_LT(e.rms_px, 0.25);
   // The mask centroid alone (no coverage model) is biased by shading x blur;
-  // the calibrated weighted centre is not.
+  // the default calibrated weighted centre is not.
   TrackOptions mask;
   mask.params.calibrated_centre = false;
   const Errors e_mask = compare(track(dir / "seq", {}, mask), truth);
   report("png, mask centroid", e_mask, r);
   EXPECT_LT(e.rms_px, 0.5 * e_mask.rms_px);
+  const Errors e_cal = compare(track(dir / "seq", {}, TrackOptions{}), truth);
+  report("png, calibrated weighted centre", e_cal, r);
+  EXPECT_EQ(e_cal.detected_visible, e_cal.visible);
+  EXPECT_LT(e_cal.rms_px, 0.35);
+  EXPECT_LT(e_cal.rms_px, 0.5 * e_mask.rms_px);
 }
 
 TEST(TrackerTest, OccludedFramesAreFlaggedNeverInvented) {

@@ -1,4 +1,4 @@
-// windbob_track_eval CAMPAIGN_DIR [--runs free,t20] [--csv DIR]:
+// windbob_track_eval CAMPAIGN_DIR [--runs free,t20] [--coverage 0|1] [--csv DIR]:
 // the tracker alone on a decoded windbob-synth campaign (its store gives each
 // run's decode timeline, truth.json the true centres), per run: detection
 // coverage, detections on occluded frames, centre and pixel-angle errors, and
@@ -21,19 +21,21 @@ using namespace windbob;
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
-                 "usage: windbob_track_eval CAMPAIGN_DIR [--runs a,b] [--siting "
+                 "usage: windbob_track_eval CAMPAIGN_DIR [--runs a,b] [--coverage 0|1] [--siting "
                  "X,Y] [--csv DIR]\n");
     return 2;
   }
   const std::string dir = argv[1];
   std::string runs_arg, csv_dir;
-  int calibrated = -1, static_bg = -1;
+  int coverage = -1, calibrated = -1, static_bg = -1;
   double rim_speed = -1, chroma_weight = -1, alpha_rms = -1, luma_rms = -1;
   std::string siting;  // "x,y" in luma pixels
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--runs")
       runs_arg = v;
+    else if (a == "--coverage")
+      coverage = std::stoi(v);
     else if (a == "--csv")
       csv_dir = v;
     else if (a == "--siting")
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
     opt.params.pivot_px =
         cv::Point2d(cam["pivot_px"][0].get<double>(), cam["pivot_px"][1].get<double>());
     opt.params.length_in_ball_radii = vision::manifest_length_in_ball_radii(db);
+    if (coverage >= 0) opt.params.coverage_weighted_centre = coverage;
     if (calibrated >= 0) opt.params.calibrated_centre = calibrated;
     if (static_bg >= 0) opt.params.static_background = static_bg;
     if (rim_speed >= 0) opt.params.rim_only_max_speed_radii = rim_speed;
