@@ -14,11 +14,11 @@ const std::vector<EffectInfo>& effect_catalogue() {
     // simulator implements each of them on its own (datasets/reference).
     for (const model::EffectInfo& e : model::effect_infos()) {
       // The reference's wake is a wind deficit, not the model's drag factor.
-      const bool wake = std::string_view(e.id) == "wake_asymmetry";
-      out.push_back({e.id, e.unit, e.synth_default,
+      const bool wake = std::string_view(e.text.id) == "wake_asymmetry";
+      out.push_back({e.text.id, e.text.unit, e.synth_default,
                      wake ? "wind felt swinging downwind x (1 - value), built up over 0.2 m/s "
                             "(not the model's a)"
-                          : e.meaning});
+                          : e.text.meaning});
     }
     // What only the generator does, or the model has no term for (yet: an
     // effect the registry gains is described by the registry).
@@ -63,7 +63,7 @@ model::ParamsD apply_physics_effects(const model::ParamsD& nominal, const Effect
   model::ParamsD p = nominal;
   for (int e = 0; e < model::kNumEffects; ++e) {
     const model::EffectInfo& info = model::effect_infos()[e];
-    const auto it = effects.find(info.id);
+    const auto it = effects.find(info.text.id);
     if (it == effects.end()) continue;
     p.terms[e] = model::effect_coefficient_of(info, it->second);
     if (e == model::effect_index<model::AddedMass>()) p.terms.buoyancy = true;

@@ -15,12 +15,12 @@ const std::vector<Candidate>& candidate_library() {
     // Every registered effect: a term of the model, refitted.
     for (int e = 0; e < model::kNumEffects; ++e) {
       const model::EffectInfo& info = model::effect_infos()[e];
-      out.push_back({info.id,
-                     info.magnitude,
+      out.push_back({info.text.id,
+                     info.text.magnitude,
                      CandidateKind::refit,
                      GlobalParam::effect(e),
-                     info.acts_on,
-                     {info.domain_min, info.domain_max, info.domain_open, info.domain_reason},
+                     info.text.acts_on,
+                     {info.domain.min, info.domain.max, info.domain.open, info.domain.reason},
                      PriorKind::none,
                      info.domain_on_fitted});
     }

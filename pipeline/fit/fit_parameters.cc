@@ -12,7 +12,7 @@ std::string_view name(GlobalParam p) {
   if (p == GlobalParam::cd) return "cd";
   if (p == GlobalParam::length) return "length_m";
   if (p == GlobalParam::time_scale) return "time_scale";
-  return model::effect_infos()[*p.effect_index()].param;
+  return model::effect_infos()[*p.effect_index()].text.param;
 }
 std::string_view name(RunParam p) { return kRunNames[static_cast<int>(p)]; }
 

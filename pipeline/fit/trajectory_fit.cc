@@ -39,7 +39,7 @@ void check_runs(const std::vector<RunSamples>& runs) {
 double nonzero_start(GlobalParam p, double v) {
   if (v != 0.0) return v;
   const std::optional<int> e = p.effect_index();
-  return e ? model::effect_infos()[*e].fit_start : v;
+  return e ? model::effect_infos()[*e].fit.start : v;
 }
 
 struct Problem {
@@ -110,8 +110,8 @@ std::unique_ptr<Problem> build(const std::vector<RunSamples>& runs, const FitOpt
   bound(GlobalParam::time_scale, 0.5, 2.0);
   for (int e = 0; e < model::kNumEffects; ++e) {
     const model::EffectInfo& info = model::effect_infos()[e];
-    if (std::isfinite(info.fit_min) || std::isfinite(info.fit_max))
-      bound(GlobalParam::effect(e), info.fit_min, info.fit_max);
+    if (std::isfinite(info.fit.min) || std::isfinite(info.fit.max))
+      bound(GlobalParam::effect(e), info.fit.min, info.fit.max);
   }
   for (const auto& [p, b] : o.bounds) {
     if (!o.free_global.count(p)) continue;

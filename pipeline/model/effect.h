@@ -38,32 +38,58 @@ using Vec3 = Eigen::Matrix<T, 3, 1>;
 template <typename T>
 using Vec2 = Eigen::Matrix<T, 2, 1>;
 
-struct EffectInfo {
+// An effect's names and descriptions, in the order each effect's `.text` lists
+// them; every text reaches the store, --help or the diagnosis as written.
+struct EffectText {
   const char* id;         // name in specs, truth files, the store and `windbob-diagnose`
   const char* param;      // fitted coefficient with its unit: JSON key and fit-table name
   const char* magnitude;  // the reported magnitude (the generator's unit) with its unit
   const char* unit;       // the magnitude's unit, for people
   const char* acts_on;    // what it changes in the motion, for the diagnosis' evidence
   const char* meaning;    // one line for the generator's catalogue and --help
-  double synth_default;   // the generator's default magnitude
-  // Where the magnitude can lie at all, and why (for the verdict).
-  double domain_min = -std::numeric_limits<double>::infinity();
-  double domain_max = std::numeric_limits<double>::infinity();
-  bool domain_open = false;  // the ends themselves excluded
-  const char* domain_reason = "";
-  // The domain bounds the fitted coefficient rather than the magnitude (a
-  // jet's half-width is reported, κ ≥ 0 is what can be judged).
-  bool domain_on_fitted = false;
+};
+
+// Where the magnitude can lie at all, and why (for the verdict).
+struct EffectDomain {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool open = false;  // the ends themselves excluded
+  const char* reason = "";
+};
+
+// The domain of most effects: a magnitude that cannot be negative.
+constexpr EffectDomain non_negative(const char* reason) { return {.min = 0, .reason = reason}; }
+// A closed interval [min, max].
+constexpr EffectDomain within(double min, double max, const char* reason) {
+  return {.min = min, .max = max, .reason = reason};
+}
+
+// How the fit treats the coefficient.
+struct EffectFit {
   // A free coefficient starts here when it is 0 (the model skips a zero term,
   // which would leave Ceres no derivative).
-  double fit_start = 1e-4;
+  double start = 1e-4;
   // Bounds the fit always applies (a box for the solver, wider than the domain).
-  double fit_min = -std::numeric_limits<double>::infinity();
-  double fit_max = std::numeric_limits<double>::infinity();
-  // Magnitude ↔ coefficient; nullptr: they are equal.
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+};
+
+// Magnitude ↔ coefficient; nullptr: they are equal.
+struct EffectScale {
   double (*magnitude_of)(double coefficient) = nullptr;
   double (*magnitude_slope)(double coefficient) = nullptr;  // d magnitude / d coefficient
   double (*coefficient_of)(double magnitude) = nullptr;     // throws std::invalid_argument
+};
+
+struct EffectInfo {
+  EffectText text;
+  double synth_default;  // the generator's default magnitude
+  EffectDomain domain = {};
+  // The domain bounds the fitted coefficient rather than the magnitude (a
+  // jet's half-width is reported, κ ≥ 0 is what can be judged).
+  bool domain_on_fitted = false;
+  EffectFit fit = {};
+  EffectScale scale = {};
 };
 
 }  // namespace windbob::model

@@ -71,26 +71,26 @@ inline const std::array<EffectInfo, kNumEffects>& effect_infos() {
 // Index of the effect with this id, or -1.
 inline int find_effect_index(std::string_view id) {
   for (int i = 0; i < kNumEffects; ++i)
-    if (id == effect_infos()[i].id) return i;
+    if (id == effect_infos()[i].text.id) return i;
   return -1;
 }
 
 // Index of the effect whose fitted coefficient is named `param`, or -1.
 inline int find_effect_param(std::string_view param) {
   for (int i = 0; i < kNumEffects; ++i)
-    if (param == effect_infos()[i].param) return i;
+    if (param == effect_infos()[i].text.param) return i;
   return -1;
 }
 
 // The magnitude people read from a coefficient, and back.
 inline double effect_magnitude_of(const EffectInfo& e, double coefficient) {
-  return e.magnitude_of ? e.magnitude_of(coefficient) : coefficient;
+  return e.scale.magnitude_of ? e.scale.magnitude_of(coefficient) : coefficient;
 }
 inline double effect_magnitude_slope(const EffectInfo& e, double coefficient) {
-  return e.magnitude_slope ? e.magnitude_slope(coefficient) : 1.0;
+  return e.scale.magnitude_slope ? e.scale.magnitude_slope(coefficient) : 1.0;
 }
 inline double effect_coefficient_of(const EffectInfo& e, double magnitude) {
-  return e.coefficient_of ? e.coefficient_of(magnitude) : magnitude;
+  return e.scale.coefficient_of ? e.scale.coefficient_of(magnitude) : magnitude;
 }
 
 }  // namespace windbob::model

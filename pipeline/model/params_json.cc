@@ -7,14 +7,14 @@ ExtraTerms<double> terms_from_json(const JsonReader& in) {
   for (const auto& [key, value] : in.node().items())
     if (key != "buoyancy" && find_effect_param(key) < 0) in.fail(key, "unknown model term");
   ExtraTerms<double> t;
-  for (int i = 0; i < kNumEffects; ++i) t[i] = in.number_or(effect_infos()[i].param, 0);
+  for (int i = 0; i < kNumEffects; ++i) t[i] = in.number_or(effect_infos()[i].text.param, 0);
   t.buoyancy = in.boolean_or("buoyancy", false);
   return t;
 }
 
 nlohmann::json terms_to_json(const ExtraTerms<double>& t) {
   nlohmann::json j = {{"buoyancy", t.buoyancy}};
-  for (int i = 0; i < kNumEffects; ++i) j[effect_infos()[i].param] = t[i];
+  for (int i = 0; i < kNumEffects; ++i) j[effect_infos()[i].text.param] = t[i];
   return j;
 }
 

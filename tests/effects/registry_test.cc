@@ -33,7 +33,7 @@ model::ParamsD with_effect(int e) {
 class EachEffect : public ::testing::TestWithParam<int> {};
 
 std::string effect_name(const ::testing::TestParamInfo<int>& i) {
-  return model::effect_infos()[i.param].id;
+  return model::effect_infos()[i.param].text.id;
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EachEffect, ::testing::Range(0, model::kNumEffects),
@@ -91,27 +91,28 @@ TEST_P(EachEffect, RoundTripsThroughJsonTheFitBlockAndItsMagnitude) {
 
 TEST_P(EachEffect, TheGeneratorAndTheDiagnosisKnowIt) {
   const model::EffectInfo& info = model::effect_infos()[GetParam()];
-  const synth::EffectInfo* gen = synth::find_effect(info.id);
-  ASSERT_NE(gen, nullptr) << info.id;
+  const synth::EffectInfo* gen = synth::find_effect(info.text.id);
+  ASSERT_NE(gen, nullptr) << info.text.id;
   EXPECT_EQ(gen->default_value, info.synth_default);
-  const diagnose::Candidate* c = diagnose::find_candidate(info.id);
-  ASSERT_NE(c, nullptr) << info.id;
+  const diagnose::Candidate* c = diagnose::find_candidate(info.text.id);
+  ASSERT_NE(c, nullptr) << info.text.id;
   EXPECT_EQ(c->global, fit::GlobalParam::effect(GetParam()));
   // Its default magnitude is admissible; a value outside its domain is not.
   const diagnose::MeasurementPriors priors;
   const double at_default = info.domain_on_fitted
                                 ? model::effect_coefficient_of(info, info.synth_default)
                                 : info.synth_default;
-  EXPECT_TRUE(diagnose::judge(*c, at_default, 0.0, priors, 4).admissible()) << info.id;
-  if (std::isfinite(info.domain_min))
-    EXPECT_FALSE(diagnose::judge(*c, info.domain_min - 1, 1e-6, priors, 4).physical) << info.id;
+  EXPECT_TRUE(diagnose::judge(*c, at_default, 0.0, priors, 4).admissible()) << info.text.id;
+  if (std::isfinite(info.domain.min))
+    EXPECT_FALSE(diagnose::judge(*c, info.domain.min - 1, 1e-6, priors, 4).physical)
+        << info.text.id;
 }
 
 TEST(Registry, NamesAreUniqueAndDistinctFromTheBaseParameters) {
   std::set<std::string> ids, params = {"cd", "length_m", "time_scale"};
   for (const model::EffectInfo& e : model::effect_infos()) {
-    EXPECT_TRUE(ids.insert(e.id).second) << e.id;
-    EXPECT_TRUE(params.insert(e.param).second) << e.param;
+    EXPECT_TRUE(ids.insert(e.text.id).second) << e.text.id;
+    EXPECT_TRUE(params.insert(e.text.param).second) << e.text.param;
   }
   EXPECT_EQ(fit::kNumGlobalParams, model::kNumEffects + 3);
 }

@@ -7,23 +7,18 @@
 namespace windbob::model {
 
 struct AddedMass {
-  static constexpr EffectInfo info{
-      .id = "added_mass",
-      .param = "added_mass_coeff",
-      .magnitude = "C_a",
-      .unit = "C_a",
-      .acts_on = "inertia and weight (period, with buoyancy)",
-      .meaning = "added-mass coefficient (inertia m + C_a ρ V), buoyancy on",
-      .synth_default = 0.5,
-      .domain_min = 0,
-      .domain_reason = "a negative added mass does not exist",
-      .fit_start = 1e-3,
-      .fit_min = -20,
-      .fit_max = 20,
-  };
   // Buoyancy is switched on with added mass (terms.buoyancy), in the fit and
   // the generator alike: both come from the same displaced air.
   static constexpr bool switches_buoyancy = true;
+
+  static constexpr EffectInfo info{
+      .text = {"added_mass", "added_mass_coeff", "C_a", "C_a",
+               "inertia and weight (period, with buoyancy)",
+               "added-mass coefficient (inertia m + C_a ρ V), buoyancy on"},
+      .synth_default = 0.5,
+      .domain = non_negative("a negative added mass does not exist"),
+      .fit = {.start = 1e-3, .min = -20, .max = 20},
+  };
 
   template <typename P, typename T>
   static T inertial_mass_kg(const P& p, const T& c) {

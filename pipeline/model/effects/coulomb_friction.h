@@ -13,16 +13,11 @@ inline constexpr double kCoulombSpeed_m_s = 5e-3;  // sign(v) ≈ v / sqrt(v² +
 
 struct CoulombFriction {
   static constexpr EffectInfo info{
-      .id = "coulomb_friction",
-      .param = "coulomb_torque_n_m",
-      .magnitude = "torque_n_m",
-      .unit = "N m",
-      .acts_on = "decay at small amplitude (linear tail)",
-      .meaning = "pivot friction torque opposing rotation",
+      .text = {"coulomb_friction", "coulomb_torque_n_m", "torque_n_m", "N m",
+               "decay at small amplitude (linear tail)", "pivot friction torque opposing rotation"},
       .synth_default = 3e-5,
-      .domain_min = 0,
-      .domain_reason = "friction only takes energy out",
-      .fit_start = 1e-9,
+      .domain = non_negative("friction only takes energy out"),
+      .fit = {.start = 1e-9},
   };
 
   template <typename P, typename T>

@@ -26,21 +26,14 @@ struct JetProfile {
   }
 
   static constexpr EffectInfo info{
-      .id = "jet_profile",
-      .param = "jet_curvature_per_m2",
-      .magnitude = "half_width_m",
-      .unit = "m",
-      .acts_on = "wind felt at large deflection, falling off faster the further out (a jet's core)",
-      .meaning = "Gaussian jet across the height: w exp(-h^2 / (2 value^2))",
+      .text = {"jet_profile", "jet_curvature_per_m2", "half_width_m", "m",
+               "wind felt at large deflection, falling off faster the further out (a jet's core)",
+               "Gaussian jet across the height: w exp(-h^2 / (2 value^2))"},
       .synth_default = 0.15,
-      .domain_min = 0,
-      .domain_reason =
-          "a jet is fastest on its axis: a wind that grows away from the rest position is not a "
-          "jet",
+      .domain = non_negative("a jet is fastest on its axis: a wind that grows away from the rest "
+                             "position is not a jet"),
       .domain_on_fitted = true,
-      .magnitude_of = &half_width,
-      .magnitude_slope = &half_width_slope,
-      .coefficient_of = &kappa,
+      .scale = {&half_width, &half_width_slope, &kappa},
   };
 
   template <typename P, typename T>

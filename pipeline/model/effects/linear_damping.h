@@ -8,16 +8,11 @@ namespace windbob::model {
 
 struct LinearDamping {
   static constexpr EffectInfo info{
-      .id = "linear_damping",
-      .param = "linear_damping_kg_s",
-      .magnitude = "b_kg_s",
-      .unit = "kg/s",
-      .acts_on = "decay at low speed (exponential tail)",
-      .meaning = "viscous damping F = -b v",
+      .text = {"linear_damping", "linear_damping_kg_s", "b_kg_s", "kg/s",
+               "decay at low speed (exponential tail)", "viscous damping F = -b v"},
       .synth_default = 5e-5,
-      .domain_min = 0,
-      .domain_reason = "negative damping would feed the swing",
-      .fit_start = 1e-8,
+      .domain = non_negative("negative damping would feed the swing"),
+      .fit = {.start = 1e-8},
   };
 
   template <typename P, typename T>

@@ -11,17 +11,13 @@ namespace windbob::model {
 
 struct PivotStiffness {
   static constexpr EffectInfo info{
-      .id = "pivot_stiffness",
-      .param = "pivot_stiffness_n_m_rad",
-      .magnitude = "k_n_m_rad",
-      .unit = "N m/rad",
-      .acts_on = "restoring torque (shorter period, smaller deflection)",
-      .meaning = "torsional stiffness of the taped string, torque -k θ",
+      .text = {"pivot_stiffness", "pivot_stiffness_n_m_rad", "k_n_m_rad", "N m/rad",
+               "restoring torque (shorter period, smaller deflection)",
+               "torsional stiffness of the taped string, torque -k θ"},
       .synth_default = 3e-4,
-      .domain_min = 0,
-      .domain_reason =
-          "a bent string or tape resists rotation, it does not push the ball away from rest",
-      .fit_start = 1e-7,
+      .domain = non_negative(
+          "a bent string or tape resists rotation, it does not push the ball away from rest"),
+      .fit = {.start = 1e-7},
   };
 
   // Torque −kθ about the pivot is a force kθ/L along the tangent towards the

@@ -13,17 +13,13 @@ inline constexpr double kReynoldsRef = 1.35e4;  // Re of a 40 mm ball at 5 m/s
 
 struct ReynoldsCd {
   static constexpr EffectInfo info{
-      .id = "reynolds_cd",
-      .param = "reynolds_cd_exponent",
-      .magnitude = "beta",
-      .unit = "exponent",
-      .acts_on = "drag at different speeds (decay vs amplitude and wind)",
-      .meaning = "C_d(Re) = C_d (Re / 1.35e4)^value",
+      .text = {"reynolds_cd", "reynolds_cd_exponent", "beta", "exponent",
+               "drag at different speeds (decay vs amplitude and wind)",
+               "C_d(Re) = C_d (Re / 1.35e4)^value"},
       .synth_default = 0.1,
-      .domain_min = -1,
-      .domain_max = 1,
-      .domain_reason =
-          "no sphere's drag falls faster than Stokes' C_d ∝ Re^-1 or rises as fast as Re^1",
+      .domain = within(-1, 1,
+                       "no sphere's drag falls faster than Stokes' C_d ∝ Re^-1 or rises as fast as "
+                       "Re^1"),
   };
 
   template <typename P, typename T, typename Along>

@@ -20,16 +20,12 @@ struct StringDrag {
   using Quadrature = boost::math::quadrature::gauss<double, 8>;
 
   static constexpr EffectInfo info{
-      .id = "string_drag",
-      .param = "string_diameter_m",
-      .magnitude = "diameter_m",
-      .unit = "m",
-      .acts_on = "drag on the string above the ball (deflection in wind, decay of a swing)",
-      .meaning = "drag on a string of this diameter (C_d 1.2), by its moment",
+      .text = {"string_drag", "string_diameter_m", "diameter_m", "m",
+               "drag on the string above the ball (deflection in wind, decay of a swing)",
+               "drag on a string of this diameter (C_d 1.2), by its moment"},
       .synth_default = 0.5e-3,
-      .domain_min = 0,
-      .domain_reason = "a string's diameter is not negative",
-      .fit_start = 1e-5,
+      .domain = non_negative("a string's diameter is not negative"),
+      .fit = {.start = 1e-5},
   };
 
   // Σ over the quadrature's nodes on [0, 1] of weight · s · f(s).

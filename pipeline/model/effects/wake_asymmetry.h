@@ -9,21 +9,19 @@
 
 namespace windbob::model {
 
-inline constexpr double kWakeSpeed_m_s = 0.05;  // sign(v·ŵ) ≈ tanh(v·ŵ / v_ref)
-
 struct WakeAsymmetry {
+  static constexpr double kWakeSpeed_m_s = 0.05;  // sign(v·ŵ) ≈ tanh(v·ŵ / v_ref)
+
   static constexpr EffectInfo info{
-      .id = "wake_asymmetry",
-      .param = "wake_asymmetry",
-      .magnitude = "a",
-      .unit = "fraction",
-      .acts_on = "drag swinging with vs against the wind",
-      .meaning = "drag x (1 - a tanh(v.w / 0.05 m/s)): less swinging downwind",
+      .text = {"wake_asymmetry", "wake_asymmetry", "a", "fraction",
+               "drag swinging with vs against the wind",
+               "drag x (1 - a tanh(v.w / 0.05 m/s)): less swinging downwind"},
       .synth_default = 0.1,
-      .domain_min = -1,
-      .domain_max = 1,
-      .domain_open = true,
-      .domain_reason = "the drag's difference with and against the wind cannot exceed the drag",
+      .domain = {.min = -1,
+                 .max = 1,
+                 .open = true,
+                 .reason =
+                     "the drag's difference with and against the wind cannot exceed the drag"},
   };
 
   template <typename P, typename T, typename Along>

@@ -8,12 +8,8 @@ namespace windbob::model {
 
 struct WindShear {
   static constexpr EffectInfo info{
-      .id = "wind_shear",
-      .param = "wind_shear_per_m",
-      .magnitude = "s_per_m",
-      .unit = "1/m",
-      .acts_on = "wind felt at large deflection",
-      .meaning = "wind grows with height: w (1 + value (z + L))",
+      .text = {"wind_shear", "wind_shear_per_m", "s_per_m", "1/m", "wind felt at large deflection",
+               "wind grows with height: w (1 + value (z + L))"},
       .synth_default = 0.5,
   };
 
