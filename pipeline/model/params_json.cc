@@ -1,6 +1,26 @@
 #include "pipeline/model/params_json.h"
 
+#include <utility>
+
 namespace windbob::model {
+
+namespace {
+
+// The ball's and the air's properties and gravity by their JSON keys, read and
+// written alike.
+constexpr std::pair<const char*, double ParamsD::*> kBallAndAir[] = {
+    {"ball_mass_kg", &ParamsD::ball_mass_kg},
+    {"ball_diameter_m", &ParamsD::ball_diameter_m},
+    {"air_density_kg_m3", &ParamsD::air_density_kg_m3},
+    {"air_viscosity_pa_s", &ParamsD::air_viscosity_pa_s},
+    {"gravity_m_s2", &ParamsD::gravity_m_s2},
+};
+
+}  // namespace
+
+void read_ball_and_air(const JsonReader& in, ParamsD* p) {
+  for (const auto& [key, member] : kBallAndAir) p->*member = in.positive_or(key, p->*member);
+}
 
 ExtraTerms<double> terms_from_json(const JsonReader& in) {
   in.require_object();
@@ -20,12 +40,8 @@ nlohmann::json terms_to_json(const ExtraTerms<double>& t) {
 
 ParamsD params_from_json(const JsonReader& in, ParamsD p) {
   in.require_object();
-  p.ball_mass_kg = in.positive_or("ball_mass_kg", p.ball_mass_kg);
-  p.ball_diameter_m = in.positive_or("ball_diameter_m", p.ball_diameter_m);
+  read_ball_and_air(in, &p);
   p.length_m = in.positive_or("length_m", p.length_m);
-  p.air_density_kg_m3 = in.positive_or("air_density_kg_m3", p.air_density_kg_m3);
-  p.air_viscosity_pa_s = in.positive_or("air_viscosity_pa_s", p.air_viscosity_pa_s);
-  p.gravity_m_s2 = in.positive_or("gravity_m_s2", p.gravity_m_s2);
   p.drag_coefficient = in.number_or("drag_coefficient", p.drag_coefficient);
   if (p.drag_coefficient < 0) in.fail("drag_coefficient", "expected a number >= 0");
   if (in.has("terms")) p.terms = terms_from_json(in.child("terms"));
@@ -33,14 +49,11 @@ ParamsD params_from_json(const JsonReader& in, ParamsD p) {
 }
 
 nlohmann::json params_to_json(const ParamsD& p) {
-  return {{"ball_mass_kg", p.ball_mass_kg},
-          {"ball_diameter_m", p.ball_diameter_m},
-          {"length_m", p.length_m},
-          {"air_density_kg_m3", p.air_density_kg_m3},
-          {"air_viscosity_pa_s", p.air_viscosity_pa_s},
-          {"gravity_m_s2", p.gravity_m_s2},
-          {"drag_coefficient", p.drag_coefficient},
-          {"terms", terms_to_json(p.terms)}};
+  nlohmann::json j = {{"length_m", p.length_m},
+                      {"drag_coefficient", p.drag_coefficient},
+                      {"terms", terms_to_json(p.terms)}};
+  for (const auto& [key, member] : kBallAndAir) j[key] = p.*member;
+  return j;
 }
 
 }  // namespace windbob::model
