@@ -14,9 +14,9 @@ namespace windbob::reports {
 
 PageFigure anemometer_gap_figure(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "anemometer_gap";
-  fig.title = "The gap to the anemometer per throttle, before and after the diagnosis";
+  PageFigure fig =
+      page_figure("anemometer_gap",
+                  "The gap to the anemometer per throttle, before and after the diagnosis");
   const std::string model = store::diagnosed_estimate_model(*ctx.db);
   const auto base = store::list_summaries(*ctx.db);
   const auto diag =
@@ -49,28 +49,24 @@ PageFigure anemometer_gap_figure(const FigureTarget& target) {
   if (tb.empty() && td.empty())
     return missing(fig, "The wind runs have no throttle setting to plot against.");
   std::string plots = "plot 0 with lines lw 1 lc rgb \"black\" notitle";
-  if (!tb.empty()) {
-    spec.blocks.push_back(make_block("base model: gap and its expanded uncertainty (k = 2)",
-                                     {"throttle_pct_offset", "gap_m_s", "U_m_s"}, {&tb, &gb, &ub}));
+  // One model's gaps: a block of the data file and its error bars in the plot.
+  const auto add_gaps = [&](const std::string& which, const std::vector<double>& throttle,
+                            const std::vector<double>& gap, const std::vector<double>& u,
+                            int point_type, std::size_t colour, const std::string& title) {
+    if (throttle.empty()) return;
+    spec.blocks.push_back(make_block(which + ": gap and its expanded uncertainty (k = 2)",
+                                     {"throttle_pct_offset", "gap_m_s", "U_m_s"},
+                                     {&throttle, &gap, &u}));
     plots += fmt::format(
-        ", \\\n     DATA index {} using 1:2:3 with yerrorbars pt 7 ps 1.3 lw 1.5 "
-        "lc rgb \"{}\" title \"base model\"",
-        spec.blocks.size() - 1, series_colour(0));
-  }
-  if (!td.empty()) {
-    spec.blocks.push_back(make_block("diagnosed model: gap and its expanded uncertainty (k = 2)",
-                                     {"throttle_pct_offset", "gap_m_s", "U_m_s"}, {&td, &gd, &ud}));
-    plots += fmt::format(
-        ", \\\n     DATA index {} using 1:2:3 with yerrorbars pt 5 ps 1.3 lw 1.5 "
+        ", \\\n     DATA index {} using 1:2:3 with yerrorbars pt {} ps 1.3 lw 1.5 "
         "lc rgb \"{}\" title \"{}\"",
-        spec.blocks.size() - 1, series_colour(2), model);
-  }
-  spec.body = fmt::format(
-                  "set title \"EKF estimate − anemometer per throttle\"\n"
-                  "set xlabel \"blower throttle (%)\"\nset ylabel \"gap (m/s)\"\nset grid\n"
-                  "set key top left box opaque\nset xrange [{}:{}]\n",
-                  thr_min - 5, thr_max + 5) +
-              plots + "\n";
+        spec.blocks.size() - 1, point_type, series_colour(colour), title);
+  };
+  add_gaps("base model", tb, gb, ub, 7, 0, "base model");
+  add_gaps("diagnosed model", td, gd, ud, 5, 2, model);
+  spec.body = plot_preamble("EKF estimate − anemometer per throttle", "blower throttle (%)",
+                            "gap (m/s)", "top left box opaque") +
+              fmt::format("set xrange [{}:{}]\n", thr_min - 5, thr_max + 5) + plots + "\n";
 
   std::string caption = fmt::format(
       "The EKF's mean over each wind run's summary window minus the anemometer's over the same "

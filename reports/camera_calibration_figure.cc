@@ -17,9 +17,9 @@ PageFigure camera_calibration_figure(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
   const auto camera = store::latest_camera_calibration(*ctx.db);
   if (!camera) return PageFigure{};  // no calibration in this store: no figure
-  PageFigure fig;
-  fig.id = "camera_calibration";
-  fig.title = "Camera calibration: reprojection error per view and the corners' coverage";
+  PageFigure fig =
+      page_figure("camera_calibration",
+                  "Camera calibration: reprojection error per view and the corners' coverage");
   const auto views = store::list_camera_views(*ctx.db, camera->calibration_id);
   if (views.empty()) return missing(fig, "The stored calibration has no views.");
 
@@ -54,21 +54,21 @@ PageFigure camera_calibration_figure(const FigureTarget& target) {
       make_block("per view: RMS reprojection error", {"view", "rms_px"}, {&view_index, &view_rms}));
   spec.blocks.push_back(
       make_block("detected corners", {"x_px", "y_px", "view"}, {&cx, &cy, &cview}));
-  spec.body = fmt::format(
-      "set multiplot layout 1,2\n"
-      "set title \"RMS reprojection error per view\"\n"
-      "set xlabel \"view\"\nset ylabel \"RMS error (px)\"\nset grid\nset yrange [0:{:.4g}]\n"
-      "set style fill solid 0.6\nset boxwidth 0.7\n"
-      "plot DATA index 0 using 1:2 with boxes lc rgb \"{}\" title \"view\", \\\n"
-      "     {:.6g} with lines lw 2 lc rgb \"{}\" title \"all corners: {:.3f} px\"\n"
-      "set title \"detected corners over the {}×{} frame\"\n"
-      "set xlabel \"x (px)\"\nset ylabel \"y (px)\"\nunset grid\n"
-      "set xrange [0:{}]\nset yrange [{}:0]\nset size ratio -1\n"
-      "plot DATA index 1 using 1:2 with points pt 7 ps 0.35 lc rgb \"{}\" notitle\n"
-      "unset multiplot\n",
-      1.15 * std::max(worst, camera->rms_px), series_colour(0), camera->rms_px, series_colour(5),
-      camera->rms_px, camera->image_width_px, camera->image_height_px, camera->image_width_px,
-      camera->image_height_px, series_colour(1));
+  spec.body = "set multiplot layout 1,2\n" +
+              plot_preamble("RMS reprojection error per view", "view", "RMS error (px)") +
+              fmt::format(
+                  "set yrange [0:{:.4g}]\n"
+                  "set style fill solid 0.6\nset boxwidth 0.7\n"
+                  "plot DATA index 0 using 1:2 with boxes lc rgb \"{}\" title \"view\", \\\n"
+                  "     {:.6g} with lines lw 2 lc rgb \"{}\" title \"all corners: {:.3f} px\"\n"
+                  "set title \"detected corners over the {}×{} frame\"\n"
+                  "set xlabel \"x (px)\"\nset ylabel \"y (px)\"\nunset grid\n"
+                  "set xrange [0:{}]\nset yrange [{}:0]\nset size ratio -1\n"
+                  "plot DATA index 1 using 1:2 with points pt 7 ps 0.35 lc rgb \"{}\" notitle\n"
+                  "unset multiplot\n",
+                  1.15 * std::max(worst, camera->rms_px), series_colour(0), camera->rms_px,
+                  series_colour(5), camera->rms_px, camera->image_width_px, camera->image_height_px,
+                  camera->image_width_px, camera->image_height_px, series_colour(1));
   std::string dist;
   for (double d : camera->distortion) dist += fmt::format("{}{:.4g}", dist.empty() ? "" : ", ", d);
   fig.caption = fmt::format(

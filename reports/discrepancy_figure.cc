@@ -17,19 +17,12 @@ namespace windbob::reports {
 
 namespace {
 constexpr double kRad2Deg = 180 / M_PI;
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 }  // namespace
 
 PageFigure discrepancy_figure(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "discrepancy";
-  fig.title = "Model discrepancy — before and after the identified effects";
+  PageFigure fig =
+      page_figure("discrepancy", "Model discrepancy — before and after the identified effects");
   if (!store::has_table(*ctx.db, "discrepancy"))
     return missing(fig, "This store has no discrepancy table yet (windbob-diagnose has not run).");
   const std::optional<store::DiagnosisRecord> d = store::get_diagnosis(*ctx.db);
@@ -45,10 +38,11 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
               "RMS before (°)", "RMS after (°)", "ΔBIC",      "verdict", "evidence"};
   for (const auto& r : d->rows)
     t.rows.push_back({std::to_string(r.step), r.effect, r.parameter,
-                      r.value ? fmt("%.4g", *r.value) : "", r.sigma ? fmt("%.2g", *r.sigma) : "",
-                      fmt("%.4f", r.rms_before_rad * kRad2Deg),
-                      fmt("%.4f", r.rms_after_rad * kRad2Deg), r.score ? fmt("%.1f", *r.score) : "",
-                      r.verdict, r.message});
+                      r.value ? format_number("%.4g", *r.value) : "",
+                      r.sigma ? format_number("%.2g", *r.sigma) : "",
+                      format_number("%.4f", r.rms_before_rad * kRad2Deg),
+                      format_number("%.4f", r.rms_after_rad * kRad2Deg),
+                      r.score ? format_number("%.1f", *r.score) : "", r.verdict, r.message});
 
   // The steps that changed the model: 'added', or the first of an ambiguous set
   // (the workflow carries one of look-alikes forward). Step order.
@@ -119,9 +113,9 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
       floor_step = m.step, floor_deg = *m.value * kRad2Deg;
   if (std::isfinite(floor_deg) && floor_deg > 0) {
     lo = std::min(lo, floor_deg);
-    plot += ", \\\n     " + fmt("%.6g", floor_deg) +
+    plot += ", \\\n     " + format_number("%.6g", floor_deg) +
             " with lines dt 2 lw 2 lc rgb \"#000000\" title " +
-            gnuplot_string("noise floor " + fmt("%.4f°", floor_deg));
+            gnuplot_string("noise floor " + format_number("%.4f°", floor_deg));
   }
   std::string xtics = "set xtics (";
   for (std::size_t i = 0; i < run_ids.size(); ++i)
@@ -142,11 +136,11 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
   std::string caption =
       "Residual RMS of θ per run (log scale) for the base model fitted to every "
       "run and after each effect the workflow added; the final model is " +
-      d->final_model +
-      ". Pooled over the campaign: " + fmt("%.4f°", d->rows.front().rms_before_rad * kRad2Deg) +
-      " before, " + fmt("%.4f°", pooled_after_rad * kRad2Deg) + " after" +
+      d->final_model + ". Pooled over the campaign: " +
+      format_number("%.4f°", d->rows.front().rms_before_rad * kRad2Deg) + " before, " +
+      format_number("%.4f°", pooled_after_rad * kRad2Deg) + " after" +
       (std::isfinite(floor_deg)
-           ? "; the dashed line is the noise floor, " + fmt("%.4f°", floor_deg) +
+           ? "; the dashed line is the noise floor, " + format_number("%.4f°", floor_deg) +
                  (d->rows.back().verdict == "unexplained"
                       ? ", which the final model stays well above (unexplained)"
                       : "")

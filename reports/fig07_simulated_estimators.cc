@@ -26,9 +26,7 @@ PageFigure fig07_simulated_estimators(const FigureTarget& target) {
   sc.params = ctx.params;
   const double true_wind = sc.wind_m_s.x();
 
-  PageFigure fig;
-  fig.id = "fig07";
-  fig.title = "Fig. 7 — Wind estimators on the simulated scenario";
+  PageFigure fig = page_figure("fig07", "Fig. 7 — Wind estimators on the simulated scenario");
   char buf[2048];
 
   const auto samples = model::simulate(sc.params, sc.wind(), sc.initial_state(), kShownDuration_s,

@@ -25,9 +25,7 @@ double nice_step(double x) {
 
 PageFigure fig09_free_swing_fit(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "fig09";
-  fig.title = "Fig. 9 — Free-swing model fit";
+  PageFigure fig = page_figure("fig09", "Fig. 9 — Free-swing model fit");
   if (!ctx.free_swing_run_id)
     return missing(fig, "The campaign has no free-swing run, so there is no model fit to show.");
   if (!ctx.fit) return missing(fig, "No model fit is in the store yet (windbob-fit has not run).");

@@ -9,9 +9,7 @@ namespace windbob::reports {
 
 PageFigure fig10_pixel_track(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "fig10";
-  fig.title = "Fig. 10 — Tracked ball centre in the image";
+  PageFigure fig = page_figure("fig10", "Fig. 10 — Tracked ball centre in the image");
   if (!ctx.featured_run_id) return missing(fig, "No run with tracked frames in this store yet.");
   const std::string& run_id = *ctx.featured_run_id;
   const store::PixelTrack track = store::read_pixel_track(*ctx.db, run_id);

@@ -20,9 +20,8 @@ std::vector<double> degrees(const std::vector<double>& rad) {
 
 PageFigure fig11_angles(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "fig11";
-  fig.title = "Fig. 11 — Angle, rate and acceleration with the simulated run";
+  PageFigure fig =
+      page_figure("fig11", "Fig. 11 — Angle, rate and acceleration with the simulated run");
   if (!ctx.featured_run_id) return missing(fig, "No run with angles in this store yet.");
   const std::string& run_id = *ctx.featured_run_id;
   const store::AngleTrack track = store::read_angle_track(*ctx.db, run_id);

@@ -30,9 +30,8 @@ std::string throttle_label(const store::RunRecord& r) {
 
 PageFigure fig12a_throttle_histories(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "fig12a";
-  fig.title = "Fig. 12a — Angle histories per throttle, measured and simulated";
+  PageFigure fig =
+      page_figure("fig12a", "Fig. 12a — Angle histories per throttle, measured and simulated");
   FigureSpec spec;
   spec.stem = "fig12a_throttle_histories";
   std::string plots, winds;
@@ -77,25 +76,24 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target) {
                 "first %.0f s after the blower's ramp are shown. Winds: %s. Parameters: %s.",
                 kShownAfterRamp_s, winds.c_str(), ctx.params_source.c_str());
   fig.caption = buf;
-  std::snprintf(buf, sizeof buf,
-                "set title \"Pendulum angle per throttle: measured (solid), simulated (dashed), "
-                "equilibrium (dotted)\"\nset xlabel \"time t (s)\"\nset ylabel \"angle θ (deg)\"\n"
-                "set grid\nset key outside right top box\nset xrange [0:%g]\n",
-                std::min(t_max, t_shown));
+  std::snprintf(buf, sizeof buf, "set xrange [0:%g]\n", std::min(t_max, t_shown));
   spec.width_px = 1400;
   // Key entries for the line styles, shared by every throttle's colour.
   plots +=
       ", \\\n     NaN with lines lw 1.5 dt 2 lc rgb \"black\" title \"simulated\", \\\n"
       "     NaN with lines lw 1 dt 3 lc rgb \"black\" title \"predicted equilibrium\"";
-  spec.body = std::string(buf) + plots + "\n";
+  spec.body = plot_preamble(
+                  "Pendulum angle per throttle: measured (solid), simulated (dashed), equilibrium "
+                  "(dotted)",
+                  "time t (s)", "angle θ (deg)", "outside right top box") +
+              buf + plots + "\n";
   return draw(fig, spec, target);
 }
 
 PageFigure fig12b_equilibrium_angle(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "fig12b";
-  fig.title = "Fig. 12b — Predicted equilibrium angle against wind speed";
+  PageFigure fig =
+      page_figure("fig12b", "Fig. 12b — Predicted equilibrium angle against wind speed");
 
   // Measured points: runs with an anemometer reading, last-window mean ± std.
   std::vector<double> pw, pt, ps, pthr;
@@ -133,9 +131,7 @@ PageFigure fig12b_equilibrium_angle(const FigureTarget& target) {
                  {&pw, &pt, &ps, &pthr}));
   char buf[1024];
   std::snprintf(buf, sizeof buf,
-                "set title \"Equilibrium angle of the pendulum in a steady wind\"\n"
-                "set xlabel \"wind speed W (m/s)\"\nset ylabel \"equilibrium angle θ_eq (deg)\"\n"
-                "set grid\nset key top left box opaque\nset xrange [0:%g]\nset yrange [0:*]\n"
+                "set xrange [0:%g]\nset yrange [0:*]\n"
                 "plot DATA index 0 using 1:2 with lines lw 2 lc rgb \"%s\" title \"model, C_d = "
                 "%.3f\", \\\n"
                 "     DATA index 0 using 1:3 with lines lw 1.5 dt 2 lc rgb \"%s\" title \"model, "
@@ -144,7 +140,10 @@ PageFigure fig12b_equilibrium_angle(const FigureTarget& target) {
                 pw.empty() ? ""
                            : ", \\\n     DATA index 1 using 1:2:3 with yerrorbars pt 7 ps 1.2 "
                              "lc rgb \"#D55E00\" title \"runs: mean ± std of the last window\"");
-  spec.body = buf;
+  spec.body =
+      plot_preamble("Equilibrium angle of the pendulum in a steady wind", "wind speed W (m/s)",
+                    "equilibrium angle θ_eq (deg)", "top left box opaque") +
+      buf;
   std::snprintf(buf, sizeof buf,
                 "tan θ_eq = c W²/(m g) with c = ½ ρ C_d A (parameters: %s), solid; the same with "
                 "C_d taken from a sphere drag correlation at each wind's Reynolds number, "

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "pipeline/store/estimates.h"
 #include "reports/figures.h"
@@ -11,28 +12,14 @@
 namespace windbob::reports {
 
 namespace {
-
-struct MethodStyle {
-  const char* method;
-  const char* label;
-  std::size_t colour;
-  const char* style;
-};
-// Drawn in this order: the noisy per-sample methods first, the filters on top.
-const MethodStyle kMethods[] = {
-    {"equilibrium", "equilibrium", 1, "lw 1"},
-    {"dynamic", "dynamic", 0, "lw 1"},
-    {"ekf", "EKF", 2, "lw 2"},
-    {"ekf_smoothed", "EKF + RTS smoother", 3, "lw 1.5 dt 4"},
-};
-
+// Each estimator's line, in the order of kEstimatorLooks: the filters bolder.
+const char* const kLineStyles[] = {"lw 1", "lw 1", "lw 2", "lw 1.5 dt 4"};
+static_assert(std::size(kLineStyles) == std::size(kEstimatorLooks));
 }  // namespace
 
 PageFigure fig13_run_estimators(const FigureTarget& target) {
   const ReportContext& ctx = *target.ctx;
-  PageFigure fig;
-  fig.id = "fig13";
-  fig.title = "Fig. 13 — Wind estimators over time for one run";
+  PageFigure fig = page_figure("fig13", "Fig. 13 — Wind estimators over time for one run");
   std::string run_id;
   if (ctx.featured_run_id && ctx.run(*ctx.featured_run_id)->kind == "wind")
     run_id = *ctx.featured_run_id;
@@ -52,7 +39,8 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
   std::string plots, present;
   double t_end = 0;
   std::size_t outliers = 0;
-  for (const MethodStyle& m : kMethods) {
+  for (std::size_t i = 0; i < std::size(kEstimatorLooks); ++i) {
+    const EstimatorLook& m = kEstimatorLooks[i];
     const auto rows = store::get_estimates(*ctx.db, run_id, m.method);
     if (rows.empty()) continue;
     std::vector<double> t, w, lo, hi, flagged;
@@ -83,7 +71,8 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
     plots += b;
     std::snprintf(b, sizeof b,
                   "%sDATA index %zu using 1:2 with lines %s lc rgb \"%s\" title \"%s\"",
-                  plots.empty() ? "plot " : ", \\\n     ", index, m.style, colour.c_str(), m.label);
+                  plots.empty() ? "plot " : ", \\\n     ", index, kLineStyles[i], colour.c_str(),
+                  m.label);
     plots += b;
     if (std::string(m.method) == "dynamic")
       plots += ", \\\n     DATA index " + std::to_string(index) +
@@ -129,17 +118,13 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
                   window_start, window_start, ctx.options.summary_window_s, window_start);
     window_marks = b;
   }
-  std::snprintf(b, sizeof b,
-                "set title %s\nset xlabel \"time t (s)\"\nset ylabel \"wind speed W (m/s)\"\n"
-                "set grid\nset key outside right top box\nset yrange [0:*]\n",
-                gnuplot_string("Wind estimates over time, run " + run_id +
-                               (run.throttle_pct ? " (throttle " +
-                                                       std::to_string(static_cast<int>(
-                                                           std::lround(*run.throttle_pct))) +
-                                                       " %)"
-                                                 : ""))
-                    .c_str());
-  spec.body = std::string(b) + window_marks + plots + "\n";
+  const std::string throttle =
+      run.throttle_pct
+          ? " (throttle " + std::to_string(static_cast<int>(std::lround(*run.throttle_pct))) + " %)"
+          : "";
+  spec.body = plot_preamble("Wind estimates over time, run " + run_id + throttle, "time t (s)",
+                            "wind speed W (m/s)", "outside right top box") +
+              "set yrange [0:*]\n" + window_marks + plots + "\n";
 
   std::snprintf(b, sizeof b,
                 "Run %s: %s estimates of the wind at every frame (windbob-estimate with %s), "

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
 
 #include "pipeline/store/estimates.h"
@@ -13,19 +14,13 @@ namespace windbob::reports {
 
 namespace {
 
-struct MethodStyle {
-  const char* method;
-  const char* label;
-  std::size_t colour;
+// Each estimator's points, in the order of kEstimatorLooks.
+struct Marker {
   int point_type;
   double offset_pct;  // side by side at each throttle
 };
-const MethodStyle kMethods[] = {
-    {"equilibrium", "equilibrium", 1, 5, -1.2},
-    {"dynamic", "dynamic", 0, 9, -0.4},
-    {"ekf", "EKF", 2, 7, 0.4},
-    {"ekf_smoothed", "EKF + RTS smoother", 3, 11, 1.2},
-};
+const Marker kMarkers[] = {{5, -1.2}, {9, -0.4}, {7, 0.4}, {11, 1.2}};
+static_assert(std::size(kMarkers) == std::size(kEstimatorLooks));
 // The calibration line drawn: the EKF's, the estimate the paper recommends.
 constexpr const char* kCalibrationMethod = "ekf";
 
@@ -47,13 +42,14 @@ PageFigure fig14_for_model(const FigureTarget& target, const std::string& model,
   double window_s = 0, thr_min = 1e9, thr_max = -1e9;
   // Anemometer mean ± std per run (the same in every method's row).
   std::map<std::string, std::pair<double, const store::SummaryRecord*>> anemometer;
-  for (const MethodStyle& m : kMethods) {
+  for (std::size_t i = 0; i < std::size(kEstimatorLooks); ++i) {
+    const EstimatorLook& m = kEstimatorLooks[i];
     std::vector<double> thr, mean, sd;
     for (const auto& s : summaries) {
       if (s.method != m.method || !s.mean_m_s) continue;
       const store::RunRecord* run = ctx.run(s.run_id);
       if (!run || !run->throttle_pct) continue;
-      thr.push_back(*run->throttle_pct + m.offset_pct);
+      thr.push_back(*run->throttle_pct + kMarkers[i].offset_pct);
       mean.push_back(*s.mean_m_s);
       sd.push_back(s.std_m_s.value_or(0));
       window_s = s.window_s;
@@ -69,8 +65,8 @@ PageFigure fig14_for_model(const FigureTarget& target, const std::string& model,
     std::snprintf(b, sizeof b,
                   "%sDATA index %zu using 1:2:3 with yerrorbars pt %d ps 1.3 lw 1.5 lc rgb \"%s\" "
                   "title \"%s\"",
-                  plots.empty() ? "plot " : ", \\\n     ", spec.blocks.size() - 1, m.point_type,
-                  series_colour(m.colour), m.label);
+                  plots.empty() ? "plot " : ", \\\n     ", spec.blocks.size() - 1,
+                  kMarkers[i].point_type, series_colour(m.colour), m.label);
     plots += b;
   }
   if (plots.empty())
@@ -109,12 +105,14 @@ PageFigure fig14_for_model(const FigureTarget& target, const std::string& model,
   }
   char b[640];
   std::snprintf(b, sizeof b,
-                "set title \"Wind per throttle (model %s): estimates (mean ± std of the last "
-                "%.0f s) and the anemometer\"\nset xlabel \"blower throttle (%%)\"\n"
-                "set ylabel \"wind speed W (m/s)\"\nset grid\nset key top left box opaque\n"
-                "set xrange [%g:%g]\nset yrange [0:*]\n",
-                model.c_str(), window_s, thr_min - 5, thr_max + 5);
-  spec.body = std::string(b) + plots + "\n";
+                "Wind per throttle (model %s): estimates (mean ± std of the last %.0f s) and the "
+                "anemometer",
+                model.c_str(), window_s);
+  const std::string title = b;
+  std::snprintf(b, sizeof b, "set xrange [%g:%g]\nset yrange [0:*]\n", thr_min - 5, thr_max + 5);
+  spec.body =
+      plot_preamble(title, "blower throttle (%)", "wind speed W (m/s)", "top left box opaque") + b +
+      plots + "\n";
   std::snprintf(b, sizeof b,
                 "Each wind run's estimates averaged over its last %.0f s, per method (bars: ± "
                 "one standard deviation over the window; methods set side by side around each "
@@ -127,18 +125,16 @@ PageFigure fig14_for_model(const FigureTarget& target, const std::string& model,
 }  // namespace
 
 PageFigure fig14_estimates_vs_anemometer(const FigureTarget& target) {
-  PageFigure fig;
-  fig.id = "fig14";
-  fig.title = "Fig. 14 — Wind estimates per throttle against the anemometer";
+  PageFigure fig =
+      page_figure("fig14", "Fig. 14 — Wind estimates per throttle against the anemometer");
   return fig14_for_model(target, store::kBaseModel, fig, "fig14_estimates_vs_anemometer");
 }
 
 std::optional<PageFigure> fig14_diagnosed(const FigureTarget& target) {
   const std::string model = store::diagnosed_estimate_model(*target.ctx->db);
   if (model.empty()) return std::nullopt;
-  PageFigure fig;
-  fig.id = "fig14_diagnosed";
-  fig.title = "Fig. 14 with the diagnosed model (" + model + ")";
+  PageFigure fig =
+      page_figure("fig14_diagnosed", "Fig. 14 with the diagnosed model (" + model + ")");
   return fig14_for_model(target, model, fig, "fig14_estimates_vs_anemometer_diagnosed");
 }
 

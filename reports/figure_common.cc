@@ -9,6 +9,13 @@
 
 namespace windbob::reports {
 
+PageFigure page_figure(std::string id, std::string title) {
+  PageFigure figure;
+  figure.id = std::move(id);
+  figure.title = std::move(title);
+  return figure;
+}
+
 PageFigure draw(PageFigure figure, const FigureSpec& spec, const FigureTarget& target) {
   try {
     const FigureFiles files = render_figure(spec, target.dir, target.ctx->options.gnuplot);
@@ -35,6 +42,20 @@ const char* series_colour(std::size_t i) {
   static const char* const kColours[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00",
                                          "#CC79A7", "#56B4E9", "#000000", "#999999"};
   return kColours[i % (sizeof kColours / sizeof kColours[0])];
+}
+
+std::string format_number(const char* format, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+std::string plot_preamble(const std::string& title, const std::string& xlabel,
+                          const std::string& ylabel, const std::string& key) {
+  std::string s = "set title " + gnuplot_string(title) + "\nset xlabel " + gnuplot_string(xlabel) +
+                  "\nset ylabel " + gnuplot_string(ylabel) + "\nset grid\n";
+  if (!key.empty()) s += "set key " + key + "\n";
+  return s;
 }
 
 std::optional<AnemometerWind> anemometer_wind(const ReportContext& ctx,

@@ -21,6 +21,8 @@ struct FigureTarget {
   std::string href_dir = "figures";
 };
 
+// A page entry with its anchor and title, for draw() or missing() to complete.
+PageFigure page_figure(std::string id, std::string title);
 // Renders `spec` and fills the figure's file links; a gnuplot failure becomes a
 // failed note (the report still completes, and says so).
 PageFigure draw(PageFigure figure, const FigureSpec& spec, const FigureTarget& target);
@@ -29,6 +31,29 @@ PageFigure missing(PageFigure figure, std::string note);
 
 // Colours of the Okabe–Ito palette, readable by colour-blind readers and in print.
 const char* series_colour(std::size_t i);
+
+// One number as printf's `format` (e.g. "%.4f") writes it.
+std::string format_number(const char* format, double v);
+
+// The head most single-plot scripts share: the title and the axes' labels (as
+// gnuplot strings), a grid, and where the key goes (e.g. "top left box
+// opaque"; empty: gnuplot's default).
+std::string plot_preamble(const std::string& title, const std::string& xlabel,
+                          const std::string& ylabel, const std::string& key = "");
+
+// The wind estimators the figures draw, named and coloured alike in every
+// figure, in drawing order: the noisy per-sample methods first, the filters on top.
+struct EstimatorLook {
+  const char* method;  // as the estimate table stores it
+  const char* label;
+  std::size_t colour;  // series_colour index
+};
+inline constexpr EstimatorLook kEstimatorLooks[] = {
+    {"equilibrium", "equilibrium", 1},
+    {"dynamic", "dynamic", 0},
+    {"ekf", "EKF", 2},
+    {"ekf_smoothed", "EKF + RTS smoother", 3},
+};
 
 // The wind a run's simulated overlay uses: the anemometer when the store has a
 // reading, else the equilibrium estimate from the run's last-window mean angle.

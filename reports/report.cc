@@ -37,11 +37,9 @@ namespace {
 const char* const kContractTables[] = {"campaign", "run",     "detection",   "kinematics", "fit",
                                        "estimate", "summary", "discrepancy", "stage_run"};
 
+// Empty for a missing (non-finite) value.
 std::string fmt(const char* format, double v) {
-  if (!std::isfinite(v)) return "";
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
+  return std::isfinite(v) ? format_number(format, v) : "";
 }
 
 // Seconds since the epoch of "2026-12-12T07:15:03.123Z"; NaN when unparsable.

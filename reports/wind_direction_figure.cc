@@ -26,9 +26,7 @@ std::optional<PageFigure> wind_direction_figure(const FigureTarget& target) {
     if (s.method == "ekf_3d" && s.dir_mean_deg && s.mean_m_s) with_dir.push_back(&s);
   if (with_dir.empty()) return std::nullopt;
 
-  PageFigure fig;
-  fig.id = "wind_direction";
-  fig.title = "The wind's direction from above (3-D estimates)";
+  PageFigure fig = page_figure("wind_direction", "The wind's direction from above (3-D estimates)");
   FigureSpec spec;
   spec.stem = "wind_direction";
   const int cols = std::min<int>(3, static_cast<int>(with_dir.size()));
