@@ -13,7 +13,7 @@
 #include "pipeline/diagnose/candidates.h"
 #include "pipeline/diagnose/diagnose_stage.h"
 #include "pipeline/summary/reestimate_stage.h"
-#include "stages/common/store_lock.h"
+#include "stages/common/stage_main.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
       "    that carry it and the kind of term that would fit it."};
   std::string store_path;
   diagnose::DiagnoseStageOptions o;
-  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  stages::add_store_option(app, store_path);
   app.add_option("--effects", o.effects, effects_help)->delimiter(',');
   app.add_option("--max-steps", o.max_steps, "most effects to add")->check(CLI::PositiveNumber);
   app.add_option("--threads", o.num_threads, "solver threads")->check(CLI::PositiveNumber);
@@ -53,9 +53,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-reestimate", no_reestimate,
                "do not estimate the wind runs again with the diagnosed model");
   CLI11_PARSE(app, argc, argv);
-  try {
-    const auto lock = stages::lock_store(store_path);  // one writer per store
-    const store::Database db = store::Database::open_existing(store_path);
+  return stages::run_on_store(store_path, "windbob-diagnose", [&](const store::Database& db) {
     const diagnose::DiagnoseStageOutcome out = diagnose::run_diagnose_stage(db, o);
     for (const auto& w : out.warnings) spdlog::warn("{}", w);
     if (out.skipped) spdlog::info("diagnosis is fresh (inputs unchanged); skipped");
@@ -66,9 +64,6 @@ int main(int argc, char** argv) {
       ro.force = o.force;
       spdlog::info("reestimate: {}", estimate::run_reestimate_stage(db, ro).message);
     }
-  } catch (const std::exception& e) {
-    std::cerr << "windbob-diagnose: error: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

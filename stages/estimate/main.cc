@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "pipeline/estimate/estimate_stage.h"
-#include "stages/common/store_lock.h"
+#include "stages/common/stage_main.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   std::string store_path;
   estimate::EstimateStageOptions o;
   estimate::EkfOptions& e = o.methods.ekf;
-  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  stages::add_store_option(app, store_path);
   app.add_option("--run", o.run_ids,
                  "estimate only these runs (repeatable; default: every wind run)");
   app.add_option(
@@ -62,9 +62,7 @@ int main(int argc, char** argv) {
   o.methods.equilibrium.still_duration_s = o.methods.dynamic.still_duration_s = e.still_duration_s;
   o.methods.equilibrium.measurement_noise_rad = e.measurement_noise_rad;
 
-  try {
-    const auto lock = stages::lock_store(store_path);  // one writer per store
-    const store::Database db = store::Database::open_existing(store_path);
+  return stages::run_on_store(store_path, "windbob-estimate", [&](const store::Database& db) {
     int failed = 0;
     for (const auto& r : estimate::run_estimate_stage(db, o)) {
       switch (r.status) {
@@ -81,8 +79,5 @@ int main(int argc, char** argv) {
       }
     }
     return failed == 0 ? 0 : 1;
-  } catch (const std::exception& ex) {
-    std::cerr << "windbob-estimate: error: " << ex.what() << '\n';
-    return 1;
-  }
+  });
 }

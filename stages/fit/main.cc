@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "pipeline/fit/fit_stage.h"
-#include "stages/common/store_lock.h"
+#include "stages/common/stage_main.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
       "fit_run (model 'base'); later stages use the newest fit."};
   std::string store_path;
   fit::FitStageOptions o;
-  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  stages::add_store_option(app, store_path);
   app.add_flag("--with-wind", o.include_wind_runs,
                "also fit the wind runs (each with its own steady wind, after the blower's ramp)");
   app.add_option("--free", o.extra_free,
@@ -29,15 +29,10 @@ int main(int argc, char** argv) {
   app.add_option("--run", o.run_ids, "fit only these runs (repeatable)");
   app.add_flag("--force", o.force, "refit even when inputs and settings are unchanged");
   CLI11_PARSE(app, argc, argv);
-  try {
-    const auto lock = stages::lock_store(store_path);  // one writer per store
-    const store::Database db = store::Database::open_existing(store_path);
+  return stages::run_on_store(store_path, "windbob-fit", [&](const store::Database& db) {
     const fit::FitStageOutcome out = fit::run_fit_stage(db, o);
     spdlog::info("windbob-fit: fit {}: {}", out.fit.fit_id, out.message);
     if (!out.fit.converged) spdlog::warn("the solver did not converge: {}", out.fit.solver_report);
-  } catch (const std::exception& e) {
-    std::cerr << "windbob-fit: error: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

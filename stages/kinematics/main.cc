@@ -9,7 +9,7 @@
 
 #include "pipeline/kinematics/kinematics_stage.h"
 #include "pipeline/store/runs.h"
-#include "stages/common/store_lock.h"
+#include "stages/common/stage_main.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> run_ids;
   std::string method = "forward_difference_lowpass";
   kinematics::KinematicsStageOptions o;
-  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  stages::add_store_option(app, store_path);
   app.add_option("--run", run_ids, "only these runs (repeatable; default: every run)");
   app.add_option("--method", method,
                  "derivatives: forward_difference_lowpass (the paper's: causal, lags) or "
@@ -34,10 +34,8 @@ int main(int argc, char** argv) {
   app.add_flag("--force", o.force, "recompute even when fresh");
   CLI11_PARSE(app, argc, argv);
   o.filter.method = signal::derivative_method_from_string(method);
-  int failures = 0;
-  try {
-    const auto lock = stages::lock_store(store_path);  // one writer per store
-    const store::Database db = store::Database::open_existing(store_path);
+  return stages::run_on_store(store_path, "windbob-kinematics", [&](const store::Database& db) {
+    int failures = 0;
     if (run_ids.empty())
       for (const auto& r : store::list_runs(db)) run_ids.push_back(r.run_id);
     for (const auto& id : run_ids) {
@@ -48,9 +46,6 @@ int main(int argc, char** argv) {
         ++failures;
       }
     }
-  } catch (const std::exception& e) {
-    std::cerr << "windbob-kinematics: error: " << e.what() << '\n';
-    return 1;
-  }
-  return failures == 0 ? 0 : 1;
+    return failures == 0 ? 0 : 1;
+  });
 }

@@ -8,7 +8,7 @@
 
 #include "pipeline/store/runs.h"
 #include "pipeline/summary/summarize_stage.h"
-#include "stages/common/store_lock.h"
+#include "stages/common/stage_main.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -21,23 +21,18 @@ int main(int argc, char** argv) {
       "tables anemometer, summary and calibration; prints the per-throttle table."};
   std::string store_path;
   estimate::SummarizeOptions o;
-  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+  stages::add_store_option(app, store_path);
   app.add_option("--window-s", o.window_s, "summary window at the end of each run, s")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_flag("--force", o.force, "recompute even when inputs are unchanged");
   CLI11_PARSE(app, argc, argv);
-  try {
-    const auto lock = stages::lock_store(store_path);  // one writer per store
-    const store::Database db = store::Database::open_existing(store_path);
+  return stages::run_on_store(store_path, "windbob-summarize", [&](const store::Database& db) {
     const estimate::SummarizeOutcome out = estimate::run_summarize_stage(db, o);
     for (const std::string& w : out.warnings) spdlog::warn("{}", w);
     spdlog::info("{}", out.message);
     std::cout << estimate::format_summary_table(store::list_runs(db), out.summaries,
                                                 out.calibrations);
-  } catch (const std::exception& e) {
-    std::cerr << "windbob-summarize: error: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
