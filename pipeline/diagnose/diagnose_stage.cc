@@ -7,12 +7,12 @@
 #include "pipeline/config/apparatus.h"
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/params_hash.h"
-#include "pipeline/core/version.h"
 #include "pipeline/fit/fit_stage.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/stage_record.h"
 #include "pipeline/store/stage_runs.h"
 
 namespace windbob::diagnose {
@@ -92,14 +92,12 @@ store::DiagnosisRecord diagnosis_record(const Diagnosis& d) {
 }
 
 DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const DiagnoseStageOptions& o) {
-  const auto campaign = store::get_campaign(db);
-  if (!campaign)
-    throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
+  const store::CampaignRecord campaign = fit::stored_campaign(db);
   DiagnoseOptions dopt;
-  dopt.manifest = campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
+  dopt.manifest = campaign::params_from_manifest(campaign.manifest_json, campaign.manifest_path);
   {
     const auto known =
-        campaign::apparatus_and_camera_from_text(campaign->manifest_json, campaign->manifest_path);
+        campaign::apparatus_and_camera_from_text(campaign.manifest_json, campaign.manifest_path);
     dopt.priors = MeasurementPriors(known.apparatus, known.camera);
   }
   dopt.effects = o.effects;
@@ -128,15 +126,9 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
                              {"fps_sigma", dopt.priors.fps_sigma},
                              {"ball_mass_sigma_kg", dopt.priors.ball_mass_sigma_kg},
                              {"ball_diameter_sigma_m", dopt.priors.ball_diameter_sigma_m}}}};
-  bool traceable = true;
-  for (const auto& r : samples) {
-    const auto k = store::latest_ok_stage_run(db, "kinematics", r.run_id);
-    traceable = traceable && k.has_value();
-    inputs["runs"][r.run_id] = k ? k->stage_run_id : -1;
-  }
-  const std::string hash = params_hash(inputs);
-  if (!o.force && traceable &&
-      store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+  const bool traceable = store::trace_upstream(db, "kinematics", samples, inputs, "runs");
+  const store::StageKey key{kStage, std::nullopt, params_hash(inputs)};
+  if (!o.force && traceable && store::is_fresh(db, key)) {
     if (auto last = store::get_diagnosis(db)) {
       out.skipped = true;
       out.record = *last;
@@ -144,9 +136,7 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
     }
   }
 
-  const std::int64_t stage_run =
-      store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
-  try {
+  return store::record_stage_run(db, key, [&](const store::StageRecord& record) {
     std::vector<DiagnoseRun> runs;
     for (size_t k = 0; k < samples.size(); ++k) runs.push_back({samples[k], phi[k]});
     const auto t0 = std::chrono::steady_clock::now();
@@ -155,30 +145,27 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     store::DiagnosisRecord rec = diagnosis_record(d);
-    rec.stage_run_id = stage_run;
+    rec.stage_run_id = record.id();
     rec.elapsed_s = elapsed;
-    store::Transaction tx(db);
-    store::FitRecord base = fit::fit_record(d.base_fit, samples, "diagnose_base");
-    base.stage_run_id = stage_run;
-    rec.base_fit_id = store::insert_fit(db, base);
-    store::FitRecord fin = fit::fit_record(d.final_fit, samples, "diagnose_final");
-    fin.stage_run_id = stage_run;
-    rec.final_fit_id = store::insert_fit(db, fin);
-    store::replace_diagnosis(db, rec);
-    // Estimates with the previous diagnosis's model no longer stand.
-    store::delete_non_base_estimates(db);
-    std::string named;
-    for (const auto& e : d.named) named += (named.empty() ? "" : ", ") + e;
-    store::finish_stage_run(db, stage_run, "ok",
-                            "final model " + rec.final_model +
-                                (named.empty() ? " (nothing named)" : ""));
-    tx.commit();
+    record.commit([&] {
+      store::FitRecord base = fit::fit_record(d.base_fit, samples, "diagnose_base");
+      base.stage_run_id = record.id();
+      rec.base_fit_id = store::insert_fit(db, base);
+      store::FitRecord fin = fit::fit_record(d.final_fit, samples, "diagnose_final");
+      fin.stage_run_id = record.id();
+      rec.final_fit_id = store::insert_fit(db, fin);
+      store::replace_diagnosis(db, rec);
+      // Estimates with the previous diagnosis's model no longer stand.
+      store::delete_non_base_estimates(db);
+      std::string named;
+      for (const auto& e : d.named) named += (named.empty() ? "" : ", ") + e;
+      return store::StageDone{"final model " + rec.final_model +
+                                  (named.empty() ? " (nothing named)" : ""),
+                              std::nullopt};
+    });
     out.record = store::get_diagnosis(db).value();
     return out;
-  } catch (const std::exception& e) {
-    store::finish_stage_run(db, stage_run, "failed", e.what());
-    throw;
-  }
+  });
 }
 
 }  // namespace windbob::diagnose

@@ -6,13 +6,13 @@
 
 #include "pipeline/config/apparatus.h"
 #include "pipeline/core/params_hash.h"
-#include "pipeline/core/version.h"
 #include "pipeline/fit/fit_window.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/model/simulator.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/stage_record.h"
 #include "pipeline/store/stage_runs.h"
 
 namespace windbob::fit {
@@ -140,12 +140,17 @@ store::FitRecord fit_record(const FitResult& fit, const std::vector<RunSamples>&
   return rec;
 }
 
-FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& o) {
-  const auto campaign = store::get_campaign(db);
+store::CampaignRecord stored_campaign(const store::Database& db) {
+  auto campaign = store::get_campaign(db);
   if (!campaign)
     throw std::runtime_error(db.path() + ": no campaign in the store; run windbob run first");
+  return std::move(*campaign);
+}
+
+FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& o) {
+  const store::CampaignRecord campaign = stored_campaign(db);
   FitOptions fo;
-  fo.base = campaign::params_from_manifest(campaign->manifest_json, campaign->manifest_path);
+  fo.base = campaign::params_from_manifest(campaign.manifest_json, campaign.manifest_path);
   fo.max_step_s = o.max_step_s;
   for (const std::string& n : o.extra_free) {
     const auto p = global_param_from_name(n);
@@ -165,25 +170,17 @@ FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& 
                            {"extra_free", o.extra_free},
                            {"max_step_s", o.max_step_s},
                            {"apparatus", model::params_to_json(fo.base)}};
-  bool traceable = true;
-  for (const auto& r : runs) {
-    const auto k = store::latest_ok_stage_run(db, "kinematics", r.run_id);
-    traceable = traceable && k.has_value();
-    inputs["runs"][r.run_id] = k ? k->stage_run_id : -1;
-  }
-  const std::string hash = params_hash(inputs);
-  if (!o.force && traceable &&
-      store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+  const bool traceable = store::trace_upstream(db, "kinematics", runs, inputs, "runs");
+  const store::StageKey key{kStage, std::nullopt, params_hash(inputs)};
+  if (!o.force && traceable && store::is_fresh(db, key)) {
     if (auto last = store::latest_fit(db, "base"))
       return {true, *last, "fit is fresh (inputs unchanged); skipped"};
   }
 
-  const std::int64_t stage_run =
-      store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
-  try {
+  return store::record_stage_run(db, key, [&](const store::StageRecord& record) {
     const FitResult fit = fit_trajectories(runs, fo);
     store::FitRecord rec = fit_record(fit, runs, "base");
-    rec.stage_run_id = stage_run;
+    rec.stage_run_id = record.id();
     std::tie(rec.cd_theory, rec.reynolds) = theoretical_cd(fit, runs);
     const Estimate* cd = fit.find("cd");
     char msg[256];
@@ -192,15 +189,12 @@ FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& 
                   "%.4f°, %s",
                   cd->value, cd->sigma, *rec.reynolds, *rec.cd_theory, runs.size(),
                   fit.residual_rms_rad * 180 / M_PI, fit.converged ? "converged" : "NOT converged");
-    store::Transaction tx(db);
-    rec.fit_id = store::insert_fit(db, rec);
-    store::finish_stage_run(db, stage_run, "ok", msg);
-    tx.commit();
-    return {false, rec, msg};
-  } catch (const std::exception& e) {
-    store::finish_stage_run(db, stage_run, "failed", e.what());
-    throw;
-  }
+    record.commit([&] {
+      rec.fit_id = store::insert_fit(db, rec);
+      return store::StageDone{msg, std::nullopt};
+    });
+    return FitStageOutcome{false, rec, msg};
+  });
 }
 
 }  // namespace windbob::fit

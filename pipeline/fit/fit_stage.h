@@ -10,6 +10,7 @@
 #include "pipeline/fit/trajectory_fit.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/fits.h"
+#include "pipeline/store/runs.h"
 
 namespace windbob::fit {
 
@@ -43,6 +44,10 @@ std::pair<double, double> theoretical_cd(const FitResult& fit, const std::vector
 // A fit result as a store record (model name, rows of globals, per-run terms).
 store::FitRecord fit_record(const FitResult& fit, const std::vector<RunSamples>& runs,
                             const std::string& model);
+
+// The store's campaign, whose manifest the fitting stages start from; throws
+// std::runtime_error (run windbob run first) when the store has none.
+store::CampaignRecord stored_campaign(const store::Database& db);
 
 // Runs the stage: reads the manifest and kinematics, fits, writes one fit and
 // its stage_run row in one transaction. Throws windbob::InputError or

@@ -12,13 +12,13 @@
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
 #include "pipeline/core/params_hash.h"
-#include "pipeline/core/version.h"
 #include "pipeline/kinematics/camera_geometry.h"
 #include "pipeline/kinematics/lens_undistortion.h"
 #include "pipeline/kinematics/run_kinematics.h"
 #include "pipeline/store/camera_pose.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/stage_record.h"
 #include "pipeline/store/stage_runs.h"
 
 namespace windbob::kinematics {
@@ -152,10 +152,10 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     inputs["tracks"][r.run_id] = {{"kind", r.kind}, {"stage_run", t ? t->stage_run_id : -1}};
     if (r.run_id == run_id && t) own_track = t->stage_run_id;
   }
-  const std::string hash = params_hash(inputs);
+  const store::StageKey key{kKinematicsStage, run_id, params_hash(inputs)};
 
   KinematicsStageOutcome out;
-  if (!options.force && store::stage_is_fresh(db, kKinematicsStage, run_id, hash, code_version())) {
+  if (!options.force && store::is_fresh(db, key)) {
     out.skipped = true;
     out.frames = static_cast<std::int64_t>(store::get_kinematics(db, run_id).size());
     out.message = "fresh, skipped";
@@ -163,9 +163,7 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const std::int64_t stage_run =
-      store::begin_stage_run(db, kKinematicsStage, run_id, hash, code_version());
-  try {
+  return store::record_stage_run(db, key, [&](const store::StageRecord& record) {
     if (!own_track)
       throw std::runtime_error("run '" + run_id + "' has no successful track (run windbob-track)");
     if (!manifest.camera.calibration_file.empty() && !manifest.camera.calibration)
@@ -376,18 +374,15 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
           "not corrected for perspective, and φ is not measured";
     }
 
-    store::Transaction tx(db);
-    store::put_reference(db, run_id, ref);
-    store::replace_kinematics(db, run_id, rows);
-    store::put_kinematics_filter(db, run_id, filter);
-    store::put_camera_pose(db, run_id, pose_row);
-    store::finish_stage_run(db, stage_run, "ok", out.message, out.frames_per_s);
-    tx.commit();
-  } catch (const std::exception& e) {
-    store::finish_stage_run(db, stage_run, "failed", e.what());
-    throw;
-  }
-  return out;
+    record.commit([&] {
+      store::put_reference(db, run_id, ref);
+      store::replace_kinematics(db, run_id, rows);
+      store::put_kinematics_filter(db, run_id, filter);
+      store::put_camera_pose(db, run_id, pose_row);
+      return store::StageDone{out.message, out.frames_per_s};
+    });
+    return out;
+  });
 }
 
 }  // namespace windbob::kinematics

@@ -11,13 +11,13 @@
 
 #include "pipeline/core/json_reader.h"
 #include "pipeline/core/params_hash.h"
-#include "pipeline/core/version.h"
 #include "pipeline/fit/fit_stage.h"
 #include "pipeline/fit/jackknife.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/discrepancy.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/stage_record.h"
 #include "pipeline/store/stage_runs.h"
 #include "pipeline/store/summary_budget.h"
 
@@ -134,33 +134,26 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
                            {"window_s", o.window_s}};
   // The anemometer readings come from the summarize stage's parse of the logs.
   const auto summarize = store::latest_ok_stage_run(db, "summarize", std::nullopt);
-  bool traceable = summarize.has_value();
   inputs["summarize"] = summarize ? summarize->stage_run_id : -1;
-  for (const store::RunRecord& r : runs) {
-    const auto k = store::latest_ok_stage_run(db, "kinematics", r.run_id);
-    traceable = traceable && k.has_value();
-    inputs["runs"][r.run_id] = k ? k->stage_run_id : -1;
-  }
-  const std::string hash = params_hash(inputs);
+  const bool traceable =
+      store::trace_upstream(db, "kinematics", runs, inputs, "runs") && summarize.has_value();
+  const store::StageKey key{kStage, std::nullopt, params_hash(inputs)};
 
   ReestimateOutcome out;
   out.model = diagnosis->final_model;
-  if (!o.force && traceable &&
-      store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+  if (!o.force && traceable && store::is_fresh(db, key)) {
     out.skipped = true;
     out.message = "estimates with " + out.model + " are fresh (inputs unchanged); skipped";
     return out;
   }
 
-  const std::int64_t stage_run =
-      store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
-  try {
+  return store::record_stage_run(db, key, [&](const store::StageRecord& record) {
     if (out.model == store::kBaseModel) {
-      store::Transaction tx(db);
-      store::delete_non_base_estimates(db);
-      out.message = "the diagnosis added nothing to the base model; the base estimates stand";
-      store::finish_stage_run(db, stage_run, "ok", out.message);
-      tx.commit();
+      record.commit([&] {
+        store::delete_non_base_estimates(db);
+        out.message = "the diagnosis added nothing to the base model; the base estimates stand";
+        return store::StageDone{out.message, std::nullopt};
+      });
       return out;
     }
 
@@ -203,53 +196,51 @@ ReestimateOutcome run_reestimate_stage(const store::Database& db, const Reestima
       jackknife_note = std::string("; no leave-one-run-out refit: ") + e.what();
     }
 
-    store::Transaction tx(db);
-    store::delete_non_base_estimates(db);
-    for (std::size_t i = 0; i < runs.size(); ++i)
-      if (ok[i])
-        store_run_estimates(db, runs[i].run_id, out.model, stage_run, fit->fit_id, params_json,
-                            options_json, estimates[i]);
-    std::map<std::string, std::vector<store::AnemometerReading>> readings;
-    for (const store::RunRecord& r : runs) {
-      auto a = store::get_anemometer(db, r.run_id);
-      if (!a.empty()) readings[r.run_id] = std::move(a);
-    }
-    // The fit's covariance treats every sample as independent; the diagnosis
-    // measured how many effectively are (its last step's pooled N_eff).
-    const std::map<std::string, double> model_choice = model_choice_uncertainty(*diagnosis);
-    double covariance_scale = 1;
-    int last_step = 0;
-    for (const store::DiscrepancyMetric& m : diagnosis->metrics)
-      last_step = std::max(last_step, m.step);
-    for (const store::DiscrepancyMetric& m : diagnosis->metrics)
-      if (m.step == last_step && m.run_id.empty() && m.metric == "n_eff" && m.value && *m.value > 0)
-        covariance_scale = std::max(1.0, static_cast<double>(fit->n_samples) / *m.value);
-    out.summaries = summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale,
-                                    &jackknife, &model_choice);
-    store::replace_summaries(db, out.summaries.summaries, out.summaries.calibrations, out.model);
-    store::replace_summary_budget(db, out.summaries.budget, out.model);
-    std::size_t failed = 0;
-    for (const RunOutcome& r : out.runs) failed += r.status == RunOutcome::Status::kFailed;
-    out.message =
-        fmt::format("{} wind run(s) estimated again with {}{}, {} summaries, {} failed",
-                    runs.size() - failed, out.model,
-                    time_scale != 1.0 ? fmt::format(" (time scale {:.5f})", time_scale) : "",
-                    out.summaries.summaries.size(), failed);
-    out.message += jackknife_note;
-    std::string full = out.message;
-    for (const RunOutcome& r : out.runs)
-      if (r.status == RunOutcome::Status::kFailed) full += "; " + r.run_id + ": " + r.message;
-    for (const std::string& w : out.summaries.warnings) full += "; " + w;
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    store::finish_stage_run(db, stage_run, "ok", full,
-                            seconds > 0 ? std::optional<double>(frames / seconds) : std::nullopt);
-    tx.commit();
+    record.commit([&] {
+      store::delete_non_base_estimates(db);
+      for (std::size_t i = 0; i < runs.size(); ++i)
+        if (ok[i])
+          store_run_estimates(db, runs[i].run_id, out.model, record.id(), fit->fit_id, params_json,
+                              options_json, estimates[i]);
+      std::map<std::string, std::vector<store::AnemometerReading>> readings;
+      for (const store::RunRecord& r : runs) {
+        auto a = store::get_anemometer(db, r.run_id);
+        if (!a.empty()) readings[r.run_id] = std::move(a);
+      }
+      // The fit's covariance treats every sample as independent; the diagnosis
+      // measured how many effectively are (its last step's pooled N_eff).
+      const std::map<std::string, double> model_choice = model_choice_uncertainty(*diagnosis);
+      double covariance_scale = 1;
+      int last_step = 0;
+      for (const store::DiscrepancyMetric& m : diagnosis->metrics)
+        last_step = std::max(last_step, m.step);
+      for (const store::DiscrepancyMetric& m : diagnosis->metrics)
+        if (m.step == last_step && m.run_id.empty() && m.metric == "n_eff" && m.value &&
+            *m.value > 0)
+          covariance_scale = std::max(1.0, static_cast<double>(fit->n_samples) / *m.value);
+      out.summaries = summarize_model(db, runs, readings, out.model, o.window_s, covariance_scale,
+                                      &jackknife, &model_choice);
+      store::replace_summaries(db, out.summaries.summaries, out.summaries.calibrations, out.model);
+      store::replace_summary_budget(db, out.summaries.budget, out.model);
+      std::size_t failed = 0;
+      for (const RunOutcome& r : out.runs) failed += r.status == RunOutcome::Status::kFailed;
+      out.message =
+          fmt::format("{} wind run(s) estimated again with {}{}, {} summaries, {} failed",
+                      runs.size() - failed, out.model,
+                      time_scale != 1.0 ? fmt::format(" (time scale {:.5f})", time_scale) : "",
+                      out.summaries.summaries.size(), failed);
+      out.message += jackknife_note;
+      std::string full = out.message;
+      for (const RunOutcome& r : out.runs)
+        if (r.status == RunOutcome::Status::kFailed) full += "; " + r.run_id + ": " + r.message;
+      for (const std::string& w : out.summaries.warnings) full += "; " + w;
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return store::StageDone{full,
+                              seconds > 0 ? std::optional<double>(frames / seconds) : std::nullopt};
+    });
     return out;
-  } catch (const std::exception& e) {
-    store::finish_stage_run(db, stage_run, "failed", e.what());
-    throw;
-  }
+  });
 }
 
 }  // namespace windbob::estimate

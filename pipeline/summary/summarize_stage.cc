@@ -10,7 +10,6 @@
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/core/params_hash.h"
-#include "pipeline/core/version.h"
 #include "pipeline/estimate/calibration_line.h"
 #include "pipeline/estimate/settled_window.h"
 #include "pipeline/estimate/window_summary.h"
@@ -18,6 +17,7 @@
 #include "pipeline/store/fits.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/stage_record.h"
 #include "pipeline/store/stage_runs.h"
 #include "pipeline/store/summary_budget.h"
 #include "pipeline/summary/model_uncertainty.h"
@@ -367,10 +367,9 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
                                 {"log", r.anemometer_log ? file_stamp(*r.anemometer_log)
                                                          : nlohmann::json()}};
   }
-  const std::string hash = params_hash(inputs);
+  const store::StageKey key{kStage, std::nullopt, params_hash(inputs)};
   SummarizeOutcome out;
-  if (!o.force && traceable &&
-      store::stage_is_fresh(db, kStage, std::nullopt, hash, code_version())) {
+  if (!o.force && traceable && store::is_fresh(db, key)) {
     out.skipped = true;
     out.summaries = store::list_summaries(db);
     out.calibrations = store::list_calibrations(db);
@@ -379,9 +378,7 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     return out;
   }
 
-  const std::int64_t stage_run =
-      store::begin_stage_run(db, kStage, std::nullopt, hash, code_version());
-  try {
+  return store::record_stage_run(db, key, [&](const store::StageRecord& record) {
     std::map<std::string, RunAnemometer> anemometers;
     std::map<std::string, std::vector<store::AnemometerReading>> readings;
     for (const store::RunRecord& run : runs)
@@ -404,22 +401,19 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     std::string full = out.message;
     for (const std::string& w : out.warnings) full += "; " + w;
 
-    store::Transaction tx(db);
-    for (const auto& [run_id, a] : anemometers)
-      store::replace_anemometer(db, run_id, a.source, a.readings);
-    store::replace_summaries(db, out.summaries, out.calibrations);
-    store::replace_summary_budget(db, out.budget);
-    store::finish_stage_run(db, stage_run, "ok", full);
-    tx.commit();
+    record.commit([&] {
+      for (const auto& [run_id, a] : anemometers)
+        store::replace_anemometer(db, run_id, a.source, a.readings);
+      store::replace_summaries(db, out.summaries, out.calibrations);
+      store::replace_summary_budget(db, out.budget);
+      return store::StageDone{full, std::nullopt};
+    });
     // Read back in the store's order (by throttle).
     out.summaries = store::list_summaries(db);
     out.calibrations = store::list_calibrations(db);
     out.budget = store::list_summary_budget(db);
     return out;
-  } catch (const std::exception& e) {
-    store::finish_stage_run(db, stage_run, "failed", e.what());
-    throw;
-  }
+  });
 }
 
 std::string format_summary_table(const std::vector<store::RunRecord>& runs,

@@ -10,9 +10,9 @@
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
 #include "pipeline/core/params_hash.h"
-#include "pipeline/core/version.h"
 #include "pipeline/store/detections.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/stage_record.h"
 #include "pipeline/store/stage_runs.h"
 #include "pipeline/video/decode_stage.h"
 #include "pipeline/video/timeline.h"
@@ -366,81 +366,69 @@ video::StageSummary run_track(const store::Database& db, const std::string& run_
                                  {"hsv", given ? range_json(*given) : nlohmann::json("auto")},
                                  {"decode_stage_run", decoded->stage_run_id},
                                  {"checksum", run->video->checksum}};
-  const std::string hash = params_hash(params);
-  video::StageSummary sum;
-  sum.stage = kTrackStage;
-  sum.run_id = run_id;
-  if (!opt.force && store::stage_is_fresh(db, kTrackStage, run_id, hash, code_version())) {
-    sum.skipped = true;
-    sum.frames = run->video->n_frames;
-    sum.message = "fresh, skipped";
-    return sum;
-  }
+  const store::StageKey key{kTrackStage, run_id, params_hash(params)};
+  return video::run_frame_stage(
+      db, key, !opt.force, run->video->n_frames,
+      [&](const store::StageRecord& record, video::StageSummary& sum) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto timeline = store::get_frames(db, run_id);
+        const auto n = static_cast<std::int64_t>(timeline.size());
+        TrackResult res = track_video(run->video_path, timeline, given, options);
+        const auto& dets = res.detections;
+        const std::int64_t done = res.frames_decoded;
+        const HsvRange& range = res.range;
+        store::TrackingSettings& settings = res.settings;
+        std::int64_t n_ok = 0, n_occluded = 0, n_lost = 0, n_rejected = 0, n_corrupt = 0;
+        for (const auto& d : dets) {
+          n_ok += d.status == "ok";
+          n_occluded += d.status == "occluded";
+          n_lost += d.status == "lost";
+          n_rejected += d.status == "rejected";
+          n_corrupt += d.status == "corrupt";
+        }
+        sum.frames = done;
+        sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        sum.frames_per_s = sum.seconds > 0 ? done / sum.seconds : 0;
+        sum.message = fmt::format(
+            "{} frames: {} ok ({:.2f}%), {} occluded, {} lost, {} rejected, {} corrupt; "
+            "{} full-frame searches; {:.0f} frames/s; colour {} H {:.0f}-{:.0f}; {}",
+            n, n_ok, n ? 100.0 * n_ok / n : 0.0, n_occluded, n_lost, n_rejected, n_corrupt,
+            res.full_searches, sum.frames_per_s, res.colour_method, range.low[0], range.high[0],
+            res.still_start ? "still start" : "in motion from the start (scene from the run)");
+        if (n_corrupt) {
+          const std::string what = fmt::format(
+              "{} of {} frames damaged in the file ({} flagged by the decoder, {} not decodable, "
+              "{} "
+              "predicted "
+              "from a damaged frame before the next keyframe): not tracked, no angle",
+              n_corrupt, n, res.corrupt.flagged, res.corrupt.missing, res.corrupt.predicted);
+          spdlog::warn("{}: {}", run->video_path, what);
+          sum.message += "; " + what;
+        }
+        settings.hsv_low = {range.low[0], range.low[1], range.low[2]};
+        settings.hsv_high = {range.high[0], range.high[1], range.high[2]};
+        nlohmann::json pj = to_json(options.params);
+        pj["chroma_model"] = {{"du", res.chroma.du},
+                              {"dv", res.chroma.dv},
+                              {"alpha_threshold", res.chroma.alpha_threshold},
+                              {"perp_tolerance", res.chroma.perp_tolerance},
+                              {"luma_per_alpha", res.chroma.luma_per_alpha}};
+        pj["colour_method"] = res.colour_method;
+        pj["still_start"] = res.still_start;
+        pj["centre_bias_px"] = res.centre_bias_px
+                                   ? nlohmann::json{res.centre_bias_px->x, res.centre_bias_px->y}
+                                   : nlohmann::json();
+        pj["alpha_bias_px"] = res.alpha_bias_px
+                                  ? nlohmann::json{res.alpha_bias_px->x, res.alpha_bias_px->y}
+                                  : nlohmann::json();
+        settings.params_json = pj.dump();
 
-  const std::int64_t sr = store::begin_stage_run(db, kTrackStage, run_id, hash, code_version());
-  const auto t0 = std::chrono::steady_clock::now();
-  try {
-    const auto timeline = store::get_frames(db, run_id);
-    const auto n = static_cast<std::int64_t>(timeline.size());
-    TrackResult res = track_video(run->video_path, timeline, given, options);
-    const auto& dets = res.detections;
-    const std::int64_t done = res.frames_decoded;
-    const HsvRange& range = res.range;
-    store::TrackingSettings& settings = res.settings;
-    std::int64_t n_ok = 0, n_occluded = 0, n_lost = 0, n_rejected = 0, n_corrupt = 0;
-    for (const auto& d : dets) {
-      n_ok += d.status == "ok";
-      n_occluded += d.status == "occluded";
-      n_lost += d.status == "lost";
-      n_rejected += d.status == "rejected";
-      n_corrupt += d.status == "corrupt";
-    }
-    sum.frames = done;
-    sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    sum.frames_per_s = sum.seconds > 0 ? done / sum.seconds : 0;
-    sum.message = fmt::format(
-        "{} frames: {} ok ({:.2f}%), {} occluded, {} lost, {} rejected, {} corrupt; "
-        "{} full-frame searches; {:.0f} frames/s; colour {} H {:.0f}-{:.0f}; {}",
-        n, n_ok, n ? 100.0 * n_ok / n : 0.0, n_occluded, n_lost, n_rejected, n_corrupt,
-        res.full_searches, sum.frames_per_s, res.colour_method, range.low[0], range.high[0],
-        res.still_start ? "still start" : "in motion from the start (scene from the run)");
-    if (n_corrupt) {
-      const std::string what = fmt::format(
-          "{} of {} frames damaged in the file ({} flagged by the decoder, {} not decodable, {} "
-          "predicted "
-          "from a damaged frame before the next keyframe): not tracked, no angle",
-          n_corrupt, n, res.corrupt.flagged, res.corrupt.missing, res.corrupt.predicted);
-      spdlog::warn("{}: {}", run->video_path, what);
-      sum.message += "; " + what;
-    }
-    settings.hsv_low = {range.low[0], range.low[1], range.low[2]};
-    settings.hsv_high = {range.high[0], range.high[1], range.high[2]};
-    nlohmann::json pj = to_json(options.params);
-    pj["chroma_model"] = {{"du", res.chroma.du},
-                          {"dv", res.chroma.dv},
-                          {"alpha_threshold", res.chroma.alpha_threshold},
-                          {"perp_tolerance", res.chroma.perp_tolerance},
-                          {"luma_per_alpha", res.chroma.luma_per_alpha}};
-    pj["colour_method"] = res.colour_method;
-    pj["still_start"] = res.still_start;
-    pj["centre_bias_px"] = res.centre_bias_px
-                               ? nlohmann::json{res.centre_bias_px->x, res.centre_bias_px->y}
-                               : nlohmann::json();
-    pj["alpha_bias_px"] = res.alpha_bias_px
-                              ? nlohmann::json{res.alpha_bias_px->x, res.alpha_bias_px->y}
-                              : nlohmann::json();
-    settings.params_json = pj.dump();
-
-    store::Transaction tx(db);
-    store::replace_detections(db, run_id, dets);
-    store::put_tracking_settings(db, run_id, settings);
-    store::finish_stage_run(db, sr, "ok", sum.message, sum.frames_per_s);
-    tx.commit();
-  } catch (const std::exception& e) {
-    store::finish_stage_run(db, sr, "failed", e.what());
-    throw;
-  }
-  return sum;
+        record.commit([&] {
+          store::replace_detections(db, run_id, dets);
+          store::put_tracking_settings(db, run_id, settings);
+          return store::StageDone{sum.message, sum.frames_per_s};
+        });
+      });
 }
 
 }  // namespace windbob::vision
