@@ -10,13 +10,13 @@
 #include "pipeline/config/apparatus.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/core/params_hash.h"
-#include "pipeline/core/version.h"
 #include "pipeline/estimate/rts_smoother.h"
 #include "pipeline/estimate/still_noise.h"
 #include "pipeline/model/params_json.h"
 #include "pipeline/store/camera_pose.h"
 #include "pipeline/store/fits.h"
 #include "pipeline/store/runs.h"
+#include "pipeline/store/stage_record.h"
 #include "pipeline/store/stage_runs.h"
 
 namespace windbob::estimate {
@@ -26,40 +26,27 @@ constexpr const char* kStage = "estimate";
 
 }  // namespace
 
+// Each method's settings as JSON, keyed by field name: those a run is tuned
+// with. The floors for noise-free input (min_*) and the 3-D filter's initial
+// position and velocity σ stay out of the freshness hash.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(EquilibriumOptions, measurement_noise_rad, still_duration_s)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DynamicOptions, window_half_width, acceleration_noise_rad_s2,
+                                   still_duration_s, outlier_factor)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(EkfOptions, measurement_noise_rad, still_duration_s,
+                                   wind_walk_m2_s3, accel_noise_rad2_s3, initial_wind_m_s,
+                                   initial_wind_sigma_m_s, initial_theta_dot_sigma_rad_s,
+                                   max_step_s, gate_sigma, gate_max_rejections)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Equilibrium3dOptions, position_noise_m, still_duration_s)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Ekf3dOptions, image_noise, still_duration_s, wind_walk_m2_s3,
+                                   accel_noise_m2_s3, initial_wind_sigma_m_s, constraint_sigma_m,
+                                   max_step_s)
+
 nlohmann::json options_to_json(const EstimateOptions& o) {
-  const EquilibriumOptions& q = o.equilibrium;
-  const DynamicOptions& d = o.dynamic;
-  const EkfOptions& e = o.ekf;
-  return {{"equilibrium",
-           {{"measurement_noise_rad", q.measurement_noise_rad},
-            {"still_duration_s", q.still_duration_s}}},
-          {"dynamic",
-           {{"window_half_width", d.window_half_width},
-            {"acceleration_noise_rad_s2", d.acceleration_noise_rad_s2},
-            {"still_duration_s", d.still_duration_s},
-            {"outlier_factor", d.outlier_factor}}},
-          {"ekf",
-           {{"measurement_noise_rad", e.measurement_noise_rad},
-            {"still_duration_s", e.still_duration_s},
-            {"wind_walk_m2_s3", e.wind_walk_m2_s3},
-            {"accel_noise_rad2_s3", e.accel_noise_rad2_s3},
-            {"initial_wind_m_s", e.initial_wind_m_s},
-            {"initial_wind_sigma_m_s", e.initial_wind_sigma_m_s},
-            {"initial_theta_dot_sigma_rad_s", e.initial_theta_dot_sigma_rad_s},
-            {"max_step_s", e.max_step_s},
-            {"gate_sigma", e.gate_sigma},
-            {"gate_max_rejections", e.gate_max_rejections}}},
-          {"equilibrium_3d",
-           {{"position_noise_m", o.equilibrium_3d.position_noise_m},
-            {"still_duration_s", o.equilibrium_3d.still_duration_s}}},
-          {"ekf_3d",
-           {{"image_noise", o.ekf_3d.image_noise},
-            {"still_duration_s", o.ekf_3d.still_duration_s},
-            {"wind_walk_m2_s3", o.ekf_3d.wind_walk_m2_s3},
-            {"accel_noise_m2_s3", o.ekf_3d.accel_noise_m2_s3},
-            {"initial_wind_sigma_m_s", o.ekf_3d.initial_wind_sigma_m_s},
-            {"constraint_sigma_m", o.ekf_3d.constraint_sigma_m},
-            {"max_step_s", o.ekf_3d.max_step_s}}}};
+  return {{"equilibrium", o.equilibrium},
+          {"dynamic", o.dynamic},
+          {"ekf", o.ekf},
+          {"equilibrium_3d", o.equilibrium_3d},
+          {"ekf_3d", o.ekf_3d}};
 }
 
 namespace {
@@ -68,19 +55,35 @@ std::optional<double> finite(double x) {
   return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
 }
 
-std::vector<store::EstimateRow> rows_of(const WindSeries& s, std::int64_t* n_estimates,
-                                        std::int64_t* n_outliers) {
+// What the rows of every series have: per frame the wind (speed), its σ and
+// the residual, NaN stored as NULL.
+template <class Series>
+std::vector<store::EstimateRow> common_rows(const Series& s, const std::vector<double>& wind_m_s,
+                                            const std::vector<double>& sigma_m_s,
+                                            const std::vector<double>& residual) {
   std::vector<store::EstimateRow> rows(s.size());
-  *n_estimates = *n_outliers = 0;
   for (std::size_t k = 0; k < s.size(); ++k) {
-    rows[k] = {s.frame[k],
-               s.t_s[k],
-               finite(s.wind_m_s[k]),
-               finite(s.sigma_m_s[k]),
-               finite(s.residual[k]),
-               s.outlier[k] != 0};
-    *n_estimates += rows[k].wind_m_s.has_value();
-    *n_outliers += rows[k].outlier;
+    rows[k].frame = s.frame[k];
+    rows[k].t_s = s.t_s[k];
+    rows[k].wind_m_s = finite(wind_m_s[k]);
+    rows[k].sigma_m_s = finite(sigma_m_s[k]);
+    rows[k].residual = finite(residual[k]);
+  }
+  return rows;
+}
+
+std::vector<store::EstimateRow> rows_of(const WindSeries& s) {
+  std::vector<store::EstimateRow> rows = common_rows(s, s.wind_m_s, s.sigma_m_s, s.residual);
+  for (std::size_t k = 0; k < s.size(); ++k) rows[k].outlier = s.outlier[k] != 0;
+  return rows;
+}
+
+std::vector<store::EstimateRow> rows_of(const WindVectorSeries& s) {
+  std::vector<store::EstimateRow> rows =
+      common_rows(s, s.speed_m_s, s.speed_sigma_m_s, s.residual_m);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    rows[k].wind_dir_deg = finite(s.dir_deg[k]);
+    rows[k].dir_sigma_deg = finite(s.dir_sigma_deg[k]);
   }
   return rows;
 }
@@ -137,6 +140,21 @@ store::EstimateInfo estimate_info(const std::string& run_id, const std::string& 
   return info;
 }
 
+// Writes one series with the settings it used and its counts; returns its
+// outlier count.
+std::int64_t write_series(const store::Database& db, store::EstimateInfo info,
+                          const nlohmann::json& options,
+                          const std::vector<store::EstimateRow>& rows) {
+  info.options_json = options.dump();
+  info.n_frames = static_cast<std::int64_t>(rows.size());
+  for (const store::EstimateRow& r : rows) {
+    info.n_estimates += r.wind_m_s.has_value();
+    info.n_outliers += r.outlier;
+  }
+  store::replace_estimates(db, info, rows);
+  return info.n_outliers;
+}
+
 nlohmann::json finite_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
@@ -148,27 +166,24 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
                                  std::optional<std::int64_t> fit_id,
                                  const nlohmann::json& params_json,
                                  const nlohmann::json& options_json, const RunEstimates& est) {
+  // The EKF's series record what the filter measured beside the settings.
+  nlohmann::json ekf_options = options_json;
+  ekf_options["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
+  ekf_options["ekf"]["measurement_noise_source"] = est.measurement_noise_source;
+  // The candidates it was chosen from: the still ball's, the moving ball's.
+  for (const auto& [key, v] :
+       {std::pair{"measurement_noise_still_rad", est.measurement_noise_still_rad},
+        std::pair{"measurement_noise_moving_rad", est.measurement_noise_moving_rad}})
+    ekf_options["ekf"][key] = finite_or_null(v);
+  ekf_options["ekf"]["mean_nis"] = finite_or_null(est.ekf_mean_nis);
+  ekf_options["ekf"]["nis_samples"] = est.ekf_nis_samples;
   std::int64_t n_outliers_dynamic = 0;
   for (const WindSeries* s : {&est.equilibrium, &est.dynamic, &est.ekf, &est.ekf_smoothed}) {
-    store::EstimateInfo info =
-        estimate_info(run_id, model, s->method, stage_run_id, fit_id, params_json);
-    nlohmann::json opts = options_json;
-    if (s->method == "ekf" || s->method == "ekf_smoothed") {
-      opts["ekf"]["measurement_noise_used_rad"] = est.measurement_noise_rad;
-      opts["ekf"]["measurement_noise_source"] = est.measurement_noise_source;
-      // The candidates it was chosen from: the still ball's, the moving ball's.
-      for (const auto& [key, v] :
-           {std::pair{"measurement_noise_still_rad", est.measurement_noise_still_rad},
-            std::pair{"measurement_noise_moving_rad", est.measurement_noise_moving_rad}})
-        opts["ekf"][key] = finite_or_null(v);
-      opts["ekf"]["mean_nis"] = finite_or_null(est.ekf_mean_nis);
-      opts["ekf"]["nis_samples"] = est.ekf_nis_samples;
-    }
-    info.options_json = opts.dump();
-    info.n_frames = static_cast<std::int64_t>(s->size());
-    const auto rows = rows_of(*s, &info.n_estimates, &info.n_outliers);
-    if (s->method == "dynamic") n_outliers_dynamic = info.n_outliers;
-    store::replace_estimates(db, info, rows);
+    const bool ekf = s->method == "ekf" || s->method == "ekf_smoothed";
+    const std::int64_t n_outliers =
+        write_series(db, estimate_info(run_id, model, s->method, stage_run_id, fit_id, params_json),
+                     ekf ? ekf_options : options_json, rows_of(*s));
+    if (s->method == "dynamic") n_outliers_dynamic = n_outliers;
   }
   return n_outliers_dynamic;
 }
@@ -207,30 +222,15 @@ void store_run_estimates_3d(const store::Database& db, const std::string& run_id
                             const std::string& model, std::int64_t stage_run_id,
                             std::optional<std::int64_t> fit_id, const nlohmann::json& params_json,
                             const nlohmann::json& options_json, const RunEstimates3d& est) {
+  // The EKF's series record what the filter measured beside the settings.
+  nlohmann::json ekf_options = options_json;
+  ekf_options["ekf_3d"]["image_noise_used"] = est.image_noise;
+  ekf_options["ekf_3d"]["image_noise_source"] = est.image_noise_source;
+  ekf_options["ekf_3d"]["mean_nis"] = finite_or_null(est.mean_nis);
   for (const WindVectorSeries* s : {&est.equilibrium_3d, &est.ekf_3d, &est.ekf_3d_smoothed}) {
-    store::EstimateInfo info =
-        estimate_info(run_id, model, s->method, stage_run_id, fit_id, params_json);
-    nlohmann::json opts = options_json;
-    if (s->method == "ekf_3d" || s->method == "ekf_3d_smoothed") {
-      opts["ekf_3d"]["image_noise_used"] = est.image_noise;
-      opts["ekf_3d"]["image_noise_source"] = est.image_noise_source;
-      opts["ekf_3d"]["mean_nis"] = finite_or_null(est.mean_nis);
-    }
-    info.options_json = opts.dump();
-    info.n_frames = static_cast<std::int64_t>(s->size());
-    std::vector<store::EstimateRow> rows(s->size());
-    for (std::size_t k = 0; k < s->size(); ++k) {
-      rows[k] = {s->frame[k],
-                 s->t_s[k],
-                 finite(s->speed_m_s[k]),
-                 finite(s->speed_sigma_m_s[k]),
-                 finite(s->residual_m[k]),
-                 false,
-                 finite(s->dir_deg[k]),
-                 finite(s->dir_sigma_deg[k])};
-      info.n_estimates += rows[k].wind_m_s.has_value();
-    }
-    store::replace_estimates(db, info, rows);
+    const bool ekf = s->method == "ekf_3d" || s->method == "ekf_3d_smoothed";
+    write_series(db, estimate_info(run_id, model, s->method, stage_run_id, fit_id, params_json),
+                 ekf ? ekf_options : options_json, rows_of(*s));
   }
 }
 
@@ -255,6 +255,64 @@ model::ParamsD estimation_params(const store::Database& db,
   return model::params_from_json(
       JsonReader(doc, db.path() + " (fit " + std::to_string(fit->fit_id) + ")"));
 }
+
+namespace {
+
+// One wind run through every method, stored under the base model as the work
+// of `record`; returns the line for the log.
+std::string estimate_and_store(const store::Database& db, const std::string& run_id,
+                               const model::ParamsD& P, const EstimateOptions& methods,
+                               std::optional<std::int64_t> fit_id,
+                               const nlohmann::json& params_json,
+                               const nlohmann::json& options_json,
+                               const store::StageRecord& record) {
+  const auto started = std::chrono::steady_clock::now();
+  const std::vector<store::KinematicsRow> kin_rows = store::get_kinematics(db, run_id);
+  const AngleHistory h = history_from_rows(kin_rows);
+  if (h.size() == 0)
+    throw std::runtime_error("run '" + run_id +
+                             "' has no kinematics rows; run windbob-kinematics first");
+  const RunEstimates est = estimate_run(P, h, methods);
+  std::optional<RunEstimates3d> est_3d;
+  if (const auto pose = store::get_camera_pose(db, run_id))
+    if (const auto positions =
+            positions_from_rows(kin_rows, Eigen::Vector3d(pose->camera_x_m, pose->camera_y_m,
+                                                          pose->camera_z_m)))
+      est_3d = estimate_run_3d(P, *positions, methods);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  std::string message;
+  record.commit([&] {
+    const std::int64_t n_outliers_dynamic =
+        store_run_estimates(db, run_id, store::kBaseModel, record.id(), fit_id, params_json,
+                            options_json, est);
+    if (est_3d)
+      store_run_estimates_3d(db, run_id, store::kBaseModel, record.id(), fit_id, params_json,
+                             options_json, *est_3d);
+    // The last EKF value as a one-line sign of life for the log.
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "%zu frames, EKF ends at %.3f ± %.3f m/s (angle noise %.4f° from %s, mean NIS "
+                  "%.2f), %lld dynamic outliers",
+                  h.size(), est.ekf.wind_m_s.back(), est.ekf.sigma_m_s.back(),
+                  est.measurement_noise_rad * 180 / std::numbers::pi,
+                  est.measurement_noise_source.c_str(), est.ekf_mean_nis,
+                  static_cast<long long>(n_outliers_dynamic));
+    message = msg;
+    if (est_3d && !est_3d->ekf_3d.speed_m_s.empty()) {
+      std::snprintf(msg, sizeof msg, "; EKF 3-D ends at %.3f m/s towards %.2f° (mean NIS %.2f)",
+                    est_3d->ekf_3d.speed_m_s.back(), est_3d->ekf_3d.dir_deg.back(),
+                    est_3d->mean_nis);
+      message += msg;
+    }
+    return store::StageDone{message,
+                            seconds > 0 ? std::optional<double>(h.size() / seconds) : std::nullopt};
+  });
+  return message;
+}
+
+}  // namespace
 
 std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
                                            const EstimateStageOptions& o) {
@@ -281,61 +339,21 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
                                    {"fit_id", fit_id ? *fit_id : -1},
                                    {"options", options_json},
                                    {"kinematics_stage_run", kin ? kin->stage_run_id : -1}};
-    const std::string hash = params_hash(inputs);
+    const store::StageKey key{kStage, run.run_id, params_hash(inputs)};
     // Without a recorded kinematics run the input cannot be traced: always redo.
-    if (!o.force && kin && store::stage_is_fresh(db, kStage, run.run_id, hash, code_version())) {
+    if (!o.force && kin && store::is_fresh(db, key)) {
       outcomes.push_back({run.run_id, RunOutcome::Status::kSkipped, "fresh (inputs unchanged)"});
       continue;
     }
-    const std::int64_t stage_run =
-        store::begin_stage_run(db, kStage, run.run_id, hash, code_version());
+    const store::StageRecord record(db, key);
     try {
-      const auto started = std::chrono::steady_clock::now();
-      const std::vector<store::KinematicsRow> kin_rows = store::get_kinematics(db, run.run_id);
-      const AngleHistory h = history_from_rows(kin_rows);
-      if (h.size() == 0)
-        throw std::runtime_error("run '" + run.run_id +
-                                 "' has no kinematics rows; run windbob-kinematics first");
-      const RunEstimates est = estimate_run(P, h, o.methods);
-      std::optional<RunEstimates3d> est_3d;
-      if (const auto pose = store::get_camera_pose(db, run.run_id))
-        if (const auto positions =
-                positions_from_rows(kin_rows, Eigen::Vector3d(pose->camera_x_m, pose->camera_y_m,
-                                                              pose->camera_z_m)))
-          est_3d = estimate_run_3d(P, *positions, o.methods);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-
-      store::Transaction tx(db);
-      const std::int64_t n_outliers_dynamic =
-          store_run_estimates(db, run.run_id, store::kBaseModel, stage_run, fit_id, params_json,
-                              options_json, est);
-      if (est_3d)
-        store_run_estimates_3d(db, run.run_id, store::kBaseModel, stage_run, fit_id, params_json,
-                               options_json, *est_3d);
-      // The last EKF value as a one-line sign of life for the log.
-      char msg[256];
-      std::snprintf(msg, sizeof msg,
-                    "%zu frames, EKF ends at %.3f ± %.3f m/s (angle noise %.4f° from %s, mean NIS "
-                    "%.2f), %lld dynamic outliers",
-                    h.size(), est.ekf.wind_m_s.back(), est.ekf.sigma_m_s.back(),
-                    est.measurement_noise_rad * 180 / std::numbers::pi,
-                    est.measurement_noise_source.c_str(), est.ekf_mean_nis,
-                    static_cast<long long>(n_outliers_dynamic));
-      std::string message = msg;
-      if (est_3d && !est_3d->ekf_3d.speed_m_s.empty()) {
-        std::snprintf(msg, sizeof msg, "; EKF 3-D ends at %.3f m/s towards %.2f° (mean NIS %.2f)",
-                      est_3d->ekf_3d.speed_m_s.back(), est_3d->ekf_3d.dir_deg.back(),
-                      est_3d->mean_nis);
-        message += msg;
-      }
-      store::finish_stage_run(db, stage_run, "ok", message,
-                              seconds > 0 ? std::optional<double>(h.size() / seconds)
-                                          : std::nullopt);
-      tx.commit();
+      const std::string message = record.run([&](const store::StageRecord& r) {
+        return estimate_and_store(db, run.run_id, P, o.methods, fit_id, params_json, options_json,
+                                  r);
+      });
       outcomes.push_back({run.run_id, RunOutcome::Status::kOk, message});
     } catch (const std::exception& e) {
-      store::finish_stage_run(db, stage_run, "failed", e.what());
+      // Recorded as a failed stage run; the other runs go on.
       outcomes.push_back({run.run_id, RunOutcome::Status::kFailed, e.what()});
     }
   }
