@@ -20,44 +20,52 @@ namespace windbob::campaign {
 namespace {
 using Scope = StageScope;
 
+// A stage's options as `windbob run` sets them: the defaults, and --force.
+template <class Options>
+Options forced(const StageContext& c) {
+  Options o;
+  o.force = c.force;
+  return o;
+}
+
+// The report of a campaign-wide stage that processes no frames.
+template <class Outcome>
+StageReport campaign_report(const Outcome& out, std::string message) {
+  return {out.skipped, 0, 0, std::move(message)};
+}
+
 StageReport from_video(const video::StageSummary& s) {
   return {s.skipped, s.frames, s.frames_per_s, s.message};
 }
 
 StageReport decode(const StageContext& c) {
-  video::DecodeOptions o;
-  o.force = c.force;
+  auto o = forced<video::DecodeOptions>(c);
   o.progress = c.progress;
   return from_video(video::run_decode(c.db, c.run_id, o));
 }
 
 #if WINDBOB_HAVE_VISION
 StageReport track(const StageContext& c) {
-  vision::TrackOptions o;
-  o.force = c.force;
+  auto o = forced<vision::TrackOptions>(c);
   o.progress = c.progress;
   return from_video(vision::run_track(c.db, c.run_id, o));
 }
 #endif
 
 StageReport kinematics(const StageContext& c) {
-  kinematics::KinematicsStageOptions o;
-  o.force = c.force;
-  const auto out = kinematics::run_kinematics_stage(c.db, c.run_id, o);
+  const auto out = kinematics::run_kinematics_stage(c.db, c.run_id,
+                                                    forced<kinematics::KinematicsStageOptions>(c));
   return {out.skipped, out.frames, out.frames_per_s, out.message};
 }
 
 StageReport fit(const StageContext& c) {
-  fit::FitStageOptions o;
-  o.force = c.force;
-  const auto out = fit::run_fit_stage(c.db, o);
-  return {out.skipped, 0, 0, out.message};
+  const auto out = fit::run_fit_stage(c.db, forced<fit::FitStageOptions>(c));
+  return campaign_report(out, out.message);
 }
 
 StageReport estimate(const StageContext& c) {
-  estimate::EstimateStageOptions o;
+  auto o = forced<estimate::EstimateStageOptions>(c);
   o.run_ids = {c.run_id};
-  o.force = c.force;
   StageReport r;
   for (const auto& out : estimate::run_estimate_stage(c.db, o)) {
     if (out.status == estimate::RunOutcome::Status::kFailed) throw std::runtime_error(out.message);
@@ -68,35 +76,28 @@ StageReport estimate(const StageContext& c) {
 }
 
 StageReport summarize(const StageContext& c) {
-  estimate::SummarizeOptions o;
-  o.force = c.force;
-  const auto out = estimate::run_summarize_stage(c.db, o);
+  const auto out = estimate::run_summarize_stage(c.db, forced<estimate::SummarizeOptions>(c));
   // The log names each warning (a short or sparse window), not only their count.
   std::string message = out.message;
   for (const std::string& w : out.warnings) message += "; warning: " + w;
-  return {out.skipped, 0, 0, message};
+  return campaign_report(out, message);
 }
 
 // The discrepancy workflow (windbob-diagnose): minutes of refits, so only on request.
 StageReport diagnose(const StageContext& c) {
-  diagnose::DiagnoseStageOptions o;
-  o.force = c.force;
-  const auto out = diagnose::run_diagnose_stage(c.db, o);
+  const auto out = diagnose::run_diagnose_stage(c.db, forced<diagnose::DiagnoseStageOptions>(c));
   std::string named;
   for (const auto& r : out.record.rows)
     if (r.verdict == "added" || r.verdict == "ambiguous")
       named += (named.empty() ? "" : ", ") + r.effect + " (" + r.verdict + ")";
-  return {out.skipped, 0, 0,
-          "final model " + out.record.final_model +
-              (named.empty() ? ", nothing named" : ": " + named)};
+  return campaign_report(out, "final model " + out.record.final_model +
+                                  (named.empty() ? ", nothing named" : ": " + named));
 }
 
 // Every wind run again with the diagnosed model, beside the base estimates.
 StageReport reestimate(const StageContext& c) {
-  estimate::ReestimateOptions o;
-  o.force = c.force;
-  const auto out = estimate::run_reestimate_stage(c.db, o);
-  return {out.skipped, 0, 0, out.message};
+  const auto out = estimate::run_reestimate_stage(c.db, forced<estimate::ReestimateOptions>(c));
+  return campaign_report(out, out.message);
 }
 
 // The report is rebuilt every time (it has no freshness of its own; it is cheap
