@@ -438,22 +438,27 @@ Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFra
   // fitted to a ring around the band (a gradient left as a constant would pull
   // the centre towards one side). With alpha = c s + (1 - c) a_B and
   // luma = k c s + (1 - c) B: c = 1 - (luma - k alpha) / (B - k a_B).
-  const cv::Mat ring = outer & ~band;
-  cv::Matx33d ata = cv::Matx33d::zeros();
-  cv::Vec3d atb_luma(0, 0, 0), atb_alpha(0, 0, 0);
-  int n_ring = 0;
-  for (int y = 0; y < ring.rows; ++y) {
-    const uchar* rp = ring.ptr<uchar>(y);
+  struct RingSample {
+    int x, y;
+    double luma, alpha;
+  };
+  std::vector<RingSample> ring;
+  const cv::Mat ring_mask = outer & ~band;
+  for (int y = 0; y < ring_mask.rows; ++y) {
+    const uchar* rp = ring_mask.ptr<uchar>(y);
     const float* lp = luma.ptr<float>(y);
     const float* ap = raw_alpha_.ptr<float>(y);
-    for (int x = 0; x < ring.cols; ++x) {
-      if (!rp[x]) continue;
-      const cv::Vec3d row(1, x, y);
-      ata += row * row.t();
-      atb_luma += row * static_cast<double>(lp[x]);
-      atb_alpha += row * static_cast<double>(ap[x]);
-      ++n_ring;
-    }
+    for (int x = 0; x < ring_mask.cols; ++x)
+      if (rp[x]) ring.push_back({x, y, lp[x], ap[x]});
+  }
+  const int n_ring = static_cast<int>(ring.size());
+  cv::Matx33d ata = cv::Matx33d::zeros();
+  cv::Vec3d atb_luma(0, 0, 0), atb_alpha(0, 0, 0);
+  for (const RingSample& s : ring) {
+    const cv::Vec3d row(1, s.x, s.y);
+    ata += row * row.t();
+    atb_luma += row * s.luma;
+    atb_alpha += row * s.alpha;
   }
   cv::Vec3d pl(0, 0, 0), pa(0, 0, 0);
   const double k = chroma_.luma_per_alpha;
@@ -463,17 +468,11 @@ Blob BallTracker::refine(const Blob& b, const cv::Rect& roi, const video::YuvFra
     // A cluttered ring (other objects next to the ball) breaks the planes: then
     // the filled mask's own centroid is the safer estimate.
     double sq_l = 0, sq_a = 0;
-    for (int y = 0; y < ring.rows; ++y) {
-      const uchar* rp = ring.ptr<uchar>(y);
-      const float* lp = luma.ptr<float>(y);
-      const float* ap = raw_alpha_.ptr<float>(y);
-      for (int x = 0; x < ring.cols; ++x) {
-        if (!rp[x]) continue;
-        const double dl = lp[x] - (pl[0] + pl[1] * x + pl[2] * y);
-        const double da = ap[x] - (pa[0] + pa[1] * x + pa[2] * y);
-        sq_l += dl * dl;
-        sq_a += da * da;
-      }
+    for (const RingSample& s : ring) {
+      const double dl = s.luma - (pl[0] + pl[1] * s.x + pl[2] * s.y);
+      const double da = s.alpha - (pa[0] + pa[1] * s.x + pa[2] * s.y);
+      sq_l += dl * dl;
+      sq_a += da * da;
     }
     if (std::sqrt(sq_l / n_ring) > params_.max_background_luma_rms ||
         std::sqrt(sq_a / n_ring) > params_.max_background_alpha_rms)
