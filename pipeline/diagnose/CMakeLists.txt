@@ -8,6 +8,7 @@ target_include_directories(windbob_diagnose PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_diagnose PUBLIC windbob_fit windbob_config windbob_signal PRIVATE spdlog::spdlog)
 
 add_executable(windbob_diagnose_test
+  candidates_test.cc
   diagnose_stage_test.cc
   diagnose_decision_test.cc
   diagnose_test.cc

@@ -171,52 +171,48 @@ double systematic_sigma(const Candidate& c, double v, const model::ParamsD& m,
                                       3 * p.ball_diameter_sigma_m / m.ball_diameter_m);
 }
 
-namespace {
-
-// What tells two look-alike effects apart: the pairs it separates, and the advice.
-struct SeparatingExperiment {
-  std::vector<std::pair<std::string_view, std::string_view>> pairs;
-  const char* advice;
-};
-
 const std::vector<SeparatingExperiment>& separating_experiments() {
   static const std::vector<SeparatingExperiment> table = {
-      {{{"added_mass", "length_offset"}},
+      {{"added_mass"},
+       {"length_offset"},
        "measure the pivot-to-centre length directly (or swing the same ball on a second string "
        "length: a length offset shifts the period by a constant length, added mass by a constant "
        "factor), or swing a heavier ball of the same diameter (added mass shrinks with ball "
        "mass, a length offset does not)"},
-      {{{"added_mass", "frame_rate"}, {"length_offset", "frame_rate"}},
+      {{"added_mass", "length_offset"},
+       {"frame_rate"},
        "film a stopwatch or an LED blinking at a known rate to check the true frame rate (a "
        "frame-rate error scales every time, the pendulum physics only the period)"},
-      {{{"linear_damping", "coulomb_friction"}},
+      {{"linear_damping"},
+       {"coulomb_friction"},
        "record a long small-amplitude free swing: viscous damping decays exponentially, pivot "
        "friction linearly to a stop"},
-      {{{"linear_damping", "reynolds_cd"}, {"coulomb_friction", "reynolds_cd"}},
+      {{"linear_damping", "coulomb_friction"},
+       {"reynolds_cd"},
        "free swings from several release angles: a Reynolds-dependent C_d changes the decay with "
        "speed, pivot losses with amplitude only"},
-      {{{"wind_shear", "jet_profile"}},
+      {{"wind_shear"},
+       {"jet_profile"},
        "map the blower's wind speed with the anemometer at several heights above the rest "
        "position (a shear changes linearly with height, a jet falls off like a bell curve), or "
        "add a run at a higher throttle, where the ball leaves the jet's core"},
-      {{{"wind_shear", "wake_asymmetry"},
-        {"wind_shear", "reynolds_cd"},
-        {"jet_profile", "wake_asymmetry"},
-        {"jet_profile", "reynolds_cd"}},
+      {{"wind_shear", "jet_profile"},
+       {"wake_asymmetry", "reynolds_cd"},
        "map the blower's wind profile with the anemometer at several heights"},
-      {{{"pivot_stiffness", "length_offset"}, {"pivot_stiffness", "added_mass"}},
+      {{"pivot_stiffness"},
+       {"length_offset", "added_mass"},
        "free swings from small and large release angles: pivot stiffness matters most at small "
        "amplitude relative to gravity's sin θ"},
   };
   return table;
 }
 
-}  // namespace
-
 std::string separating_experiment(const std::string& a, const std::string& b) {
+  const auto has = [](const std::vector<std::string_view>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
   for (const SeparatingExperiment& e : separating_experiments())
-    for (const auto& [x, y] : e.pairs)
-      if ((a == x && b == y) || (a == y && b == x)) return e.advice;
+    if ((has(e.one, a) && has(e.other, b)) || (has(e.one, b) && has(e.other, a))) return e.advice;
   return "repeat the campaign with a different string length and release angle";
 }
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pipeline/config/manifest.h"
@@ -99,7 +100,16 @@ double effect_magnitude(const Candidate& c, double fitted_value, const model::Pa
 // d(magnitude)/d(fitted value), to carry sigma over.
 double effect_magnitude_slope(const Candidate& c, double fitted_value);
 
-// An experiment that would tell two look-alike candidates apart.
+// What tells two look-alike candidates apart: it separates each effect of
+// `one` from each of `other`.
+struct SeparatingExperiment {
+  std::vector<std::string_view> one, other;
+  const char* advice;
+};
+const std::vector<SeparatingExperiment>& separating_experiments();
+
+// An experiment that would tell two look-alike candidates apart (a generic one
+// when the table has none for the pair).
 std::string separating_experiment(const std::string& effect_a, const std::string& effect_b);
 
 }  // namespace windbob::diagnose
