@@ -1,4 +1,4 @@
-add_library(windbob_vision colour.cc blobs.cc background.cc tracker.cc calibration.cc temporal_median.cc run_sample.cc motion_search.cc
+add_library(windbob_vision colour.cc blobs.cc background.cc acquisition.cc luma_outline.cc coverage_centre.cc weighted_centre.cc tracker.cc calibration.cc temporal_median.cc run_sample.cc motion_search.cc
             track_stage.cc)
 target_include_directories(windbob_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_vision PUBLIC windbob_video windbob_store windbob_config windbob_core opencv_core opencv_imgproc spdlog::spdlog)

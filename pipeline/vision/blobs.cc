@@ -1,6 +1,8 @@
 #include "pipeline/vision/blobs.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -77,6 +79,57 @@ std::optional<cv::Vec3d> hough_circle(const Blob& blob, double r_min_px, double 
   const double mx = c[0] - pad, my = c[1] - pad;  // mask pixels relative to bbox
   const double x0 = blob.bbox.x + (s - 1) / 2, y0 = blob.bbox.y + (s - 1) / 2;
   return cv::Vec3d(x0 + s * mx, y0 + s * my, s * c[2]);
+}
+
+double blob_hue(const cv::Mat& hsv_half, const Blob& b, cv::Point2d offset) {
+  double sx = 0, sy = 0;
+  const cv::Rect box(static_cast<int>((b.bbox.x - offset.x) / b.scale),
+                     static_cast<int>((b.bbox.y - offset.y) / b.scale), b.filled.cols,
+                     b.filled.rows);
+  for (int y = 0; y < b.filled.rows; ++y)
+    for (int x = 0; x < b.filled.cols; ++x) {
+      if (!b.filled.at<uchar>(y, x)) continue;
+      const int hy = box.y + y, hx = box.x + x;
+      if (hy < 0 || hx < 0 || hy >= hsv_half.rows || hx >= hsv_half.cols) continue;
+      const double h = hsv_half.at<cv::Vec3b>(hy, hx)[0] * CV_PI / 90;
+      sx += std::cos(h);
+      sy += std::sin(h);
+    }
+  double h = std::atan2(sy, sx) * 90 / CV_PI;
+  return h < 0 ? h + 180 : h;
+}
+
+double radial_spread_px(const Blob& b) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(b.filled.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return 1e9;
+  const auto& c =
+      *std::max_element(contours.begin(), contours.end(),
+                        [](const auto& a, const auto& z) { return a.size() < z.size(); });
+  std::vector<double> d;
+  for (const auto& p : c)
+    d.push_back(std::hypot(b.bbox.x + p.x * b.scale - b.centre_px.x,
+                           b.bbox.y + p.y * b.scale - b.centre_px.y));
+  double mean = 0, sq = 0;
+  for (double v : d) mean += v;
+  mean /= d.size();
+  for (double v : d) sq += (v - mean) * (v - mean);
+  return std::sqrt(sq / d.size());
+}
+
+double asymmetry(const Blob& b) {
+  const int pad = 3;
+  cv::Mat m;
+  cv::copyMakeBorder(b.filled, m, pad, pad, pad, pad, cv::BORDER_CONSTANT, cv::Scalar(0));
+  const double cx = (b.centre_px.x - b.bbox.x - (b.scale - 1) / 2) / b.scale + pad;
+  const double cy = (b.centre_px.y - b.bbox.y - (b.scale - 1) / 2) / b.scale + pad;
+  // p -> 2c - p.
+  const cv::Matx23d turn(-1, 0, 2 * cx, 0, -1, 2 * cy);
+  cv::Mat turned;
+  cv::warpAffine(m, turned, turn, m.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat a = m > 127, t = turned > 127;
+  const double area = cv::countNonZero(a);
+  return area > 0 ? cv::countNonZero(a ^ t) / (2 * area) : 1;
 }
 
 }  // namespace windbob::vision

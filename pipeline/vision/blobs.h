@@ -5,6 +5,7 @@
 // ball, the centre at mid-exposure) and the minor axis gives the radius even
 // when motion blur stretches the ball along its path.
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -28,6 +29,8 @@ struct Blob {
   double elongation() const { return r_minor_px > 0 ? r_major_px / r_minor_px : 1e9; }
 };
 
+inline double distance_px(cv::Point2d a, cv::Point2d b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
 // Components of mask (255 = ball colour) with at least min_area_px mask pixels.
 // A mask pixel (x, y) maps to image pixel (offset + scale * (x, y) + (scale - 1) / 2).
 std::vector<Blob> find_blobs(const cv::Mat& mask, double min_area_px, cv::Point2d offset = {0, 0},
@@ -36,5 +39,19 @@ std::vector<Blob> find_blobs(const cv::Mat& mask, double min_area_px, cv::Point2
 // The best circle OpenCV's circular Hough transform finds in a blob (image
 // coordinates: centre x, y and radius), radius within [r_min, r_max] image px.
 std::optional<cv::Vec3d> hough_circle(const Blob& blob, double r_min_px, double r_max_px);
+
+// Mean hue of a blob's pixels, circular (0..180), from the half-res HSV image
+// (whose pixel (0, 0) is image pixel `offset`).
+double blob_hue(const cv::Mat& hsv_half, const Blob& b, cv::Point2d offset);
+
+// RMS deviation of the outline from a circle about the blob's centre (a chord
+// cut by an occluder shows up here long before it shows in the area).
+double radial_spread_px(const Blob& b);
+
+// How far a blob is from central symmetry: the fraction of its area that does
+// not overlap its own copy turned 180° about the centroid. A ball, blurred or
+// not, is symmetric (disc, stadium); one partly hidden is not, and then its
+// centroid is not its centre.
+double asymmetry(const Blob& b);
 
 }  // namespace windbob::vision
