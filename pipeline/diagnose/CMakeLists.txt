@@ -1,4 +1,6 @@
 add_library(windbob_diagnose
+  ending.cc
+  outside_plane.cc
   candidates.cc
   diagnose.cc
   diagnose_stage.cc
