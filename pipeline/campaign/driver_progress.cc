@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include <fmt/format.h>
+
 namespace windbob::campaign {
 
 DriverProgress::DriverProgress(bool terminal, double log_every_s)
@@ -13,18 +15,13 @@ DriverProgress::~DriverProgress() {
 }
 
 std::string DriverProgress::describe(std::int64_t done, std::int64_t total, double seconds) {
-  char buf[128];
-  int n = total > 0 ? std::snprintf(buf, sizeof buf, "%lld/%lld frames", (long long)done,
-                                    (long long)total)
-                    : std::snprintf(buf, sizeof buf, "%lld frames", (long long)done);
-  std::string s(buf, n);
+  std::string s = total > 0 ? fmt::format("{}/{} frames", (long long)done, (long long)total)
+                            : fmt::format("{} frames", (long long)done);
   if (seconds > 0.2 && done > 0) {
     const double fps = done / seconds;
-    n = std::snprintf(buf, sizeof buf, "  %.0f fps", fps);
-    s.append(buf, n);
+    s += fmt::format("  {:.0f} fps", fps);
     if (total > done) {
-      n = std::snprintf(buf, sizeof buf, "  ETA %.1f s", (total - done) / fps);
-      s.append(buf, n);
+      s += fmt::format("  ETA {:.1f} s", (total - done) / fps);
     }
   }
   return s;
@@ -82,8 +79,7 @@ void DriverProgress::draw_locked() {
   const auto now = Clock::now();
   for (const auto& [run, l] : lines_) {
     const double s = std::chrono::duration<double>(now - l.started).count();
-    std::fprintf(stderr, "  %-12s %-10s %s\n", run.c_str(), l.stage.c_str(),
-                 describe(l.done, l.total, s).c_str());
+    fmt::print(stderr, "  {:<12} {:<10} {}\n", run, l.stage, describe(l.done, l.total, s));
     ++drawn_;
   }
   std::fflush(stderr);
