@@ -2,7 +2,7 @@
 # beside the model, read by every stage that needs the apparatus or camera.
 add_library(windbob_config manifest.cc apparatus.cc calibration_file.cc)
 target_include_directories(windbob_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_config PUBLIC windbob_core windbob_model PRIVATE opencv_core)
+target_link_libraries(windbob_config PUBLIC windbob_core windbob_model PRIVATE opencv_core fmt::fmt)
 
 add_executable(windbob_config_test manifest_test.cc calibration_file_test.cc)
 target_link_libraries(windbob_config_test PRIVATE windbob_config opencv_core GTest::gtest_main)

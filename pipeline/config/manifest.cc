@@ -1,11 +1,12 @@
 #include "pipeline/config/manifest.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <set>
+
+#include <fmt/format.h>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/json_reader.h"
@@ -31,11 +32,7 @@ void only_keys(const JsonReader& in, std::initializer_list<const char*> known) {
   }
 }
 
-std::string short_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string short_number(double v) { return fmt::format("{:g}", v); }
 
 double number_in(const JsonReader& in, const std::string& key, double lo, double hi) {
   const double v = in.number(key);

@@ -1,7 +1,8 @@
 #include "pipeline/core/params_hash.h"
 
 #include <cstdint>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 namespace windbob {
 
@@ -12,9 +13,7 @@ std::string params_hash(const nlohmann::json& params) {
     h ^= c;
     h *= 1099511628211ull;
   }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return fmt::format("{:016x}", static_cast<unsigned long long>(h));
 }
 
 }  // namespace windbob

@@ -14,7 +14,8 @@ file(GLOB store_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER store_sources EXCLUDE REGEX "_test\\.cc$")
 add_library(windbob_store ${store_sources} ${schema_cc})
 target_include_directories(windbob_store PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_store PUBLIC windbob_core SQLite::SQLite3 nlohmann_json::nlohmann_json)
+target_link_libraries(windbob_store PUBLIC windbob_core SQLite::SQLite3 nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt)
 
 file(GLOB store_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 add_executable(windbob_store_test ${store_tests})

@@ -1,5 +1,6 @@
 #include "pipeline/store/database.h"
 
+#include <fmt/format.h>
 #include <sqlite3.h>
 
 #include <chrono>
@@ -219,9 +220,7 @@ std::string utc_now_iso8601() {
   gmtime_r(&t, &tm);
   char buf[40];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
-  char out[48];
-  std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms));
-  return out;
+  return fmt::format("{}.{:03}Z", buf, static_cast<int>(ms));
 }
 
 }  // namespace windbob::store
