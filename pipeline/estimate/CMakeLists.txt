@@ -14,12 +14,12 @@ add_library(windbob_estimate
   ekf_3d.cc
   rts_3d.cc)
 target_include_directories(windbob_estimate PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_estimate PUBLIC windbob_model windbob_signal Eigen3::Eigen PRIVATE Ceres::ceres)
+target_link_libraries(windbob_estimate PUBLIC windbob_model windbob_signal Eigen3::Eigen PRIVATE Ceres::ceres fmt::fmt)
 
 # The estimate stage over the store (windbob-estimate).
 add_library(windbob_estimate_stages estimate_stage.cc)
 target_link_libraries(windbob_estimate_stages PUBLIC windbob_estimate windbob_store
-                      nlohmann_json::nlohmann_json PRIVATE windbob_config windbob_core)
+                      nlohmann_json::nlohmann_json PRIVATE windbob_config windbob_core fmt::fmt)
 
 # Simulated angle histories with known truth, for tests and the benchmark.
 add_library(windbob_estimate_testing simulated_history.cc)

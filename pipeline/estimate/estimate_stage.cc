@@ -2,10 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "pipeline/config/apparatus.h"
 #include "pipeline/core/json_reader.h"
@@ -291,20 +292,16 @@ std::string estimate_and_store(const store::Database& db, const std::string& run
       store_run_estimates_3d(db, run_id, store::kBaseModel, record.id(), fit_id, params_json,
                              options_json, *est_3d);
     // The last EKF value as a one-line sign of life for the log.
-    char msg[256];
-    std::snprintf(msg, sizeof msg,
-                  "%zu frames, EKF ends at %.3f ± %.3f m/s (angle noise %.4f° from %s, mean NIS "
-                  "%.2f), %lld dynamic outliers",
-                  h.size(), est.ekf.wind_m_s.back(), est.ekf.sigma_m_s.back(),
-                  est.measurement_noise_rad * 180 / std::numbers::pi,
-                  est.measurement_noise_source.c_str(), est.ekf_mean_nis,
-                  static_cast<long long>(n_outliers_dynamic));
-    message = msg;
+    message = fmt::format(
+        "{} frames, EKF ends at {:.3f} ± {:.3f} m/s (angle noise {:.4f}° from {}, mean NIS "
+        "{:.2f}), {} dynamic outliers",
+        h.size(), est.ekf.wind_m_s.back(), est.ekf.sigma_m_s.back(),
+        est.measurement_noise_rad * 180 / std::numbers::pi, est.measurement_noise_source,
+        est.ekf_mean_nis, static_cast<long long>(n_outliers_dynamic));
     if (est_3d && !est_3d->ekf_3d.speed_m_s.empty()) {
-      std::snprintf(msg, sizeof msg, "; EKF 3-D ends at %.3f m/s towards %.2f° (mean NIS %.2f)",
-                    est_3d->ekf_3d.speed_m_s.back(), est_3d->ekf_3d.dir_deg.back(),
-                    est_3d->mean_nis);
-      message += msg;
+      message += fmt::format("; EKF 3-D ends at {:.3f} m/s towards {:.2f}° (mean NIS {:.2f})",
+                             est_3d->ekf_3d.speed_m_s.back(), est_3d->ekf_3d.dir_deg.back(),
+                             est_3d->mean_nis);
     }
     return store::StageDone{message,
                             seconds > 0 ? std::optional<double>(h.size() / seconds) : std::nullopt};

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
+
+#include <fmt/format.h>
 
 namespace windbob::estimate {
 
@@ -12,12 +13,10 @@ TimeWindow last_window(double run_begin_s, double run_end_s, double window_s) {
   if (!(window_s > 0)) throw std::invalid_argument("summary window must be > 0 s");
   const double length = run_end_s - run_begin_s;
   if (!(length >= window_s - 1e-9)) {
-    char msg[200];
-    std::snprintf(msg, sizeof msg,
-                  "run lasts %.2f s, shorter than the %.2f s summary window; no summary "
-                  "(shorten the window with --window-s)",
-                  length, window_s);
-    throw WindowTooShort(msg);
+    throw WindowTooShort(
+        fmt::format("run lasts {:.2f} s, shorter than the {:.2f} s summary window; no summary "
+                    "(shorten the window with --window-s)",
+                    length, window_s));
   }
   return {run_end_s - window_s, run_end_s};
 }

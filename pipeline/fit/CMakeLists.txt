@@ -5,7 +5,8 @@ add_library(windbob_fit
   trajectory_fit.cc
   jackknife.cc)
 target_include_directories(windbob_fit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_fit PUBLIC windbob_model windbob_store windbob_config Ceres::ceres Eigen3::Eigen)
+target_link_libraries(windbob_fit PUBLIC windbob_model windbob_store windbob_config Ceres::ceres Eigen3::Eigen
+  PRIVATE fmt::fmt)
 
 add_executable(windbob_fit_test
   fit_stage_test.cc

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "pipeline/config/apparatus.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/fit/fit_window.h"
@@ -183,12 +185,11 @@ FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& 
     rec.stage_run_id = record.id();
     std::tie(rec.cd_theory, rec.reynolds) = theoretical_cd(fit, runs);
     const Estimate* cd = fit.find("cd");
-    char msg[256];
-    std::snprintf(msg, sizeof msg,
-                  "C_d = %.4f ± %.4f (theory C_d(Re = %.3g) = %.3f) from %zu run(s), residual RMS "
-                  "%.4f°, %s",
-                  cd->value, cd->sigma, *rec.reynolds, *rec.cd_theory, runs.size(),
-                  fit.residual_rms_rad * 180 / M_PI, fit.converged ? "converged" : "NOT converged");
+    const std::string msg = fmt::format(
+        "C_d = {:.4f} ± {:.4f} (theory C_d(Re = {:.3g}) = {:.3f}) from {} run(s), residual RMS "
+        "{:.4f}°, {}",
+        cd->value, cd->sigma, *rec.reynolds, *rec.cd_theory, runs.size(),
+        fit.residual_rms_rad * 180 / M_PI, fit.converged ? "converged" : "NOT converged");
     record.commit([&] {
       rec.fit_id = store::insert_fit(db, rec);
       return store::StageDone{msg, std::nullopt};
