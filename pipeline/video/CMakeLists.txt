@@ -11,7 +11,8 @@ target_link_libraries(windbob_video PUBLIC windbob_store windbob_core
 
 add_library(windbob_video_testing test_clip.cc)
 target_include_directories(windbob_video_testing PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(windbob_video_testing PUBLIC windbob_video_encoder opencv_core opencv_imgproc opencv_imgcodecs GTest::gtest)
+target_link_libraries(windbob_video_testing PUBLIC windbob_video_encoder opencv_core opencv_imgproc opencv_imgcodecs GTest::gtest
+  PRIVATE fmt::fmt)
 
 add_executable(windbob_video_test timeline_test.cc frame_source_test.cc decode_stage_test.cc formats_test.cc)
 target_link_libraries(windbob_video_test PRIVATE windbob_video windbob_video_testing GTest::gtest_main)

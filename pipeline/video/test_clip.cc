@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -217,9 +218,7 @@ ClipTruth write_video(const ClipSpec& s, const std::string& path,
 ClipTruth write_png_sequence(const ClipSpec& s, const std::string& dir) {
   std::filesystem::create_directories(dir);
   return render_clip(s, [&](int k, const cv::Mat& bgr) {
-    char name[32];
-    std::snprintf(name, sizeof name, "/frame_%05d.png", k);
-    cv::imwrite(dir + name, bgr);
+    cv::imwrite(dir + fmt::format("/frame_{:05}.png", k), bgr);
   });
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +9,7 @@
 #include <tuple>
 #include <utility>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -38,9 +38,7 @@ class Checksum {
     h_ = (h_ ^ n) * 1099511628211ull;  // packet boundaries count
   }
   std::string hex() const {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h_));
-    return buf;
+    return fmt::format("fnv1a64:{:016x}", static_cast<unsigned long long>(h_));
   }
 
  private:
