@@ -1,13 +1,15 @@
 #include "pipeline/summary/summarize_stage.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "pipeline/anemometer/anemometer_log.h"
 #include "pipeline/config/manifest.h"
+#include "pipeline/core/byte_pad.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/estimate/calibration_line.h"
@@ -143,29 +145,24 @@ ModelSummaries summarize_model(
       const double coverage = window_coverage(angles.t_s, angles.theta_rad, window);
       if (!window_reported) {  // the same for every method
         window_reported = true;
-        char b[300];
         if (!std::isfinite(angles.settling.settle_s)) {
-          std::snprintf(b, sizeof b,
-                        "run '%s': no settled wind found in its angles; summarised from "
-                        "%.2f s to %.2f s",
-                        run.run_id.c_str(), window.begin_s, window.end_s);
-          out.warnings.push_back(b);
+          out.warnings.push_back(
+              fmt::format("run '{}': no settled wind found in its angles; summarised from "
+                          "{:.2f} s to {:.2f} s",
+                          run.run_id, window.begin_s, window.end_s));
         }
         if (sw.short_window) {
-          std::snprintf(b, sizeof b,
-                        "run '%s': only %.2f s after the wind settled (at %.2f s), shorter than "
-                        "the %.2f s summary window; summarised over what there is (marked short)",
-                        run.run_id.c_str(), window.end_s - window.begin_s, window.begin_s,
-                        window_s);
-          out.warnings.push_back(b);
+          out.warnings.push_back(fmt::format(
+              "run '{}': only {:.2f} s after the wind settled (at {:.2f} s), shorter than "
+              "the {:.2f} s summary window; summarised over what there is (marked short)",
+              run.run_id, window.end_s - window.begin_s, window.begin_s, window_s));
         }
         if (!(coverage >= kLowCoverage)) {
-          std::snprintf(b, sizeof b,
-                        "run '%s': only %.0f %% of the summary window's frames have an angle "
-                        "(below %.0f %%); its means rest on little data",
-                        run.run_id.c_str(), std::isfinite(coverage) ? 100 * coverage : 0.0,
-                        100 * kLowCoverage);
-          out.warnings.push_back(b);
+          out.warnings.push_back(
+              fmt::format("run '{}': only {:.0f} % of the summary window's frames have an angle "
+                          "(below {:.0f} %); its means rest on little data",
+                          run.run_id, std::isfinite(coverage) ? 100 * coverage : 0.0,
+                          100 * kLowCoverage));
         }
       }
       const WindowStats s = window_stats(t, w, window);
@@ -392,12 +389,9 @@ SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeO
     out.warnings = std::move(m.warnings);
     out.budget = std::move(m.budget);
 
-    char msg[200];
-    std::snprintf(
-        msg, sizeof msg,
-        "%zu summaries over the last %.1f s after settling, %zu calibration lines, %zu warning(s)",
+    out.message = fmt::format(
+        "{} summaries over the last {:.1f} s after settling, {} calibration lines, {} warning(s)",
         out.summaries.size(), o.window_s, out.calibrations.size(), out.warnings.size());
-    out.message = msg;
     std::string full = out.message;
     for (const std::string& w : out.warnings) full += "; " + w;
 
@@ -423,26 +417,19 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
   std::map<std::string, std::map<std::string, const store::SummaryRecord*>> by_run;
   for (const store::SummaryRecord& s : summaries) by_run[s.run_id][s.method] = &s;
   auto cell = [](std::optional<double> mean, std::optional<double> std) {
-    char b[40];
     if (!mean) return std::string("—");
-    if (std)
-      std::snprintf(b, sizeof b, "%.2f ± %.2f", *mean, *std);
-    else
-      std::snprintf(b, sizeof b, "%.2f", *mean);
-    return std::string(b);
+    if (std) return fmt::format("{:.2f} ± {:.2f}", *mean, *std);
+    return fmt::format("{:.2f}", *mean);
   };
   std::string out;
-  char line[400];
   double window = summaries.empty() ? 0 : summaries.front().window_s;
-  std::snprintf(line, sizeof line,
-                "wind (m/s), mean ± std over the last %.0f s of each run after the wind settled; "
-                "coverage: share of the window's frames with an angle\n",
-                window);
-  out += line;
-  std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s %13s %8s\n", "run",
-                "throttle", "equilibrium", "dynamic", "ekf", "ekf_smoothed", "anemometer",
-                "window (s)", "coverage");
-  out += line;
+  out += fmt::format(
+      "wind (m/s), mean ± std over the last {:.0f} s of each run after the wind settled; "
+      "coverage: share of the window's frames with an angle\n",
+      window);
+  out += fmt::format("{:<12} {:>8} {:>15} {:>15} {:>15} {:>15} {:>15} {:>13} {:>8}\n", "run",
+                     "throttle", "equilibrium", "dynamic", "ekf", "ekf_smoothed", "anemometer",
+                     "window (s)", "coverage");
   bool any_short = false, any_low = false;
   // Per run: each reason a number is suspect (quality.h), with the methods it concerns.
   std::map<std::string, std::map<std::string, std::vector<std::string>>> suspect_notes;
@@ -470,12 +457,12 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
       }
     }
     cols[4] = any ? cell(any->anemometer_mean_m_s, any->anemometer_std_m_s) : "—";
-    char thr[16] = "—", span[32] = "—", cov[16] = "—";
-    if (r.throttle_pct) std::snprintf(thr, sizeof thr, "%.0f %%", *r.throttle_pct);
+    std::string thr = "—", span = "—", cov = "—";
+    if (r.throttle_pct) thr = fmt::format("{:.0f} %", *r.throttle_pct);
     std::string marks;
     if (any) {
-      std::snprintf(span, sizeof span, "%.1f–%.1f", any->t_begin_s, any->t_end_s);
-      if (any->coverage) std::snprintf(cov, sizeof cov, "%.0f %%", 100 * *any->coverage);
+      span = fmt::format("{:.1f}–{:.1f}", any->t_begin_s, any->t_end_s);
+      if (any->coverage) cov = fmt::format("{:.0f} %", 100 * *any->coverage);
       if (any->window_short) {
         marks += " short";
         any_short = true;
@@ -489,10 +476,11 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
       marks = " (no summary)";
     }
     // Columns padded by display width: "–" and "—" are one column, three bytes.
-    std::snprintf(line, sizeof line, "%-12s %8s %15s %15s %15s %15s %15s %15s %8s%s\n",
-                  r.run_id.c_str(), thr, cols[0].c_str(), cols[1].c_str(), cols[2].c_str(),
-                  cols[3].c_str(), cols[4].c_str(), span, cov, marks.c_str());
-    out += line;
+    out += fmt::format("{} {} {} {} {} {} {} {} {}{}\n", align_left_bytes(r.run_id, 12),
+                       align_right_bytes(thr, 8), align_right_bytes(cols[0], 15),
+                       align_right_bytes(cols[1], 15), align_right_bytes(cols[2], 15),
+                       align_right_bytes(cols[3], 15), align_right_bytes(cols[4], 15),
+                       align_right_bytes(span, 15), align_right_bytes(cov, 8), marks);
   }
   for (const store::RunRecord& r : runs) {
     const auto it = suspect_order.find(r.run_id);
@@ -512,35 +500,26 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
     out += note + "\n";
   }
   if (any_short) {
-    std::snprintf(line, sizeof line,
-                  "short: less than %.0f s after the wind settled; the mean is over what there "
-                  "is\n",
-                  window);
-    out += line;
+    out += fmt::format(
+        "short: less than {:.0f} s after the wind settled; the mean is over what there "
+        "is\n",
+        window);
   }
   if (any_low) {
-    std::snprintf(line, sizeof line,
-                  "low-coverage: angles on fewer than %.0f %% of the window's frames\n",
-                  100 * kLowCoverage);
-    out += line;
+    out += fmt::format("low-coverage: angles on fewer than {:.0f} % of the window's frames\n",
+                       100 * kLowCoverage);
   }
   if (!calibrations.empty()) out += "calibration: wind = intercept + slope · throttle\n";
   for (const store::CalibrationRecord& c : calibrations) {
-    char slope[64], icpt[64];
-    if (c.slope_sigma_m_s_per_pct)
-      std::snprintf(slope, sizeof slope, "%.4f ± %.4f", c.slope_m_s_per_pct,
-                    *c.slope_sigma_m_s_per_pct);
-    else
-      std::snprintf(slope, sizeof slope, "%.4f", c.slope_m_s_per_pct);
-    if (c.intercept_sigma_m_s)
-      std::snprintf(icpt, sizeof icpt, "%.3f ± %.3f", c.intercept_m_s, *c.intercept_sigma_m_s);
-    else
-      std::snprintf(icpt, sizeof icpt, "%.3f", c.intercept_m_s);
-    std::snprintf(line, sizeof line,
-                  "  %-13s slope %s m/s per %%, intercept %s m/s, rms %.3f m/s (%lld runs)\n",
-                  c.method.c_str(), slope, icpt, c.residual_rms_m_s,
-                  static_cast<long long>(c.n_runs));
-    out += line;
+    const std::string slope =
+        c.slope_sigma_m_s_per_pct
+            ? fmt::format("{:.4f} ± {:.4f}", c.slope_m_s_per_pct, *c.slope_sigma_m_s_per_pct)
+            : fmt::format("{:.4f}", c.slope_m_s_per_pct);
+    const std::string icpt = c.intercept_sigma_m_s ? fmt::format("{:.3f} ± {:.3f}", c.intercept_m_s,
+                                                                 *c.intercept_sigma_m_s)
+                                                   : fmt::format("{:.3f}", c.intercept_m_s);
+    out += fmt::format("  {:<13} slope {} m/s per %, intercept {} m/s, rms {:.3f} m/s ({} runs)\n",
+                       c.method, slope, icpt, c.residual_rms_m_s, static_cast<long long>(c.n_runs));
   }
   return out;
 }
