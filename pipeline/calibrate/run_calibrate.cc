@@ -1,10 +1,10 @@
 #include "pipeline/calibrate/run_calibrate.h"
 
 #include <chrono>
-#include <cstdio>
 #include <ctime>
 #include <filesystem>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/calibrate/board_frames.h"
@@ -53,26 +53,18 @@ CalibrateOutcome run_calibrate(const CalibrateOptions& options) {
   campaign::write_calibration_file(out.output_file, out.result.camera);
 
   const campaign::CameraCalibration& c = out.result.camera;
-  char line[512];
-  std::snprintf(line, sizeof line,
-                "%zu of %ld frames with the whole board; %s model, %d×%d\n"
-                "focal length fx %.3f, fy %.3f px; principal point (%.3f, %.3f) px\n",
-                out.views.size(), out.frames_read, c.fisheye ? "fisheye" : "pinhole",
-                c.image_width_px, c.image_height_px, c.fx_px, c.fy_px, c.cx_px, c.cy_px);
-  out.report = line;
+  out.report = fmt::format(
+      "{} of {} frames with the whole board; {} model, {}×{}\n"
+      "focal length fx {:.3f}, fy {:.3f} px; principal point ({:.3f}, {:.3f}) px\n",
+      out.views.size(), out.frames_read, c.fisheye ? "fisheye" : "pinhole", c.image_width_px,
+      c.image_height_px, c.fx_px, c.fy_px, c.cx_px, c.cy_px);
   out.report += "distortion (" + std::string(c.fisheye ? "k1 k2 k3 k4" : "k1 k2 p1 p2 k3") + "):";
-  for (double d : c.distortion) {
-    std::snprintf(line, sizeof line, " %.6g", d);
-    out.report += line;
-  }
-  std::snprintf(line, sizeof line,
-                "\nRMS reprojection error %.4f px\nper view (frame: RMS px):", *c.rms_px);
-  out.report += line;
-  for (size_t i = 0; i < out.views.size(); ++i) {
-    std::snprintf(line, sizeof line, "%s %s: %.3f", i % 6 ? "," : "\n ", out.views[i].frame.c_str(),
-                  out.result.view_rms_px[i]);
-    out.report += line;
-  }
+  for (double d : c.distortion) out.report += fmt::format(" {:.6g}", d);
+  out.report +=
+      fmt::format("\nRMS reprojection error {:.4f} px\nper view (frame: RMS px):", *c.rms_px);
+  for (size_t i = 0; i < out.views.size(); ++i)
+    out.report += fmt::format("{} {}: {:.3f}", i % 6 ? "," : "\n ", out.views[i].frame,
+                              out.result.view_rms_px[i]);
   out.report += "\nwrote " + out.output_file + "\n";
 
   if (!options.store.empty()) {
