@@ -1,7 +1,8 @@
 #include "pipeline/kinematics/camera_shift.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 namespace windbob::kinematics {
 
@@ -20,16 +21,13 @@ std::optional<CameraShiftCheck> check_camera_shift(const CameraGeometry& g, cons
   c.tolerance_px = std::max(options.k_sigma * std::sqrt(var), options.floor_px);
   c.moved = std::abs(c.radial_px) > c.tolerance_px || c.tangential_px < -c.tolerance_px;
   if (c.moved) c.shift_px = p - bottom;
-  char line[320];
-  std::snprintf(line, sizeof line,
-                "still start %.2f px off the free swing's circle and %.2f px along it from its "
-                "bottom (downwind > 0; tolerance %.2f px)%s",
-                c.radial_px, c.tangential_px, c.tolerance_px, c.moved ? ": the camera moved" : "");
-  c.message = line;
+  c.message = fmt::format(
+      "still start {:.2f} px off the free swing's circle and {:.2f} px along it from its "
+      "bottom (downwind > 0; tolerance {:.2f} px){}",
+      c.radial_px, c.tangential_px, c.tolerance_px, c.moved ? ": the camera moved" : "");
   if (c.moved) {
-    std::snprintf(line, sizeof line, "; this run's pivot is shifted by (%+.2f, %+.2f) px",
-                  c.shift_px.x(), c.shift_px.y());
-    c.message += line;
+    c.message += fmt::format("; this run's pivot is shifted by ({:+.2f}, {:+.2f}) px",
+                             c.shift_px.x(), c.shift_px.y());
   }
   return c;
 }

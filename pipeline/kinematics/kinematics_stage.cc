@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "pipeline/config/manifest.h"
@@ -314,31 +315,28 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     out.frames = static_cast<std::int64_t>(rows.size());
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.frames_per_s = out.seconds > 0 ? out.frames / out.seconds : 0;
-    char line[512];
-    std::snprintf(line, sizeof line,
-                  "%lld frames, θ on %lld; pivot (%.2f, %.2f) px from %s, rest "
-                  "from %s, downwind %+d (%s), %.1f px/m",
-                  static_cast<long long>(out.frames), static_cast<long long>(n_theta),
-                  ref.pivot_x_px, ref.pivot_y_px, ref.pivot_source.c_str(),
-                  k.reference.rest_source.c_str(), ref.downwind_sign,
-                  geometry.downwind_source.c_str(), *ref.pixels_per_m);
-    out.message = line;
+    out.message = fmt::format(
+        "{} frames, θ on {}; pivot ({:.2f}, {:.2f}) px from {}, rest "
+        "from {}, downwind {:+} ({}), {:.1f} px/m",
+        static_cast<long long>(out.frames), static_cast<long long>(n_theta), ref.pivot_x_px,
+        ref.pivot_y_px, ref.pivot_source, k.reference.rest_source, ref.downwind_sign,
+        geometry.downwind_source, *ref.pixels_per_m);
     if (geometry.pivot_fit) {
       const PivotFit& f = *geometry.pivot_fit;
-      std::snprintf(line, sizeof line, " (σ %.2f, %.2f px; arc %.1f°, radius %.1f ± %.1f px%s)",
-                    f.pivot_sigma_x_px(), f.pivot_sigma_y_px(), f.circle.arc_deg,
-                    f.circle.radius_px, f.radius_sigma_px, f.prior ? ", with the ball's size" : "");
-      out.message += line;
+      out.message += fmt::format(" (σ {:.2f}, {:.2f} px; arc {:.1f}°, radius {:.1f} ± {:.1f} px{})",
+                                 f.pivot_sigma_x_px(), f.pivot_sigma_y_px(), f.circle.arc_deg,
+                                 f.circle.radius_px, f.radius_sigma_px,
+                                 f.prior ? ", with the ball's size" : "");
     }
     if (geometry.pivot_fit && geometry.pivot_fit->prior_tension_sigmas() > 3) {
       const PivotFit& f = *geometry.pivot_fit;
-      std::snprintf(line, sizeof line,
-                    "the arc alone gives a radius of %.1f ± %.1f px, the ball's size %.1f ± %.1f "
-                    "px (%.1fσ apart): check apparatus.ball_diameter_m and string_length_m, or "
-                    "give camera.pivot_px",
-                    *f.arc_radius_px, *f.arc_radius_sigma_px, f.prior->radius_px, f.prior->sigma_px,
-                    f.prior_tension_sigmas());
-      out.message += std::string("; warning: ") + line;
+      const std::string line = fmt::format(
+          "the arc alone gives a radius of {:.1f} ± {:.1f} px, the ball's size {:.1f} ± {:.1f} "
+          "px ({:.1f}σ apart): check apparatus.ball_diameter_m and string_length_m, or "
+          "give camera.pivot_px",
+          *f.arc_radius_px, *f.arc_radius_sigma_px, f.prior->radius_px, f.prior->sigma_px,
+          f.prior_tension_sigmas());
+      out.message += "; warning: " + line;
       spdlog::warn("run {}: {}", run_id, line);
     }
     if (check && check->moved) {
@@ -346,22 +344,18 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
       spdlog::warn("run {}: {}", run_id, check->message);
     }
     if (camera.intrinsics) {
-      std::snprintf(line, sizeof line,
-                    "; perspective: f %.1f px, principal (%.1f, %.1f) px from %s, pivot depth "
-                    "%.3f m, θ = θ_xz and φ from the ray–sphere solve",
-                    camera.intrinsics->focal_px, camera.intrinsics->principal_px.x(),
-                    camera.intrinsics->principal_px.y(), principal_source.c_str(),
-                    *k.reference.pivot_depth_m);
-      out.message += line;
+      out.message += fmt::format(
+          "; perspective: f {:.1f} px, principal ({:.1f}, {:.1f}) px from {}, pivot depth "
+          "{:.3f} m, θ = θ_xz and φ from the ray–sphere solve",
+          camera.intrinsics->focal_px, camera.intrinsics->principal_px.x(),
+          camera.intrinsics->principal_px.y(), principal_source, *k.reference.pivot_depth_m);
       if (geometry.pose) {
         const CameraPose& p = *geometry.pose;
-        std::snprintf(line, sizeof line,
-                      "; camera pose from the free swing: pan %.2f ± %.2f°, tilt %.2f ± %.2f°, "
-                      "pivot depth %.4f ± %.4f m (%.2f px rms)",
-                      p.pan_rad * kDegPerRad, p.pan_sigma_rad * kDegPerRad, p.tilt_rad * kDegPerRad,
-                      p.tilt_sigma_rad * kDegPerRad, p.pivot_depth_m, p.pivot_depth_sigma_m,
-                      p.rms_px);
-        out.message += line;
+        out.message += fmt::format(
+            "; camera pose from the free swing: pan {:.2f} ± {:.2f}°, tilt {:.2f} ± {:.2f}°, "
+            "pivot depth {:.4f} ± {:.4f} m ({:.2f} px rms)",
+            p.pan_rad * kDegPerRad, p.pan_sigma_rad * kDegPerRad, p.tilt_rad * kDegPerRad,
+            p.tilt_sigma_rad * kDegPerRad, p.pivot_depth_m, p.pivot_depth_sigma_m, p.rms_px);
       } else if (!geometry.pose_note.empty()) {
         out.message += "; " + geometry.pose_note;
       }

@@ -1,6 +1,7 @@
 #include "pipeline/kinematics/pivot_fit.h"
 
 #include <ceres/ceres.h>
+#include <fmt/format.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -187,13 +188,11 @@ PivotFit fit_pivot(const std::vector<Eigen::Vector2d>& points,
 
   const double worst = out.pivot_sigma_max_px();
   if (!std::isfinite(worst) || worst > options.max_sigma_fraction * fit.radius) {
-    char msg[256];
-    std::snprintf(msg, sizeof msg,
-                  "the arc spans %.1f° and leaves the pivot undetermined (σ %.1f px on a radius "
-                  "of %.0f px)%s",
-                  out.circle.arc_deg, worst, fit.radius,
-                  prior ? "" : " with no radius from the ball's apparent size");
-    throw std::invalid_argument(msg);
+    throw std::invalid_argument(
+        fmt::format("the arc spans {:.1f}° and leaves the pivot undetermined (σ {:.1f} px on a "
+                    "radius of {:.0f} px){}",
+                    out.circle.arc_deg, worst, fit.radius,
+                    prior ? "" : " with no radius from the ball's apparent size"));
   }
   return out;
 }
