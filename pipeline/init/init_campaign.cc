@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <set>
+
+#include <fmt/format.h>
 
 #include "pipeline/anemometer/anemometer_log.h"
 #include "pipeline/config/manifest.h"
@@ -84,21 +85,16 @@ LogKind log_kind(const fs::path& p) {
 }
 
 std::string describe(const VideoSurvey& v) {
-  char line[256];
-  std::snprintf(line, sizeof line, "%dx%d at %.3f fps, %.2f s (%lld frames), %s", v.info.width,
-                v.info.height, v.info.fps, v.info.duration_s,
-                static_cast<long long>(v.info.n_frames), v.info.codec.c_str());
-  std::string s = line;
+  std::string s = fmt::format("{}x{} at {:.3f} fps, {:.2f} s ({} frames), {}", v.info.width,
+                              v.info.height, v.info.fps, v.info.duration_s,
+                              static_cast<long long>(v.info.n_frames), v.info.codec);
   if (v.first_motion_frame) {
-    std::snprintf(line, sizeof line, "; first motion at frame %lld (%.2f s)",
-                  static_cast<long long>(*v.first_motion_frame), v.first_motion_s.value_or(0));
-    s += line;
+    s += fmt::format("; first motion at frame {} ({:.2f} s)",
+                     static_cast<long long>(*v.first_motion_frame), v.first_motion_s.value_or(0));
   } else {
     s += "; no motion in the frames scanned";
   }
-  std::snprintf(line, sizeof line, "; %.2f %% of the picture moves per frame",
-                100 * v.motion_fraction);
-  return s + line;
+  return s + fmt::format("; {:.2f} % of the picture moves per frame", 100 * v.motion_fraction);
 }
 
 }  // namespace
