@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <cstdio>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include "pipeline/signal/noise_floor.h"
 
@@ -167,29 +168,23 @@ Disagreement measure_disagreement(const fit::FitResult& f, const std::vector<fit
 
 std::string Disagreement::summary() const {
   std::string s;
-  char line[512];
   const double deg = 180 / std::numbers::pi;
-  std::snprintf(line, sizeof line, "pooled residual RMS %.4f° (noise floor %.4f°, N_eff %.0f)\n",
-                rms_rad * deg, noise_rad * deg, n_eff);
-  s += line;
+  s += fmt::format("pooled residual RMS {:.4f}° (noise floor {:.4f}°, N_eff {:.0f})\n",
+                   rms_rad * deg, noise_rad * deg, n_eff);
   for (const RunMetrics& m : runs) {
-    std::snprintf(line, sizeof line,
-                  "%s%s: RMS %.4f° (noise %.4f°), period shift %+.2f/%+.2f/%+.2f %%, amplitude "
-                  "shift %+.1f/%+.1f/%+.1f %%, residual peak %.2f Hz (%.0f %%)",
-                  m.run_id.c_str(), m.wind_run ? " (wind)" : "", m.rms_rad * deg, m.noise_rad * deg,
-                  100 * m.period_shift[0], 100 * m.period_shift[1], 100 * m.period_shift[2],
-                  100 * m.amplitude_shift[0], 100 * m.amplitude_shift[1],
-                  100 * m.amplitude_shift[2], m.spectrum_peak_hz, 100 * m.spectrum_peak_fraction);
-    s += line;
+    s += fmt::format(
+        "{}{}: RMS {:.4f}° (noise {:.4f}°), period shift {:+.2f}/{:+.2f}/{:+.2f} %, amplitude "
+        "shift {:+.1f}/{:+.1f}/{:+.1f} %, residual peak {:.2f} Hz ({:.0f} %)",
+        m.run_id, m.wind_run ? " (wind)" : "", m.rms_rad * deg, m.noise_rad * deg,
+        100 * m.period_shift[0], 100 * m.period_shift[1], 100 * m.period_shift[2],
+        100 * m.amplitude_shift[0], 100 * m.amplitude_shift[1], 100 * m.amplitude_shift[2],
+        m.spectrum_peak_hz, 100 * m.spectrum_peak_fraction);
     if (m.wind_run) {
-      std::snprintf(line, sizeof line,
-                    ", W %.2f m/s, with/against-wind asymmetry %+.4f°, late excess %.1f",
-                    m.wind_m_s, m.asymmetry_rad * deg, m.late_excess);
-      s += line;
+      s += fmt::format(", W {:.2f} m/s, with/against-wind asymmetry {:+.4f}°, late excess {:.1f}",
+                       m.wind_m_s, m.asymmetry_rad * deg, m.late_excess);
     }
     if (m.phi_mean_rad) {
-      std::snprintf(line, sizeof line, ", φ %.2f°", *m.phi_mean_rad * deg);
-      s += line;
+      s += fmt::format(", φ {:.2f}°", *m.phi_mean_rad * deg);
     }
     s += '\n';
   }
