@@ -18,6 +18,7 @@
 #include <fstream>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/store/detections.h"
@@ -63,10 +64,10 @@ int decode_and_track(const std::string& video, const std::string& store_path,
     vision::TrackOptions opt;
     opt.params.pivot_px = pivot;
     const auto s = vision::run_track(db, "bench", opt);
-    std::fprintf(stderr, "  track: %s\n", s.message.c_str());
+    fmt::print(stderr, "  track: {}\n", s.message);
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "  failed: %s\n", e.what());
+    fmt::print(stderr, "  failed: {}\n", e.what());
     return 1;
   }
 }
@@ -92,7 +93,7 @@ int main(int argc, char** argv) {
   fs::create_directories(work);
   if (video.empty()) {
     video = (work / "swing1080.mp4").string();
-    std::printf("making a 1080p test clip (10 s, ball radius 26 px, up to ~100 px/frame)...\n");
+    fmt::print("making a 1080p test clip (10 s, ball radius 26 px, up to ~100 px/frame)...\n");
     video::testing::ClipSpec s;
     s.width = 1920;
     s.height = 1080;
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
   const std::string cut = "ffmpeg -hide_banner -loglevel error -y -i '" + video + "' -t " +
                           std::to_string(video::read_timeline(video).info.duration_s / 2) +
                           " -c copy '" + half + "'";
-  if (std::system(cut.c_str()) != 0) std::fprintf(stderr, "cannot cut the half video\n");
+  if (std::system(cut.c_str()) != 0) fmt::print(stderr, "cannot cut the half video\n");
 
   const std::string ffmpeg = "ffmpeg -hide_banner -loglevel error -i '" + video + "' -f null -";
   double best_ffmpeg = 1e9, best_ours = 1e9;
@@ -123,7 +124,7 @@ int main(int argc, char** argv) {
     const Run o =
         in_child([&] { return decode_and_track(video, (work / "s.sqlite").string(), pivot); });
     if (f.status || o.status) {
-      std::printf("FAILED (ffmpeg status %d, windbob status %d)\n", f.status, o.status);
+      fmt::print("FAILED (ffmpeg status {}, windbob status {})\n", f.status, o.status);
       return 1;
     }
     best_ffmpeg = std::min(best_ffmpeg, f.wall_s);
@@ -131,18 +132,18 @@ int main(int argc, char** argv) {
     rss_full = std::max(rss_full, o.max_rss_kb);
   }
   const auto tl = video::read_timeline(video);
-  std::printf("video: %s (%dx%d, %lld frames)\n", video.c_str(), tl.info.width, tl.info.height,
-              static_cast<long long>(tl.info.n_frames));
-  std::printf("ffmpeg -f null:        %7.2f s  (%.0f frames/s)\n", best_ffmpeg,
-              tl.info.n_frames / best_ffmpeg);
-  std::printf("windbob decode+track:  %7.2f s  (%.0f frames/s)\n", best_ours,
-              tl.info.n_frames / best_ours);
-  std::printf("ratio decode+track / ffmpeg = %.3f  (target <= 1.3)\n", best_ours / best_ffmpeg);
+  fmt::print("video: {} ({}x{}, {} frames)\n", video, tl.info.width, tl.info.height,
+             static_cast<long long>(tl.info.n_frames));
+  fmt::print("ffmpeg -f null:        {:7.2f} s  ({:.0f} frames/s)\n", best_ffmpeg,
+             tl.info.n_frames / best_ffmpeg);
+  fmt::print("windbob decode+track:  {:7.2f} s  ({:.0f} frames/s)\n", best_ours,
+             tl.info.n_frames / best_ours);
+  fmt::print("ratio decode+track / ffmpeg = {:.3f}  (target <= 1.3)\n", best_ours / best_ffmpeg);
   const Run h =
       in_child([&] { return decode_and_track(half, (work / "h.sqlite").string(), pivot); });
-  std::printf("peak memory: half video %.1f MB, whole video %.1f MB (flat: ratio %.3f)\n",
-              h.max_rss_kb / 1024.0, rss_full / 1024.0,
-              static_cast<double>(rss_full) / std::max(1L, h.max_rss_kb));
+  fmt::print("peak memory: half video {:.1f} MB, whole video {:.1f} MB (flat: ratio {:.3f})\n",
+             h.max_rss_kb / 1024.0, rss_full / 1024.0,
+             static_cast<double>(rss_full) / std::max(1L, h.max_rss_kb));
 
   if (!truth_path.empty()) {
     // Centre and angle errors against the generator's truth.
@@ -151,7 +152,7 @@ int main(int argc, char** argv) {
     for (const auto& r : truth["runs"])
       if (r["id"] == run_id) run = &r;
     if (!run) {
-      std::printf("no run %s in %s\n", run_id.c_str(), truth_path.c_str());
+      fmt::print("no run {} in {}\n", run_id, truth_path);
       return 1;
     }
     decode_and_track(video, (work / "s.sqlite").string(), pivot);
@@ -183,17 +184,16 @@ int main(int argc, char** argv) {
         sq_theta += (tm - tt) * (tm - tt);
       }
     }
-    std::printf(
-        "run %s: detected %ld of %ld visible frames (%.3f%%, target >= 99.5%%), %ld ok on %ld "
+    fmt::print(
+        "run {}: detected {} of {} visible frames ({:.3f}%, target >= 99.5%), {} ok on {} "
         "occluded (target 0)\n",
-        run_id.c_str(), found, visible, 100.0 * found / std::max(1L, visible), ok_on_occluded,
-        occluded);
-    std::printf("run %s: centre error rms %.3f px, max %.3f px", run_id.c_str(),
-                std::sqrt(sq / std::max(1L, found)), max_px);
+        run_id, found, visible, 100.0 * found / std::max(1L, visible), ok_on_occluded, occluded);
+    fmt::print("run {}: centre error rms {:.3f} px, max {:.3f} px", run_id,
+               std::sqrt(sq / std::max(1L, found)), max_px);
     if (pivot)
-      std::printf("; angle error from tracking alone (true pivot) rms %.4f deg",
-                  std::sqrt(sq_theta / std::max(1L, found)) * 180 / M_PI);
-    std::printf("\n");
+      fmt::print("; angle error from tracking alone (true pivot) rms {:.4f} deg",
+                 std::sqrt(sq_theta / std::max(1L, found)) * 180 / M_PI);
+    fmt::print("\n");
   }
   fs::remove_all(work);
   return 0;
