@@ -20,7 +20,7 @@ add_library(windbob_datasets
 target_include_directories(windbob_datasets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_datasets
   PUBLIC windbob_video_encoder windbob_model windbob_reference windbob_config windbob_core opencv_core opencv_imgproc Eigen3::Eigen
-  PRIVATE PkgConfig::FFMPEG Threads::Threads)
+  PRIVATE PkgConfig::FFMPEG Threads::Threads fmt::fmt)
 
 add_executable(windbob-synth main.cc)
 target_link_libraries(windbob-synth PRIVATE windbob_datasets CLI11::CLI11 spdlog::spdlog)

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace windbob::synth {
 
 const AnemometerUnit& anemometer_unit(const std::string& name) {
@@ -48,9 +50,7 @@ std::string s_to_iso_clock(double seconds, int decimals) {
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
   std::string out = buf;
   if (decimals > 0) {
-    char frac[32];
-    std::snprintf(frac, sizeof frac, "%.*f", decimals, rounded - std::floor(rounded));
-    out += std::string(frac).substr(1);  // ".250"
+    out += fmt::format("{:.{}f}", rounded - std::floor(rounded), decimals).substr(1);  // ".250"
   }
   return out;
 }
@@ -64,16 +64,13 @@ void write_anemometer_log(const std::string& path, const AnemometerLogSpec& spec
     std::ofstream f(tmp);
     if (!f) throw std::runtime_error(path + ": cannot open for writing");
     f << (spec.clock ? "clock" : "time_s") << ',' << unit.column << '\n';
-    char buf[64];
     for (const AnemometerReading& r : readings) {
       if (spec.clock) {
         f << s_to_iso_clock(start + r.t_s, 0);
       } else {
-        std::snprintf(buf, sizeof buf, "%.2f", r.t_s);
-        f << buf;
+        f << fmt::format("{:.2f}", r.t_s);
       }
-      std::snprintf(buf, sizeof buf, ",%.*f\n", unit.decimals, r.speed_m_s * unit.per_m_s);
-      f << buf;
+      f << fmt::format(",{:.{}f}\n", r.speed_m_s * unit.per_m_s, unit.decimals);
     }
     if (!f.flush()) throw std::runtime_error(path + ": write failed");
   }
