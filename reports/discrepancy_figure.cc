@@ -5,8 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
+
+#include <fmt/format.h>
 
 #include "pipeline/store/discrepancy.h"
 #include "pipeline/store/report_queries.h"
@@ -38,11 +39,11 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
               "RMS before (°)", "RMS after (°)", "ΔBIC",      "verdict", "evidence"};
   for (const auto& r : d->rows)
     t.rows.push_back({std::to_string(r.step), r.effect, r.parameter,
-                      r.value ? format_number("%.4g", *r.value) : "",
-                      r.sigma ? format_number("%.2g", *r.sigma) : "",
-                      format_number("%.4f", r.rms_before_rad * kRad2Deg),
-                      format_number("%.4f", r.rms_after_rad * kRad2Deg),
-                      r.score ? format_number("%.1f", *r.score) : "", r.verdict, r.message});
+                      r.value ? format_number("{:.4g}", *r.value) : "",
+                      r.sigma ? format_number("{:.2g}", *r.sigma) : "",
+                      format_number("{:.4f}", r.rms_before_rad * kRad2Deg),
+                      format_number("{:.4f}", r.rms_after_rad * kRad2Deg),
+                      r.score ? format_number("{:.1f}", *r.score) : "", r.verdict, r.message});
 
   // The steps that changed the model: 'added', or the first of an ambiguous set
   // (the workflow carries one of look-alikes forward). Step order.
@@ -113,23 +114,25 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
       floor_step = m.step, floor_deg = *m.value * kRad2Deg;
   if (std::isfinite(floor_deg) && floor_deg > 0) {
     lo = std::min(lo, floor_deg);
-    plot += ", \\\n     " + format_number("%.6g", floor_deg) +
+    plot += ", \\\n     " + format_number("{:.6g}", floor_deg) +
             " with lines dt 2 lw 2 lc rgb \"#000000\" title " +
-            gnuplot_string("noise floor " + format_number("%.4f°", floor_deg));
+            gnuplot_string("noise floor " + format_number("{:.4f}°", floor_deg));
   }
   std::string xtics = "set xtics (";
   for (std::size_t i = 0; i < run_ids.size(); ++i)
     xtics += (i ? ", " : "") + gnuplot_string(run_ids[i]) + " " + std::to_string(i);
   xtics += ")";
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "set title \"Residual RMS per run: the base model and after each added effect\"\n"
-                "set logscale y\nset yrange [%g:%g]\nset boxwidth %g\n%s\n"
-                "set xrange [-0.6:%g]\nset grid ytics mytics\nset key top right box opaque\n"
-                "set xlabel \"run\"\nset ylabel \"residual RMS θ (deg)\"\n",
-                lo / 2, hi * 3, width * 0.95, xtics.c_str(),
-                static_cast<double>(run_ids.size()) - 0.4);
-  spec.body = buf + plot + "\n";
+  // Cut at 1023 bytes as the snprintf into a 1024-byte buffer did (many runs'
+  // xtics can reach it).
+  const std::string head =
+      fmt::format(
+          "set title \"Residual RMS per run: the base model and after each added effect\"\n"
+          "set logscale y\nset yrange [{:g}:{:g}]\nset boxwidth {:g}\n{}\n"
+          "set xrange [-0.6:{:g}]\nset grid ytics mytics\nset key top right box opaque\n"
+          "set xlabel \"run\"\nset ylabel \"residual RMS θ (deg)\"\n",
+          lo / 2, hi * 3, width * 0.95, xtics, static_cast<double>(run_ids.size()) - 0.4)
+          .substr(0, 1023);
+  spec.body = head + plot + "\n";
 
   const double pooled_after_rad = step_rows.empty() ? d->rows.front().rms_before_rad
                                                     : step_rows.rbegin()->second->rms_after_rad;
@@ -137,10 +140,10 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
       "Residual RMS of θ per run (log scale) for the base model fitted to every "
       "run and after each effect the workflow added; the final model is " +
       d->final_model + ". Pooled over the campaign: " +
-      format_number("%.4f°", d->rows.front().rms_before_rad * kRad2Deg) + " before, " +
-      format_number("%.4f°", pooled_after_rad * kRad2Deg) + " after" +
+      format_number("{:.4f}°", d->rows.front().rms_before_rad * kRad2Deg) + " before, " +
+      format_number("{:.4f}°", pooled_after_rad * kRad2Deg) + " after" +
       (std::isfinite(floor_deg)
-           ? "; the dashed line is the noise floor, " + format_number("%.4f°", floor_deg) +
+           ? "; the dashed line is the noise floor, " + format_number("{:.4f}°", floor_deg) +
                  (d->rows.back().verdict == "unexplained"
                       ? ", which the final model stays well above (unexplained)"
                       : "")

@@ -1,5 +1,6 @@
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "pipeline/store/estimates.h"
 
@@ -45,9 +46,7 @@ const char* series_colour(std::size_t i) {
 }
 
 std::string format_number(const char* format, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
+  return fmt::format(fmt::runtime(format), v);
 }
 
 std::string plot_preamble(const std::string& title, const std::string& xlabel,
@@ -63,9 +62,8 @@ std::optional<AnemometerWind> anemometer_wind(const ReportContext& ctx,
   if (run.anemometer_m_s) return AnemometerWind{*run.anemometer_m_s, 0, "anemometer reading"};
   for (const auto& s : store::list_summaries(*ctx.db))
     if (s.run_id == run.run_id && s.anemometer_mean_m_s) {
-      char b[96];
-      std::snprintf(b, sizeof b, "anemometer log, last %.0f s", s.window_s);
-      return AnemometerWind{*s.anemometer_mean_m_s, s.anemometer_std_m_s.value_or(0), b};
+      return AnemometerWind{*s.anemometer_mean_m_s, s.anemometer_std_m_s.value_or(0),
+                            fmt::format("anemometer log, last {:.0f} s", s.window_s)};
     }
   const auto readings = store::get_anemometer(*ctx.db, run.run_id);
   if (readings.empty()) return std::nullopt;
@@ -79,16 +77,13 @@ std::optional<AnemometerWind> anemometer_wind(const ReportContext& ctx,
 
 RunWind overlay_wind(const ReportContext& ctx, const store::RunRecord& run,
                      const store::AngleTrack& track) {
-  char buf[160];
   if (const auto a = anemometer_wind(ctx, run)) {
-    std::snprintf(buf, sizeof buf, "%.2f m/s (%s)", a->mean_m_s, a->source.c_str());
-    return {a->mean_m_s, buf};
+    return {a->mean_m_s, fmt::format("{:.2f} m/s ({})", a->mean_m_s, a->source)};
   }
   const WindowStats late = last_window_theta(track, ctx.options.summary_window_s);
   const double w = late.n ? model::wind_from_equilibrium_m_s(ctx.params, late.mean) : 0.0;
-  std::snprintf(buf, sizeof buf, "%.2f m/s from the equilibrium angle of the last %.0f s", w,
-                ctx.options.summary_window_s);
-  return {w, buf};
+  return {w, fmt::format("{:.2f} m/s from the equilibrium angle of the last {:.0f} s", w,
+                         ctx.options.summary_window_s)};
 }
 
 }  // namespace windbob::reports

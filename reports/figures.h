@@ -32,7 +32,7 @@ PageFigure missing(PageFigure figure, std::string note);
 // Colours of the Okabe–Ito palette, readable by colour-blind readers and in print.
 const char* series_colour(std::size_t i);
 
-// One number as printf's `format` (e.g. "%.4f") writes it.
+// One number as fmt's `format` (e.g. "{:.4f}") writes it.
 std::string format_number(const char* format, double v);
 
 // The head most single-plot scripts share: the title and the axes' labels (as

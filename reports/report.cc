@@ -13,6 +13,8 @@
 #include <map>
 #include <random>
 
+#include <fmt/format.h>
+
 #include "pipeline/core/version.h"
 #include "pipeline/estimate/settled_window.h"
 #include "pipeline/model/derived.h"
@@ -57,12 +59,10 @@ double iso_seconds(const std::string& iso) {
 
 HtmlTable runs_table(const ReportContext& ctx) {
   HtmlTable t;
-  char caption[160];
-  std::snprintf(caption, sizeof caption,
-                "Runs: measured angle over the last %.0f s and the wind it implies at "
-                "equilibrium",
-                ctx.options.summary_window_s);
-  t.caption = caption;
+  t.caption = fmt::format(
+      "Runs: measured angle over the last {:.0f} s and the wind it implies at "
+      "equilibrium",
+      ctx.options.summary_window_s);
   t.header = {"run", "kind",           "throttle (%)", "anemometer (m/s)", "frames",
               "fps", "ball found (%)", "mean θ (deg)", "std θ (deg)",      "W from mean θ (m/s)"};
   for (const auto& r : ctx.runs) {
@@ -74,14 +74,14 @@ HtmlTable runs_table(const ReportContext& ctx) {
     const bool wind = r.kind == "wind" && late.n > 0;
     const auto anemometer = anemometer_wind(ctx, r);
     t.rows.push_back(
-        {r.run_id, r.kind, r.throttle_pct ? fmt("%.0f", *r.throttle_pct) : "",
-         anemometer ? fmt("%.2f", anemometer->mean_m_s) : "",
+        {r.run_id, r.kind, r.throttle_pct ? fmt("{:.0f}", *r.throttle_pct) : "",
+         anemometer ? fmt("{:.2f}", anemometer->mean_m_s) : "",
          r.video ? std::to_string(r.video->n_frames) : std::to_string(px.size()),
-         r.video ? fmt("%.3f", r.video->fps) : "",
-         px.size() ? fmt("%.1f", 100.0 * found / px.size()) : "",
-         late.n ? fmt("%.3f", late.mean * 180 / M_PI) : "",
-         late.n ? fmt("%.3f", late.std * 180 / M_PI) : "",
-         wind ? fmt("%.3f", model::wind_from_equilibrium_m_s(ctx.params, late.mean)) : ""});
+         r.video ? fmt("{:.3f}", r.video->fps) : "",
+         px.size() ? fmt("{:.1f}", 100.0 * found / px.size()) : "",
+         late.n ? fmt("{:.3f}", late.mean * 180 / M_PI) : "",
+         late.n ? fmt("{:.3f}", late.std * 180 / M_PI) : "",
+         wind ? fmt("{:.3f}", model::wind_from_equilibrium_m_s(ctx.params, late.mean)) : ""});
   }
   return t;
 }
@@ -95,23 +95,23 @@ HtmlTable summary_table(const ReportContext& ctx) {
   double window_s = ctx.options.summary_window_s;
   for (const auto& s : summaries) window_s = s.window_s;
   t.caption = "Per-throttle summary (table summary): wind over each run's last " +
-              fmt("%.0f", window_s) +
+              fmt("{:.0f}", window_s) +
               " s after the wind settled, mean ± std (m/s), per method and the anemometer; "
               "the window, when θ settled, and its coverage (share of the window's frames "
               "with an angle). Marked: short (less than " +
-              fmt("%.0f", window_s) + " s after settling) and low coverage (below " +
-              fmt("%.0f", 100 * estimate::kLowCoverage) +
+              fmt("{:.0f}", window_s) + " s after settling) and low coverage (below " +
+              fmt("{:.0f}", 100 * estimate::kLowCoverage) +
               " %); a number marked ! rests on bad data, and the marks say why (too little "
               "coverage, damaged video frames, an inconsistent EKF, many dynamic outliers)";
   t.header = {"run",          "throttle (%)", "anemometer",       "equilibrium", "dynamic",
               "EKF",          "EKF smoothed", "EKF − anemometer", "window (s)",  "settled at (s)",
               "coverage (%)", "marks"};
   const auto pm = [](const std::optional<double>& m, const std::optional<double>& sd) {
-    return m ? fmt("%.3f", *m) + (sd ? " ± " + fmt("%.3f", *sd) : "") : std::string();
+    return m ? fmt("{:.3f}", *m) + (sd ? " ± " + fmt("{:.3f}", *sd) : "") : std::string();
   };
   for (const store::RunRecord* run : ctx.wind_runs()) {
     std::vector<std::string> row = {run->run_id,
-                                    run->throttle_pct ? fmt("%.0f", *run->throttle_pct) : ""};
+                                    run->throttle_pct ? fmt("{:.0f}", *run->throttle_pct) : ""};
     std::optional<double> an_mean, an_std, ekf;
     std::vector<std::string> cells;
     const store::SummaryRecord* window = nullptr;  // the same for every method
@@ -141,10 +141,10 @@ HtmlTable summary_table(const ReportContext& ctx) {
     if (!any) continue;
     row.push_back(pm(an_mean, an_std));
     row.insert(row.end(), cells.begin(), cells.end());
-    row.push_back(ekf && an_mean ? fmt("%+.3f", *ekf - *an_mean) : "");
-    row.push_back(fmt("%.2f", window->t_begin_s) + "–" + fmt("%.2f", window->t_end_s));
-    row.push_back(window->settle_s ? fmt("%.2f", *window->settle_s) : "not found");
-    row.push_back(window->coverage ? fmt("%.0f", 100 * *window->coverage) : "");
+    row.push_back(ekf && an_mean ? fmt("{:+.3f}", *ekf - *an_mean) : "");
+    row.push_back(fmt("{:.2f}", window->t_begin_s) + "–" + fmt("{:.2f}", window->t_end_s));
+    row.push_back(window->settle_s ? fmt("{:.2f}", *window->settle_s) : "not found");
+    row.push_back(window->coverage ? fmt("{:.0f}", 100 * *window->coverage) : "");
     std::string marks;
     if (window->window_short) marks = "short";
     if (!window->coverage || *window->coverage < estimate::kLowCoverage)
@@ -193,16 +193,16 @@ HtmlTable budget_table(const ReportContext& ctx) {
       const std::string unit = b.input_unit == "1" ? "" : " " + b.input_unit;
       const std::string per = b.input_unit == "1" ? "m/s" : "m/s per " + b.input_unit;
       t.rows.push_back({run->run_id, name == kSources.end() ? b.source : name->second,
-                        b.input_sigma ? fmt("%.3g", *b.input_sigma) + unit : "",
-                        b.sensitivity ? fmt("%.3g", *b.sensitivity) + " " + per : "",
-                        b.u_m_s ? fmt("%.4f", *b.u_m_s) : "unknown",
+                        b.input_sigma ? fmt("{:.3g}", *b.input_sigma) + unit : "",
+                        b.sensitivity ? fmt("{:.3g}", *b.sensitivity) + " " + per : "",
+                        b.u_m_s ? fmt("{:.4f}", *b.u_m_s) : "unknown",
                         b.u_m_s && combined && *combined > 0
-                            ? fmt("%.1f", 100 * *b.u_m_s * *b.u_m_s / (*combined * *combined))
+                            ? fmt("{:.1f}", 100 * *b.u_m_s * *b.u_m_s / (*combined * *combined))
                             : ""});
     }
     if (any)
       t.rows.push_back({run->run_id, "combined standard uncertainty u", "", "",
-                        combined ? fmt("%.4f", *combined) : "", "100"});
+                        combined ? fmt("{:.4f}", *combined) : "", "100"});
   }
   if (t.rows.empty())
     t.rows.push_back(
@@ -231,11 +231,11 @@ HtmlTable calibration_table(const store::Database& db) {
               "±",       "residual RMS (m/s)"};
   for (const std::string& model : store::estimate_models(db))
     for (const auto& c : store::list_calibrations(db, model))
-      t.rows.push_back({model, c.method, std::to_string(c.n_runs), fmt("%.4f", c.intercept_m_s),
-                        c.intercept_sigma_m_s ? fmt("%.4f", *c.intercept_sigma_m_s) : "",
-                        fmt("%.5f", c.slope_m_s_per_pct),
-                        c.slope_sigma_m_s_per_pct ? fmt("%.5f", *c.slope_sigma_m_s_per_pct) : "",
-                        fmt("%.4f", c.residual_rms_m_s)});
+      t.rows.push_back({model, c.method, std::to_string(c.n_runs), fmt("{:.4f}", c.intercept_m_s),
+                        c.intercept_sigma_m_s ? fmt("{:.4f}", *c.intercept_sigma_m_s) : "",
+                        fmt("{:.5f}", c.slope_m_s_per_pct),
+                        c.slope_sigma_m_s_per_pct ? fmt("{:.5f}", *c.slope_sigma_m_s_per_pct) : "",
+                        fmt("{:.4f}", c.residual_rms_m_s)});
   return t;
 }
 
@@ -251,22 +251,22 @@ std::optional<HtmlTable> model_comparison_table(const ReportContext& ctx) {
   t.caption = "EKF wind with the base model and with " + model +
               " (m/s, ± the standard uncertainty u of the window mean), the gap to the "
               "anemometer, and its expanded uncertainty U = 2u. Mean gap " +
-              fmt("%+.3f", g.base.mean_m_s) + " → " + fmt("%+.3f", g.diagnosed.mean_m_s) +
-              " m/s, RMS " + fmt("%.3f", g.base.rms_m_s) + " → " +
-              fmt("%.3f", g.diagnosed.rms_m_s) + " m/s.";
+              fmt("{:+.3f}", g.base.mean_m_s) + " → " + fmt("{:+.3f}", g.diagnosed.mean_m_s) +
+              " m/s, RMS " + fmt("{:.3f}", g.base.rms_m_s) + " → " +
+              fmt("{:.3f}", g.diagnosed.rms_m_s) + " m/s.";
   t.header = {"run",      "throttle (%)", "anemometer",   "EKF base", "EKF " + model,
               "gap base", "gap " + model, "U of the gap", "left over"};
   const auto pm = [](const std::optional<double>& m, const std::optional<double>& u) {
-    return m ? fmt("%.3f", *m) + (u ? " ± " + fmt("%.3f", *u) : "") : std::string();
+    return m ? fmt("{:.3f}", *m) + (u ? " ± " + fmt("{:.3f}", *u) : "") : std::string();
   };
   for (const estimate::GapRow& r : g.rows)
-    t.rows.push_back({r.run_id, r.throttle_pct ? fmt("%.0f", *r.throttle_pct) : "",
+    t.rows.push_back({r.run_id, r.throttle_pct ? fmt("{:.0f}", *r.throttle_pct) : "",
                       pm(r.anemometer_m_s, r.anemometer_u_m_s), pm(r.base_m_s, r.base_u_m_s),
                       pm(r.diagnosed_m_s, r.diagnosed_u_m_s),
-                      r.gap_base_m_s ? fmt("%+.3f", *r.gap_base_m_s) : "",
-                      r.gap_diagnosed_m_s ? fmt("%+.3f", *r.gap_diagnosed_m_s) : "",
-                      r.gap_diagnosed_u_m_s ? fmt("%.3f", 2 * *r.gap_diagnosed_u_m_s) : "",
-                      r.left_over ? fmt("%+.3f m/s", *r.gap_diagnosed_m_s) : "no"});
+                      r.gap_base_m_s ? fmt("{:+.3f}", *r.gap_base_m_s) : "",
+                      r.gap_diagnosed_m_s ? fmt("{:+.3f}", *r.gap_diagnosed_m_s) : "",
+                      r.gap_diagnosed_u_m_s ? fmt("{:.3f}", 2 * *r.gap_diagnosed_u_m_s) : "",
+                      r.left_over ? fmt("{:+.3f} m/s", *r.gap_diagnosed_m_s) : "no"});
   return t;
 }
 
@@ -280,18 +280,18 @@ HtmlTable fit_table(const ReportContext& ctx) {
   }
   const store::FitRecord& f = *ctx.fit;
   for (const auto& p : f.params)
-    t.rows.push_back({std::to_string(f.fit_id), f.model, p.param, fmt("%.6g", p.value),
-                      p.sigma ? fmt("%.3g", *p.sigma) : "", fmt("%.4g", f.cost),
-                      fmt("%.4f", f.residual_rms_rad * 180 / M_PI)});
+    t.rows.push_back({std::to_string(f.fit_id), f.model, p.param, fmt("{:.6g}", p.value),
+                      p.sigma ? fmt("{:.3g}", *p.sigma) : "", fmt("{:.4g}", f.cost),
+                      fmt("{:.4f}", f.residual_rms_rad * 180 / M_PI)});
   if (f.cd_theory)
     t.rows.push_back({std::to_string(f.fit_id), "theory", "cd (sphere correlation)",
-                      fmt("%.4f", *f.cd_theory), "",
-                      f.reynolds ? "at Re = " + fmt("%.4g", *f.reynolds) : "", ""});
+                      fmt("{:.4f}", *f.cd_theory), "",
+                      f.reynolds ? "at Re = " + fmt("{:.4g}", *f.reynolds) : "", ""});
   for (const auto& r : f.runs)
     for (const auto& p : r.params)
-      t.rows.push_back({std::to_string(f.fit_id), "run " + r.run_id, p.param, fmt("%.6g", p.value),
-                        p.sigma ? fmt("%.3g", *p.sigma) : "", "",
-                        fmt("%.4f", r.rms_rad * 180 / M_PI)});
+      t.rows.push_back({std::to_string(f.fit_id), "run " + r.run_id, p.param,
+                        fmt("{:.6g}", p.value), p.sigma ? fmt("{:.3g}", *p.sigma) : "", "",
+                        fmt("{:.4f}", r.rms_rad * 180 / M_PI)});
   t.rows.push_back({std::to_string(f.fit_id), "solver", f.converged ? "converged" : "NOT converged",
                     std::to_string(f.n_samples) + " samples", "", "", ""});
   return t;
@@ -338,8 +338,8 @@ HtmlTable stage_totals_table(const store::Database& db) {
   }
   for (const auto& [stage, x] : order)
     t.rows.push_back({stage, std::to_string(x.runs), std::to_string(x.ok), std::to_string(x.failed),
-                      std::to_string(x.skipped), fmt("%.2f", x.seconds),
-                      x.fps_n ? fmt("%.1f", x.fps_sum / x.fps_n) : ""});
+                      std::to_string(x.skipped), fmt("{:.2f}", x.seconds),
+                      x.fps_n ? fmt("{:.1f}", x.fps_sum / x.fps_n) : ""});
   return t;
 }
 
@@ -350,7 +350,7 @@ HtmlTable stage_table(const store::Database& db) {
   for (const auto& s : store::list_stage_runs(db)) {
     const double d = s.finished_at ? iso_seconds(*s.finished_at) - iso_seconds(s.started_at) : NAN;
     t.rows.push_back({s.stage, s.run_id.value_or("(campaign)"), s.status, s.started_at,
-                      fmt("%.3f", d), s.frames_per_s ? fmt("%.1f", *s.frames_per_s) : "",
+                      fmt("{:.3f}", d), s.frames_per_s ? fmt("{:.1f}", *s.frames_per_s) : "",
                       s.message.value_or("")});
   }
   if (t.rows.empty()) t.rows.push_back({"(no stage has run)", "", "", "", "", "", ""});
@@ -360,8 +360,7 @@ HtmlTable stage_table(const store::Database& db) {
 // The temporary folder the report is built in, beside its final place.
 fs::path temporary_dir(const fs::path& final_dir) {
   std::random_device rd;
-  char suffix[40];
-  std::snprintf(suffix, sizeof suffix, ".tmp-%d-%08x", static_cast<int>(::getpid()), rd());
+  const std::string suffix = fmt::format(".tmp-{}-{:08x}", static_cast<int>(::getpid()), rd());
   return final_dir.parent_path() / ("." + final_dir.filename().string() + suffix);
 }
 
