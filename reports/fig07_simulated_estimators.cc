@@ -2,7 +2,8 @@
 // hangs at rest when a steady 4.35 m/s wind starts, sampled like a 30 fps camera.
 
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "pipeline/estimate/dynamic_estimator.h"
 #include "pipeline/estimate/ekf.h"
@@ -27,7 +28,6 @@ PageFigure fig07_simulated_estimators(const FigureTarget& target) {
   const double true_wind = sc.wind_m_s.x();
 
   PageFigure fig = page_figure("fig07", "Fig. 7 — Wind estimators on the simulated scenario");
-  char buf[2048];
 
   const auto samples = model::simulate(sc.params, sc.wind(), sc.initial_state(), kShownDuration_s,
                                        1.0 / kCameraFps, sc.max_step_s);
@@ -68,16 +68,15 @@ PageFigure fig07_simulated_estimators(const FigureTarget& target) {
   for (std::size_t k = 0; k < ekf.size(); ++k)
     if (!(std::abs(ekf.wind_m_s[k] - truth[k]) <= 0.02 * truth[k])) settled_s = h.t_s[k];
 
-  std::snprintf(buf, sizeof buf,
-                "Simulation: the ball hangs at rest when a steady %.2f m/s wind starts at t = 0 "
-                "(model parameters: %s), sampled at %.0f frames/s with θ, θ̇ and θ̈ known "
-                "exactly. The equilibrium estimate assumes the ball hangs still at every "
-                "sample, so it swings with the ball and settles only as the oscillation decays; "
-                "the dynamic estimate inverts the equation of motion and is exact from the "
-                "start; the EKF, started at %.1f m/s, is within 2 %% of the true wind from "
-                "t = %.2f s on (the paper: about half a second).",
-                true_wind, ctx.params_source.c_str(), kCameraFps, kEkfStart_m_s, settled_s);
-  fig.caption = buf;
+  fig.caption = fmt::format(
+      "Simulation: the ball hangs at rest when a steady {:.2f} m/s wind starts at t = 0 "
+      "(model parameters: {}), sampled at {:.0f} frames/s with θ, θ̇ and θ̈ known "
+      "exactly. The equilibrium estimate assumes the ball hangs still at every "
+      "sample, so it swings with the ball and settles only as the oscillation decays; "
+      "the dynamic estimate inverts the equation of motion and is exact from the "
+      "start; the EKF, started at {:.1f} m/s, is within 2 % of the true wind from "
+      "t = {:.2f} s on (the paper: about half a second).",
+      true_wind, ctx.params_source, kCameraFps, kEkfStart_m_s, settled_s);
 
   FigureSpec spec;
   spec.stem = "fig07_simulated_estimators";
@@ -87,18 +86,18 @@ PageFigure fig07_simulated_estimators(const FigureTarget& target) {
                   "ekf_minus_sigma_m_s", "ekf_plus_sigma_m_s", "theta_deg"},
                  {&h.t_s, &truth, &eq.wind_m_s, &dyn.wind_m_s, &ekf.wind_m_s, &ekf_lo, &ekf_hi,
                   &theta_deg}));
-  std::snprintf(buf, sizeof buf,
-                R"gp(set multiplot layout 2,1 margins 0.09,0.97,0.09,0.93 spacing 0,0.06
-set title "Wind estimators on simulated data (true wind %.2f m/s, at rest at t = 0)"
+  spec.body = fmt::format(
+      R"gp(set multiplot layout 2,1 margins 0.09,0.97,0.09,0.93 spacing 0,0.06
+set title "Wind estimators on simulated data (true wind {:.2f} m/s, at rest at t = 0)"
 set ylabel "wind speed W (m/s)"
-set xrange [0:%g]
+set xrange [0:{:g}]
 set yrange [0:*]
 set grid
 set key bottom right box opaque
-plot DATA index 0 using 1:6:7 with filledcurves fs transparent solid 0.25 noborder lc rgb "%s" title "EKF ± 1σ", \
-     DATA index 0 using 1:3 with lines lw 1.5 lc rgb "%s" title "equilibrium", \
-     DATA index 0 using 1:4 with lines lw 2.5 lc rgb "%s" title "dynamic", \
-     DATA index 0 using 1:5 with lines lw 1.5 lc rgb "%s" title "EKF (started at %.1f m/s)", \
+plot DATA index 0 using 1:6:7 with filledcurves fs transparent solid 0.25 noborder lc rgb "{}" title "EKF ± 1σ", \
+     DATA index 0 using 1:3 with lines lw 1.5 lc rgb "{}" title "equilibrium", \
+     DATA index 0 using 1:4 with lines lw 2.5 lc rgb "{}" title "dynamic", \
+     DATA index 0 using 1:5 with lines lw 1.5 lc rgb "{}" title "EKF (started at {:.1f} m/s)", \
      DATA index 0 using 1:2 with lines lw 1.5 dt 2 lc rgb "black" title "true wind"
 unset title
 set xlabel "time t (s)"
@@ -107,9 +106,8 @@ set yrange [*:*]
 set key off
 plot DATA index 0 using 1:8 with lines lw 1.5 lc rgb "#555555" title "simulated θ"
 unset multiplot)gp",
-                true_wind, kShownDuration_s, series_colour(2), series_colour(1), series_colour(0),
-                series_colour(2), kEkfStart_m_s);
-  spec.body = buf;
+      true_wind, kShownDuration_s, series_colour(2), series_colour(1), series_colour(0),
+      series_colour(2), kEkfStart_m_s);
   return draw(fig, spec, target);
 }
 

@@ -3,7 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "pipeline/fit/fit_parameters.h"
 #include "pipeline/fit/trajectory_fit.h"
@@ -85,64 +86,59 @@ PageFigure fig09_free_swing_fit(const FigureTarget& target) {
   spec.blocks.push_back(make_block("fit window: measured, fitted model, residual",
                                    {"t_s", "theta_measured_deg", "theta_model_deg", "residual_deg"},
                                    {&t_win, &meas_deg, &sim_deg, &res_deg}));
-  char buf[2048];
-  std::snprintf(buf, sizeof buf,
-                R"gp(set multiplot
-set title "Free swing (run %s): measured angle and fitted model (C_d = %.4f)"
+  spec.body = fmt::format(
+      R"gp(set multiplot
+set title "Free swing (run {}): measured angle and fitted model (C_d = {:.4f})"
 set origin 0,0.3
 set size 1,0.7
 set lmargin 12
 set rmargin 3
 set bmargin 0
 set format x ""
-set xrange [%.6g:%.6g]
+set xrange [{:.6g}:{:.6g}]
 set grid
 set key top right box opaque
 set ylabel "angle θ (deg)"
 plot DATA index 0 using 1:2 with lines lw 3 lc rgb "#B0C4DE" title "measured (outside the fit window)", \
-     DATA index 1 using 1:2 with lines lw 1.5 lc rgb "%s" title "measured", \
-     DATA index 1 using 1:3 with lines lw 1.5 dt 2 lc rgb "%s" title "fitted model"
+     DATA index 1 using 1:2 with lines lw 1.5 lc rgb "{}" title "measured", \
+     DATA index 1 using 1:3 with lines lw 1.5 dt 2 lc rgb "{}" title "fitted model"
 unset title
 set origin 0,0
 set size 1,0.3
 set tmargin 1
 set bmargin 4
-set yrange [-%g:%g]
-set ytics %g
-set format x "%%g"
+set yrange [-{:g}:{:g}]
+set ytics {:g}
+set format x "%g"
 set xlabel "time t (s)"
 set ylabel "residual (deg)"
 set key off
 plot DATA index 1 using 1:4 with lines lw 1 lc rgb "#555555" title "measured − model", \
      0 with lines lc rgb "black" notitle
 unset multiplot)gp",
-                run_id.c_str(), ctx.params.drag_coefficient, track.t_s.front(), track.t_s.back(),
-                series_colour(0), series_colour(3), res_range, res_range, res_tic);
-  spec.body = buf;
+      run_id, ctx.params.drag_coefficient, track.t_s.front(), track.t_s.back(), series_colour(0),
+      series_colour(3), res_range, res_range, res_tic);
 
   const store::FitParam* cd = ctx.fit->find("cd");
   std::string extra;
   for (const auto& p : ctx.fit->params) {
     if (p.param == "cd") continue;
-    std::snprintf(buf, sizeof buf, "; %s = %.5g", p.param.c_str(), p.value);
-    extra += buf;
+    extra += fmt::format("; {} = {:.5g}", p.param, p.value);
   }
-  std::snprintf(
-      buf, sizeof buf,
-      "Run %s, released from rest in still air: measured θ and the model simulated "
-      "with the fitted parameters (fit %lld, model %s, %s) over the fit window %.2f–%.2f "
-      "s, residual below. Fitted C_d = %.4f%s%s; residual RMS %.3f° over %lld samples "
-      "(whole fit: %.3f°)%s.",
-      run_id.c_str(), static_cast<long long>(ctx.fit->fit_id), ctx.fit->model.c_str(),
+  fig.caption = fmt::format(
+      "Run {}, released from rest in still air: measured θ and the model simulated "
+      "with the fitted parameters (fit {}, model {}, {}) over the fit window {:.2f}–{:.2f} "
+      "s, residual below. Fitted C_d = {:.4f}{}{}; residual RMS {:.3f}° over {} samples "
+      "(whole fit: {:.3f}°){}.",
+      run_id, static_cast<long long>(ctx.fit->fit_id), ctx.fit->model,
       ctx.fit->converged ? "converged" : "NOT converged", fr->t_start_s, fr->t_end_s,
       ctx.params.drag_coefficient,
-      cd && cd->sigma ? (" ± " + std::to_string(*cd->sigma).substr(0, 8)).c_str() : "",
+      cd && cd->sigma ? " ± " + std::to_string(*cd->sigma).substr(0, 8) : std::string(),
       ctx.fit->cd_theory
-          ? (", sphere correlation " + std::to_string(*ctx.fit->cd_theory).substr(0, 5)).c_str()
-          : "",
+          ? ", sphere correlation " + std::to_string(*ctx.fit->cd_theory).substr(0, 5)
+          : std::string(),
       fr->rms_rad * kRad2Deg, static_cast<long long>(fr->n_samples),
-      ctx.fit->residual_rms_rad * kRad2Deg, extra.c_str());
-  fig.caption = buf;
+      ctx.fit->residual_rms_rad * kRad2Deg, extra);
   return draw(fig, spec, target);
 }
 

@@ -1,7 +1,8 @@
 // Fig. 10 of the paper: the tracked ball centre in pixels over time, one run.
 
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "reports/figures.h"
 
@@ -21,20 +22,14 @@ PageFigure fig10_pixel_track(const FigureTarget& target) {
   const auto ref = store::read_image_reference(*ctx.db, run_id);
   const store::RunRecord* run = ctx.run(run_id);
   std::string throttle;
-  if (run && run->throttle_pct) {
-    char t[48];
-    std::snprintf(t, sizeof t, " (throttle %.0f %%)", *run->throttle_pct);
-    throttle = t;
-  }
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "Run %s%s: ball centre found by the tracker in %zu of %zu frames (gaps are frames "
-                "without a credible ball, never filled in). Image x grows to the right, y "
-                "downwards (the lower panel's axis is flipped so the plot moves as the ball "
-                "does).%s",
-                run_id.c_str(), throttle.c_str(), found, track.size(),
-                ref ? " Dashed: the rest position found from the still start." : "");
-  fig.caption = buf;
+  if (run && run->throttle_pct) throttle = fmt::format(" (throttle {:.0f} %)", *run->throttle_pct);
+  fig.caption = fmt::format(
+      "Run {}{}: ball centre found by the tracker in {} of {} frames (gaps are frames "
+      "without a credible ball, never filled in). Image x grows to the right, y "
+      "downwards (the lower panel's axis is flipped so the plot moves as the ball "
+      "does).{}",
+      run_id, throttle, found, track.size(),
+      ref ? " Dashed: the rest position found from the still start." : "");
 
   FigureSpec spec;
   spec.stem = "fig10_pixel_track";
@@ -43,14 +38,12 @@ PageFigure fig10_pixel_track(const FigureTarget& target) {
                                    {&track.t_s, &track.cx_px, &track.cy_px, &track.radius_px}));
   std::string rest_x, rest_y;
   if (ref) {
-    std::snprintf(buf, sizeof buf,
-                  ", \\\n     %.3f with lines dt 2 lc rgb \"black\" title \"rest position\"",
-                  ref->rest_x_px);
-    rest_x = buf;
-    std::snprintf(buf, sizeof buf,
-                  ", \\\n     %.3f with lines dt 2 lc rgb \"black\" title \"rest position\"",
-                  ref->rest_y_px);
-    rest_y = buf;
+    rest_x =
+        fmt::format(", \\\n     {:.3f} with lines dt 2 lc rgb \"black\" title \"rest position\"",
+                    ref->rest_x_px);
+    rest_y =
+        fmt::format(", \\\n     {:.3f} with lines dt 2 lc rgb \"black\" title \"rest position\"",
+                    ref->rest_y_px);
   }
   spec.body =
       "set multiplot layout 2,1 margins 0.1,0.97,0.09,0.93 spacing 0,0.06\n"

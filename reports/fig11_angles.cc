@@ -2,7 +2,8 @@
 // the same run laid over them.
 
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "reports/figures.h"
 #include "reports/run_simulation.h"
@@ -37,27 +38,20 @@ PageFigure fig11_angles(const FigureTarget& target) {
   std::string filter_text = "rates as stored by windbob-kinematics";
   if (filter) {
     filter_text = "rates by " + filter->method;
-    char b[96];
     if (filter->order_n) filter_text += ", order " + std::to_string(*filter->order_n);
-    if (filter->cutoff_hz) {
-      std::snprintf(b, sizeof b, ", cut-off %.3g Hz", *filter->cutoff_hz);
-      filter_text += b;
-    }
+    if (filter->cutoff_hz) filter_text += fmt::format(", cut-off {:.3g} Hz", *filter->cutoff_hz);
   }
-  char buf[1024];
   if (wind_run)
-    std::snprintf(buf, sizeof buf,
-                  "Run %s: measured angle θ (θ > 0 downwind), its rate and acceleration (%s), "
-                  "solid; the model simulated from rest in a wind of %s, reached by a %.1f s "
-                  "ramp aligned with the measured rise, dashed (parameters: %s).",
-                  run_id.c_str(), filter_text.c_str(), wind.source.c_str(), sim.ramp_s,
-                  ctx.params_source.c_str());
+    fig.caption = fmt::format(
+        "Run {}: measured angle θ (θ > 0 downwind), its rate and acceleration ({}), "
+        "solid; the model simulated from rest in a wind of {}, reached by a {:.1f} s "
+        "ramp aligned with the measured rise, dashed (parameters: {}).",
+        run_id, filter_text, wind.source, sim.ramp_s, ctx.params_source);
   else
-    std::snprintf(buf, sizeof buf,
-                  "Run %s (%s): measured angle θ, its rate and acceleration (%s). The free "
-                  "swing's simulation is in Fig. 9.",
-                  run_id.c_str(), run.kind.c_str(), filter_text.c_str());
-  fig.caption = buf;
+    fig.caption = fmt::format(
+        "Run {} ({}): measured angle θ, its rate and acceleration ({}). The free "
+        "swing's simulation is in Fig. 9.",
+        run_id, run.kind, filter_text);
   const SummarySpan span = wind_run ? summary_span(*ctx.db, run_id) : SummarySpan{};
   if (span.found) {
     fig.caption += " In every panel, ";
