@@ -4,7 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "pipeline/model/derived.h"
 #include "reports/figures.h"
@@ -18,11 +19,7 @@ constexpr double kRad2Deg = 180 / M_PI;
 constexpr double kShownAfterRamp_s = 20;  // the transient; the rest is steady
 
 std::string throttle_label(const store::RunRecord& r) {
-  char b[64];
-  if (r.throttle_pct) {
-    std::snprintf(b, sizeof b, "%.0f %%", *r.throttle_pct);
-    return b;
-  }
+  if (r.throttle_pct) return fmt::format("{:.0f} %", *r.throttle_pct);
   return r.run_id;
 }
 
@@ -52,31 +49,27 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target) {
     const double eq = model::equilibrium_theta_rad(ctx.params, wind.wind_m_s) * kRad2Deg;
     const std::string colour = series_colour(i);
     const std::string label = throttle_label(*run);
-    char b[640];
-    std::snprintf(b, sizeof b,
-                  "%sDATA index %zu using 1:2 with lines lw 1.3 lc rgb \"%s\" title %s, \\\n"
-                  "     DATA index %zu using 1:2 with lines lw 1.5 dt 2 lc rgb \"%s\" notitle, \\\n"
-                  "     %.6g with lines lw 1 dt 3 lc rgb \"%s\" notitle",
-                  plots.empty() ? "plot " : ", \\\n     ", 2 * i, colour.c_str(),
-                  gnuplot_string(label + " throttle").c_str(), 2 * i + 1, colour.c_str(), eq,
-                  colour.c_str());
-    plots += b;
-    std::snprintf(b, sizeof b, "%s%s: %s", winds.empty() ? "" : "; ", label.c_str(),
-                  wind.source.c_str());
-    winds += b;
+    plots += fmt::format(
+        "{}DATA index {} using 1:2 with lines lw 1.3 lc rgb \"{}\" title {}, \\\n"
+        "     DATA index {} using 1:2 with lines lw 1.5 dt 2 lc rgb \"{}\" notitle, \\\n"
+        "     {:.6g} with lines lw 1 dt 3 lc rgb \"{}\" notitle",
+        plots.empty() ? "plot " : ", \\\n     ", 2 * i, colour, gnuplot_string(label + " throttle"),
+        2 * i + 1, colour, eq, colour);
+    winds += fmt::format("{}{}: {}", winds.empty() ? "" : "; ", label, wind.source);
     t_max = std::max(t_max, track.t_s.back());
     t_shown = std::max(t_shown, sim.wind_start_s + sim.ramp_s + kShownAfterRamp_s);
     ++i;
   }
   if (i == 0) return missing(fig, "No wind run has angles in this store yet.");
-  char buf[2048];
-  std::snprintf(buf, sizeof buf,
-                "Measured θ (solid), the model simulated from rest in each run's wind (dashed) "
-                "and the predicted equilibrium angle (dotted), one colour per throttle; the "
-                "first %.0f s after the blower's ramp are shown. Winds: %s. Parameters: %s.",
-                kShownAfterRamp_s, winds.c_str(), ctx.params_source.c_str());
-  fig.caption = buf;
-  std::snprintf(buf, sizeof buf, "set xrange [0:%g]\n", std::min(t_max, t_shown));
+  // Cut at 2047 bytes as the snprintf into a 2048-byte buffer did (the winds of
+  // many runs can reach it).
+  fig.caption = fmt::format(
+                    "Measured θ (solid), the model simulated from rest in each run's wind (dashed) "
+                    "and the predicted equilibrium angle (dotted), one colour per throttle; the "
+                    "first {:.0f} s after the blower's ramp are shown. Winds: {}. Parameters: {}.",
+                    kShownAfterRamp_s, winds, ctx.params_source)
+                    .substr(0, 2047);
+  const std::string xrange = fmt::format("set xrange [0:{:g}]\n", std::min(t_max, t_shown));
   spec.width_px = 1400;
   // Key entries for the line styles, shared by every throttle's colour.
   plots +=
@@ -86,7 +79,7 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target) {
                   "Pendulum angle per throttle: measured (solid), simulated (dashed), equilibrium "
                   "(dotted)",
                   "time t (s)", "angle θ (deg)", "outside right top box") +
-              buf + plots + "\n";
+              xrange + plots + "\n";
   return draw(fig, spec, target);
 }
 
@@ -129,31 +122,28 @@ PageFigure fig12b_equilibrium_angle(const FigureTarget& target) {
       make_block("runs: anemometer and last-window angle",
                  {"anemometer_m_s", "theta_mean_deg", "theta_std_deg", "throttle_pct"},
                  {&pw, &pt, &ps, &pthr}));
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "set xrange [0:%g]\nset yrange [0:*]\n"
-                "plot DATA index 0 using 1:2 with lines lw 2 lc rgb \"%s\" title \"model, C_d = "
-                "%.3f\", \\\n"
-                "     DATA index 0 using 1:3 with lines lw 1.5 dt 2 lc rgb \"%s\" title \"model, "
-                "C_d(Re) sphere correlation\"%s\n",
-                w_max, series_colour(0), ctx.params.drag_coefficient, series_colour(6),
-                pw.empty() ? ""
-                           : ", \\\n     DATA index 1 using 1:2:3 with yerrorbars pt 7 ps 1.2 "
-                             "lc rgb \"#D55E00\" title \"runs: mean ± std of the last window\"");
   spec.body =
       plot_preamble("Equilibrium angle of the pendulum in a steady wind", "wind speed W (m/s)",
                     "equilibrium angle θ_eq (deg)", "top left box opaque") +
-      buf;
-  std::snprintf(buf, sizeof buf,
-                "tan θ_eq = c W²/(m g) with c = ½ ρ C_d A (parameters: %s), solid; the same with "
-                "C_d taken from a sphere drag correlation at each wind's Reynolds number, "
-                "dashed.%s",
-                ctx.params_source.c_str(),
-                pw.empty() ? " No run has an anemometer reading or log in the store, so no "
-                             "measured points are shown."
-                           : " Points: each wind run's mean angle over its last window (bars ± "
-                             "one std) at the anemometer's reading.");
-  fig.caption = buf;
+      fmt::format(
+          "set xrange [0:{:g}]\nset yrange [0:*]\n"
+          "plot DATA index 0 using 1:2 with lines lw 2 lc rgb \"{}\" title \"model, C_d = "
+          "{:.3f}\", \\\n"
+          "     DATA index 0 using 1:3 with lines lw 1.5 dt 2 lc rgb \"{}\" title \"model, "
+          "C_d(Re) sphere correlation\"{}\n",
+          w_max, series_colour(0), ctx.params.drag_coefficient, series_colour(6),
+          pw.empty() ? ""
+                     : ", \\\n     DATA index 1 using 1:2:3 with yerrorbars pt 7 ps 1.2 "
+                       "lc rgb \"#D55E00\" title \"runs: mean ± std of the last window\"");
+  fig.caption = fmt::format(
+      "tan θ_eq = c W²/(m g) with c = ½ ρ C_d A (parameters: {}), solid; the same with "
+      "C_d taken from a sphere drag correlation at each wind's Reynolds number, "
+      "dashed.{}",
+      ctx.params_source,
+      pw.empty() ? " No run has an anemometer reading or log in the store, so no "
+                   "measured points are shown."
+                 : " Points: each wind run's mean angle over its last window (bars ± "
+                   "one std) at the anemometer's reading.");
   return draw(fig, spec, target);
 }
 

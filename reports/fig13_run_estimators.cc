@@ -2,8 +2,9 @@
 // anemometer and the summary window the per-throttle numbers average over.
 
 #include <cmath>
-#include <cstdio>
 #include <iterator>
+
+#include <fmt/format.h>
 
 #include "pipeline/store/estimates.h"
 #include "reports/figures.h"
@@ -59,21 +60,15 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
         make_block(std::string(m.method) + " estimate, run " + run_id,
                    {"t_s", "wind_m_s", "minus_sigma_m_s", "plus_sigma_m_s", "outlier_wind_m_s"},
                    {&t, &w, &lo, &hi, &flagged}));
-    char b[512];
     const std::string colour = series_colour(m.colour);
     if (std::string(m.method) == "ekf")
-      std::snprintf(b, sizeof b,
-                    "%sDATA index %zu using 1:3:4 with filledcurves fs transparent solid 0.2 "
-                    "noborder lc rgb \"%s\" title \"EKF ± 1σ\"",
-                    plots.empty() ? "plot " : ", \\\n     ", index, colour.c_str());
-    else
-      b[0] = 0;
-    plots += b;
-    std::snprintf(b, sizeof b,
-                  "%sDATA index %zu using 1:2 with lines %s lc rgb \"%s\" title \"%s\"",
-                  plots.empty() ? "plot " : ", \\\n     ", index, kLineStyles[i], colour.c_str(),
-                  m.label);
-    plots += b;
+      plots += fmt::format(
+          "{}DATA index {} using 1:3:4 with filledcurves fs transparent solid 0.2 "
+          "noborder lc rgb \"{}\" title \"EKF ± 1σ\"",
+          plots.empty() ? "plot " : ", \\\n     ", index, colour);
+    plots += fmt::format("{}DATA index {} using 1:2 with lines {} lc rgb \"{}\" title \"{}\"",
+                         plots.empty() ? "plot " : ", \\\n     ", index, kLineStyles[i], colour,
+                         m.label);
     if (std::string(m.method) == "dynamic")
       plots += ", \\\n     DATA index " + std::to_string(index) +
                " using 1:5 with points pt 2 ps 0.8 lc rgb \"" + colour +
@@ -92,17 +87,14 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
       single = r.speed_m_s;
     }
   }
-  char b[512];
   if (!at.empty()) {
     spec.blocks.push_back(make_block("anemometer log", {"t_s", "wind_m_s"}, {&at, &aw}));
     plots += ", \\\n     DATA index " + std::to_string(spec.blocks.size() - 1) +
              " using 1:2 with linespoints pt 7 ps 0.5 lw 1 lc rgb \"black\" title \"anemometer\"";
   } else if (single) {
-    std::snprintf(
-        b, sizeof b,
-        ", \\\n     %.6g with lines lw 1.5 dt 2 lc rgb \"black\" title \"anemometer %.2f m/s\"",
+    plots += fmt::format(
+        ", \\\n     {:.6g} with lines lw 1.5 dt 2 lc rgb \"black\" title \"anemometer {:.2f} m/s\"",
         *single, *single);
-    plots += b;
   }
   // The stored summary window (after the wind settled), shaded; without a
   // summary yet, the last window of the run as a dotted line.
@@ -112,11 +104,10 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
     window_marks = shade_window(span);
   } else {
     const double window_start = t_end - ctx.options.summary_window_s;
-    std::snprintf(b, sizeof b,
-                  "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dt 3 lc rgb \"#777777\"\n"
-                  "set label \"last %.0f s\" at %.6g, graph 0.97 offset 0.5,0 tc rgb \"#555555\"\n",
-                  window_start, window_start, ctx.options.summary_window_s, window_start);
-    window_marks = b;
+    window_marks = fmt::format(
+        "set arrow from {:.6g}, graph 0 to {:.6g}, graph 1 nohead dt 3 lc rgb \"#777777\"\n"
+        "set label \"last {:.0f} s\" at {:.6g}, graph 0.97 offset 0.5,0 tc rgb \"#555555\"\n",
+        window_start, window_start, ctx.options.summary_window_s, window_start);
   }
   const std::string throttle =
       run.throttle_pct
@@ -126,13 +117,15 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
                             "wind speed W (m/s)", "outside right top box") +
               "set yrange [0:*]\n" + window_marks + plots + "\n";
 
-  std::snprintf(b, sizeof b,
-                "Run %s: %s estimates of the wind at every frame (windbob-estimate with %s), "
-                "%zu dynamic-estimate frames flagged as outliers by their equation residual; "
-                "%s",
-                run_id.c_str(), present.c_str(), ctx.params_source.c_str(), outliers,
-                span_caption(span, ctx.options.summary_window_s).c_str());
-  fig.caption = b;
+  // Cut at 511 bytes as the snprintf into a 512-byte buffer did (a long run id
+  // or parameter source reaches it).
+  fig.caption = fmt::format(
+                    "Run {}: {} estimates of the wind at every frame (windbob-estimate with {}), "
+                    "{} dynamic-estimate frames flagged as outliers by their equation residual; "
+                    "{}",
+                    run_id, present, ctx.params_source, outliers,
+                    span_caption(span, ctx.options.summary_window_s))
+                    .substr(0, 511);
   return draw(fig, spec, target);
 }
 

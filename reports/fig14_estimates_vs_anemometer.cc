@@ -3,9 +3,10 @@
 // drawn for the base model and again for the diagnosed one.
 
 #include <cmath>
-#include <cstdio>
 #include <iterator>
 #include <map>
+
+#include <fmt/format.h>
 
 #include "pipeline/store/estimates.h"
 #include "reports/figures.h"
@@ -61,13 +62,11 @@ PageFigure fig14_for_model(const FigureTarget& target, const std::string& model,
     spec.blocks.push_back(make_block(std::string(m.method) + ": mean and std per run",
                                      {"throttle_pct_offset", "mean_m_s", "std_m_s"},
                                      {&thr, &mean, &sd}));
-    char b[320];
-    std::snprintf(b, sizeof b,
-                  "%sDATA index %zu using 1:2:3 with yerrorbars pt %d ps 1.3 lw 1.5 lc rgb \"%s\" "
-                  "title \"%s\"",
-                  plots.empty() ? "plot " : ", \\\n     ", spec.blocks.size() - 1,
-                  kMarkers[i].point_type, series_colour(m.colour), m.label);
-    plots += b;
+    plots += fmt::format(
+        "{}DATA index {} using 1:2:3 with yerrorbars pt {} ps 1.3 lw 1.5 lc rgb \"{}\" "
+        "title \"{}\"",
+        plots.empty() ? "plot " : ", \\\n     ", spec.blocks.size() - 1, kMarkers[i].point_type,
+        series_colour(m.colour), m.label);
   }
   if (plots.empty())
     return missing(fig, "The summaries have no run with a throttle setting to plot against.");
@@ -87,38 +86,34 @@ PageFigure fig14_for_model(const FigureTarget& target, const std::string& model,
   std::string calibration_text = "No calibration line is stored.";
   for (const auto& c : store::list_calibrations(*ctx.db, model)) {
     if (c.method != kCalibrationMethod) continue;
-    char b[512];
-    std::snprintf(b, sizeof b,
-                  ", \\\n     %.8g + %.8g * x with lines lw 1.5 dt 2 lc rgb \"%s\" title "
-                  "\"EKF calibration: W = %.3f + %.4f · throttle\"",
-                  c.intercept_m_s, c.slope_m_s_per_pct, series_colour(2), c.intercept_m_s,
-                  c.slope_m_s_per_pct);
-    plots += b;
-    std::snprintf(b, sizeof b,
-                  "Dashed: the EKF's throttle → wind calibration line, W = (%.3f ± %.3f) m/s + "
-                  "(%.4f ± %.4f) m/s per %% × throttle, fitted to %lld runs (residual RMS %.3f "
-                  "m/s).",
-                  c.intercept_m_s, c.intercept_sigma_m_s.value_or(NAN), c.slope_m_s_per_pct,
-                  c.slope_sigma_m_s_per_pct.value_or(NAN), static_cast<long long>(c.n_runs),
-                  c.residual_rms_m_s);
-    calibration_text = b;
+    plots += fmt::format(
+        ", \\\n     {:.8g} + {:.8g} * x with lines lw 1.5 dt 2 lc rgb \"{}\" title "
+        "\"EKF calibration: W = {:.3f} + {:.4f} · throttle\"",
+        c.intercept_m_s, c.slope_m_s_per_pct, series_colour(2), c.intercept_m_s,
+        c.slope_m_s_per_pct);
+    calibration_text = fmt::format(
+        "Dashed: the EKF's throttle → wind calibration line, W = ({:.3f} ± {:.3f}) m/s + "
+        "({:.4f} ± {:.4f}) m/s per % × throttle, fitted to {} runs (residual RMS {:.3f} "
+        "m/s).",
+        c.intercept_m_s, c.intercept_sigma_m_s.value_or(NAN), c.slope_m_s_per_pct,
+        c.slope_sigma_m_s_per_pct.value_or(NAN), static_cast<long long>(c.n_runs),
+        c.residual_rms_m_s);
   }
-  char b[640];
-  std::snprintf(b, sizeof b,
-                "Wind per throttle (model %s): estimates (mean ± std of the last %.0f s) and the "
-                "anemometer",
-                model.c_str(), window_s);
-  const std::string title = b;
-  std::snprintf(b, sizeof b, "set xrange [%g:%g]\nset yrange [0:*]\n", thr_min - 5, thr_max + 5);
+  const std::string title = fmt::format(
+      "Wind per throttle (model {}): estimates (mean ± std of the last {:.0f} s) and the "
+      "anemometer",
+      model, window_s);
   spec.body =
-      plot_preamble(title, "blower throttle (%)", "wind speed W (m/s)", "top left box opaque") + b +
-      plots + "\n";
-  std::snprintf(b, sizeof b,
-                "Each wind run's estimates averaged over its last %.0f s, per method (bars: ± "
-                "one standard deviation over the window; methods set side by side around each "
-                "throttle), and the anemometer's mean ± std over the same window. ",
-                window_s);
-  fig.caption = "Model: " + model + ". " + b + calibration_text;
+      plot_preamble(title, "blower throttle (%)", "wind speed W (m/s)", "top left box opaque") +
+      fmt::format("set xrange [{:g}:{:g}]\nset yrange [0:*]\n", thr_min - 5, thr_max + 5) + plots +
+      "\n";
+  fig.caption = "Model: " + model + ". " +
+                fmt::format(
+                    "Each wind run's estimates averaged over its last {:.0f} s, per method (bars: "
+                    "± one standard deviation over the window; methods set side by side around "
+                    "each throttle), and the anemometer's mean ± std over the same window. ",
+                    window_s) +
+                calibration_text;
   return draw(fig, spec, target);
 }
 

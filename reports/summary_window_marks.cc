@@ -1,6 +1,6 @@
 #include "reports/summary_window_marks.h"
 
-#include <cstdio>
+#include <fmt/format.h>
 
 #include "pipeline/estimate/settled_window.h"
 #include "pipeline/store/estimates.h"
@@ -24,42 +24,29 @@ SummarySpan summary_span(const store::Database& db, const std::string& run_id) {
 
 std::string shade_window(const SummarySpan& span) {
   if (!span.found) return {};
-  char b[400];
-  std::snprintf(b, sizeof b,
-                "set object 1 rect from %.6g, graph 0 to %.6g, graph 1 behind "
-                "fc rgb \"#e4ecf7\" fs solid 1.0 noborder\n"
-                "set label 1 \"summary window%s\" at %.6g, graph 0.97 offset 0.5,0 "
-                "tc rgb \"#3a5a85\" front\n",
-                span.begin_s, span.end_s, span.window_short ? " (short)" : "", span.begin_s);
-  return b;
+  return fmt::format(
+      "set object 1 rect from {:.6g}, graph 0 to {:.6g}, graph 1 behind "
+      "fc rgb \"#e4ecf7\" fs solid 1.0 noborder\n"
+      "set label 1 \"summary window{}\" at {:.6g}, graph 0.97 offset 0.5,0 "
+      "tc rgb \"#3a5a85\" front\n",
+      span.begin_s, span.end_s, span.window_short ? " (short)" : "", span.begin_s);
 }
 
 std::string span_caption(const SummarySpan& span, double window_s) {
-  char b[400];
-  if (!span.found) {
-    std::snprintf(b, sizeof b,
-                  "the dotted line marks the start of the last %.0f s (no summary yet).", window_s);
-    return b;
-  }
+  if (!span.found)
+    return fmt::format("the dotted line marks the start of the last {:.0f} s (no summary yet).",
+                       window_s);
   std::string settled = span.settle_s ? "" : " (no settling found in θ)";
-  if (span.settle_s) {
-    std::snprintf(b, sizeof b, " (θ settled at %.2f s)", *span.settle_s);
-    settled = b;
-  }
+  if (span.settle_s) settled = fmt::format(" (θ settled at {:.2f} s)", *span.settle_s);
   std::string coverage = "no frames";
-  if (span.coverage) {
-    std::snprintf(b, sizeof b, "%.0f %% of its frames with an angle", 100 * *span.coverage);
-    coverage = b;
-  }
+  if (span.coverage)
+    coverage = fmt::format("{:.0f} % of its frames with an angle", 100 * *span.coverage);
   std::string marks;
-  if (span.window_short) {
-    std::snprintf(b, sizeof b, "; short: less than %.0f s after settling", window_s);
-    marks += b;
-  }
+  if (span.window_short)
+    marks += fmt::format("; short: less than {:.0f} s after settling", window_s);
   if (!span.coverage || *span.coverage < estimate::kLowCoverage) marks += "; low coverage";
-  std::snprintf(b, sizeof b, "the shaded span %.2f–%.2f s is the summary window%s, %s%s.",
-                span.begin_s, span.end_s, settled.c_str(), coverage.c_str(), marks.c_str());
-  return b;
+  return fmt::format("the shaded span {:.2f}–{:.2f} s is the summary window{}, {}{}.", span.begin_s,
+                     span.end_s, settled, coverage, marks);
 }
 
 }  // namespace windbob::reports

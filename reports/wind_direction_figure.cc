@@ -5,8 +5,9 @@
 // when some run has 3-D estimates (camera intrinsics in the manifest).
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/kinematics.h"
@@ -33,10 +34,8 @@ std::optional<PageFigure> wind_direction_figure(const FigureTarget& target) {
   const int rows = (static_cast<int>(with_dir.size()) + cols - 1) / cols;
   spec.width_px = 450 * cols;
   spec.height_px = 420 * rows;
-  char b[600];
-  std::snprintf(b, sizeof b, "set multiplot layout %d,%d\nset size ratio -1\nset grid\n", rows,
-                cols);
-  std::string body = b;
+  std::string body =
+      fmt::format("set multiplot layout {},{}\nset size ratio -1\nset grid\n", rows, cols);
   std::string caption_runs;
   for (const store::SummaryRecord* s : with_dir) {
     std::vector<double> x, y;
@@ -50,32 +49,29 @@ std::optional<PageFigure> wind_direction_figure(const FigureTarget& target) {
         make_block("ball path over the window, run " + s->run_id, {"x_m", "y_m"}, {&x, &y}));
     const double psi = *s->dir_mean_deg * std::numbers::pi / 180;
     const double len = kArrowMPerMS * *s->mean_m_s;
-    char title[160];
-    std::snprintf(title, sizeof title, "run %s: %.2f m/s towards %.1f°", s->run_id.c_str(),
-                  *s->mean_m_s, *s->dir_mean_deg);
-    std::snprintf(
-        b, sizeof b,
-        "unset arrow\nset arrow 1 from 0,0 to %.6g,%.6g head filled lw 2.5 lc rgb \"%s\"\n"
-        "set title %s\nset xlabel \"x, downwind in the image (m)\"\nset ylabel \"y, away from "
+    const std::string title = fmt::format("run {}: {:.2f} m/s towards {:.1f}°", s->run_id,
+                                          *s->mean_m_s, *s->dir_mean_deg);
+    body += fmt::format(
+        "unset arrow\nset arrow 1 from 0,0 to {:.6g},{:.6g} head filled lw 2.5 lc rgb \"{}\"\n"
+        "set title {}\nset xlabel \"x, downwind in the image (m)\"\nset ylabel \"y, away from "
         "the camera (m)\"\nset xrange [-0.05:0.6]\nset yrange [-0.3:0.3]\n"
-        "plot DATA index %zu using 1:2 with points pt 7 ps 0.3 lc rgb \"%s\" title \"ball\", "
-        "\\\n     0/0 with lines lw 2.5 lc rgb \"%s\" title \"wind (EKF 3-D)\"\n",
-        len * std::cos(psi), len * std::sin(psi), series_colour(2), gnuplot_string(title).c_str(),
-        index, series_colour(0), series_colour(2));
-    body += b;
-    std::snprintf(b, sizeof b, "%s%s %.2f m/s at %.1f°", caption_runs.empty() ? "" : ", ",
-                  s->run_id.c_str(), *s->mean_m_s, *s->dir_mean_deg);
-    caption_runs += b;
+        "plot DATA index {} using 1:2 with points pt 7 ps 0.3 lc rgb \"{}\" title \"ball\", "
+        "\\\n     0/0 with lines lw 2.5 lc rgb \"{}\" title \"wind (EKF 3-D)\"\n",
+        len * std::cos(psi), len * std::sin(psi), series_colour(2), gnuplot_string(title), index,
+        series_colour(0), series_colour(2));
+    caption_runs += fmt::format("{}{} {:.2f} m/s at {:.1f}°", caption_runs.empty() ? "" : ", ",
+                                s->run_id, *s->mean_m_s, *s->dir_mean_deg);
   }
   body += "unset multiplot\n";
   spec.body = body;
-  std::snprintf(b, sizeof b,
-                "Top view (pivot at the origin) of the ball's centre over each run's summary "
-                "window, and the EKF 3-D's mean wind over it as an arrow (%.0f mm per m/s); the "
-                "direction is measured from x, the camera's downwind side, towards y, away from "
-                "the camera: ",
-                1000 * kArrowMPerMS);
-  fig.caption = std::string(b) + caption_runs + ".";
+  fig.caption =
+      fmt::format(
+          "Top view (pivot at the origin) of the ball's centre over each run's summary "
+          "window, and the EKF 3-D's mean wind over it as an arrow ({:.0f} mm per m/s); the "
+          "direction is measured from x, the camera's downwind side, towards y, away from "
+          "the camera: ",
+          1000 * kArrowMPerMS) +
+      caption_runs + ".";
   return draw(fig, spec, target);
 }
 
