@@ -2,11 +2,12 @@
 #include "pipeline/store/storage_problem.h"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace windbob::reports {
 
@@ -34,9 +35,7 @@ std::string csv_cell(const store::Cell& cell) {
   if (const auto* d = std::get_if<double>(&cell)) {
     if (std::isnan(*d)) return "NaN";
     if (std::isinf(*d)) return *d > 0 ? "Infinity" : "-Infinity";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", *d);
-    return buf;
+    return fmt::format("{:.17g}", *d);
   }
   const std::string& s = std::get<std::string>(cell);
   return needs_quotes(s) ? quote(s) : s;
@@ -44,9 +43,7 @@ std::string csv_cell(const store::Cell& cell) {
 
 std::string display_text(const store::Cell& cell) {
   if (const auto* d = std::get_if<double>(&cell)) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6g", *d);
-    return buf;
+    return fmt::format("{:.6g}", *d);
   }
   if (const auto* s = std::get_if<std::string>(&cell)) return *s;
   return csv_cell(cell);

@@ -7,10 +7,11 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include <fmt/format.h>
 
 namespace windbob::reports {
 
@@ -40,9 +41,7 @@ bool non_empty_file(const fs::path& p) {
 
 std::string format_value(double v) {
   if (std::isnan(v)) return "NaN";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
+  return fmt::format("{:.10g}", v);
 }
 
 // Runs `executable script` with `dir` as working directory; returns the exit

@@ -1,8 +1,9 @@
 #include "reports/report_context.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/json_reader.h"
@@ -43,7 +44,6 @@ ReportContext load_context(const store::Database& db, const ReportOptions& optio
   ctx.campaign = store::get_campaign(db);
   ctx.runs = store::list_runs(db);
 
-  char buf[160];
   if (ctx.campaign) {
     try {
       campaign::ManifestReadOptions read;
@@ -70,22 +70,18 @@ ReportContext load_context(const store::Database& db, const ReportOptions& optio
       ctx.params_source += std::string(" (fit parameters unreadable: ") + e.what() + ")";
     }
     const store::FitParam* cd = ctx.fit->find("cd");
-    std::snprintf(buf, sizeof buf, "; C_d = %.4f", ctx.params.drag_coefficient);
-    ctx.params_source += buf;
+    ctx.params_source += fmt::format("; C_d = {:.4f}", ctx.params.drag_coefficient);
     if (cd && cd->sigma) {
-      std::snprintf(buf, sizeof buf, " ± %.4f", *cd->sigma);
-      ctx.params_source += buf;
+      ctx.params_source += fmt::format(" ± {:.4f}", *cd->sigma);
     }
     ctx.params_source +=
         " fitted (fit " + std::to_string(ctx.fit->fit_id) + ", model " + ctx.fit->model + ")";
     if (ctx.fit->cd_theory && ctx.fit->reynolds) {
-      std::snprintf(buf, sizeof buf, "; sphere correlation C_d(Re = %.3g) = %.3f",
-                    *ctx.fit->reynolds, *ctx.fit->cd_theory);
-      ctx.params_source += buf;
+      ctx.params_source += fmt::format("; sphere correlation C_d(Re = {:.3g}) = {:.3f}",
+                                       *ctx.fit->reynolds, *ctx.fit->cd_theory);
     }
   } else {
-    std::snprintf(buf, sizeof buf, "; C_d = %.4f (not fitted)", ctx.params.drag_coefficient);
-    ctx.params_source += buf;
+    ctx.params_source += fmt::format("; C_d = {:.4f} (not fitted)", ctx.params.drag_coefficient);
   }
 
   for (const auto& r : ctx.runs)

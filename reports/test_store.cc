@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <random>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/estimate/estimate_stage.h"
@@ -27,11 +28,7 @@ double true_wind_m_s(double throttle_pct) { return 1.35 + (throttle_pct - 20) * 
 
 namespace {
 
-std::string run_id_of(double throttle) {
-  char id[32];
-  std::snprintf(id, sizeof id, "t%02.0f", throttle);
-  return id;
-}
+std::string run_id_of(double throttle) { return fmt::format("t{:02.0f}", throttle); }
 
 void add_run(const store::Database& db, const TestCampaign& spec, const std::string& run_id,
              double throttle_pct, std::mt19937& rng) {
