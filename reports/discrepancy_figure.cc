@@ -122,16 +122,12 @@ PageFigure discrepancy_figure(const FigureTarget& target) {
   for (std::size_t i = 0; i < run_ids.size(); ++i)
     xtics += (i ? ", " : "") + gnuplot_string(run_ids[i]) + " " + std::to_string(i);
   xtics += ")";
-  // Cut at 1023 bytes as the snprintf into a 1024-byte buffer did (many runs'
-  // xtics can reach it).
-  const std::string head =
-      fmt::format(
-          "set title \"Residual RMS per run: the base model and after each added effect\"\n"
-          "set logscale y\nset yrange [{:g}:{:g}]\nset boxwidth {:g}\n{}\n"
-          "set xrange [-0.6:{:g}]\nset grid ytics mytics\nset key top right box opaque\n"
-          "set xlabel \"run\"\nset ylabel \"residual RMS θ (deg)\"\n",
-          lo / 2, hi * 3, width * 0.95, xtics, static_cast<double>(run_ids.size()) - 0.4)
-          .substr(0, 1023);
+  const std::string head = fmt::format(
+      "set title \"Residual RMS per run: the base model and after each added effect\"\n"
+      "set logscale y\nset yrange [{:g}:{:g}]\nset boxwidth {:g}\n{}\n"
+      "set xrange [-0.6:{:g}]\nset grid ytics mytics\nset key top right box opaque\n"
+      "set xlabel \"run\"\nset ylabel \"residual RMS θ (deg)\"\n",
+      lo / 2, hi * 3, width * 0.95, xtics, static_cast<double>(run_ids.size()) - 0.4);
   spec.body = head + plot + "\n";
 
   const double pooled_after_rad = step_rows.empty() ? d->rows.front().rms_before_rad

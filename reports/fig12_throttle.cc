@@ -61,14 +61,11 @@ PageFigure fig12a_throttle_histories(const FigureTarget& target) {
     ++i;
   }
   if (i == 0) return missing(fig, "No wind run has angles in this store yet.");
-  // Cut at 2047 bytes as the snprintf into a 2048-byte buffer did (the winds of
-  // many runs can reach it).
   fig.caption = fmt::format(
-                    "Measured θ (solid), the model simulated from rest in each run's wind (dashed) "
-                    "and the predicted equilibrium angle (dotted), one colour per throttle; the "
-                    "first {:.0f} s after the blower's ramp are shown. Winds: {}. Parameters: {}.",
-                    kShownAfterRamp_s, winds, ctx.params_source)
-                    .substr(0, 2047);
+      "Measured θ (solid), the model simulated from rest in each run's wind (dashed) "
+      "and the predicted equilibrium angle (dotted), one colour per throttle; the "
+      "first {:.0f} s after the blower's ramp are shown. Winds: {}. Parameters: {}.",
+      kShownAfterRamp_s, winds, ctx.params_source);
   const std::string xrange = fmt::format("set xrange [0:{:g}]\n", std::min(t_max, t_shown));
   spec.width_px = 1400;
   // Key entries for the line styles, shared by every throttle's colour.

@@ -117,15 +117,12 @@ PageFigure fig13_run_estimators(const FigureTarget& target) {
                             "wind speed W (m/s)", "outside right top box") +
               "set yrange [0:*]\n" + window_marks + plots + "\n";
 
-  // Cut at 511 bytes as the snprintf into a 512-byte buffer did (a long run id
-  // or parameter source reaches it).
   fig.caption = fmt::format(
-                    "Run {}: {} estimates of the wind at every frame (windbob-estimate with {}), "
-                    "{} dynamic-estimate frames flagged as outliers by their equation residual; "
-                    "{}",
-                    run_id, present, ctx.params_source, outliers,
-                    span_caption(span, ctx.options.summary_window_s))
-                    .substr(0, 511);
+      "Run {}: {} estimates of the wind at every frame (windbob-estimate with {}), "
+      "{} dynamic-estimate frames flagged as outliers by their equation residual; "
+      "{}",
+      run_id, present, ctx.params_source, outliers,
+      span_caption(span, ctx.options.summary_window_s));
   return draw(fig, spec, target);
 }
 

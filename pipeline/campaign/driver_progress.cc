@@ -4,8 +4,6 @@
 
 #include <fmt/format.h>
 
-#include "pipeline/core/byte_pad.h"
-
 namespace windbob::campaign {
 
 DriverProgress::DriverProgress(bool terminal, double log_every_s)
@@ -81,8 +79,7 @@ void DriverProgress::draw_locked() {
   const auto now = Clock::now();
   for (const auto& [run, l] : lines_) {
     const double s = std::chrono::duration<double>(now - l.started).count();
-    fmt::print(stderr, "  {} {} {}\n", align_left_bytes(run, 12), align_left_bytes(l.stage, 10),
-               describe(l.done, l.total, s));
+    fmt::print(stderr, "  {:<12} {:<10} {}\n", run, l.stage, describe(l.done, l.total, s));
     ++drawn_;
   }
   std::fflush(stderr);

@@ -5,8 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "pipeline/core/byte_pad.h"
-
 namespace windbob::estimate {
 
 std::string format_direction_table(const std::vector<store::RunRecord>& runs,
@@ -47,10 +45,8 @@ std::string format_direction_table(const std::vector<store::RunRecord>& runs,
     const std::string c_planar =
         planar ? cell(planar->mean_m_s, planar->std_m_s, "{:.2f} ± {:.2f}") : "—";
     // Padded by display width: "±" and "—" are one column, two or three bytes.
-    out += fmt::format("{} {} {} {} {} {}\n", align_left_bytes(r.run_id, 12),
-                       align_right_bytes(thr, 8), align_right_bytes(c_eq, 16),
-                       align_right_bytes(c_ekf, 16), align_right_bytes(c_dir, 18),
-                       align_right_bytes(c_planar, 16));
+    out += fmt::format("{:<12} {:>8} {:>16} {:>16} {:>18} {:>16}\n", r.run_id, thr, c_eq, c_ekf,
+                       c_dir, c_planar);
   }
   return out;
 }

@@ -9,7 +9,6 @@
 
 #include "pipeline/anemometer/anemometer_log.h"
 #include "pipeline/config/manifest.h"
-#include "pipeline/core/byte_pad.h"
 #include "pipeline/core/json_reader.h"
 #include "pipeline/core/params_hash.h"
 #include "pipeline/estimate/calibration_line.h"
@@ -476,11 +475,8 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
       marks = " (no summary)";
     }
     // Columns padded by display width: "–" and "—" are one column, three bytes.
-    out += fmt::format("{} {} {} {} {} {} {} {} {}{}\n", align_left_bytes(r.run_id, 12),
-                       align_right_bytes(thr, 8), align_right_bytes(cols[0], 15),
-                       align_right_bytes(cols[1], 15), align_right_bytes(cols[2], 15),
-                       align_right_bytes(cols[3], 15), align_right_bytes(cols[4], 15),
-                       align_right_bytes(span, 15), align_right_bytes(cov, 8), marks);
+    out += fmt::format("{:<12} {:>8} {:>15} {:>15} {:>15} {:>15} {:>15} {:>15} {:>8}{}\n", r.run_id,
+                       thr, cols[0], cols[1], cols[2], cols[3], cols[4], span, cov, marks);
   }
   for (const store::RunRecord& r : runs) {
     const auto it = suspect_order.find(r.run_id);
