@@ -20,7 +20,7 @@ mkdir -p "$out/include" "$out/obj"
 
 # Only the header libraries the sources need, not all of /usr/include (its C
 # library headers would shadow emscripten's).
-for lib in eigen3/Eigen:Eigen nlohmann:nlohmann boost:boost ceres:ceres; do
+for lib in eigen3/Eigen:Eigen nlohmann:nlohmann boost:boost ceres:ceres fmt:fmt; do
   src=/usr/include/${lib%%:*}
   [[ -d $src ]] || { echo "web.sh: $src missing (scripts/setup.sh installs it)" >&2; exit 1; }
   ln -sfn "$src" "$out/include/${lib##*:}"
@@ -38,7 +38,8 @@ sources=(
   web/bindings/spherical_rk4.cc web/bindings/window_dynamic.cc
   web/bindings/free_swing_cd_fit.cc web/bindings/web_api.cc
 )
-flags=(-std=c++20 -O2 -fexceptions -DEIGEN_DONT_PARALLELIZE -I. -I"$out/include"
+# fmt header-only: the page links no native library.
+flags=(-std=c++20 -O2 -fexceptions -DEIGEN_DONT_PARALLELIZE -DFMT_HEADER_ONLY -I. -I"$out/include"
        -include web/bindings/libcxx_special_math.h)
 # ccache serves emcc's compiles too (its clang), as it does the native build's.
 command -v ccache >/dev/null && export EM_COMPILER_WRAPPER=ccache
