@@ -44,8 +44,9 @@ std::string format_direction_table(const std::vector<store::RunRecord>& runs,
         ekf ? cell(ekf->dir_mean_deg, ekf->dir_std_deg, "{:.1f} ± {:.1f}") : "—";
     const std::string c_planar =
         planar ? cell(planar->mean_m_s, planar->std_m_s, "{:.2f} ± {:.2f}") : "—";
-    // Padded by display width: "±" and "—" are one column, two or three bytes.
-    out += fmt::format("{:<12} {:>8} {:>16} {:>16} {:>18} {:>16}\n", r.run_id, thr, c_eq, c_ekf,
+    // fmt pads by display width ("±" and "—" are one column each), so the
+    // widths are the header's.
+    out += fmt::format("{:<12} {:>8} {:>15} {:>15} {:>17} {:>15}\n", r.run_id, thr, c_eq, c_ekf,
                        c_dir, c_planar);
   }
   return out;

@@ -426,7 +426,7 @@ std::string format_summary_table(const std::vector<store::RunRecord>& runs,
       "wind (m/s), mean ± std over the last {:.0f} s of each run after the wind settled; "
       "coverage: share of the window's frames with an angle\n",
       window);
-  out += fmt::format("{:<12} {:>8} {:>15} {:>15} {:>15} {:>15} {:>15} {:>13} {:>8}\n", "run",
+  out += fmt::format("{:<12} {:>8} {:>15} {:>15} {:>15} {:>15} {:>15} {:>15} {:>8}\n", "run",
                      "throttle", "equilibrium", "dynamic", "ekf", "ekf_smoothed", "anemometer",
                      "window (s)", "coverage");
   bool any_short = false, any_low = false;
