@@ -6,11 +6,11 @@
 #include <stdexcept>
 
 #include "pipeline/core/median.h"
+#include "pipeline/core/units.h"
 
 namespace windbob::kinematics {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180;
 
 Eigen::Vector2d direction(double angle_from_image_down) {
   // Image down is (0, 1); positive angles turn towards +x.
@@ -51,7 +51,8 @@ std::optional<double> oscillation_centre(const RunTrack& run, const Eigen::Vecto
   for (size_t i = 2; i < extremes.size(); ++i) {
     const Extreme &e0 = extremes[i - 2], &e1 = extremes[i - 1], &e2 = extremes[i];
     if (e0.is_max == e1.is_max || e1.is_max == e2.is_max) continue;
-    if (std::abs(e1.angle - e0.angle) < 2 * kDeg || std::abs(e2.angle - e1.angle) < 2 * kDeg)
+    if (std::abs(e1.angle - e0.angle) < 2 * kRadPerDeg ||
+        std::abs(e2.angle - e1.angle) < 2 * kRadPerDeg)
       continue;
     const double x0 = e0.angle, x1 = e1.angle, x2 = e2.angle;
     mids.push_back((x0 * x2 - x1 * x1) / (x0 + x2 - 2 * x1));
@@ -214,7 +215,7 @@ CameraGeometry camera_geometry(const std::vector<RunTrack>& runs, const CameraSe
       for (const auto& s : r.samples)
         if (s.seen) sum += image_angle_rad(g.pivot_px, down, {s.x_px, s.y_px}), ++n;
     }
-    if (n > 0 && std::abs(sum / n) > 0.05 * kDeg) {
+    if (n > 0 && std::abs(sum / n) > 0.05 * kRadPerDeg) {
       g.downwind_sign = sum > 0 ? 1 : -1;
       g.downwind_source = "wind_deflection";
     } else {

@@ -13,6 +13,7 @@
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
 #include "pipeline/core/params_hash.h"
+#include "pipeline/core/units.h"
 #include "pipeline/kinematics/camera_geometry.h"
 #include "pipeline/kinematics/lens_undistortion.h"
 #include "pipeline/kinematics/run_kinematics.h"
@@ -280,7 +281,6 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
                                 {"tolerance_px", check->tolerance_px},
                                 {"moved", check->moved}};
     std::optional<store::CameraPoseRecord> pose_row;
-    constexpr double kDegPerRad = 180 / std::numbers::pi;
     if (geometry.pose) {
       const CameraPose& p = *geometry.pose;
       store::CameraPoseRecord r;

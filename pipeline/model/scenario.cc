@@ -5,13 +5,10 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "pipeline/core/units.h"
 #include "pipeline/model/params_json.h"
 
 namespace windbob::model {
-
-namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-}
 
 const char* const kSimulationCsvHeader =
     "t_s,x_m,y_m,z_m,theta_rad,phi_rad,theta_dot_rad_s,phi_dot_rad_s,wind_x_m_s,wind_y_m_s,"
@@ -38,15 +35,15 @@ Scenario preset_scenario(const std::string& name) {
     s.wind_m_s = {3.0, 0.0};
     s.duration_s = 15;
   } else if (name == "large_swing") {
-    s.theta0_rad = 84 * kDeg;
+    s.theta0_rad = 84 * kRadPerDeg;
     s.duration_s = 30;
   } else if (name == "conical_orbit") {
-    s.theta0_rad = 30 * kDeg;
+    s.theta0_rad = 30 * kRadPerDeg;
     s.phi_dot0_rad_s =
         std::sqrt(s.params.gravity_m_s2 / (s.params.length_m * std::cos(s.theta0_rad)));
     s.duration_s = 20;
   } else if (name == "out_of_plane_wind") {
-    s.theta0_rad = 30 * kDeg;
+    s.theta0_rad = 30 * kRadPerDeg;
     s.theta_dot0_rad_s = 0.0;
     s.phi_dot0_rad_s = 2.0;
     s.wind_m_s = {3.0, 0.0};
@@ -69,8 +66,8 @@ Scenario scenario_from_json(const JsonReader& in) {
   if (in.has("params")) s.params = params_from_json(in.child("params"));
   if (in.has("initial")) {
     const JsonReader ini = in.child("initial");
-    s.theta0_rad = ini.number_or("theta_deg", 0) * kDeg;
-    s.phi0_rad = ini.number_or("phi_deg", 0) * kDeg;
+    s.theta0_rad = ini.number_or("theta_deg", 0) * kRadPerDeg;
+    s.phi0_rad = ini.number_or("phi_deg", 0) * kRadPerDeg;
     s.theta_dot0_rad_s = ini.number_or("theta_dot_rad_s", 0);
     s.phi_dot0_rad_s = ini.number_or("phi_dot_rad_s", 0);
     if (std::abs(s.theta0_rad) >= std::numbers::pi) ini.fail("theta_deg", "expected |θ| < 180°");
