@@ -40,7 +40,7 @@ const char* const kContractTables[] = {"campaign", "run",     "detection",   "ki
                                        "estimate", "summary", "discrepancy", "stage_run"};
 
 // Empty for a missing (non-finite) value.
-std::string fmt(const char* format, double v) {
+std::string number_or_empty(const char* format, double v) {
   return std::isfinite(v) ? format_number(format, v) : "";
 }
 
@@ -74,14 +74,15 @@ HtmlTable runs_table(const ReportContext& ctx) {
     const bool wind = r.kind == "wind" && late.n > 0;
     const auto anemometer = anemometer_wind(ctx, r);
     t.rows.push_back(
-        {r.run_id, r.kind, r.throttle_pct ? fmt("{:.0f}", *r.throttle_pct) : "",
-         anemometer ? fmt("{:.2f}", anemometer->mean_m_s) : "",
+        {r.run_id, r.kind, r.throttle_pct ? number_or_empty("{:.0f}", *r.throttle_pct) : "",
+         anemometer ? number_or_empty("{:.2f}", anemometer->mean_m_s) : "",
          r.video ? std::to_string(r.video->n_frames) : std::to_string(px.size()),
-         r.video ? fmt("{:.3f}", r.video->fps) : "",
-         px.size() ? fmt("{:.1f}", 100.0 * found / px.size()) : "",
-         late.n ? fmt("{:.3f}", late.mean * 180 / M_PI) : "",
-         late.n ? fmt("{:.3f}", late.std * 180 / M_PI) : "",
-         wind ? fmt("{:.3f}", model::wind_from_equilibrium_m_s(ctx.params, late.mean)) : ""});
+         r.video ? number_or_empty("{:.3f}", r.video->fps) : "",
+         px.size() ? number_or_empty("{:.1f}", 100.0 * found / px.size()) : "",
+         late.n ? number_or_empty("{:.3f}", late.mean * 180 / M_PI) : "",
+         late.n ? number_or_empty("{:.3f}", late.std * 180 / M_PI) : "",
+         wind ? number_or_empty("{:.3f}", model::wind_from_equilibrium_m_s(ctx.params, late.mean))
+              : ""});
   }
   return t;
 }
@@ -95,23 +96,25 @@ HtmlTable summary_table(const ReportContext& ctx) {
   double window_s = ctx.options.summary_window_s;
   for (const auto& s : summaries) window_s = s.window_s;
   t.caption = "Per-throttle summary (table summary): wind over each run's last " +
-              fmt("{:.0f}", window_s) +
+              number_or_empty("{:.0f}", window_s) +
               " s after the wind settled, mean ± std (m/s), per method and the anemometer; "
               "the window, when θ settled, and its coverage (share of the window's frames "
               "with an angle). Marked: short (less than " +
-              fmt("{:.0f}", window_s) + " s after settling) and low coverage (below " +
-              fmt("{:.0f}", 100 * estimate::kLowCoverage) +
+              number_or_empty("{:.0f}", window_s) + " s after settling) and low coverage (below " +
+              number_or_empty("{:.0f}", 100 * estimate::kLowCoverage) +
               " %); a number marked ! rests on bad data, and the marks say why (too little "
               "coverage, damaged video frames, an inconsistent EKF, many dynamic outliers)";
   t.header = {"run",          "throttle (%)", "anemometer",       "equilibrium", "dynamic",
               "EKF",          "EKF smoothed", "EKF − anemometer", "window (s)",  "settled at (s)",
               "coverage (%)", "marks"};
   const auto pm = [](const std::optional<double>& m, const std::optional<double>& sd) {
-    return m ? fmt("{:.3f}", *m) + (sd ? " ± " + fmt("{:.3f}", *sd) : "") : std::string();
+    return m ? number_or_empty("{:.3f}", *m) + (sd ? " ± " + number_or_empty("{:.3f}", *sd) : "")
+             : std::string();
   };
   for (const store::RunRecord* run : ctx.wind_runs()) {
-    std::vector<std::string> row = {run->run_id,
-                                    run->throttle_pct ? fmt("{:.0f}", *run->throttle_pct) : ""};
+    std::vector<std::string> row = {run->run_id, run->throttle_pct
+                                                     ? number_or_empty("{:.0f}", *run->throttle_pct)
+                                                     : ""};
     std::optional<double> an_mean, an_std, ekf;
     std::vector<std::string> cells;
     const store::SummaryRecord* window = nullptr;  // the same for every method
@@ -141,10 +144,11 @@ HtmlTable summary_table(const ReportContext& ctx) {
     if (!any) continue;
     row.push_back(pm(an_mean, an_std));
     row.insert(row.end(), cells.begin(), cells.end());
-    row.push_back(ekf && an_mean ? fmt("{:+.3f}", *ekf - *an_mean) : "");
-    row.push_back(fmt("{:.2f}", window->t_begin_s) + "–" + fmt("{:.2f}", window->t_end_s));
-    row.push_back(window->settle_s ? fmt("{:.2f}", *window->settle_s) : "not found");
-    row.push_back(window->coverage ? fmt("{:.0f}", 100 * *window->coverage) : "");
+    row.push_back(ekf && an_mean ? number_or_empty("{:+.3f}", *ekf - *an_mean) : "");
+    row.push_back(number_or_empty("{:.2f}", window->t_begin_s) + "–" +
+                  number_or_empty("{:.2f}", window->t_end_s));
+    row.push_back(window->settle_s ? number_or_empty("{:.2f}", *window->settle_s) : "not found");
+    row.push_back(window->coverage ? number_or_empty("{:.0f}", 100 * *window->coverage) : "");
     std::string marks;
     if (window->window_short) marks = "short";
     if (!window->coverage || *window->coverage < estimate::kLowCoverage)
@@ -192,17 +196,18 @@ HtmlTable budget_table(const ReportContext& ctx) {
       const auto name = kSources.find(b.source);
       const std::string unit = b.input_unit == "1" ? "" : " " + b.input_unit;
       const std::string per = b.input_unit == "1" ? "m/s" : "m/s per " + b.input_unit;
-      t.rows.push_back({run->run_id, name == kSources.end() ? b.source : name->second,
-                        b.input_sigma ? fmt("{:.3g}", *b.input_sigma) + unit : "",
-                        b.sensitivity ? fmt("{:.3g}", *b.sensitivity) + " " + per : "",
-                        b.u_m_s ? fmt("{:.4f}", *b.u_m_s) : "unknown",
-                        b.u_m_s && combined && *combined > 0
-                            ? fmt("{:.1f}", 100 * *b.u_m_s * *b.u_m_s / (*combined * *combined))
-                            : ""});
+      t.rows.push_back(
+          {run->run_id, name == kSources.end() ? b.source : name->second,
+           b.input_sigma ? number_or_empty("{:.3g}", *b.input_sigma) + unit : "",
+           b.sensitivity ? number_or_empty("{:.3g}", *b.sensitivity) + " " + per : "",
+           b.u_m_s ? number_or_empty("{:.4f}", *b.u_m_s) : "unknown",
+           b.u_m_s && combined && *combined > 0
+               ? number_or_empty("{:.1f}", 100 * *b.u_m_s * *b.u_m_s / (*combined * *combined))
+               : ""});
     }
     if (any)
       t.rows.push_back({run->run_id, "combined standard uncertainty u", "", "",
-                        combined ? fmt("{:.4f}", *combined) : "", "100"});
+                        combined ? number_or_empty("{:.4f}", *combined) : "", "100"});
   }
   if (t.rows.empty())
     t.rows.push_back(
@@ -231,11 +236,12 @@ HtmlTable calibration_table(const store::Database& db) {
               "±",       "residual RMS (m/s)"};
   for (const std::string& model : store::estimate_models(db))
     for (const auto& c : store::list_calibrations(db, model))
-      t.rows.push_back({model, c.method, std::to_string(c.n_runs), fmt("{:.4f}", c.intercept_m_s),
-                        c.intercept_sigma_m_s ? fmt("{:.4f}", *c.intercept_sigma_m_s) : "",
-                        fmt("{:.5f}", c.slope_m_s_per_pct),
-                        c.slope_sigma_m_s_per_pct ? fmt("{:.5f}", *c.slope_sigma_m_s_per_pct) : "",
-                        fmt("{:.4f}", c.residual_rms_m_s)});
+      t.rows.push_back(
+          {model, c.method, std::to_string(c.n_runs), number_or_empty("{:.4f}", c.intercept_m_s),
+           c.intercept_sigma_m_s ? number_or_empty("{:.4f}", *c.intercept_sigma_m_s) : "",
+           number_or_empty("{:.5f}", c.slope_m_s_per_pct),
+           c.slope_sigma_m_s_per_pct ? number_or_empty("{:.5f}", *c.slope_sigma_m_s_per_pct) : "",
+           number_or_empty("{:.4f}", c.residual_rms_m_s)});
   return t;
 }
 
@@ -251,22 +257,25 @@ std::optional<HtmlTable> model_comparison_table(const ReportContext& ctx) {
   t.caption = "EKF wind with the base model and with " + model +
               " (m/s, ± the standard uncertainty u of the window mean), the gap to the "
               "anemometer, and its expanded uncertainty U = 2u. Mean gap " +
-              fmt("{:+.3f}", g.base.mean_m_s) + " → " + fmt("{:+.3f}", g.diagnosed.mean_m_s) +
-              " m/s, RMS " + fmt("{:.3f}", g.base.rms_m_s) + " → " +
-              fmt("{:.3f}", g.diagnosed.rms_m_s) + " m/s.";
+              number_or_empty("{:+.3f}", g.base.mean_m_s) + " → " +
+              number_or_empty("{:+.3f}", g.diagnosed.mean_m_s) + " m/s, RMS " +
+              number_or_empty("{:.3f}", g.base.rms_m_s) + " → " +
+              number_or_empty("{:.3f}", g.diagnosed.rms_m_s) + " m/s.";
   t.header = {"run",      "throttle (%)", "anemometer",   "EKF base", "EKF " + model,
               "gap base", "gap " + model, "U of the gap", "left over"};
   const auto pm = [](const std::optional<double>& m, const std::optional<double>& u) {
-    return m ? fmt("{:.3f}", *m) + (u ? " ± " + fmt("{:.3f}", *u) : "") : std::string();
+    return m ? number_or_empty("{:.3f}", *m) + (u ? " ± " + number_or_empty("{:.3f}", *u) : "")
+             : std::string();
   };
   for (const estimate::GapRow& r : g.rows)
-    t.rows.push_back({r.run_id, r.throttle_pct ? fmt("{:.0f}", *r.throttle_pct) : "",
-                      pm(r.anemometer_m_s, r.anemometer_u_m_s), pm(r.base_m_s, r.base_u_m_s),
-                      pm(r.diagnosed_m_s, r.diagnosed_u_m_s),
-                      r.gap_base_m_s ? fmt("{:+.3f}", *r.gap_base_m_s) : "",
-                      r.gap_diagnosed_m_s ? fmt("{:+.3f}", *r.gap_diagnosed_m_s) : "",
-                      r.gap_diagnosed_u_m_s ? fmt("{:.3f}", 2 * *r.gap_diagnosed_u_m_s) : "",
-                      r.left_over ? fmt("{:+.3f} m/s", *r.gap_diagnosed_m_s) : "no"});
+    t.rows.push_back(
+        {r.run_id, r.throttle_pct ? number_or_empty("{:.0f}", *r.throttle_pct) : "",
+         pm(r.anemometer_m_s, r.anemometer_u_m_s), pm(r.base_m_s, r.base_u_m_s),
+         pm(r.diagnosed_m_s, r.diagnosed_u_m_s),
+         r.gap_base_m_s ? number_or_empty("{:+.3f}", *r.gap_base_m_s) : "",
+         r.gap_diagnosed_m_s ? number_or_empty("{:+.3f}", *r.gap_diagnosed_m_s) : "",
+         r.gap_diagnosed_u_m_s ? number_or_empty("{:.3f}", 2 * *r.gap_diagnosed_u_m_s) : "",
+         r.left_over ? number_or_empty("{:+.3f} m/s", *r.gap_diagnosed_m_s) : "no"});
   return t;
 }
 
@@ -280,18 +289,20 @@ HtmlTable fit_table(const ReportContext& ctx) {
   }
   const store::FitRecord& f = *ctx.fit;
   for (const auto& p : f.params)
-    t.rows.push_back({std::to_string(f.fit_id), f.model, p.param, fmt("{:.6g}", p.value),
-                      p.sigma ? fmt("{:.3g}", *p.sigma) : "", fmt("{:.4g}", f.cost),
-                      fmt("{:.4f}", f.residual_rms_rad * 180 / M_PI)});
+    t.rows.push_back(
+        {std::to_string(f.fit_id), f.model, p.param, number_or_empty("{:.6g}", p.value),
+         p.sigma ? number_or_empty("{:.3g}", *p.sigma) : "", number_or_empty("{:.4g}", f.cost),
+         number_or_empty("{:.4f}", f.residual_rms_rad * 180 / M_PI)});
   if (f.cd_theory)
     t.rows.push_back({std::to_string(f.fit_id), "theory", "cd (sphere correlation)",
-                      fmt("{:.4f}", *f.cd_theory), "",
-                      f.reynolds ? "at Re = " + fmt("{:.4g}", *f.reynolds) : "", ""});
+                      number_or_empty("{:.4f}", *f.cd_theory), "",
+                      f.reynolds ? "at Re = " + number_or_empty("{:.4g}", *f.reynolds) : "", ""});
   for (const auto& r : f.runs)
     for (const auto& p : r.params)
       t.rows.push_back({std::to_string(f.fit_id), "run " + r.run_id, p.param,
-                        fmt("{:.6g}", p.value), p.sigma ? fmt("{:.3g}", *p.sigma) : "", "",
-                        fmt("{:.4f}", r.rms_rad * 180 / M_PI)});
+                        number_or_empty("{:.6g}", p.value),
+                        p.sigma ? number_or_empty("{:.3g}", *p.sigma) : "", "",
+                        number_or_empty("{:.4f}", r.rms_rad * 180 / M_PI)});
   t.rows.push_back({std::to_string(f.fit_id), "solver", f.converged ? "converged" : "NOT converged",
                     std::to_string(f.n_samples) + " samples", "", "", ""});
   return t;
@@ -338,8 +349,8 @@ HtmlTable stage_totals_table(const store::Database& db) {
   }
   for (const auto& [stage, x] : order)
     t.rows.push_back({stage, std::to_string(x.runs), std::to_string(x.ok), std::to_string(x.failed),
-                      std::to_string(x.skipped), fmt("{:.2f}", x.seconds),
-                      x.fps_n ? fmt("{:.1f}", x.fps_sum / x.fps_n) : ""});
+                      std::to_string(x.skipped), number_or_empty("{:.2f}", x.seconds),
+                      x.fps_n ? number_or_empty("{:.1f}", x.fps_sum / x.fps_n) : ""});
   return t;
 }
 
@@ -350,7 +361,8 @@ HtmlTable stage_table(const store::Database& db) {
   for (const auto& s : store::list_stage_runs(db)) {
     const double d = s.finished_at ? iso_seconds(*s.finished_at) - iso_seconds(s.started_at) : NAN;
     t.rows.push_back({s.stage, s.run_id.value_or("(campaign)"), s.status, s.started_at,
-                      fmt("{:.3f}", d), s.frames_per_s ? fmt("{:.1f}", *s.frames_per_s) : "",
+                      number_or_empty("{:.3f}", d),
+                      s.frames_per_s ? number_or_empty("{:.1f}", *s.frames_per_s) : "",
                       s.message.value_or("")});
   }
   if (t.rows.empty()) t.rows.push_back({"(no stage has run)", "", "", "", "", "", ""});
