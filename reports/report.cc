@@ -477,6 +477,8 @@ ReportResult run_report(const store::Database& db, const ReportOptions& options)
   result.index_html = result.dir / "index.html";
   result.elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.message = fmt::format("{} figures, {} tables in {}", result.figures_drawn,
+                               result.tables_exported, result.index_html.string());
   return result;
 }
 

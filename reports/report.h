@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/core/stage_contract.h"
 #include "pipeline/store/database.h"
 #include "reports/report_context.h"
 
 namespace windbob::reports {
 
-struct ReportResult {
+// message: the figures and tables drawn, and where index.html is.
+struct ReportResult : StageResult {
   std::filesystem::path dir;         // the finished report folder
   std::filesystem::path index_html;  // dir / "index.html"
   int figures_drawn = 0;

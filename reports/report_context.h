@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/core/stage_contract.h"
 #include "pipeline/model/parameters.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/fits.h"
@@ -16,7 +17,8 @@
 
 namespace windbob::reports {
 
-struct ReportOptions {
+// A report is rebuilt every time: it has no freshness, and force is unused.
+struct ReportOptions : StageOptions {
   // Where index.html goes; empty: "<store stem>_report" beside the store.
   std::filesystem::path out_dir;
   // The run of the single-run figures (10, 11, 13); empty: the wind run whose

@@ -94,9 +94,11 @@ class Campaign {
                        progress_.update(label, done, total);
                      }};
     try {
-      const StageReport r = stage.run(ctx);
+      const StageResult r = stage.run(ctx);
       out.status = r.skipped ? StageOutcome::Status::kSkipped : StageOutcome::Status::kOk;
       out.message = r.message;
+      // The log names each warning (a short or sparse window, a run left out).
+      for (const std::string& w : r.warnings) out.message += "; warning: " + w;
     } catch (const std::exception& e) {
       out.status = StageOutcome::Status::kFailed;
       out.message = g_stop_requests.load() > 1 ? "interrupted" : e.what();

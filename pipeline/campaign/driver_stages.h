@@ -1,5 +1,6 @@
 #pragma once
-// The stages `windbob run` drives, in order: one table, one row per stage.
+// The stages `windbob run` drives, in order: one table, one row per stage,
+// each row naming the stage's own function (pipeline/core/stage_contract.h).
 // A later stage joins the campaign with one row in driver_stages.cc.
 //
 // Per-run stages run for every run (that they apply to), runs in parallel; the
@@ -13,25 +14,17 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/core/stage_contract.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/runs.h"
 
 namespace windbob::campaign {
 
-using StageProgressFn = std::function<void(std::int64_t frames_done, std::int64_t frames_total)>;
-
 struct StageContext {
   const store::Database& db;
   std::string run_id;  // empty for campaign-wide stages
   bool force = false;
-  StageProgressFn progress;  // never empty
-};
-
-struct StageReport {
-  bool skipped = false;  // fresh
-  std::int64_t frames = 0;
-  double frames_per_s = 0;
-  std::string message;
+  ProgressFn progress;  // never empty
 };
 
 enum class StageScope { kPerRun, kCampaign };
@@ -43,7 +36,7 @@ struct StageEntry {
   // Per-run stages only: which runs it applies to (empty: all).
   std::function<bool(const store::RunRecord&)> applies;
   // Does the work (or finds it fresh); throws with a clear message on failure.
-  std::function<StageReport(const StageContext&)> run;
+  std::function<StageResult(const StageContext&)> run;
 };
 
 // The campaign's stages, in pipeline order.

@@ -91,6 +91,17 @@ store::DiagnosisRecord diagnosis_record(const Diagnosis& d) {
   return rec;
 }
 
+namespace {
+// The log's line: the final model and each effect named, with its verdict.
+std::string outcome_message(const store::DiagnosisRecord& record) {
+  std::string named;
+  for (const auto& r : record.rows)
+    if (r.verdict == "added" || r.verdict == "ambiguous")
+      named += (named.empty() ? "" : ", ") + r.effect + " (" + r.verdict + ")";
+  return "final model " + record.final_model + (named.empty() ? ", nothing named" : ": " + named);
+}
+}  // namespace
+
 DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const DiagnoseStageOptions& o) {
   const store::CampaignRecord campaign = fit::stored_campaign(db);
   DiagnoseOptions dopt;
@@ -109,7 +120,7 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
   DiagnoseStageOutcome out;
   std::vector<std::vector<double>> phi;
   const std::vector<fit::RunSamples> samples =
-      fit::load_fit_runs(db, true, true, {}, &out.warnings, &phi);
+      fit::load_fit_runs(db, true, true, o.run_ids, &out.warnings, &phi);
   if (samples.empty()) throw std::runtime_error(db.path() + ": no run with angles to diagnose");
   bool has_free = false;
   for (const auto& s : samples) has_free = has_free || !s.wind_run;
@@ -132,6 +143,7 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
     if (auto last = store::get_diagnosis(db)) {
       out.skipped = true;
       out.record = *last;
+      out.message = outcome_message(out.record);
       return out;
     }
   }
@@ -164,6 +176,7 @@ DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const Diagnos
                               std::nullopt};
     });
     out.record = store::get_diagnosis(db).value();
+    out.message = outcome_message(out.record);
     return out;
   });
 }

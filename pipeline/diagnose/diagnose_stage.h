@@ -7,23 +7,23 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/core/stage_contract.h"
 #include "pipeline/diagnose/diagnose.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/discrepancy.h"
 
 namespace windbob::diagnose {
 
-struct DiagnoseStageOptions {
+struct DiagnoseStageOptions : StageOptions {
   std::vector<std::string> effects;  // candidates to try; empty: the whole library
+  std::vector<std::string> run_ids;  // the runs it uses; empty: every run
   int max_steps = 4;
   int num_threads = 2;
-  bool force = false;
 };
 
-struct DiagnoseStageOutcome {
-  bool skipped = false;
+// message: the final model and what was named; warnings: runs left out, and why.
+struct DiagnoseStageOutcome : StageResult {
   store::DiagnosisRecord record;
-  std::vector<std::string> warnings;  // runs left out, and why
 };
 
 // The rows and metrics of a diagnosis as the store keeps them.

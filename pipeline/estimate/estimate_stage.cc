@@ -318,16 +318,7 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
   const nlohmann::json params_json = model::params_to_json(P);
   const nlohmann::json options_json = options_to_json(o.methods);
 
-  std::vector<store::RunRecord> runs;
-  if (o.run_ids.empty()) {
-    runs = store::list_wind_runs(db);
-  } else {
-    for (const std::string& id : o.run_ids) {
-      const auto r = store::get_run(db, id);
-      if (!r) throw std::runtime_error(db.path() + ": no run '" + id + "' in the store");
-      runs.push_back(*r);
-    }
-  }
+  const std::vector<store::RunRecord> runs = store::list_wind_runs(db, o.run_ids);
 
   std::vector<RunOutcome> outcomes;
   for (const store::RunRecord& run : runs) {
@@ -355,6 +346,19 @@ std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
     }
   }
   return outcomes;
+}
+
+StageResult run_estimate(const store::Database& db, const std::string& run_id,
+                         const EstimateStageOptions& options) {
+  EstimateStageOptions one = options;
+  one.run_ids = {run_id};
+  StageResult r;
+  for (const RunOutcome& out : run_estimate_stage(db, one)) {
+    if (out.status == RunOutcome::Status::kFailed) throw std::runtime_error(out.message);
+    r.skipped = out.status == RunOutcome::Status::kSkipped;
+    r.message = out.message;
+  }
+  return r;
 }
 
 }  // namespace windbob::estimate

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/core/stage_contract.h"
 #include "pipeline/estimate/angle_history.h"
 #include "pipeline/estimate/dynamic_estimator.h"
 #include "pipeline/estimate/ekf.h"
@@ -33,12 +34,11 @@ struct EstimateOptions {
   Ekf3dOptions ekf_3d;
 };
 
-struct EstimateStageOptions {
+struct EstimateStageOptions : StageOptions {
   std::vector<std::string> run_ids;  // empty: every wind run
   EstimateOptions methods;
   // Use this C_d (with the manifest's apparatus) instead of the newest fit.
   std::optional<double> drag_coefficient;
-  bool force = false;  // recompute even when inputs and settings are unchanged
 };
 
 // The four series of one run.
@@ -103,5 +103,10 @@ model::ParamsD estimation_params(const store::Database& db,
 // and recorded as a failed stage_run; the other runs go on.
 std::vector<RunOutcome> run_estimate_stage(const store::Database& db,
                                            const EstimateStageOptions& options);
+
+// The stage on one run, as `windbob run` drives it (options.run_ids aside);
+// throws with the run's error when it fails.
+StageResult run_estimate(const store::Database& db, const std::string& run_id,
+                         const EstimateStageOptions& options);
 
 }  // namespace windbob::estimate

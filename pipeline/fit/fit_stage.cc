@@ -8,6 +8,7 @@
 
 #include "pipeline/config/apparatus.h"
 #include "pipeline/core/params_hash.h"
+#include "pipeline/core/units.h"
 #include "pipeline/fit/fit_window.h"
 #include "pipeline/model/derived.h"
 #include "pipeline/model/params_json.h"
@@ -175,8 +176,13 @@ FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& 
   const bool traceable = store::trace_upstream(db, "kinematics", runs, inputs, "runs");
   const store::StageKey key{kStage, std::nullopt, params_hash(inputs)};
   if (!o.force && traceable && store::is_fresh(db, key)) {
-    if (auto last = store::latest_fit(db, "base"))
-      return {true, *last, "fit is fresh (inputs unchanged); skipped"};
+    if (auto last = store::latest_fit(db, "base")) {
+      FitStageOutcome out;
+      out.skipped = true;
+      out.fit = *last;
+      out.message = "fit is fresh (inputs unchanged); skipped";
+      return out;
+    }
   }
 
   return store::record_stage_run(db, key, [&](const store::StageRecord& record) {
@@ -189,12 +195,15 @@ FitStageOutcome run_fit_stage(const store::Database& db, const FitStageOptions& 
         "C_d = {:.4f} ± {:.4f} (theory C_d(Re = {:.3g}) = {:.3f}) from {} run(s), residual RMS "
         "{:.4f}°, {}",
         cd->value, cd->sigma, *rec.reynolds, *rec.cd_theory, runs.size(),
-        fit.residual_rms_rad * 180 / M_PI, fit.converged ? "converged" : "NOT converged");
+        fit.residual_rms_rad * kDegPerRad, fit.converged ? "converged" : "NOT converged");
     record.commit([&] {
       rec.fit_id = store::insert_fit(db, rec);
       return store::StageDone{msg, std::nullopt};
     });
-    return FitStageOutcome{false, rec, msg};
+    FitStageOutcome out;
+    out.fit = rec;
+    out.message = msg;
+    return out;
   });
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/core/stage_contract.h"
 #include "pipeline/fit/trajectory_fit.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/fits.h"
@@ -14,18 +15,15 @@
 
 namespace windbob::fit {
 
-struct FitStageOptions {
+struct FitStageOptions : StageOptions {
   bool include_wind_runs = false;       // add wind runs (each with its own wind)
   std::vector<std::string> extra_free;  // more global parameters, by name (e.g. length_m)
   std::vector<std::string> run_ids;     // empty: every run of the chosen kinds
-  bool force = false;                   // refit even when inputs are unchanged
   double max_step_s = 1.0 / 150;
 };
 
-struct FitStageOutcome {
-  bool skipped = false;  // inputs and parameters unchanged since the last fit
+struct FitStageOutcome : StageResult {
   store::FitRecord fit;  // the stored (or, when skipped, the newest) fit
-  std::string message;   // one line for the log
 };
 
 // The runs a fit uses, read from the store and cut to their fit windows. A wind

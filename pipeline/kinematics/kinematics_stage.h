@@ -13,6 +13,7 @@
 #include <functional>
 #include <string>
 
+#include "pipeline/core/stage_contract.h"
 #include "pipeline/kinematics/still_start.h"
 #include "pipeline/signal/derivatives.h"
 #include "pipeline/store/database.h"
@@ -22,18 +23,13 @@ namespace windbob::kinematics {
 constexpr const char* kKinematicsStage = "kinematics";
 constexpr const char* kTrackStage = "track";
 
-struct KinematicsStageOptions {
+struct KinematicsStageOptions : StageOptions {
   signal::DerivativeOptions filter;
   StillOptions still;
-  bool force = false;
 };
 
-struct KinematicsStageOutcome {
-  bool skipped = false;
-  std::int64_t frames = 0;
+struct KinematicsStageOutcome : StageResult {
   double seconds = 0;
-  double frames_per_s = 0;
-  std::string message;  // one line for the log
 };
 
 KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std::string& run_id,

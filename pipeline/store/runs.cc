@@ -1,5 +1,7 @@
 #include "pipeline/store/runs.h"
 
+#include <stdexcept>
+
 #include "pipeline/store/table_rows.h"
 
 namespace windbob::store {
@@ -75,6 +77,17 @@ std::vector<RunRecord> list_runs(const Database& db) {
 
 std::vector<RunRecord> list_wind_runs(const Database& db) {
   return list_selected_runs(db, "WHERE kind = 'wind' ORDER BY throttle_pct, run_id");
+}
+
+std::vector<RunRecord> list_wind_runs(const Database& db, const std::vector<std::string>& run_ids) {
+  if (run_ids.empty()) return list_wind_runs(db);
+  std::vector<RunRecord> runs;
+  for (const std::string& id : run_ids) {
+    auto r = get_run(db, id);
+    if (!r) throw std::runtime_error(db.path() + ": no run '" + id + "' in the store");
+    runs.push_back(std::move(*r));
+  }
+  return runs;
 }
 
 void set_video_info(const Database& db, const std::string& run_id, const VideoInfo& v) {

@@ -48,6 +48,9 @@ void put_run(const Database& db, const RunRecord& run);
 std::optional<RunRecord> get_run(const Database& db, const std::string& run_id);
 std::vector<RunRecord> list_runs(const Database& db);       // by kind, throttle, id
 std::vector<RunRecord> list_wind_runs(const Database& db);  // by throttle, id
+// The runs named (in that order; std::runtime_error naming the store and a run
+// it lacks), or every wind run when `run_ids` is empty.
+std::vector<RunRecord> list_wind_runs(const Database& db, const std::vector<std::string>& run_ids);
 void set_video_info(const Database& db, const std::string& run_id, const VideoInfo& info);
 
 struct FrameTime {

@@ -22,18 +22,15 @@
 
 namespace windbob::estimate {
 
-struct ReestimateOptions {
+struct ReestimateOptions : StageOptions {
   EstimateOptions methods;
   double window_s = 10;  // as windbob-summarize's
-  bool force = false;
 };
 
-struct ReestimateOutcome {
-  bool skipped = false;
+struct ReestimateOutcome : StageResult {
   std::string model;  // the diagnosed model, or "base" when nothing was added
   std::vector<RunOutcome> runs;
   ModelSummaries summaries;
-  std::string message;
 };
 
 // Pure: the history on the true clock, t_true = time_scale · t_stated (the

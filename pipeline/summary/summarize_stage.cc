@@ -342,7 +342,7 @@ ModelSummaries summarize_model(
 }
 
 SummarizeOutcome run_summarize_stage(const store::Database& db, const SummarizeOptions& o) {
-  const std::vector<store::RunRecord> runs = store::list_wind_runs(db);
+  const std::vector<store::RunRecord> runs = store::list_wind_runs(db, o.run_ids);
 
   nlohmann::json inputs = {{"window_s", o.window_s}};
   // The budget's hand-measured uncertainties (the rest comes in with the estimates).

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/core/stage_contract.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/runs.h"
@@ -17,18 +18,16 @@
 
 namespace windbob::estimate {
 
-struct SummarizeOptions {
+struct SummarizeOptions : StageOptions {
   double window_s = 10;
-  bool force = false;
+  std::vector<std::string> run_ids;  // empty: every wind run
 };
 
-struct SummarizeOutcome {
-  bool skipped = false;
+// warnings: e.g. a run too short for the window.
+struct SummarizeOutcome : StageResult {
   std::vector<store::SummaryRecord> summaries;
   std::vector<store::BudgetRow> budget;
   std::vector<store::CalibrationRecord> calibrations;
-  std::vector<std::string> warnings;  // e.g. a run too short for the window
-  std::string message;
 };
 
 // One model's summaries beside the anemometer's readings per run, and its

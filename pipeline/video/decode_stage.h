@@ -17,10 +17,8 @@
 
 namespace windbob::video {
 
-struct DecodeOptions {
+struct DecodeOptions : StageOptions {
   TimelineOptions timeline;
-  bool force = false;
-  ProgressFn progress;  // optional
 };
 
 constexpr const char* kDecodeStage = "decode";

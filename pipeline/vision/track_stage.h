@@ -23,12 +23,11 @@
 
 namespace windbob::vision {
 
-struct TrackOptions {
+// progress: every few frames, (frames done, timeline frames).
+struct TrackOptions : StageOptions {
   TrackerParams params;
   std::optional<HsvRange> hsv_range;  // overrides the manifest's
   video::SourceOptions source;
-  bool force = false;
-  video::ProgressFn progress;  // every few frames: (frames done, timeline frames)
 };
 
 constexpr const char* kTrackStage = "track";
