@@ -22,8 +22,6 @@ target_link_libraries(windbob_datasets
   PUBLIC windbob_video_encoder windbob_model windbob_reference windbob_config windbob_core opencv_core opencv_imgproc Eigen3::Eigen
   PRIVATE PkgConfig::FFMPEG Threads::Threads fmt::fmt)
 
-add_executable(windbob-synth main.cc)
-target_link_libraries(windbob-synth PRIVATE windbob_datasets CLI11::CLI11 spdlog::spdlog)
 
 add_executable(windbob_datasets_test synth_test.cc)
 target_link_libraries(windbob_datasets_test PRIVATE windbob_datasets opencv_videoio GTest::gtest_main)

@@ -6,8 +6,6 @@ target_include_directories(windbob_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(windbob_reports PUBLIC windbob_store windbob_model windbob_estimate windbob_summary windbob_fit windbob_config
                       windbob_core fmt::fmt)
 
-add_executable(windbob-report main.cc)
-target_link_libraries(windbob-report PRIVATE windbob_reports CLI11::CLI11 spdlog::spdlog)
 
 file(GLOB report_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 add_executable(windbob_reports_test ${report_tests} test_store.cc)

@@ -457,7 +457,7 @@ TEST_F(ReportTest, CommandLinePrintsTheIndexPathAndNamesAMissingStore) {
   const std::string missing = (dir_ / "nope.sqlite").string();
   const std::string err =
       run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" + missing + "'", &status);
-  EXPECT_EQ(status, 1);
+  EXPECT_EQ(status, 2);  // nothing done: the input cannot be used
   EXPECT_NE(err.find(missing), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(missing)) << "a missing store is not created";
 

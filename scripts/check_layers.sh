@@ -29,6 +29,7 @@ layers=(
   stages/common
   "stages/*"
   reports
+  stages/report       # windbob-report, over reports/
   pipeline/campaign   # the driver runs every stage and the report
   stages/windbob
 )

@@ -1,2 +1,2 @@
 add_executable(windbob-calibrate main.cc)
-target_link_libraries(windbob-calibrate PRIVATE windbob_calibrate CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(windbob-calibrate PRIVATE windbob_stage_cli windbob_calibrate)

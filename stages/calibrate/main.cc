@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "pipeline/calibrate/run_calibrate.h"
+#include "stages/common/command_line.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -18,8 +19,10 @@ int main(int argc, char** argv) {
       "camera.calibration_file, and prints f, c, the distortion and the reprojection errors.\n\n"
       "Example:\n"
       "  windbob-calibrate board.mp4 --cols 9 --rows 6 --square-m 0.03 --out camera.yml --store "
-      "c.sqlite\n"};
+      "c.sqlite\n",
+      "windbob-calibrate"};
   calibrate::CalibrateOptions opt;
+  bool verbose = false;
   app.add_option("input", opt.input, "board video, or a folder of images")->required();
   app.add_option(
       "--out", opt.output_file,
@@ -37,18 +40,19 @@ int main(int argc, char** argv) {
   app.add_flag("--fisheye", opt.calibration.fisheye,
                "OpenCV's fisheye model (k1..k4) instead of Brown-Conrady");
   app.add_flag("--k3", opt.calibration.estimate_k3, "also estimate k3 (default fixed at 0)");
-  CLI11_PARSE(app, argc, argv);
+  stages::add_verbose_option(app, verbose);
+  if (const auto status = stages::parse_command_line(app, argc, argv, verbose)) return *status;
   if (opt.calibration.fisheye && opt.calibration.estimate_k3) {
-    std::cerr
-        << "windbob-calibrate: --k3 is for the Brown-Conrady model; --fisheye always has k1..k4\n";
-    return 2;
+    stages::report_error(app.get_name(),
+                         "--k3 is for the Brown-Conrady model; --fisheye always has k1..k4");
+    return stages::kExitUsage;
   }
   try {
     const auto out = calibrate::run_calibrate(opt);
     std::cout << out.report;
   } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
+    stages::report_error(app.get_name(), e.what());
+    return stages::kExitFailed;
   }
-  return 0;
+  return stages::kExitOk;
 }

@@ -1,7 +1,8 @@
 #pragma once
-// The body of a per-run stage executable (`windbob-<stage> --store S [--run ID]`):
-// the given run, or every run of the store, one after another; a run that fails
-// is logged and the others still run. Returns the exit status (0: all succeeded).
+// The body of a per-run stage executable (`windbob-<stage> --store S [--run ID]...`):
+// the given runs, or every run of the store, one after another; a run that
+// fails is logged and the others still run. Returns the exit status (0: all
+// succeeded, 1: one failed).
 
 #include <exception>
 #include <string>
@@ -16,14 +17,11 @@ namespace windbob::stages {
 
 // run_one(run_id) runs the stage on one run and returns its summary message.
 template <class RunOne>
-int for_each_run(const store::Database& db, const std::string& run_id, const std::string& stage,
-                 RunOne&& run_one) {
-  std::vector<std::string> ids;
-  if (!run_id.empty()) {
-    ids.push_back(run_id);
-  } else {
+int for_each_run(const store::Database& db, const std::vector<std::string>& run_ids,
+                 const std::string& stage, RunOne&& run_one) {
+  std::vector<std::string> ids = run_ids;
+  if (ids.empty())
     for (const auto& r : store::list_runs(db)) ids.push_back(r.run_id);
-  }
   if (ids.empty()) spdlog::warn("{}: no runs in the store", db.path());
   int failed = 0;
   for (const auto& id : ids) {

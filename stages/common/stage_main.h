@@ -1,67 +1,82 @@
 #pragma once
-// What the mains of the stage executables share: the options every stage on a
-// store takes, the store's writer lock and the store opened, and an error
-// turned into exit status 1 with its message.
+// What the mains of the stage executables share, so that every stage takes
+// the same options, reports an error the same way and exits with the same
+// statuses (docs/architecture.md, "Stage executables"):
+//   --store STORE   the campaign's SQLite store (required)
+//   --run ID        only this run; repeatable (default: every run)
+//   --force         redo the work even when the stored result is fresh
+//   -v, --verbose   debug messages in the log
+// Logs go to standard error; results (tables) to standard output.
 
 #include <exception>
-#include <iostream>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
-#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include "pipeline/store/database.h"
+#include "stages/common/command_line.h"
 #include "stages/common/each_run.h"
 #include "stages/common/store_lock.h"
 
 namespace windbob::stages {
 
-// --store STORE, required.
-inline void add_store_option(CLI::App& app, std::string& store_path) {
-  app.add_option("--store", store_path, "the campaign's SQLite store")->required();
+struct StageCli {
+  std::string store_path;
+  std::vector<std::string> run_ids;  // empty: every run
+  bool force = false;
+  bool verbose = false;
+};
+
+// --store, --run (with `run_help`), --force (with `force_help`) and -v.
+inline void add_stage_options(
+    CLI::App& app, StageCli& cli, const std::string& force_help,
+    const std::string& run_help = "only this run (repeatable; default: every run)") {
+  app.add_option("--store", cli.store_path, "the campaign's SQLite store")->required();
+  app.add_option("--run", cli.run_ids, run_help);
+  app.add_flag("--force", cli.force, force_help);
+  add_verbose_option(app, cli.verbose);
 }
 
-// body(db) under the store's writer lock, its exit status; on an error,
-// report(what) and 1.
-template <class Body, class Report>
-int with_store(const std::string& store_path, Body&& body, Report&& report) {
+// Whether a stage writes the store (and so takes its writer lock first).
+enum class StoreAccess { kWrite, kRead };
+
+// body(db) on the opened store, its exit status; under the store's writer lock
+// unless kRead. A store that cannot be locked or opened is kExitUsage (nothing
+// was done), an error from the work kExitFailed; both reported as
+// "PROGRAM: error: WHAT".
+template <class Body>
+int run_on_store(const StageCli& cli, std::string_view program, Body&& body,
+                 StoreAccess access = StoreAccess::kWrite) {
+  bool opened = false;
   try {
-    const auto lock = lock_store(store_path);  // one writer per store
-    const store::Database db = store::Database::open_existing(store_path);
+    const std::optional<store::StoreLock> lock =  // one writer per store
+        access == StoreAccess::kWrite ? lock_store(cli.store_path) : std::nullopt;
+    const store::Database db = store::Database::open_existing(cli.store_path);
+    opened = true;
     return body(db);
   } catch (const std::exception& e) {
-    report(e.what());
-    return 1;
+    report_error(program, e.what());
+    return opened ? kExitFailed : kExitUsage;
   }
 }
 
-// with_store for a campaign stage: an error is printed as "PROGRAM: error: WHAT".
-template <class Body>
-int run_on_store(const std::string& store_path, const std::string& program, Body&& body) {
-  return with_store(store_path, body,
-                    [&](const char* what) { std::cerr << program << ": error: " << what << '\n'; });
-}
-
-// The main of a per-run stage (decode, track): --store, --run ID and --force
-// (with `force_help`), then the stage's own options (add_own()); parses them
-// and runs run_one(db, id) on the run or on every run (for_each_run, which logs
-// each run's outcome). An error outside the runs is logged.
+// The main of a per-run stage (decode, track, kinematics): the common options
+// (with `force_help`), then the stage's own (add_own()); runs run_one(db, id)
+// on each run asked for, or every run (for_each_run, which logs each run's
+// outcome and goes on after a failed run).
 template <class AddOwn, class RunOne>
-int per_run_stage_main(int argc, char** argv, CLI::App& app, const std::string& stage, bool& force,
+int per_run_stage_main(int argc, char** argv, CLI::App& app, StageCli& cli,
                        const std::string& force_help, AddOwn&& add_own, RunOne&& run_one) {
-  std::string store_path, run_id;
-  add_store_option(app, store_path);
-  app.add_option("--run", run_id, "only this run (default: every run in the store)");
-  app.add_flag("--force", force, force_help);
+  add_stage_options(app, cli, force_help);
   add_own();
-  CLI11_PARSE(app, argc, argv);
-  return with_store(
-      store_path,
-      [&](const store::Database& db) {
-        return for_each_run(db, run_id, stage,
-                            [&](const std::string& id) { return run_one(db, id); });
-      },
-      [](const char* what) { spdlog::error("{}", what); });
+  if (const auto status = parse_command_line(app, argc, argv, cli.verbose)) return *status;
+  return run_on_store(cli, app.get_name(), [&](const store::Database& db) {
+    return for_each_run(db, cli.run_ids, app.get_name(),
+                        [&](const std::string& id) { return run_one(db, id); });
+  });
 }
 
 }  // namespace windbob::stages

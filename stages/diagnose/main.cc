@@ -41,22 +41,28 @@ int main(int argc, char** argv) {
       "    separate them), the rest 'rejected' with the reason;\n"
       "  - when nothing is significant the diagnosis ends 'none' if the residual is\n"
       "    within 3x the noise floor, else 'unexplained' with the ratio, the runs\n"
-      "    that carry it and the kind of term that would fit it."};
-  std::string store_path;
+      "    that carry it and the kind of term that would fit it.",
+      "windbob-diagnose"};
+  stages::StageCli cli;
   diagnose::DiagnoseStageOptions o;
-  stages::add_store_option(app, store_path);
+  stages::add_stage_options(app, cli, "diagnose again even when inputs are unchanged",
+                            "diagnose with only these runs (repeatable; default: every run)");
   app.add_option("--effects", o.effects, effects_help)->delimiter(',');
   app.add_option("--max-steps", o.max_steps, "most effects to add")->check(CLI::PositiveNumber);
-  app.add_option("--threads", o.num_threads, "solver threads")->check(CLI::PositiveNumber);
-  app.add_flag("--force", o.force, "diagnose again even when inputs are unchanged");
+  app.add_option("--solver-threads", o.num_threads, "threads of each Ceres solve")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   bool no_reestimate = false;
   app.add_flag("--no-reestimate", no_reestimate,
                "do not estimate the wind runs again with the diagnosed model");
-  CLI11_PARSE(app, argc, argv);
-  return stages::run_on_store(store_path, "windbob-diagnose", [&](const store::Database& db) {
+  if (const auto status = stages::parse_command_line(app, argc, argv, cli.verbose)) return *status;
+  o.run_ids = cli.run_ids;
+  o.force = cli.force;
+  return stages::run_on_store(cli, app.get_name(), [&](const store::Database& db) {
     const diagnose::DiagnoseStageOutcome out = diagnose::run_diagnose_stage(db, o);
     for (const auto& w : out.warnings) spdlog::warn("{}", w);
-    if (out.skipped) spdlog::info("diagnosis is fresh (inputs unchanged); skipped");
+    spdlog::info("{}",
+                 out.skipped ? "diagnosis is fresh (inputs unchanged); skipped" : out.message);
     std::cout << out.record.summary;
     if (out.record.elapsed_s) spdlog::info("diagnosed in {:.1f} s", *out.record.elapsed_s);
     if (!no_reestimate) {

@@ -20,13 +20,13 @@ int main(int argc, char** argv) {
       "  ekf_smoothed  Rauch–Tung–Striebel smoothing of the EKF pass (offline)\n"
       "Each with a 1σ uncertainty. The model is the newest windbob-fit result. Angle\n"
       "noise is measured on each run's still start unless given. Runs whose kinematics\n"
-      "and settings are unchanged are skipped."};
-  std::string store_path;
+      "and settings are unchanged are skipped.",
+      "windbob-estimate"};
+  stages::StageCli cli;
   estimate::EstimateStageOptions o;
   estimate::EkfOptions& e = o.methods.ekf;
-  stages::add_store_option(app, store_path);
-  app.add_option("--run", o.run_ids,
-                 "estimate only these runs (repeatable; default: every wind run)");
+  stages::add_stage_options(app, cli, "recompute even when inputs and settings are unchanged",
+                            "estimate only these runs (repeatable; default: every wind run)");
   app.add_option(
       "--cd", o.drag_coefficient,
       "use this drag coefficient with the manifest's apparatus instead of the newest fit");
@@ -56,13 +56,14 @@ int main(int argc, char** argv) {
   app.add_option("--outlier-factor", o.methods.dynamic.outlier_factor,
                  "dynamic: flag frames whose residual exceeds this many σ of θ̈")
       ->capture_default_str();
-  app.add_flag("--force", o.force, "recompute even when inputs and settings are unchanged");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = stages::parse_command_line(app, argc, argv, cli.verbose)) return *status;
+  o.run_ids = cli.run_ids;
+  o.force = cli.force;
   // One still start and one angle noise for every method.
   o.methods.equilibrium.still_duration_s = o.methods.dynamic.still_duration_s = e.still_duration_s;
   o.methods.equilibrium.measurement_noise_rad = e.measurement_noise_rad;
 
-  return stages::run_on_store(store_path, "windbob-estimate", [&](const store::Database& db) {
+  return stages::run_on_store(cli, app.get_name(), [&](const store::Database& db) {
     int failed = 0;
     for (const auto& r : estimate::run_estimate_stage(db, o)) {
       switch (r.status) {
@@ -78,6 +79,6 @@ int main(int argc, char** argv) {
           break;
       }
     }
-    return failed == 0 ? 0 : 1;
+    return failed == 0 ? stages::kExitOk : stages::kExitFailed;
   });
 }

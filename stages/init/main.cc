@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "pipeline/init/init_campaign.h"
+#include "stages/common/command_line.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -16,15 +17,18 @@ int main(int argc, char** argv) {
       "existing manifest unless --force.\n\n"
       "Example:\n"
       "  windbob init campaign/ && $EDITOR campaign/manifest.json && windbob run "
-      "campaign/manifest.json"};
+      "campaign/manifest.json",
+      "windbob-init"};
   std::string folder;
   init::InitOptions options;
+  bool verbose = false;
   app.add_option("folder", folder, "the folder of videos and logs")->required();
   app.add_option("--out", options.out, "the manifest to write (default FOLDER/manifest.json)");
   app.add_flag("--force", options.force, "overwrite an existing manifest");
   app.add_option("--scan-s", options.survey.scan_s, "seconds of each video scanned for motion")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  stages::add_verbose_option(app, verbose);
+  if (const auto status = stages::parse_command_line(app, argc, argv, verbose)) return *status;
 
   try {
     const init::InitResult r = init::init_campaign(folder, options);
@@ -35,8 +39,8 @@ int main(int argc, char** argv) {
     for (const auto& t : r.todo) std::cerr << "  " << t << '\n';
     std::cout << r.manifest_path << '\n';
   } catch (const std::exception& e) {
-    std::cerr << "windbob-init: error: " << e.what() << '\n';
-    return 1;
+    stages::report_error(app.get_name(), e.what());
+    return stages::kExitFailed;
   }
-  return 0;
+  return stages::kExitOk;
 }

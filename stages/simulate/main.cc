@@ -7,15 +7,17 @@
 #include <iostream>
 
 #include "pipeline/model/scenario.h"
+#include "stages/common/command_line.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
   CLI::App app{
       "Simulate the ball-on-a-string pendulum in wind and write a CSV trajectory:\n"
       "  " +
-      std::string(model::kSimulationCsvHeader)};
+          std::string(model::kSimulationCsvHeader),
+      "windbob-simulate"};
   std::string spec_path, preset, out_path;
-  bool list = false;
+  bool list = false, verbose = false;
   app.add_option("spec", spec_path,
                  "scenario JSON (params, initial, wind, duration_s, sample_rate_hz)")
       ->check(CLI::ExistingFile);
@@ -24,17 +26,18 @@ int main(int argc, char** argv) {
                  "out_of_plane_wind, fig7");
   app.add_option("--out", out_path, "CSV file to write (default: standard output)");
   app.add_flag("--list-presets", list, "print the preset names and exit");
-  CLI11_PARSE(app, argc, argv);
+  stages::add_verbose_option(app, verbose);
+  if (const auto status = stages::parse_command_line(app, argc, argv, verbose)) return *status;
 
   try {
     if (list) {
       for (const auto& n : model::preset_names()) std::cout << n << '\n';
-      return 0;
+      return stages::kExitOk;
     }
     if (spec_path.empty() == preset.empty()) {
-      std::cerr << "windbob-simulate: give exactly one of a scenario file or --preset NAME\n"
-                << app.help();
-      return 2;
+      stages::report_error(app.get_name(), "give exactly one of a scenario file or --preset NAME");
+      std::cerr << app.help();
+      return stages::kExitUsage;
     }
     const model::Scenario sc =
         preset.empty()
@@ -67,8 +70,8 @@ int main(int argc, char** argv) {
       spdlog::info("wrote {} samples of scenario '{}' to {}", samples.size(), sc.name, out_path);
     }
   } catch (const std::exception& e) {
-    std::cerr << "windbob-simulate: error: " << e.what() << '\n';
-    return 1;
+    stages::report_error(app.get_name(), e.what());
+    return stages::kExitFailed;
   }
-  return 0;
+  return stages::kExitOk;
 }

@@ -18,16 +18,20 @@ int main(int argc, char** argv) {
       "over the same window (its CSV log, or the single reading of the manifest), and a\n"
       "least-squares line wind = intercept + slope · throttle per method with standard\n"
       "errors. A run shorter than the window gets no summary and a warning. Writes\n"
-      "tables anemometer, summary and calibration; prints the per-throttle table."};
-  std::string store_path;
+      "tables anemometer, summary and calibration; prints the per-throttle table.",
+      "windbob-summarize"};
+  stages::StageCli cli;
   estimate::SummarizeOptions o;
-  stages::add_store_option(app, store_path);
+  stages::add_stage_options(app, cli, "recompute even when inputs are unchanged",
+                            "summarise only these runs, the calibration line fitted over them "
+                            "(repeatable; default: every wind run)");
   app.add_option("--window-s", o.window_s, "summary window at the end of each run, s")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_flag("--force", o.force, "recompute even when inputs are unchanged");
-  CLI11_PARSE(app, argc, argv);
-  return stages::run_on_store(store_path, "windbob-summarize", [&](const store::Database& db) {
+  if (const auto status = stages::parse_command_line(app, argc, argv, cli.verbose)) return *status;
+  o.run_ids = cli.run_ids;
+  o.force = cli.force;
+  return stages::run_on_store(cli, app.get_name(), [&](const store::Database& db) {
     const estimate::SummarizeOutcome out = estimate::run_summarize_stage(db, o);
     for (const std::string& w : out.warnings) spdlog::warn("{}", w);
     spdlog::info("{}", out.message);

@@ -11,6 +11,7 @@
 #include "datasets/calibration_board.h"
 #include "datasets/generate.h"
 #include "datasets/profiles.h"
+#include "stages/common/command_line.h"
 
 int main(int argc, char** argv) {
   using namespace windbob;
@@ -27,7 +28,10 @@ int main(int argc, char** argv) {
       "0.7\n"
       "  windbob-synth --out lens --scale 0.3333 --distortion -0.3,0.1,0.001,0.001\n"
       "  windbob-synth --out lens --scale 0.3333 --distortion -0.3,0.1,0.001,0.001 "
-      "--calibration-board\n"};
+      "--calibration-board\n",
+      "windbob-synth"};
+  bool verbose = false;
+  stages::add_verbose_option(app, verbose);
   std::string spec_path, out_dir;
   double scale = 0, duration_s = 0;
   long long seed = -1;
@@ -93,7 +97,7 @@ int main(int argc, char** argv) {
       "--board-supersample", board_supersample,
       "S: the board is rendered with SxS sub-pixels per pixel (default 4; 2 at 1080p keeps "
       "the ray table at 66 MB)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = stages::parse_command_line(app, argc, argv, verbose)) return *status;
 
   try {
     if (list_effects) {
@@ -103,8 +107,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (out_dir.empty()) {
-      std::cerr << "windbob-synth: --out DIR is required\n" << app.help();
-      return 2;
+      stages::report_error(app.get_name(), "--out DIR is required");
+      std::cerr << app.help();
+      return stages::kExitUsage;
     }
     synth::CampaignSpec spec;
     if (!spec_path.empty())
@@ -182,8 +187,8 @@ int main(int argc, char** argv) {
     const auto out = synth::generate_campaign(spec, out_dir, options);
     spdlog::info("done in {:.1f} s: {} and {}", out.seconds, out.manifest, out.truth);
   } catch (const std::exception& e) {
-    std::cerr << "windbob-synth: error: " << e.what() << '\n';
-    return 1;
+    stages::report_error(app.get_name(), e.what());
+    return stages::kExitFailed;
   }
-  return 0;
+  return stages::kExitOk;
 }

@@ -12,15 +12,19 @@ int main(int argc, char** argv) {
       "Track the ball in every decoded run of the store (or one run): colour mask in\n"
       "the chroma planes (range from the manifest's tracking.hsv_low/hsv_high, or\n"
       "calibrated from the still first frames), region of interest around the\n"
-      "predicted position, subpixel centre. Skips runs that are fresh."};
+      "predicted position, subpixel centre. Skips runs that are fresh.",
+      "windbob-track"};
+  stages::StageCli cli;
   vision::TrackOptions opt;
   const auto add_threads = [&] {
-    app.add_option("--threads", opt.source.decoder_threads, "decoder threads (0: automatic)")
+    app.add_option("--decoder-threads", opt.source.decoder_threads,
+                   "threads of the video decoder (0: automatic)")
         ->capture_default_str();
   };
-  return stages::per_run_stage_main(argc, argv, app, "track", opt.force,
+  return stages::per_run_stage_main(argc, argv, app, cli,
                                     "track even when the stored detections are fresh", add_threads,
                                     [&](const store::Database& db, const std::string& id) {
+                                      opt.force = cli.force;
                                       return vision::run_track(db, id, opt).message;
                                     });
 }

@@ -1,5 +1,5 @@
 add_executable(windbob main.cc)
-target_link_libraries(windbob PRIVATE windbob_campaign_driver CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(windbob PRIVATE windbob_stage_cli windbob_campaign_driver)
 
 # `windbob STAGE ARGS` runs windbob-STAGE: the stage's own help comes back, with
 # its options; its exit status and message pass through unchanged.
@@ -9,7 +9,7 @@ add_test(NAME windbob_stage_help
 add_test(NAME windbob_help_lists_stages
   COMMAND sh -c "out=$('${windbob}' --help) || exit 1; for s in run init decode track kinematics fit estimate summarize diagnose report simulate synth; do echo \"$out\" | grep -Eq \"^  $s \" || { echo \"--help lacks $s\"; exit 1; }; done")
 add_test(NAME windbob_stage_exit_status
-  COMMAND sh -c "out=$('${windbob}' estimate --store /nonexistent/windbob.sqlite 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 1 ] && echo \"$out\" | grep -q 'no such store'")
+  COMMAND sh -c "out=$('${windbob}' estimate --store /nonexistent/windbob.sqlite 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -q 'no such store'")
 windbob_add_failure_test(NAME windbob_unknown_command
   REGEX "'decdoe' is not a windbob command; the commands are run, init, decode"
   COMMAND windbob decdoe --store S)

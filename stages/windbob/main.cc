@@ -18,12 +18,16 @@
 
 #include "pipeline/campaign/driver.h"
 #include "pipeline/campaign/results_table.h"
+#include "stages/common/exit_status.h"
 
 namespace {
 
-// Every stage succeeded, but a number the user reads rests on damaged video
-// frames (or, with --strict, on any data quality.h calls suspect).
-constexpr int kExitSuspect = 3;
+using windbob::stages::kExitFailed;
+using windbob::stages::kExitInterrupted;
+using windbob::stages::kExitNoStage;
+using windbob::stages::kExitOk;
+using windbob::stages::kExitSuspect;  // a number rests on damaged frames (--strict: any suspect)
+using windbob::stages::kExitUsage;
 
 // The commands that are executables of their own; `windbob --help` lists them.
 struct StageCommand {
@@ -74,7 +78,7 @@ const StageCommand* find_stage_command(std::string_view name) {
               << (ec ? std::string("this executable's folder") : beside.parent_path().string())
               << ", nor on PATH)\n";
   }
-  std::exit(127);  // the shell's status for a command that cannot be found or run
+  std::exit(kExitNoStage);  // the shell's status for a command that cannot be found or run
 }
 
 }  // namespace
@@ -88,18 +92,16 @@ int main(int argc, char** argv) {
       std::cerr << "windbob: '" << argv[1] << "' is not a windbob command; the commands are run";
       for (const auto& c : kStageCommands) std::cerr << ", " << c.name;
       std::cerr << " (windbob --help says what each does)\n";
-      return 2;
+      return kExitUsage;
     }
   }
   campaign::install_stop_signal_handlers();  // first: a Ctrl-C at any moment stops cleanly
   CLI::App app{"windbob: wind speed from videos of a ping-pong ball pendulum"};
   app.require_subcommand(1);
-  app.footer(
-      "`windbob NAME --help` shows a stage's options. Exit status: a stage's own; for run 0 when "
-      "every stage succeeded or was fresh, 1 when one failed, 130 when interrupted, 2 for an "
-      "error before the stages started, 3 when every stage succeeded but a number of the table "
-      "rests on damaged video frames (with --strict: on any bad data it marks '!'; "
-      "docs/quality.md); 2 for an unknown command, 127 when a stage's executable cannot be run.");
+  app.footer(std::string("`windbob NAME --help` shows a stage's options; every stage on a store "
+                         "takes --store, --run ID (repeatable), --force and -v. ") +
+             windbob::stages::kExitStatusHelp +
+             " A stage run as windbob NAME exits with its own.\n");
   CLI::App* run = app.add_subcommand(
       "run",
       "Run every stage over every run of a campaign manifest (decode, kinematics, fit, "
@@ -126,6 +128,8 @@ int main(int argc, char** argv) {
   run->add_option("--force", force, "redo a stage even when fresh (repeatable): all," + names);
   run->add_option("--until", o.until, "stop after this stage (e.g. kinematics)");
   run->add_flag("--plain", plain, "plain log lines even on a terminal");
+  bool verbose = false;
+  run->add_flag("-v,--verbose", verbose, "debug messages in the log");
   bool strict = false;
   run->add_flag("--strict", strict,
                 "exit 3 when any number of the table is marked suspect (by default only when one "
@@ -134,14 +138,19 @@ int main(int argc, char** argv) {
   run->add_flag("--diagnose", diagnose,
                 "also run the discrepancy workflow (windbob-diagnose) and estimate every wind run "
                 "again with the diagnosed model, before the report");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;  // --help, or the error with a hint
+  }
   if (!run->parsed()) {  // a stage name after an option: stages take their options after it
     std::cerr << "windbob: give the command first, e.g. windbob decode --store S\n";
-    return 2;
+    return kExitUsage;
   }
 
   spdlog::set_default_logger(spdlog::stderr_color_mt("windbob"));
   spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
+  spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
   o.force.insert(force.begin(), force.end());
   if (plain) o.progress = campaign::ProgressStyle::kLog;
   try {
@@ -166,7 +175,7 @@ int main(int argc, char** argv) {
         if (s.status == campaign::StageOutcome::Status::kFailed)
           std::cerr << "  " << s.stage << " " << (s.run_id.empty() ? "(campaign)" : s.run_id)
                     << ": " << s.message << '\n';
-      return r.interrupted ? 130 : 1;
+      return r.interrupted ? kExitInterrupted : kExitFailed;
     }
     // Every stage ran; now whether what they found can be trusted.
     if (const auto suspect = campaign::suspect_numbers(r.store_path); !suspect.empty()) {
@@ -181,7 +190,7 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::cerr << "windbob run: error: " << e.what() << '\n';
-    return 2;
+    return kExitUsage;
   }
-  return 0;
+  return kExitOk;
 }

@@ -12,8 +12,9 @@ help=$("$prefix/bin/windbob" --help)
 stages=$(echo "$help" | awk '/^Stages/ { on = 1; next } on && /^  [a-z]/ { print $1 } on && /^$/ { on = 0 }')
 [ -n "$stages" ] || { echo "windbob --help lists no stages"; exit 1; }
 for s in $stages; do
+  [ -x "$prefix/bin/windbob-$s" ] || { echo "not installed: bin/windbob-$s"; exit 1; }
   out=$("$prefix/bin/windbob" "$s" --help 2>&1) || { echo "windbob $s --help: $out"; exit 1; }
-  echo "$out" | grep -q "$prefix/bin/windbob-$s" || { echo "windbob $s did not run $prefix/bin/windbob-$s"; exit 1; }
+  echo "$out" | grep -q "^Usage: windbob-$s" || { echo "windbob $s did not run windbob-$s: $out"; exit 1; }
 done
 for f in share/windbob/schema/001_core.sql share/windbob/schema/manifest.schema.json \
          share/doc/windbob/README.md share/doc/windbob/docs/architecture.md; do

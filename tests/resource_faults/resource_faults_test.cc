@@ -176,7 +176,7 @@ TEST_F(ResourceFaults, AReadOnlyStoreIsRefusedNamingItAndStaysIntact) {
                         dir_ / "log_stage");
   const std::string stage_log = read_text(dir_ / "log_stage");
   std::printf("%s", stage_log.c_str());
-  EXPECT_EQ(stage, 1) << stage_log;
+  EXPECT_EQ(stage, 2) << stage_log;  // the same: nothing done
   EXPECT_NE(stage_log.find(store_), std::string::npos) << stage_log;
   EXPECT_NE(stage_log.find("Read-only file system"), std::string::npos) << stage_log;
   ASSERT_TRUE(mount_->remount(false));
