@@ -25,10 +25,10 @@ struct StageOptions {
 };
 
 struct StageResult {
-  bool skipped = false;     // fresh: same inputs, settings and code version
-  std::int64_t frames = 0;  // frames processed (or in the stored result when skipped)
-  double frames_per_s = 0;  // 0 for stages that do not work frame by frame
-  std::string message;      // one line for the log
+  bool skipped = false;               // fresh: same inputs, settings and code version
+  std::int64_t frames = 0;            // frames processed (or in the stored result when skipped)
+  double frames_per_s = 0;            // 0 for stages that do not work frame by frame
+  std::string message;                // one line for the log
   std::vector<std::string> warnings;  // each names its run and what is wrong
 };
 
