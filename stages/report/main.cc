@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   stages::add_stage_options(app, cli, "accepted for uniformity: the report is always rebuilt",
                             "run of the single-run figures 10, 11 and 13 (default: the wind run "
                             "nearest 40 % throttle); once");
-  app.get_option("--run")->expected(0, 1);
+  app.get_option("--run")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::Throw);
   app.add_option("--out", out_dir,
                  "report folder (default: <store stem>_report beside the store); "
                  "replaced as a whole when the new report is complete");
