@@ -9,7 +9,7 @@
 int main(int argc, char** argv) {
   using namespace windbob;
   CLI::App app{
-      "Track the ball in every decoded run of the store (or one run): colour mask in\n"
+      "Track the ball in every decoded run of the store (or the runs given): colour mask in\n"
       "the chroma planes (range from the manifest's tracking.hsv_low/hsv_high, or\n"
       "calibrated from the still first frames), region of interest around the\n"
       "predicted position, subpixel centre. Skips runs that are fresh.",
