@@ -1,27 +1,13 @@
 -- windbob store, version 13: what the numbers rest on. A frame the video file
 -- has damaged (the decoder flagged it, could not decode it, or predicted it
--- from a damaged frame) is stored as detection status 'corrupt', with no ball;
--- SQLite cannot change a CHECK in place, so the table is rebuilt with its rows.
+-- from a damaged frame) is stored as detection status 'corrupt', with no ball.
+-- SQLite cannot change a CHECK in place: before this file runs, the store
+-- rebuilds detection with its rows from its stored definition
+-- (pipeline/store/schema_steps.cc), its status admitting 'corrupt'.
 -- Each summary row gains what its window holds of such frames, the EKF's
 -- consistency (mean NIS and the χ² band a consistent filter's mean lies in),
 -- the dynamic estimator's share of flagged frames, and the reasons the row is
 -- suspect (docs/quality.md), NULL when there are none.
-
-CREATE TABLE detection_new (
-  run_id    TEXT NOT NULL REFERENCES run (run_id) ON DELETE CASCADE,
-  frame     INTEGER NOT NULL,
-  t_s       REAL NOT NULL,
-  cx_px     REAL,        -- NULL when no credible ball
-  cy_px     REAL,
-  radius_px REAL,
-  score     REAL,        -- detector confidence in [0, 1]
-  status    TEXT NOT NULL CHECK (status IN ('ok', 'lost', 'occluded', 'rejected', 'corrupt')),
-  PRIMARY KEY (run_id, frame)
-) WITHOUT ROWID;
-INSERT INTO detection_new (run_id, frame, t_s, cx_px, cy_px, radius_px, score, status)
-  SELECT run_id, frame, t_s, cx_px, cy_px, radius_px, score, status FROM detection;
-DROP TABLE detection;
-ALTER TABLE detection_new RENAME TO detection;
 
 ALTER TABLE summary ADD COLUMN corrupt_frames INTEGER NOT NULL DEFAULT 0;  -- of the window's frames
 ALTER TABLE summary ADD COLUMN ekf_mean_nis REAL;   -- the run's EKF; NULL for the other methods

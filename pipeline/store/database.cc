@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "pipeline/store/schema_sql.h"
+#include "pipeline/store/schema_steps.h"
 #include "pipeline/store/storage_problem.h"
 
 namespace windbob::store {
@@ -102,6 +103,10 @@ std::optional<std::string> Statement::column_optional_text(int c) const {
 // ---- Database ----
 
 Database Database::open(const std::string& path) {
+  return open_at_version(path, latest_schema_version());
+}
+
+Database Database::open_at_version(const std::string& path, int version) {
   sqlite3* db = nullptr;
   const int rc =
       sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
@@ -115,7 +120,7 @@ Database Database::open(const std::string& path) {
   out.exec("PRAGMA journal_mode = WAL");
   out.exec("PRAGMA synchronous = NORMAL");
   out.exec("PRAGMA foreign_keys = ON");
-  out.migrate();
+  out.migrate(version);
   return out;
 }
 
@@ -173,7 +178,7 @@ int Database::latest_schema_version() {
   return v;
 }
 
-void Database::migrate() {
+void Database::migrate(int up_to) {
   const int current = schema_version();
   const int latest = latest_schema_version();
   if (current > latest) {
@@ -184,8 +189,9 @@ void Database::migrate() {
   // Each migration and its version bump commit together: a crash mid-way leaves
   // the store at the previous version, and the next open retries.
   for (const SchemaMigration& m : schema_migrations()) {
-    if (m.version <= current) continue;
+    if (m.version <= current || m.version > up_to) continue;
     Transaction tx(*this);
+    run_schema_steps(*this, m.version);
     exec(m.sql);
     exec("PRAGMA user_version = " + std::to_string(m.version));
     tx.commit();

@@ -123,6 +123,9 @@ class Database {
   // Opens (creating if absent) and migrates to the newest schema. WAL mode, a
   // busy timeout (stages run side by side) and foreign keys on.
   static Database open(const std::string& path);
+  // The same, migrating no further than `version`: an older windbob's store,
+  // for the tests of what it becomes.
+  static Database open_at_version(const std::string& path, int version);
   // Opens an existing store only; a missing file is an error, not a new store.
   static Database open_existing(const std::string& path);
   ~Database();
@@ -156,7 +159,7 @@ class Database {
 
  private:
   Database(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
-  void migrate();
+  void migrate(int up_to);
   sqlite3* db_ = nullptr;
   std::string path_;
 };
