@@ -92,4 +92,15 @@ struct EffectInfo {
   EffectScale scale = {};
 };
 
+// The info of a loss (a damping or a friction): it only takes energy out of the
+// swing, so its magnitude cannot be negative, and a free coefficient starts at
+// `start`, far below what can be measured, from an almost undamped swing.
+constexpr EffectInfo energy_loss(EffectText text, double synth_default, double start) {
+  return {.text = text,
+          .synth_default = synth_default,
+          .domain =
+              non_negative("a loss only takes energy out; a negative one would feed the swing"),
+          .fit = {.start = start}};
+}
+
 }  // namespace windbob::model

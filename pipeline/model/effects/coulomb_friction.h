@@ -6,33 +6,27 @@
 
 #include "pipeline/model/effect.h"
 #include "pipeline/model/scalar.h"
+#include "pipeline/model/velocity_loss.h"
 
 namespace windbob::model {
 
 inline constexpr double kCoulombSpeed_m_s = 5e-3;  // sign(v) ≈ v / sqrt(v² + v_c²)
 
-struct CoulombFriction {
-  static constexpr EffectInfo info{
-      .text = {"coulomb_friction", "coulomb_torque_n_m", "torque_n_m", "N m",
-               "decay at small amplitude (linear tail)", "pivot friction torque opposing rotation"},
-      .synth_default = 3e-5,
-      .domain = non_negative("friction only takes energy out"),
-      .fit = {.start = 1e-9},
-  };
+struct CoulombFriction : VelocityLoss<CoulombFriction> {
+  static constexpr EffectInfo info =
+      energy_loss({"coulomb_friction", "coulomb_torque_n_m", "torque_n_m", "N m",
+                   "decay at small amplitude (linear tail)",
+                   "pivot friction torque opposing rotation"},
+                  3e-5, 1e-9);
 
+  // A force of constant size τ / L at the ball whatever its speed (τ at the
+  // pivot, L away): per unit speed τ / (L |v|). A zero τ is skipped outright.
   template <typename P, typename T>
-  static Vec3<T> force(const P& p, const T& c, const Vec3<T>&, const Vec3<T>& v, const Vec2<T>&) {
+  static T per_speed(const P& p, const T& torque_n_m, const T& speed_sq_m2_s2) {
     using std::sqrt;
-    if (value_of(c) == 0.0) return Vec3<T>::Zero();
-    const T vs = sqrt(v.squaredNorm() + T(kCoulombSpeed_m_s * kCoulombSpeed_m_s));
-    return -(c / p.length_m) * v / vs;
-  }
-  template <typename P, typename T>
-  static T planar_force(const P& p, const T& c, const T&, const T& theta_dot, const T&) {
-    using std::sqrt;
-    if (value_of(c) == 0.0) return T(0);
-    const T v = p.length_m * theta_dot;
-    return -(c / p.length_m) * v / sqrt(v * v + T(kCoulombSpeed_m_s * kCoulombSpeed_m_s));
+    if (value_of(torque_n_m) == 0.0) return T(0);
+    return torque_n_m /
+           (p.length_m * sqrt(speed_sq_m2_s2 + T(kCoulombSpeed_m_s * kCoulombSpeed_m_s)));
   }
 };
 
