@@ -59,6 +59,15 @@ void add_metrics(std::vector<store::DiscrepancyMetric>& out, int step, const Dis
     }
   }
 }
+
+// The log's line: the final model and each effect named, with its verdict.
+std::string outcome_message(const store::DiagnosisRecord& record) {
+  std::string named;
+  for (const auto& r : record.rows)
+    if (r.verdict == "added" || r.verdict == "ambiguous")
+      named += (named.empty() ? "" : ", ") + r.effect + " (" + r.verdict + ")";
+  return "final model " + record.final_model + (named.empty() ? ", nothing named" : ": " + named);
+}
 }  // namespace
 
 store::DiagnosisRecord diagnosis_record(const Diagnosis& d) {
@@ -90,17 +99,6 @@ store::DiagnosisRecord diagnosis_record(const Diagnosis& d) {
   }
   return rec;
 }
-
-namespace {
-// The log's line: the final model and each effect named, with its verdict.
-std::string outcome_message(const store::DiagnosisRecord& record) {
-  std::string named;
-  for (const auto& r : record.rows)
-    if (r.verdict == "added" || r.verdict == "ambiguous")
-      named += (named.empty() ? "" : ", ") + r.effect + " (" + r.verdict + ")";
-  return "final model " + record.final_model + (named.empty() ? ", nothing named" : ": " + named);
-}
-}  // namespace
 
 DiagnoseStageOutcome run_diagnose_stage(const store::Database& db, const DiagnoseStageOptions& o) {
   const store::CampaignRecord campaign = fit::stored_campaign(db);
