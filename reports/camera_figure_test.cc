@@ -11,6 +11,7 @@
 #include "pipeline/store/camera.h"
 #include "reports/report.h"
 #include "reports/test_store.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::reports {
 namespace {
@@ -37,9 +38,8 @@ std::vector<std::vector<double>> block_rows(const fs::path& file, int index) {
 }
 
 TEST(CameraFigure, DrawnFromTheStoredCalibrationOnlyWhenThereIsOne) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_camfig_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   const std::string store_path = (dir / "c.sqlite").string();
   testing::build_test_store(store_path);
   const store::Database db = store::Database::open_existing(store_path);
@@ -87,7 +87,6 @@ TEST(CameraFigure, DrawnFromTheStoredCalibrationOnlyWhenThereIsOne) {
   EXPECT_NE(text.str().find("camera_calibration.png"), std::string::npos);
   // Two corners in opposite cells: 2 of 100 cells reached.
   EXPECT_NE(text.str().find("they reach 2 of 100 cells"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "reports/gnuplot_figure.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/storage_problem.h"
 
 #include <fcntl.h>
@@ -25,13 +26,6 @@ void write_file(const fs::path& path, const std::string& text) {
   f << text;
   if (!f.flush())
     throw FigureError(path.string() + ": write failed" + store::storage_problem(path.string()));
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 bool non_empty_file(const fs::path& p) {
@@ -70,7 +64,7 @@ int run_gnuplot(const std::string& executable, const fs::path& dir, const std::s
     if (errno != EINTR)
       throw FigureError(std::string("waiting for gnuplot: ") + std::strerror(errno));
   }
-  *stderr_text = read_file(log);
+  *stderr_text = read_text_file(log);
   std::error_code ec;
   fs::remove(log, ec);
   if (WIFEXITED(status)) return WEXITSTATUS(status);

@@ -2,6 +2,7 @@
 // the data file as promised, and clear errors when gnuplot fails.
 
 #include "reports/gnuplot_figure.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -15,17 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class GnuplotFigureTest : public ::testing::Test {
+class GnuplotFigureTest : public test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_gnuplot_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
 // Width and height from a PNG's IHDR chunk (bytes 16..23, big-endian).
@@ -58,7 +50,7 @@ FigureSpec sine_figure() {
 }
 
 TEST_F(GnuplotFigureTest, DrawsPngOfTheRequestedSizeAndSvgBesideDataAndScript) {
-  const FigureFiles f = render_figure(sine_figure(), dir_);
+  const FigureFiles f = render_figure(sine_figure(), scratch_.path());
   EXPECT_EQ(png_size(f.png), std::make_pair(640, 400));
   std::ifstream svg(f.svg);
   std::stringstream s;
@@ -69,11 +61,11 @@ TEST_F(GnuplotFigureTest, DrawsPngOfTheRequestedSizeAndSvgBesideDataAndScript) {
   EXPECT_NE(s.str().find("run_1 sine"), std::string::npos) << "text is not 'enhanced'";
   EXPECT_TRUE(fs::exists(f.data));
   EXPECT_TRUE(fs::exists(f.script));
-  EXPECT_FALSE(fs::exists(dir_ / "sine.gp.log"));
+  EXPECT_FALSE(fs::exists(scratch_.path() / "sine.gp.log"));
 
   // The script redraws the figure on its own, as the page promises users.
   fs::remove(f.png);
-  ASSERT_EQ(std::system(("cd '" + dir_.string() + "' && gnuplot sine.gp").c_str()), 0);
+  ASSERT_EQ(std::system(("cd '" + scratch_.path().string() + "' && gnuplot sine.gp").c_str()), 0);
   EXPECT_EQ(png_size(f.png), std::make_pair(640, 400));
 }
 
@@ -94,7 +86,7 @@ TEST_F(GnuplotFigureTest, ScriptErrorIsAFigureErrorWithGnuplotsMessageAndNoImage
   FigureSpec spec = sine_figure();
   spec.body = "plot DATA index 0 using 1:2 with pointz\n";
   try {
-    render_figure(spec, dir_);
+    render_figure(spec, scratch_.path());
     FAIL() << "no error";
   } catch (const FigureError& e) {
     const std::string m = e.what();
@@ -102,15 +94,15 @@ TEST_F(GnuplotFigureTest, ScriptErrorIsAFigureErrorWithGnuplotsMessageAndNoImage
     EXPECT_NE(m.find("status 1"), std::string::npos) << m;
     EXPECT_NE(m.find("sine.gp"), std::string::npos) << m;  // gnuplot names script and line
   }
-  EXPECT_FALSE(fs::exists(dir_ / "sine.png"));
-  EXPECT_FALSE(fs::exists(dir_ / "sine.svg"));
+  EXPECT_FALSE(fs::exists(scratch_.path() / "sine.png"));
+  EXPECT_FALSE(fs::exists(scratch_.path() / "sine.svg"));
 }
 
 TEST_F(GnuplotFigureTest, MissingGnuplotIsAClearError) {
   GnuplotOptions o;
   o.executable = "/nonexistent/gnuplot";
   try {
-    render_figure(sine_figure(), dir_, o);
+    render_figure(sine_figure(), scratch_.path(), o);
     FAIL() << "no error";
   } catch (const FigureError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot run '/nonexistent/gnuplot'"), std::string::npos)
@@ -122,7 +114,7 @@ TEST_F(GnuplotFigureTest, StringsAreQuotedForGnuplot) {
   EXPECT_EQ(gnuplot_string("a \"b\" \\ c"), "\"a \\\"b\\\" \\\\ c\"");
   FigureSpec spec = sine_figure();
   spec.stem = "bad name";
-  EXPECT_THROW(render_figure(spec, dir_), FigureError);
+  EXPECT_THROW(render_figure(spec, scratch_.path()), FigureError);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // (not crashes) where data is missing, and the folder replaced in one step.
 
 #include "reports/report.h"
+#include "pipeline/core/text_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -20,18 +21,12 @@
 #include "pipeline/store/report_queries.h"
 #include "reports/csv_export.h"
 #include "reports/test_store.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::reports {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 // Rows of block `index` of a figure data file (comment lines skipped).
 std::vector<std::vector<double>> data_block(const fs::path& file, int index) {
@@ -53,27 +48,14 @@ std::vector<std::vector<double>> data_block(const fs::path& file, int index) {
   return rows;
 }
 
-class ReportTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_report_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  fs::path dir_;
-};
+class ReportTest : public test_support::ScratchDirTest {};
 
 TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
-  const std::string store_path = (dir_ / "c.sqlite").string();
+  const std::string store_path = scratch_.file("c.sqlite");
   testing::build_test_store(store_path);
   const store::Database db = store::Database::open_existing(store_path);
   ReportOptions options;
-  options.out_dir = dir_ / "report";
+  options.out_dir = scratch_.path() / "report";
   const ReportResult r = run_report(db, options);
   EXPECT_EQ(r.figures_failed, 0);
   EXPECT_EQ(r.figures_drawn, 9);
@@ -90,7 +72,7 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
       EXPECT_GT(fs::file_size(p), 100u) << p;
     }
   }
-  const std::string html = read_text(r.index_html);
+  const std::string html = read_text_file(r.index_html);
   for (const char* id : {"fig07", "fig09", "fig10", "fig11", "fig12a", "fig12b", "fig13", "fig14",
                          "anemometer_gap", "discrepancy"})
     EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
@@ -107,7 +89,7 @@ TEST_F(ReportTest, DrawsEveryFigureWithItsFilesFromASyntheticStore) {
 // for the base model and one per added effect, per run, in degrees, from the
 // stored per-run residuals.
 TEST_F(ReportTest, DiscrepancyFigureDrawsTheStoredGapPerRunBeforeAndAfter) {
-  const std::string store_path = (dir_ / "c.sqlite").string();
+  const std::string store_path = scratch_.file("c.sqlite");
   testing::build_test_store(store_path);
   const store::Database db = store::Database::open_existing(store_path);
   const auto runs = store::list_runs(db);
@@ -133,7 +115,7 @@ TEST_F(ReportTest, DiscrepancyFigureDrawsTheStoredGapPerRunBeforeAndAfter) {
     tx.commit();
   }
   ReportOptions options;
-  options.out_dir = dir_ / "report";
+  options.out_dir = scratch_.path() / "report";
   const ReportResult r = run_report(db, options);
   EXPECT_EQ(r.figures_failed, 0);
   EXPECT_EQ(r.figures_missing, 0);
@@ -148,7 +130,7 @@ TEST_F(ReportTest, DiscrepancyFigureDrawsTheStoredGapPerRunBeforeAndAfter) {
     EXPECT_NEAR(after[i][1], 0.001 * (1 + 0.2 * i) * 180 / M_PI, 1e-8);
     EXPECT_LT(base[i][0], after[i][0]) << "bars side by side, base first";
   }
-  const std::string html = read_text(r.index_html);
+  const std::string html = read_text_file(r.index_html);
   EXPECT_NE(html.find("discrepancy_before_after.png"), std::string::npos);
   EXPECT_NE(html.find("base + linear_damping"), std::string::npos);
 }
@@ -156,7 +138,7 @@ TEST_F(ReportTest, DiscrepancyFigureDrawsTheStoredGapPerRunBeforeAndAfter) {
 // A diagnosis that ends 'unexplained' is stored as such, and the figure draws
 // the noise floor the final model stays above.
 TEST_F(ReportTest, DiscrepancyFigureDrawsTheNoiseFloorOfAnUnexplainedEnding) {
-  const std::string store_path = (dir_ / "c.sqlite").string();
+  const std::string store_path = scratch_.file("c.sqlite");
   testing::build_test_store(store_path);
   const store::Database db = store::Database::open_existing(store_path);
   const auto runs = store::list_runs(db);
@@ -179,26 +161,27 @@ TEST_F(ReportTest, DiscrepancyFigureDrawsTheNoiseFloorOfAnUnexplainedEnding) {
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->rows.back().verdict, "unexplained");
   ReportOptions options;
-  options.out_dir = dir_ / "report";
+  options.out_dir = scratch_.path() / "report";
   const ReportResult rep = run_report(db, options);
   EXPECT_EQ(rep.figures_failed, 0);
-  const std::string script = read_text(rep.dir / "figures" / "discrepancy_before_after.gp");
+  const std::string script = read_text_file(rep.dir / "figures" / "discrepancy_before_after.gp");
   EXPECT_NE(script.find("0.01 with lines"), std::string::npos) << script;
   EXPECT_NE(script.find("noise floor 0.0100°"), std::string::npos) << script;
-  EXPECT_NE(read_text(rep.index_html).find("stays well above (unexplained)"), std::string::npos);
+  EXPECT_NE(read_text_file(rep.index_html).find("stays well above (unexplained)"),
+            std::string::npos);
 }
 
-// Builds the default test store once per test and reports it into dir_/report.
+// Builds the default test store once per test and reports it into scratch_.path()/report.
 class SyntheticReportTest : public ReportTest {
  protected:
   void SetUp() override {
     ReportTest::SetUp();
-    store_path_ = (dir_ / "c.sqlite").string();
+    store_path_ = scratch_.file("c.sqlite");
     testing::build_test_store(store_path_, spec_);
   }
   ReportResult report(ReportOptions options = {}) {
     const store::Database db = store::Database::open_existing(store_path_);
-    if (options.out_dir.empty()) options.out_dir = dir_ / "report";
+    if (options.out_dir.empty()) options.out_dir = scratch_.path() / "report";
     return run_report(db, options);
   }
   testing::TestCampaign spec_;
@@ -285,7 +268,7 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
     // The page's summary table shows the same numbers.
     char cell[64];
     std::snprintf(cell, sizeof cell, "<td>%.3f ± %.3f</td>", *want[1].mean_m_s, *want[1].std_m_s);
-    EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
+    EXPECT_NE(read_text_file(r.index_html).find(cell), std::string::npos) << cell;
     // The stored summary window of the featured run is shaded on its θ(t)
     // and wind plots, and the page lists each row's window and coverage.
     const store::SummaryRecord* t40 = nullptr;
@@ -296,17 +279,17 @@ TEST_F(SyntheticReportTest, FigureDataAgreeWithTheModelsClosedForms) {
     std::snprintf(rect, sizeof rect, "rect from %.6g, graph 0 to %.6g, graph 1", t40->t_begin_s,
                   t40->t_end_s);
     for (const char* gp : {"fig11_angles.gp", "fig13_run_estimators.gp"})
-      EXPECT_NE(read_text(figs / gp).find(rect), std::string::npos) << gp << " lacks " << rect;
+      EXPECT_NE(read_text_file(figs / gp).find(rect), std::string::npos) << gp << " lacks " << rect;
     std::snprintf(cell, sizeof cell, "<td>%.2f–%.2f</td><td>%.2f</td><td>%.0f</td>", t40->t_begin_s,
                   t40->t_end_s, *t40->settle_s, 100 * *t40->coverage);
-    EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
+    EXPECT_NE(read_text_file(r.index_html).find(cell), std::string::npos) << cell;
     // The budget table closes each run with the summary's combined uncertainty.
     ASSERT_TRUE(t40->u_m_s);
     std::snprintf(cell, sizeof cell,
                   "<td>t40</td><td>combined standard uncertainty u</td><td></td><td></td>"
                   "<td>%.4f</td>",
                   *t40->u_m_s);
-    EXPECT_NE(read_text(r.index_html).find(cell), std::string::npos) << cell;
+    EXPECT_NE(read_text_file(r.index_html).find(cell), std::string::npos) << cell;
   }
 
   // Fig. 10: pixel centres as the store holds them.
@@ -352,7 +335,7 @@ TEST_F(SyntheticReportTest, CsvExportsRoundTripEveryTable) {
 }
 
 TEST_F(ReportTest, MissingDataGivesNotesNotACrash) {
-  const std::string store_path = (dir_ / "partial.sqlite").string();
+  const std::string store_path = scratch_.file("partial.sqlite");
   testing::TestCampaign spec;
   spec.free_swing = false;
   spec.kinematics = false;  // tracked, but no angles yet
@@ -360,10 +343,10 @@ TEST_F(ReportTest, MissingDataGivesNotesNotACrash) {
   testing::build_test_store(store_path, spec);
   const store::Database db = store::Database::open_existing(store_path);
   ReportOptions options;
-  options.out_dir = dir_ / "report";
+  options.out_dir = scratch_.path() / "report";
   const ReportResult r = run_report(db, options);
   EXPECT_EQ(r.figures_failed, 0);
-  const std::string html = read_text(r.index_html);
+  const std::string html = read_text_file(r.index_html);
   EXPECT_NE(html.find("The campaign has no free-swing run"), std::string::npos);
   EXPECT_NE(html.find("has no angles yet"), std::string::npos);
   // Fig. 10 needs detections only, Fig. 7 and 12b the model only.
@@ -373,36 +356,36 @@ TEST_F(ReportTest, MissingDataGivesNotesNotACrash) {
   EXPECT_FALSE(fs::exists(r.dir / "figures" / "fig11_angles.png"));
 
   // A store with nothing but its schema.
-  const store::Database empty = store::Database::open((dir_ / "empty.sqlite").string());
-  options.out_dir = dir_ / "empty_report";
+  const store::Database empty = store::Database::open(scratch_.file("empty.sqlite"));
+  options.out_dir = scratch_.path() / "empty_report";
   const ReportResult e = run_report(empty, options);
   EXPECT_EQ(e.figures_failed, 0);
   EXPECT_EQ(e.figures_drawn, 2);  // Figs. 7 and 12b, from the model
   EXPECT_EQ(e.figures_missing, 8);
-  EXPECT_NE(read_text(e.index_html).find("No run with tracked frames"), std::string::npos);
+  EXPECT_NE(read_text_file(e.index_html).find("No run with tracked frames"), std::string::npos);
 }
 
 TEST_F(SyntheticReportTest, ReplacesAnOldReportWholeAndLeavesNoTemporaryFolder) {
-  const fs::path out = dir_ / "report";
+  const fs::path out = scratch_.path() / "report";
   fs::create_directories(out);
   std::ofstream(out / "stale.txt") << "from an older report";
   const ReportResult r = report();
   EXPECT_EQ(r.dir, out);
   EXPECT_FALSE(fs::exists(out / "stale.txt"));
   EXPECT_TRUE(fs::exists(out / "index.html"));
-  for (const auto& e : fs::directory_iterator(dir_))
+  for (const auto& e : fs::directory_iterator(scratch_.path()))
     EXPECT_EQ(e.path().filename().string().find(".report.tmp"), std::string::npos) << e.path();
 }
 
 TEST_F(SyntheticReportTest, AFailedReportLeavesWhatWasThere) {
   // The target is a file: nothing may be replaced, and no temporary folder left.
-  const fs::path out = dir_ / "taken";
+  const fs::path out = scratch_.path() / "taken";
   std::ofstream(out) << "not a folder";
   ReportOptions options;
   options.out_dir = out;
   EXPECT_THROW(report(options), std::exception);
-  EXPECT_EQ(read_text(out), "not a folder");
-  for (const auto& e : fs::directory_iterator(dir_))
+  EXPECT_EQ(read_text_file(out), "not a folder");
+  for (const auto& e : fs::directory_iterator(scratch_.path()))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
@@ -419,7 +402,8 @@ TEST_F(SyntheticReportTest, AnUnknownFeaturedRunIsAnErrorNamingTheRuns) {
   }
   options.featured_run_id = "t60";
   const ReportResult r = report(options);
-  EXPECT_NE(read_text(r.dir / "figures" / "fig11_angles.gp").find("run t60"), std::string::npos);
+  EXPECT_NE(read_text_file(r.dir / "figures" / "fig11_angles.gp").find("run t60"),
+            std::string::npos);
 }
 
 TEST_F(SyntheticReportTest, BrokenGnuplotBecomesFailedNotesOnACompletePage) {
@@ -428,7 +412,7 @@ TEST_F(SyntheticReportTest, BrokenGnuplotBecomesFailedNotesOnACompletePage) {
   const ReportResult r = report(options);
   EXPECT_EQ(r.figures_drawn, 0);
   EXPECT_GE(r.figures_failed, 5);
-  EXPECT_NE(read_text(r.index_html).find("cannot run"), std::string::npos);
+  EXPECT_NE(read_text_file(r.index_html).find("cannot run"), std::string::npos);
 }
 
 }  // namespace
@@ -454,22 +438,22 @@ TEST_F(ReportTest, CommandLinePrintsTheIndexPathAndNamesAMissingStore) {
   EXPECT_NE(help.find("--store"), std::string::npos);
   EXPECT_NE(help.find("--out"), std::string::npos);
 
-  const std::string missing = (dir_ / "nope.sqlite").string();
+  const std::string missing = scratch_.file("nope.sqlite");
   const std::string err =
       run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" + missing + "'", &status);
   EXPECT_EQ(status, 2);  // nothing done: the input cannot be used
   EXPECT_NE(err.find(missing), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(missing)) << "a missing store is not created";
 
-  const std::string store_path = (dir_ / "c.sqlite").string();
+  const std::string store_path = scratch_.file("c.sqlite");
   testing::TestCampaign spec;
   spec.throttles_pct = {40};
   testing::build_test_store(store_path, spec);
   const std::string out = run_command(std::string(WINDBOB_REPORT_BIN) + " --store '" + store_path +
-                                          "' --out '" + (dir_ / "r").string() + "'",
+                                          "' --out '" + scratch_.file("r") + "'",
                                       &status);
   EXPECT_EQ(status, 0) << out;
-  const std::string index = (dir_ / "r" / "index.html").string();
+  const std::string index = (scratch_.path() / "r" / "index.html").string();
   EXPECT_NE(out.find(index + "\n"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(index));
 }

@@ -15,6 +15,7 @@
 #include "pipeline/campaign/driver_progress.h"
 #include "pipeline/config/manifest.h"
 #include "pipeline/core/error.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/store_lock.h"
 
@@ -32,13 +33,6 @@ class Interrupted : public std::runtime_error {
  public:
   Interrupted() : std::runtime_error("interrupted") {}
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 store::RunRecord run_record(const Run& r) {
   store::RunRecord rec;
@@ -249,7 +243,7 @@ DriverResult run_campaign(const std::string& manifest_arg, const DriverOptions& 
     store::Transaction tx(db);
     store::put_campaign(db,
                         {manifest.campaign, fs::absolute(manifest_path).lexically_normal().string(),
-                         read_text(manifest_path), ""});
+                         read_text_file(manifest_path), ""});
     for (const auto& r : manifest.runs) store::put_run(db, run_record(r));
     tx.commit();
   }

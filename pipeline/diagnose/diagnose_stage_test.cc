@@ -16,24 +16,16 @@
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::diagnose {
 namespace {
 
 namespace fs = std::filesystem;
 
-class DiagnoseStageTest : public ::testing::Test {
+class DiagnoseStageTest : public test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_diagnose_stage_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path() const { return (dir_ / "s.sqlite").string(); }
-  fs::path dir_;
+  std::string path() const { return scratch_.file("s.sqlite"); }
 };
 
 // What windbob-kinematics leaves: the angle history and its stage_run row.

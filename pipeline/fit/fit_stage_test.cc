@@ -13,6 +13,7 @@
 #include "pipeline/model/derived.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::fit {
 namespace {
@@ -20,18 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kDeg = std::numbers::pi / 180;
 
-class FitStageTest : public ::testing::Test {
+class FitStageTest : public test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_fit_stage_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path() const { return (dir_ / "s.sqlite").string(); }
-  fs::path dir_;
+  std::string path() const { return scratch_.file("s.sqlite"); }
 };
 
 void put_angles(const store::Database& db, const RunSamples& r) {

@@ -11,6 +11,7 @@
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::kinematics {
 namespace {
@@ -20,14 +21,9 @@ constexpr double kDeg = std::numbers::pi / 180;
 
 // A store holding a campaign whose runs have been "tracked": detections from
 // simulated truth through a rolled camera with wind towards image −x.
-class KinematicsStageTest : public ::testing::Test {
+class KinematicsStageTest : public test_support::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_kin_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     cam_.roll_rad = 0.8 * kDeg;
     cam_.downwind_sign = -1;
     runs_.push_back(testing::synthetic_run("free", "free_swing", 0, 84 * kDeg, 6, 30, cam_, 1, 0,
@@ -42,22 +38,18 @@ class KinematicsStageTest : public ::testing::Test {
       campaign::Run run;
       run.id = r.track.run_id;
       run.kind = r.track.kind == "wind" ? campaign::RunKind::kWind : campaign::RunKind::kFreeSwing;
-      run.video = (dir_ / (run.id + ".mp4")).string();
+      run.video = scratch_.file(run.id + ".mp4");
       m.runs.push_back(run);
     }
-    db_ = std::make_unique<store::Database>(store::Database::open((dir_ / "s.sqlite").string()));
-    store::put_campaign(*db_, {m.campaign, (dir_ / "manifest.json").string(),
-                               campaign::manifest_to_json(m, dir_.string()).dump(), ""});
+    db_ = std::make_unique<store::Database>(store::Database::open(scratch_.file("s.sqlite")));
+    store::put_campaign(*db_, {m.campaign, scratch_.file("manifest.json"),
+                               campaign::manifest_to_json(m, scratch_.path().string()).dump(), ""});
     for (const auto& r : runs_) {
       store::put_run(*db_, {r.track.run_id, r.track.kind, std::nullopt,
-                            (dir_ / (r.track.run_id + ".mp4")).string(), std::nullopt, std::nullopt,
+                            scratch_.file(r.track.run_id + ".mp4"), std::nullopt, std::nullopt,
                             std::nullopt, std::nullopt});
       track(r.track);
     }
-  }
-  void TearDown() override {
-    db_.reset();
-    fs::remove_all(dir_);
   }
 
   // What windbob-track leaves behind: detections and an 'ok' stage run.
@@ -81,7 +73,6 @@ class KinematicsStageTest : public ::testing::Test {
     tx.commit();
   }
 
-  fs::path dir_;
   testing::SyntheticCamera cam_;
   std::vector<testing::SyntheticRun> runs_;
   std::unique_ptr<store::Database> db_;

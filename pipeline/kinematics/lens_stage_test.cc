@@ -27,6 +27,7 @@
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::kinematics {
 namespace {
@@ -78,10 +79,8 @@ TEST(LensStage, UndistortionInvertsTheSyntheticLensEverywhereInTheFrame) {
 }
 
 TEST(LensStage, UndistortedCentresMeetTheTruthAndTheLensLeftInDoesNot) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("windbob_kinlens_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   synth::CampaignSpec spec;
   spec.scale = 1.0 / 3.0;  // 640×360
   spec.duration_s = 8;     // wind runs: 3 s still, 1 s ramp, 4 s of wind
@@ -184,7 +183,6 @@ TEST(LensStage, UndistortedCentresMeetTheTruthAndTheLensLeftInDoesNot) {
     EXPECT_GT(ignored[id], 2.5 * handled[id]) << id;
     EXPECT_GT(ignored[id] - handled[id], 0.04) << id;
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/stage_runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::kinematics {
 namespace {
@@ -60,10 +61,8 @@ Errors errors(const store::Database& db, const synth::RunTruth& truth) {
 }
 
 TEST(PerspectiveStage, OutOfPlaneBallGivesThetaXzAndPhi) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("windbob_kinpersp_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   synth::CampaignSpec spec;
   spec.scale = 0.25;
   spec.duration_s = 8;  // 3 s still, 1 s ramp, 4 s of wind
@@ -161,7 +160,6 @@ TEST(PerspectiveStage, OutOfPlaneBallGivesThetaXzAndPhi) {
   EXPECT_NE(out.message.find("principal (239.5, 134.5) px from image_centre"), std::string::npos)
       << out.message;
   EXPECT_LT(errors(db, t70).theta_rms_deg, 1.1 * with[t70.spec.id].theta_rms_deg);
-  fs::remove_all(dir);
 }
 
 }  // namespace

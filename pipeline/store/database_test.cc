@@ -1,32 +1,27 @@
 #include "pipeline/store/database.h"
 
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/runs.h"
 #include "pipeline/store/schema_sql.h"
 #include "pipeline/store/stage_runs.h"
+#include "pipeline/store/table_rebuild.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-class StoreTest : public ::testing::Test {
+class StoreTest : public test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_store_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return scratch_.file(name); }
 };
 
 TEST_F(StoreTest, NewStoreIsMigratedToTheLatestVersionInWalMode) {
@@ -56,12 +51,7 @@ TEST_F(StoreTest, MigrationsAscendFromOne) {
 TEST_F(StoreTest, EstimatesOfAnOlderStoreBecomeTheBaseModel) {
   const std::string file = path("old.sqlite");
   {
-    sqlite3* raw = nullptr;
-    ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
-    for (const SchemaMigration& m : schema_migrations())
-      if (m.version <= 6) {
-        ASSERT_EQ(sqlite3_exec(raw, m.sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << m.name;
-      }
+    Database old = Database::open_at_version(file, 6);
     const char* rows =
         "INSERT INTO run (run_id, kind, video_path) VALUES ('w30', 'wind', '/v/w30.mp4');"
         "INSERT INTO estimate (run_id, method, frame, t_s, wind_m_s) VALUES ('w30', 'ekf', 0, 0, "
@@ -72,10 +62,8 @@ TEST_F(StoreTest, EstimatesOfAnOlderStoreBecomeTheBaseModel) {
         "INSERT INTO summary (run_id, method, window_s, t_begin_s, t_end_s, mean_m_s, n) "
         "VALUES ('w30', 'ekf', 10, 0, 10, 2.5, 1);"
         "INSERT INTO calibration (method, window_s, n_runs, slope_m_s_per_pct, intercept_m_s, "
-        "residual_rms_m_s) VALUES ('ekf', 10, 2, 0.1, 0, 0);"
-        "PRAGMA user_version = 6;";
-    ASSERT_EQ(sqlite3_exec(raw, rows, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(raw);
-    sqlite3_close(raw);
+        "residual_rms_m_s) VALUES ('ekf', 10, 2, 0.1, 0, 0);";
+    old.exec(rows);
   }
   Database db = Database::open(file);
   EXPECT_EQ(db.schema_version(), Database::latest_schema_version());
@@ -94,20 +82,13 @@ TEST_F(StoreTest, EstimatesOfAnOlderStoreBecomeTheBaseModel) {
 TEST_F(StoreTest, SummariesOfAVersion8StoreGainAnUnknownSettling) {
   const std::string file = path("v8.sqlite");
   {
-    sqlite3* raw = nullptr;
-    ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
-    for (const SchemaMigration& m : schema_migrations())
-      if (m.version <= 8) {
-        ASSERT_EQ(sqlite3_exec(raw, m.sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << m.name;
-      }
+    Database old = Database::open_at_version(file, 8);
     const char* rows =
         "INSERT INTO run (run_id, kind, video_path, throttle_pct) VALUES ('w30', 'wind', "
         "'/v/w30.mp4', 30);"
         "INSERT INTO summary (run_id, model, method, window_s, t_begin_s, t_end_s, mean_m_s, n) "
-        "VALUES ('w30', 'base', 'ekf', 10, 2, 12, 2.5, 301);"
-        "PRAGMA user_version = 8;";
-    ASSERT_EQ(sqlite3_exec(raw, rows, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(raw);
-    sqlite3_close(raw);
+        "VALUES ('w30', 'base', 'ekf', 10, 2, 12, 2.5, 301);";
+    old.exec(rows);
   }
   Database db = Database::open(file);
   EXPECT_EQ(db.schema_version(), Database::latest_schema_version());
@@ -260,6 +241,157 @@ TEST_F(StoreTest, TwoConnectionsWriteSideBySide) {
     tx.commit();
   }
   EXPECT_EQ(list_runs(a).size(), 2u);
+}
+
+// ---- Rebuilt tables (table_rebuild.h) ----
+
+struct Column {
+  std::string type;
+  bool not_null;
+  std::string default_value;
+  int key_position;  // 0: not in the primary key
+};
+
+std::map<std::string, Column> columns(const Database& db, const std::string& table) {
+  std::map<std::string, Column> out;
+  Statement st =
+      db.query("SELECT name, type, \"notnull\", dflt_value, pk FROM pragma_table_info(?)", table);
+  while (st.step())
+    out[st.column_text(0)] = {st.column_text(1), st.column_int(2) != 0,
+                              st.column_optional_text(3).value_or(""),
+                              static_cast<int>(st.column_int(4))};
+  return out;
+}
+
+std::vector<std::string> key(const Database& db, const std::string& table) {
+  std::map<int, std::string> by_position;
+  for (const auto& [name, c] : columns(db, table))
+    if (c.key_position > 0) by_position[c.key_position] = name;
+  std::vector<std::string> out;
+  for (const auto& [position, name] : by_position) out.push_back(name);
+  return out;
+}
+
+// What the rebuilds must give a new store: the keys the estimate stages
+// write by, the model column every row names, and the widened CHECKs.
+TEST_F(StoreTest, ANewStoreHasTheModelInEveryEstimateKey) {
+  Database db = Database::open(path("new.sqlite"));
+  using Key = std::vector<std::string>;
+  EXPECT_EQ(key(db, "estimate"), (Key{"run_id", "model", "method", "frame"}));
+  EXPECT_EQ(key(db, "estimate_info"), (Key{"run_id", "model", "method"}));
+  EXPECT_EQ(key(db, "summary"), (Key{"run_id", "model", "method"}));
+  EXPECT_EQ(key(db, "calibration"), (Key{"model", "method"}));
+  for (const char* table : {"estimate", "estimate_info", "summary", "calibration"}) {
+    const auto c = columns(db, table);
+    ASSERT_EQ(c.count("model"), 1u) << table;
+    EXPECT_TRUE(c.at("model").not_null) << table;
+    EXPECT_EQ(c.at("model").default_value, "'base'") << table;
+    // A key column is never NULL, also where the key used to be on the column.
+    EXPECT_TRUE(c.at("method").not_null) << table;
+  }
+  // The summary's uncertainty columns follow the columns it had.
+  Statement order = db.query("SELECT name FROM pragma_table_info('summary') ORDER BY cid");
+  std::vector<std::string> names;
+  while (order.step()) names.push_back(order.column_text(0));
+  ASSERT_GE(names.size(), 16u);
+  EXPECT_EQ(names[1], "model");
+  EXPECT_EQ(names[11], "anemometer_n");
+  EXPECT_EQ(names[12], "u_scatter_m_s");
+}
+
+TEST_F(StoreTest, WidenedChecksAdmitTheNewValueAndStillRefuseOthers) {
+  Database db = Database::open(path("new.sqlite"));
+  db.exec("INSERT INTO run (run_id, kind, video_path) VALUES ('w30', 'wind', '/v.mp4')");
+  db.exec("INSERT INTO detection (run_id, frame, t_s, status) VALUES ('w30', 0, 0, 'corrupt')");
+  EXPECT_THROW(
+      db.exec("INSERT INTO detection (run_id, frame, t_s, status) VALUES ('w30', 1, 0, 'smudged')"),
+      StoreError);
+  db.exec(
+      "INSERT INTO discrepancy (step, effect, rms_before_rad, rms_after_rad, verdict, message) "
+      "VALUES (1, 'none', 1, 1, 'unexplained', '')");
+  EXPECT_THROW(db.exec(
+                   "INSERT INTO discrepancy (step, effect, rms_before_rad, rms_after_rad, verdict, "
+                   "message) VALUES (2, 'none', 1, 1, 'perhaps', '')"),
+               StoreError);
+  // A CHECK the rebuild did not touch is kept.
+  EXPECT_THROW(db.exec("INSERT INTO estimate (run_id, method, frame, t_s) VALUES ('w30', 'guess', "
+                       "0, 0)"),
+               StoreError);
+}
+
+// A store of version 5 goes through every rebuild; its rows survive each.
+TEST_F(StoreTest, AnOlderStoreKeepsItsRowsThroughEveryRebuild) {
+  const std::string file = path("v5.sqlite");
+  {
+    Database old = Database::open_at_version(file, 5);
+    old.exec(
+        "INSERT INTO run (run_id, kind, video_path) VALUES ('w30', 'wind', '/v.mp4');"
+        "INSERT INTO detection (run_id, frame, t_s, cx_px, cy_px, status) "
+        "VALUES ('w30', 3, 0.1, 12.5, 40.25, 'ok');"
+        "INSERT INTO discrepancy (step, effect, rms_before_rad, rms_after_rad, verdict, message) "
+        "VALUES (1, 'wind_shear', 2e-3, 1e-3, 'added', 'fits');"
+        "INSERT INTO calibration (method, window_s, n_runs, slope_m_s_per_pct, intercept_m_s, "
+        "residual_rms_m_s) VALUES ('ekf', 10, 3, 0.1, 0.5, 0.01);");
+  }
+  Database db = Database::open(file);
+  EXPECT_EQ(db.schema_version(), Database::latest_schema_version());
+  EXPECT_EQ(db.integrity_check(), "ok");
+  Statement d = db.prepare("SELECT frame, cx_px, cy_px, status FROM detection");
+  ASSERT_TRUE(d.step());
+  EXPECT_EQ(d.column_int(0), 3);
+  EXPECT_DOUBLE_EQ(d.column_double(1), 12.5);
+  EXPECT_DOUBLE_EQ(d.column_double(2), 40.25);
+  EXPECT_EQ(d.column_text(3), "ok");
+  EXPECT_FALSE(d.step());
+  Statement v = db.prepare("SELECT effect, verdict, rms_after_rad FROM discrepancy");
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.column_text(0), "wind_shear");
+  EXPECT_EQ(v.column_text(1), "added");
+  EXPECT_DOUBLE_EQ(v.column_double(2), 1e-3);
+  Statement c = db.prepare("SELECT model, method, intercept_m_s FROM calibration");
+  ASSERT_TRUE(c.step());
+  EXPECT_EQ(c.column_text(0), "base");
+  EXPECT_EQ(c.column_text(1), "ekf");
+  EXPECT_DOUBLE_EQ(c.column_double(2), 0.5);
+  // The foreign key survived the rebuild: deleting the run deletes its frames.
+  db.exec("DELETE FROM run WHERE run_id = 'w30'");
+  Statement n = db.prepare("SELECT count(*) FROM detection");
+  ASSERT_TRUE(n.step());
+  EXPECT_EQ(n.column_int(0), 0);
+}
+
+// An edit that cannot find what it changes names the table and leaves it as it was.
+TEST_F(StoreTest, AnEditThatFindsNothingFailsAndChangesNothing) {
+  Database db = Database::open(path("new.sqlite"));
+  db.exec("CREATE TABLE note (\n  run_id TEXT NOT NULL,\n  body TEXT,\n  PRIMARY KEY (run_id)\n)");
+  db.exec("INSERT INTO note VALUES ('w30', 'kept')");
+  {
+    Transaction tx(db);
+    try {
+      rebuild_table(db, "note", add_key_column("model TEXT NOT NULL DEFAULT 'base'", "method"));
+      ADD_FAILURE() << "no column 'method' to place the key before";
+    } catch (const StoreError& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot rebuild table 'note'"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_THROW(rebuild_table(db, "note", admit_check_value("body", "'x'")), StoreError);
+    EXPECT_THROW(rebuild_table(db, "missing", admit_check_value("body", "'x'")), StoreError);
+  }
+  EXPECT_EQ(key(db, "note"), (std::vector<std::string>{"run_id"}));
+  Statement st = db.prepare("SELECT body FROM note");
+  ASSERT_TRUE(st.step());
+  EXPECT_EQ(st.column_text(0), "kept");
+}
+
+TEST_F(StoreTest, AKeyOnTheColumnBecomesATableKeyWithTheNewColumnFirst) {
+  Database db = Database::open(path("new.sqlite"));
+  db.exec("CREATE TABLE rate (\n  method TEXT PRIMARY KEY,\n  value REAL  -- (m/s)\n)");
+  db.exec("INSERT INTO rate VALUES ('ekf', 2.5)");
+  rebuild_table(db, "rate", add_key_column("model TEXT NOT NULL DEFAULT 'base'", "method"));
+  EXPECT_EQ(key(db, "rate"), (std::vector<std::string>{"model", "method"}));
+  db.exec("INSERT INTO rate VALUES ('base + drag', 'ekf', 2.6)");
+  EXPECT_THROW(db.exec("INSERT INTO rate VALUES ('base', 'ekf', 2.7)"), StoreError);
+  EXPECT_THROW(db.exec("INSERT INTO rate (model, value) VALUES ('x', 1)"), StoreError);
 }
 
 }  // namespace

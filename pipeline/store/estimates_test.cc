@@ -10,30 +10,21 @@
 #include <filesystem>
 
 #include "pipeline/store/runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-class EstimatesStoreTest : public ::testing::Test {
+class EstimatesStoreTest : public test_support::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_estimates_store_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    db_.emplace(Database::open((dir_ / "s.sqlite").string()));
+    db_.emplace(Database::open(scratch_.file("s.sqlite")));
     put_run(*db_, {"w30", "wind", 30.0, "/v/w30.mp4", {}, {}, {}, {}});
     put_run(*db_, {"w60", "wind", 60.0, "/v/w60.mp4", {}, {}, {}, {}});
   }
-  void TearDown() override {
-    db_.reset();
-    fs::remove_all(dir_);
-  }
-  std::optional<Database> db_;
-  fs::path dir_;
+  std::optional<Database> db_;  // closed before scratch_ goes
 };
 
 TEST_F(EstimatesStoreTest, EstimatesRoundTripAndAreReplaced) {

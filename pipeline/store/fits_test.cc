@@ -9,24 +9,16 @@
 #include <filesystem>
 
 #include "pipeline/store/runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-class FitsTest : public ::testing::Test {
+class FitsTest : public test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_fits_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path() const { return (dir_ / "s.sqlite").string(); }
-  fs::path dir_;
+  std::string path() const { return scratch_.file("s.sqlite"); }
 };
 
 FitRecord sample_fit(double cd) {

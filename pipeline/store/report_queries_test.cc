@@ -10,24 +10,16 @@
 #include <filesystem>
 
 #include "pipeline/store/runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ReportQueriesTest : public ::testing::Test {
+class ReportQueriesTest : public test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_report_queries_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& n) const { return (dir_ / n).string(); }
-  fs::path dir_;
+  std::string path(const std::string& n) const { return (scratch_.path() / n).string(); }
 };
 
 RunRecord a_run() {

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "pipeline/store/database.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::store {
 namespace {
@@ -19,8 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(StoreLock, ASecondProcessIsToldWhoHoldsItAndWaitsForIt) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_lock_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test_support::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   const std::string store = (dir / "s.sqlite").string();
   int ready[2];
   ASSERT_EQ(::pipe(ready), 0);
@@ -62,7 +63,6 @@ TEST(StoreLock, ASecondProcessIsToldWhoHoldsItAndWaitsForIt) {
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   // Released: taken again at once.
   EXPECT_NO_THROW(StoreLock::try_acquire(store));
-  fs::remove_all(dir);
 }
 
 TEST(StoreLock, AFolderThatCannotHoldTheLockFileIsNamed) {

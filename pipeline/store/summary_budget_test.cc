@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "pipeline/store/runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::store {
 namespace {
@@ -14,9 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(SummaryBudgetStore, RoundTripsAndGoesWithItsSummary) {
-  const fs::path dir = fs::temp_directory_path() / ("windbob_budget_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   {
     const Database db = Database::open((dir / "b.sqlite").string());
     put_run(db, {"w30", "wind", 30.0, "/v/w30.mp4", {}, {}, {}, {}});
@@ -42,7 +42,6 @@ TEST(SummaryBudgetStore, RoundTripsAndGoesWithItsSummary) {
     replace_summaries(db, {s}, {});
     EXPECT_TRUE(list_summary_budget(db).empty());
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

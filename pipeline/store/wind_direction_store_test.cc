@@ -4,7 +4,6 @@
 // after the planar ones.
 
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,39 +13,25 @@
 #include "pipeline/store/estimates.h"
 #include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
-#include "pipeline/store/schema_sql.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("windbob_wind_direction_store_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 TEST(WindDirectionStore, AVersion10StoreKeepsItsEstimatesWithoutDirection) {
-  const fs::path dir = fresh_dir("v10");
+  const test_support::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   const std::string file = (dir / "v10.sqlite").string();
   {
-    sqlite3* raw = nullptr;
-    ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
-    for (const SchemaMigration& m : schema_migrations())
-      if (m.version <= 10) {
-        ASSERT_EQ(sqlite3_exec(raw, m.sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << m.name;
-      }
+    Database old = Database::open_at_version(file, 10);
     const char* rows =
         "INSERT INTO run (run_id, kind, video_path, throttle_pct) VALUES ('w30', 'wind', "
         "'/v/w30.mp4', 30);"
         "INSERT INTO estimate (run_id, model, method, frame, t_s, wind_m_s, sigma_m_s) "
-        "VALUES ('w30', 'base', 'ekf', 7, 0.25, 2.5, 0.1);"
-        "PRAGMA user_version = 10;";
-    ASSERT_EQ(sqlite3_exec(raw, rows, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(raw);
-    sqlite3_close(raw);
+        "VALUES ('w30', 'base', 'ekf', 7, 0.25, 2.5, 0.1);";
+    old.exec(rows);
   }
   {
     Database db = Database::open(file);
@@ -57,11 +42,11 @@ TEST(WindDirectionStore, AVersion10StoreKeepsItsEstimatesWithoutDirection) {
     EXPECT_DOUBLE_EQ(*e[0].wind_m_s, 2.5);
     EXPECT_FALSE(e[0].wind_dir_deg);
   }
-  fs::remove_all(dir);
 }
 
 TEST(WindDirectionStore, ThreeDimensionalRowsAndThePoseRoundTrip) {
-  const fs::path dir = fresh_dir("rt");
+  const test_support::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   {
     Database db = Database::open((dir / "s.sqlite").string());
     put_run(db, {"w30", "wind", 30.0, "/v/w30.mp4", {}, {}, {}, {}});
@@ -117,7 +102,6 @@ TEST(WindDirectionStore, ThreeDimensionalRowsAndThePoseRoundTrip) {
     EXPECT_DOUBLE_EQ(*kb[0].y_m, -0.01);
     EXPECT_DOUBLE_EQ(*kb[0].z_m, -0.59);
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "pipeline/store/summary_budget.h"
 #include "pipeline/summary/reestimate_stage.h"
 #include "pipeline/summary/summarize_stage.h"
+#include "tests/support/scratch_dir.h"
 
 namespace windbob::estimate {
 namespace {
@@ -30,17 +31,9 @@ constexpr double kNoise = 0.02 * std::numbers::pi / 180;
 // The synthetic campaign's blower: wind = 0.5 + 0.075 · throttle (m/s).
 double wind_at(double throttle_pct) { return 0.5 + 0.075 * throttle_pct; }
 
-class StagesTest : public ::testing::Test {
+class StagesTest : public test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("windbob_estimate_stages_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  std::string file(const std::string& name) const { return scratch_.file(name); }
 
   // A wind run with simulated kinematics and a km/h anemometer log.
   void add_wind_run(const store::Database& db, const std::string& id, double throttle,
@@ -81,8 +74,6 @@ class StagesTest : public ::testing::Test {
     f.converged = true;
     store::insert_fit(db, f);
   }
-
-  fs::path dir_;
 };
 
 TEST_F(StagesTest, EstimateThenSummarizeAgreesWithTruthAndTheAnemometer) {

@@ -26,6 +26,7 @@
 #include <sstream>
 #include <string>
 
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/discrepancy.h"
 #include "pipeline/store/estimates.h"
@@ -43,13 +44,6 @@ void run(const std::string& cmd) {
   if (rc != 0) throw std::runtime_error("command failed (" + std::to_string(rc) + "): " + cmd);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   const std::string bin = WINDBOB_BIN_DIR;
   const fs::path dir =
@@ -63,7 +57,7 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   run(bin + "/windbob run " + (dir / "manifest.json").string() + " --store " + store_path +
       " --plain --diagnose > " + dir.string() + ".run.log 2>&1");
 
-  const nlohmann::json truth = nlohmann::json::parse(slurp(dir / "truth.json"));
+  const nlohmann::json truth = nlohmann::json::parse(read_text_file(dir / "truth.json"));
   const auto db = store::Database::open_existing(store_path);
   const auto diagnosis = store::get_diagnosis(db);
   ASSERT_TRUE(diagnosis.has_value());
@@ -129,7 +123,7 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   EXPECT_LT(g.diagnosed.rms_m_s, 0.5 * g.base.rms_m_s);
 
   // What the user reads: the table at the end of windbob run, and the report.
-  const std::string log = slurp(dir.string() + ".run.log");
+  const std::string log = read_text_file(dir.string() + ".run.log");
   EXPECT_NE(log.find("with the base model -> with " + model), std::string::npos);
   EXPECT_NE(log.find("mean gap"), std::string::npos);
   fs::path report;
@@ -139,7 +133,7 @@ TEST(ClosedLoop, JetCampaignMeetsTheTruthAndTheAnemometer) {
   for (const char* f : {"fig14_estimates_vs_anemometer.png",
                         "fig14_estimates_vs_anemometer_diagnosed.png", "anemometer_gap.png"})
     EXPECT_TRUE(fs::exists(report / "figures" / f)) << f;
-  EXPECT_NE(slurp(report / "index.html").find("EKF " + model), std::string::npos);
+  EXPECT_NE(read_text_file(report / "index.html").find("EKF " + model), std::string::npos);
 
   if (const char* keep = std::getenv("WINDBOB_SLOW_KEEP"); !(keep && std::string(keep) == "1")) {
     fs::remove_all(dir);

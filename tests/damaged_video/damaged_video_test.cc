@@ -29,6 +29,7 @@ extern "C" {
 }
 
 #include "datasets/generate.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/detections.h"
 #include "pipeline/store/estimates.h"
@@ -41,11 +42,6 @@ namespace windbob {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 struct Packet {
   std::int64_t pos = 0, size = 0, pts = 0;
@@ -120,7 +116,7 @@ TEST(DamagedVideo, CorruptFramesAreNeverTrackedAndTheirRowIsMarked) {
   {
     const auto [status, table] =
         testing::run_capturing_stdout(cmd + " 2>" + (dir / "log1").string());
-    ASSERT_EQ(status, 0) << read_text(dir / "log1") << table;
+    ASSERT_EQ(status, 0) << read_text_file(dir / "log1") << table;
     EXPECT_EQ(table.find('!'), std::string::npos) << table;
     const auto db = store::Database::open_existing(store_path.string());
     for (const auto& s : store::list_summaries(db)) {
@@ -132,7 +128,7 @@ TEST(DamagedVideo, CorruptFramesAreNeverTrackedAndTheirRowIsMarked) {
 
   // Damage t40 late in its run, inside the summary window.
   const std::string video = (dir / "t40.mp4").string();
-  const std::string original = read_text(video);
+  const std::string original = read_text_file(video);
   const std::vector<Packet> packets = read_packets(video);
   std::int64_t lo = INT64_MAX, hi = 0;  // bytes of the packets between 7.5 s and 10 s
   for (const Packet& p : packets)
@@ -173,7 +169,7 @@ TEST(DamagedVideo, CorruptFramesAreNeverTrackedAndTheirRowIsMarked) {
       static_cast<long long>(*flagged.begin()));
 
   const auto [status, table] = testing::run_capturing_stdout(cmd + " 2>" + (dir / "log2").string());
-  const std::string log = read_text(dir / "log2");
+  const std::string log = read_text_file(dir / "log2");
   std::printf("%s", table.c_str());
   EXPECT_EQ(status, 3) << log;  // a number rests on damaged frames
 

@@ -17,6 +17,7 @@
 #include <map>
 
 #include "datasets/generate.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/detections.h"
 #include "pipeline/store/estimates.h"
@@ -28,11 +29,6 @@ namespace windbob {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 // recorded: the videos as a phone held upright and an editor's trim make
 // them (a 90 degree display rotation, an edit list hiding 0.7 s before and
@@ -64,7 +60,7 @@ void run_steady_campaign(bool recorded) {
   const std::string cmd = std::string(WINDBOB_BIN) + " run " + generated.manifest + " --store " +
                           store_path.string() + " --plain 2>" + (dir / "log").string();
   const auto [status, table] = windbob::testing::run_capturing_stdout(cmd);
-  ASSERT_EQ(status, 0) << read_text(dir / "log");
+  ASSERT_EQ(status, 0) << read_text_file(dir / "log");
   std::printf("%s", table.c_str());
 
   const auto db = store::Database::open_existing(store_path);

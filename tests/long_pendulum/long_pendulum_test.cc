@@ -15,6 +15,7 @@
 
 #include "datasets/generate.h"
 #include "datasets/profiles.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/kinematics.h"
 
@@ -22,11 +23,6 @@ namespace windbob {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 // Mean period from the upward zero crossings of θ − mean (linear interpolation).
 double period_s(const std::vector<double>& t, const std::vector<double>& theta) {
@@ -63,7 +59,7 @@ TEST(LongPendulum, PivotAboveTheFrameFromTheArcAndTheBallsSize) {
   const std::string cmd = std::string(WINDBOB_BIN) + " run " + generated.manifest + " --store " +
                           store_path.string() + " --until kinematics --plain 2>" +
                           (dir / "log").string();
-  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << read_text(dir / "log");
+  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << read_text_file(dir / "log");
 
   const auto db = store::Database::open_existing(store_path);
   const auto ref = store::get_reference(db, "free");

@@ -19,6 +19,7 @@
 #include <fstream>
 
 #include "datasets/generate.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/detections.h"
 #include "pipeline/store/estimates.h"
@@ -29,11 +30,6 @@ namespace windbob {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 int run(const std::string& cmd, const fs::path& log) {
   const int status = std::system((cmd + " >/dev/null 2>" + log.string()).c_str());
@@ -117,7 +113,8 @@ class ResourceFaults : public ::testing::Test {
     spec.runs = runs;
     manifest_ = synth::generate_campaign(spec, (dir_ / "campaign").string()).manifest;
     store_ = (dir_ / "disk" / "s.sqlite").string();
-    ASSERT_EQ(run(driver() + " --until kinematics", dir_ / "log0"), 0) << read_text(dir_ / "log0");
+    ASSERT_EQ(run(driver() + " --until kinematics", dir_ / "log0"), 0)
+        << read_text_file(dir_ / "log0");
     before_ = snapshot(store::Database::open_existing(store_));
     ASSERT_GT(before_.rows.size(), 400u);
   }
@@ -136,7 +133,7 @@ class ResourceFaults : public ::testing::Test {
       EXPECT_EQ(db.integrity_check(), "ok");
       EXPECT_TRUE(snapshot(db) == before_) << "the earlier stages' rows changed";
     }
-    EXPECT_EQ(run(driver(), dir_ / "log_rerun"), 0) << read_text(dir_ / "log_rerun");
+    EXPECT_EQ(run(driver(), dir_ / "log_rerun"), 0) << read_text_file(dir_ / "log_rerun");
     const auto db = store::Database::open_existing(store_);
     // t50: four planar methods and three 3-D ones (the synthetic manifest gives intrinsics).
     EXPECT_EQ(store::list_summaries(db).size(), 7u);
@@ -151,7 +148,7 @@ class ResourceFaults : public ::testing::Test {
 TEST_F(ResourceFaults, AFullDiskFailsTheStageNamingTheStoreAndKeepsWhatWasThere) {
   fill_disk(dir_ / "disk", 160 * 1024);
   const int status = run(driver(), dir_ / "log_full");
-  const std::string log = read_text(dir_ / "log_full");
+  const std::string log = read_text_file(dir_ / "log_full");
   std::printf("%s",
               log.substr(log.find("windbob run:") == std::string::npos ? 0
                                                                        : log.find("windbob run:"))
@@ -166,7 +163,7 @@ TEST_F(ResourceFaults, AFullDiskFailsTheStageNamingTheStoreAndKeepsWhatWasThere)
 TEST_F(ResourceFaults, AReadOnlyStoreIsRefusedNamingItAndStaysIntact) {
   ASSERT_TRUE(mount_->remount(true));
   const int status = run(driver(), dir_ / "log_ro");
-  const std::string log = read_text(dir_ / "log_ro");
+  const std::string log = read_text_file(dir_ / "log_ro");
   std::printf("%s", log.c_str());
   EXPECT_EQ(status, 2) << log;  // refused before any stage started
   EXPECT_NE(log.find(store_), std::string::npos) << log;
@@ -174,7 +171,7 @@ TEST_F(ResourceFaults, AReadOnlyStoreIsRefusedNamingItAndStaysIntact) {
   // A stage run on its own says the same.
   const int stage = run(std::string(WINDBOB_BIN_DIR) + "/windbob-summarize --store " + store_,
                         dir_ / "log_stage");
-  const std::string stage_log = read_text(dir_ / "log_stage");
+  const std::string stage_log = read_text_file(dir_ / "log_stage");
   std::printf("%s", stage_log.c_str());
   EXPECT_EQ(stage, 2) << stage_log;  // the same: nothing done
   EXPECT_NE(stage_log.find(store_), std::string::npos) << stage_log;

@@ -12,6 +12,7 @@
 #include <map>
 
 #include "datasets/generate.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/stage_runs.h"
 
@@ -19,11 +20,6 @@ namespace windbob {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 TEST(ConcurrentRuns, TheSecondWaitsForTheFirstAndFindsEverythingFresh) {
   const fs::path dir =
@@ -46,9 +42,9 @@ TEST(ConcurrentRuns, TheSecondWaitsForTheFirstAndFindsEverythingFresh) {
                              "/status1) & " + "sleep 0.5; " + run + " >" + d + "/out2 2>" + d +
                              "/log2; echo $? >" + d + "/status2; wait";
   ASSERT_EQ(std::system(script.c_str()), 0);
-  const std::string log1 = read_text(dir / "log1"), log2 = read_text(dir / "log2");
-  EXPECT_EQ(std::stoi(read_text(dir / "status1")), 0) << log1;
-  EXPECT_EQ(std::stoi(read_text(dir / "status2")), 0) << log2;
+  const std::string log1 = read_text_file(dir / "log1"), log2 = read_text_file(dir / "log2");
+  EXPECT_EQ(std::stoi(read_text_file(dir / "status1")), 0) << log1;
+  EXPECT_EQ(std::stoi(read_text_file(dir / "status2")), 0) << log2;
 
   // The second named the first while it waited, then skipped every stage.
   EXPECT_NE(log2.find("in use by pid "), std::string::npos) << log2;
@@ -68,8 +64,8 @@ TEST(ConcurrentRuns, TheSecondWaitsForTheFirstAndFindsEverythingFresh) {
             std::string::npos)
       << log2;
   // Both print the same table.
-  EXPECT_FALSE(read_text(dir / "out1").empty());
-  EXPECT_EQ(read_text(dir / "out1"), read_text(dir / "out2"));
+  EXPECT_FALSE(read_text_file(dir / "out1").empty());
+  EXPECT_EQ(read_text_file(dir / "out1"), read_text_file(dir / "out2"));
   fs::remove_all(dir);
 }
 

@@ -15,6 +15,7 @@
 #include <fstream>
 
 #include "datasets/generate.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/detections.h"
 #include "pipeline/store/estimates.h"
@@ -25,11 +26,6 @@ namespace windbob {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 TEST(SummaryWindow, ShortRunsAreSummarisedAfterTheRampMarkedAndCovered) {
   const fs::path dir = fs::temp_directory_path() / ("windbob_window_" + std::to_string(::getpid()));
@@ -51,7 +47,7 @@ TEST(SummaryWindow, ShortRunsAreSummarisedAfterTheRampMarkedAndCovered) {
   const std::string cmd = std::string(WINDBOB_BIN) + " run " + generated.manifest + " --store " +
                           store_path.string() + " --jobs 2 --plain 2>" + (dir / "log").string();
   const auto [status, table] = windbob::testing::run_capturing_stdout(cmd);
-  const std::string log = read_text(dir / "log");
+  const std::string log = read_text_file(dir / "log");
   ASSERT_EQ(status, 0) << log;
   std::printf("%s", table.c_str());
 

@@ -22,6 +22,7 @@
 #include "datasets/calibration_board.h"
 #include "datasets/generate.h"
 #include "pipeline/config/calibration_file.h"
+#include "pipeline/core/text_file.h"
 #include "pipeline/store/camera_pose.h"
 #include "pipeline/store/database.h"
 #include "pipeline/store/estimates.h"
@@ -33,11 +34,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDeg = 3.14159265358979323846 / 180;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 struct Tolerances {
   double tilt_deg, dir_deg, speed_rel;
@@ -92,7 +88,7 @@ std::vector<RunErrors> run_and_check(const synth::GeneratedCampaign& generated,
   const std::string cmd = std::string(WINDBOB_BIN) + " run " + manifest + " --store " +
                           store_path.string() + " --jobs 2 --plain 2>" + log.string();
   const auto [status, table] = windbob::testing::run_capturing_stdout(cmd);
-  EXPECT_EQ(status, 0) << read_text(log);
+  EXPECT_EQ(status, 0) << read_text_file(log);
   if (status != 0) return out;
   std::printf("%s", table.c_str());
   EXPECT_NE(table.find("direction (ekf_3d)"), std::string::npos) << table;
@@ -207,14 +203,14 @@ void check_through_lens(double scale, double run_s, double free_s, const Toleran
   const auto [cal_status, cal_out] = windbob::testing::run_capturing_stdout(
       std::string(WINDBOB_BIN) + " calibrate " + board_video.string() + " --out " +
       calibration.string() + " 2>" + (dir / "calibrate.log").string());
-  ASSERT_EQ(cal_status, 0) << read_text(dir / "calibrate.log");
+  ASSERT_EQ(cal_status, 0) << read_text_file(dir / "calibrate.log");
   std::printf("%s", cal_out.c_str());
   const auto cal = campaign::read_calibration_file(calibration.string());
   ASSERT_TRUE(cal.rms_px);
   std::printf("%s: calibration RMS reprojection error %.3f px\n", name.c_str(), *cal.rms_px);
   EXPECT_LE(*cal.rms_px, 0.3);
 
-  nlohmann::json manifest = nlohmann::json::parse(read_text(generated.manifest));
+  nlohmann::json manifest = nlohmann::json::parse(read_text_file(generated.manifest));
   manifest["camera"].erase("distortion");
   nlohmann::json handled = manifest, ignored = manifest;
   handled["camera"].erase("focal_px");
