@@ -39,8 +39,9 @@ class LibavSource : public FrameSource {
     stream_ = av_find_best_stream(fmt_.get(), AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
     if (stream_ < 0 || !codec)
       throw InputError(path, "", "no video stream with a decoder FFmpeg has");
-    ctx_ = avcodec_alloc_context3(codec);
-    avcodec_parameters_to_context(ctx_, fmt_->streams[stream_]->codecpar);
+    ctx_.reset(avcodec_alloc_context3(codec));
+    if (!ctx_) throw InputError(path, "", "out of memory for the decoder");
+    avcodec_parameters_to_context(ctx_.get(), fmt_->streams[stream_]->codecpar);
     ctx_->thread_count = opt.decoder_threads;
     ctx_->thread_type = FF_THREAD_FRAME | FF_THREAD_SLICE;
     // Hand out frames the decoder knows are damaged (flagged, not dropped), so
@@ -48,32 +49,28 @@ class LibavSource : public FrameSource {
     // codec carries them.
     ctx_->flags |= AV_CODEC_FLAG_OUTPUT_CORRUPT;
     ctx_->err_recognition |= AV_EF_CRCCHECK;  // the "err_detect" option
-    rc = avcodec_open2(ctx_, codec, nullptr);
+    rc = avcodec_open2(ctx_.get(), codec, nullptr);
     if (rc < 0)
       throw InputError(path, "",
                        "cannot open the " + std::string(codec->name) + " decoder (" +
                            av_error_string(rc) + ")");
     name_ = std::string("libav:") + codec->name;
     rotation_cw_deg_ = display_rotation_cw_deg(fmt_->streams[stream_], path);
-    frame_ = av_frame_alloc();
-    pkt_ = av_packet_alloc();
+    frame_.reset(av_frame_alloc());
+    pkt_.reset(av_packet_alloc());
+    if (!frame_ || !pkt_) throw InputError(path, "", "out of memory for the decoder");
   }
-  ~LibavSource() override {
-    av_frame_free(&frame_);
-    av_packet_free(&pkt_);
-    avcodec_free_context(&ctx_);
-    sws_freeContext(sws_);
-  }
+  ~LibavSource() override { sws_freeContext(sws_); }
 
   std::string name() const override { return name_; }
 
   bool next(YuvFrame& out) override {
     for (;;) {
-      const int rc = avcodec_receive_frame(ctx_, frame_);
+      const int rc = avcodec_receive_frame(ctx_.get(), frame_.get());
       if (rc == 0 && (frame_->flags & AV_FRAME_FLAG_DISCARD)) {
         // Hidden by the edit list; libavcodec drops these itself, and the
         // timeline leaves them out by the same flag.
-        av_frame_unref(frame_);
+        av_frame_unref(frame_.get());
         continue;
       }
       if (rc == 0) {
@@ -96,9 +93,9 @@ class LibavSource : public FrameSource {
       return;
     }
     for (;;) {
-      const int rc = av_read_frame(fmt_.get(), pkt_);
+      const int rc = av_read_frame(fmt_.get(), pkt_.get());
       if (rc == AVERROR_EOF) {
-        avcodec_send_packet(ctx_, nullptr);
+        avcodec_send_packet(ctx_.get(), nullptr);
         flushed_ = true;
         return;
       }
@@ -106,11 +103,11 @@ class LibavSource : public FrameSource {
         throw InputError(path_, "frame " + std::to_string(count_),
                          "read error (" + av_error_string(rc) + "): truncated or damaged file");
       if (pkt_->stream_index != stream_) {
-        av_packet_unref(pkt_);
+        av_packet_unref(pkt_.get());
         continue;
       }
-      const int sent = avcodec_send_packet(ctx_, pkt_);
-      av_packet_unref(pkt_);
+      const int sent = avcodec_send_packet(ctx_.get(), pkt_.get());
+      av_packet_unref(pkt_.get());
       // A damaged packet loses its frame(s): the track stage finds them missing
       // from the timeline and marks them corrupt.
       if (sent < 0 && sent != AVERROR_INVALIDDATA && sent != AVERROR(EAGAIN))
@@ -185,9 +182,9 @@ class LibavSource : public FrameSource {
   cv::Mat turned_y_, turned_u_, turned_v_;
   std::unique_ptr<AVFormatContext, FormatContextCloser> fmt_;
   int stream_ = -1;
-  AVCodecContext* ctx_ = nullptr;
-  AVFrame* frame_ = nullptr;
-  AVPacket* pkt_ = nullptr;
+  std::unique_ptr<AVCodecContext, CodecContextFree> ctx_;
+  std::unique_ptr<AVFrame, FrameFree> frame_;
+  std::unique_ptr<AVPacket, PacketFree> pkt_;
   SwsContext* sws_ = nullptr;
   cv::Mat y_, u_, v_;
   std::int64_t count_ = 0;

@@ -17,6 +17,17 @@ void init_libav_logging();
 struct FormatContextCloser {
   void operator()(AVFormatContext* c) const { avformat_close_input(&c); }
 };
+// Owners of libavcodec's objects, so a constructor that throws halfway frees
+// what it had allocated.
+struct CodecContextFree {
+  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
+};
+struct FrameFree {
+  void operator()(AVFrame* f) const { av_frame_free(&f); }
+};
+struct PacketFree {
+  void operator()(AVPacket* p) const { av_packet_free(&p); }
+};
 
 // How far a player turns the stored frames clockwise to show them upright: 0,
 // 90, 180 or 270 degrees, from the stream's display matrix (phones film
