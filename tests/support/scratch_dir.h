@@ -41,6 +41,7 @@ class ScratchDir {
   const std::filesystem::path& path() const { return path_; }
   // A file in it, as the string stores and stages take.
   std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string operator/(const std::string& name) const { return file(name); }
 
  private:
   std::filesystem::path path_;
