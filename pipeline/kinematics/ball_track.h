@@ -14,6 +14,7 @@ struct BallSample {
   double t_s = 0;
   bool seen = false;  // false: occluded / lost / rejected; x, y, radius unset
   double x_px = 0, y_px = 0, radius_px = 0;
+  double sigma_px = 0;  // the centre's 1σ from the tracker; 0: it gave none
 };
 
 struct RunTrack {

@@ -43,6 +43,7 @@ RunTrack load_track(const store::Database& db, const store::RunRecord& run) {
       s.x_px = *d.cx_px;
       s.y_px = *d.cy_px;
       s.radius_px = d.radius_px.value_or(0);
+      s.sigma_px = d.sigma_px.value_or(0);
     }
     t.samples.push_back(s);
   }
@@ -231,7 +232,7 @@ KinematicsStageOutcome run_kinematics_stage(const store::Database& db, const std
     for (const auto& s : k.samples) {
       rows.push_back({s.frame, s.t_s, finite(s.theta_rad), finite(s.theta_dot_rad_s),
                       finite(s.theta_ddot_rad_s2), finite(s.phi_rad), finite(s.p_m.x()),
-                      finite(s.p_m.y()), finite(s.p_m.z())});
+                      finite(s.p_m.y()), finite(s.p_m.z()), finite(s.sigma_theta_rad)});
       n_theta += std::isfinite(s.theta_rad);
     }
     nlohmann::json params = options_json(options);

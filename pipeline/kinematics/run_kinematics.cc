@@ -61,6 +61,25 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign
     ref.pivot_depth_m = solver->pivot_depth_m();
     ref.camera_centre_m = solver->camera_centre_m();
   }
+  // θ's 1σ at image point b: the centre's σ across the string over its length
+  // in pixels, and the pivot's covariance through θ = ∠(b − pivot) − ∠(rest −
+  // pivot), whose gradient in the pivot is e⊥(rest)/ℓ_rest − e⊥(b)/ℓ_b. The
+  // image-plane form serves with intrinsics too (the perspective solve changes
+  // it by the foreshortening only).
+  const Eigen::Matrix2d pivot_cov =
+      camera.pivot_fit ? camera.pivot_fit->pivot_cov_px2 : Eigen::Matrix2d::Zero();
+  const auto across = [](const Eigen::Vector2d& r) {
+    return Eigen::Vector2d(-r.y(), r.x()) / r.squaredNorm();  // e⊥ / ℓ
+  };
+  const Eigen::Vector2d rest_grad = across(ref.rest_px - camera.pivot_px);
+  const auto theta_sigma = [&](const BallSample& s) {
+    if (!(s.sigma_px > 0)) return kNaN;
+    const Eigen::Vector2d r = Eigen::Vector2d(s.x_px, s.y_px) - camera.pivot_px;
+    const double l = r.norm();
+    if (!(l > 0)) return kNaN;
+    const Eigen::Vector2d g = rest_grad - across(r);
+    return std::sqrt(s.sigma_px * s.sigma_px / (l * l) + g.dot(pivot_cov * g));
+  };
   std::vector<double> t, theta, phi;
   std::vector<Eigen::Vector3d> position(run.samples.size(), Eigen::Vector3d::Constant(kNaN));
   t.reserve(run.samples.size());
@@ -96,6 +115,7 @@ RunKinematics run_kinematics(const RunTrack& run, const CameraGeometry& campaign
     a.theta_ddot_rad_s2 = d.second[k];
     a.phi_rad = phi[k];
     a.p_m = position[k];
+    if (run.samples[k].seen) a.sigma_theta_rad = theta_sigma(run.samples[k]);
   }
   return out;
 }

@@ -44,6 +44,9 @@ struct AngleSample {
   std::int64_t frame = 0;
   double t_s = 0;
   double theta_rad = 0, theta_dot_rad_s = 0, theta_ddot_rad_s2 = 0, phi_rad = 0;  // NaN: none
+  // θ's 1σ: the centre's σ across the string, and the fitted pivot's (NaN
+  // where the tracker gave the centre none).
+  double sigma_theta_rad = std::numeric_limits<double>::quiet_NaN();
   Eigen::Vector3d p_m =
       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  // with intrinsics
 };

@@ -8,17 +8,20 @@ void replace_detections(const Database& db, const std::string& run_id,
                         const std::vector<Detection>& detections) {
   delete_run_rows(db, "detection", run_id);
   Statement ins =
-      prepare_insert(db, "detection", "run_id, frame, t_s, cx_px, cy_px, radius_px, score, status");
+      prepare_insert(db, "detection",
+                     "run_id, frame, t_s, cx_px, cy_px, radius_px, score, status, sigma_px");
   for (const Detection& d : detections)
-    ins.bind_all(run_id, d.frame, d.t_s, d.cx_px, d.cy_px, d.radius_px, d.score, d.status).run();
+    ins.bind_all(run_id, d.frame, d.t_s, d.cx_px, d.cy_px, d.radius_px, d.score, d.status,
+                 d.sigma_px)
+        .run();
 }
 
 std::vector<Detection> get_detections(const Database& db, const std::string& run_id) {
-  Statement st =
-      select_run_rows(db, "detection", "frame, t_s, cx_px, cy_px, radius_px, score, status", run_id,
-                      "ORDER BY frame");
+  Statement st = select_run_rows(db, "detection",
+                                 "frame, t_s, cx_px, cy_px, radius_px, score, status, sigma_px",
+                                 run_id, "ORDER BY frame");
   return st.all_rows<Detection>([&](Detection& d) {
-    st.read_all(d.frame, d.t_s, d.cx_px, d.cy_px, d.radius_px, d.score, d.status);
+    st.read_all(d.frame, d.t_s, d.cx_px, d.cy_px, d.radius_px, d.score, d.status, d.sigma_px);
   });
 }
 

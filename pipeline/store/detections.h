@@ -37,6 +37,9 @@ struct Detection {
   std::optional<double> cx_px, cy_px, radius_px;
   std::optional<double> score;  // detector confidence in [0, 1]
   std::string status = "lost";
+  // The centre's 1σ (px) from the tracker's own fit; none where its centre
+  // model gives none (the mask's centroid).
+  std::optional<double> sigma_px;
 };
 
 // Replaces a run's detections (call inside the track transaction).

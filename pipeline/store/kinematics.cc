@@ -11,14 +11,16 @@ constexpr const char* kReferenceColumns =
     "pivot_fit_rms_px, length_px, downwind_sign, pixels_per_m, pivot_sigma_x_px, "
     "pivot_sigma_y_px, pivot_cov_xy_px2, camera_shift_x_px, camera_shift_y_px, theta_scale_sigma";
 constexpr const char* kKinematicsColumns =
-    "frame, t_s, theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, phi_rad, x_m, y_m, z_m";
+    "frame, t_s, theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, phi_rad, x_m, y_m, z_m, "
+    "sigma_theta_rad";
 }  // namespace
 
 std::vector<TrackedBall> tracked_balls(const Database& db, const std::string& run_id) {
-  Statement st = select_run_rows(db, "detection", "frame, t_s, status, cx_px, cy_px, radius_px",
-                                 run_id, "ORDER BY frame");
+  Statement st =
+      select_run_rows(db, "detection", "frame, t_s, status, cx_px, cy_px, radius_px, sigma_px",
+                      run_id, "ORDER BY frame");
   return st.all_rows<TrackedBall>([&](TrackedBall& b) {
-    st.read_all(b.frame, b.t_s, b.status, b.cx_px, b.cy_px, b.radius_px);
+    st.read_all(b.frame, b.t_s, b.status, b.cx_px, b.cy_px, b.radius_px, b.sigma_px);
   });
 }
 
@@ -46,7 +48,7 @@ void replace_kinematics(const Database& db, const std::string& run_id,
   Statement ins = prepare_insert(db, "kinematics", std::string("run_id, ") + kKinematicsColumns);
   for (const auto& r : rows)
     ins.bind_all(run_id, r.frame, r.t_s, r.theta_rad, r.theta_dot_rad_s, r.theta_ddot_rad_s2,
-                 r.phi_rad, r.x_m, r.y_m, r.z_m)
+                 r.phi_rad, r.x_m, r.y_m, r.z_m, r.sigma_theta_rad)
         .run();
 }
 
@@ -54,7 +56,7 @@ std::vector<KinematicsRow> get_kinematics(const Database& db, const std::string&
   Statement st = select_run_rows(db, "kinematics", kKinematicsColumns, run_id, "ORDER BY frame");
   return st.all_rows<KinematicsRow>([&](KinematicsRow& r) {
     st.read_all(r.frame, r.t_s, r.theta_rad, r.theta_dot_rad_s, r.theta_ddot_rad_s2, r.phi_rad,
-                r.x_m, r.y_m, r.z_m);
+                r.x_m, r.y_m, r.z_m, r.sigma_theta_rad);
   });
 }
 

@@ -19,6 +19,7 @@ struct TrackedBall {
   double t_s = 0;
   std::string status;
   std::optional<double> cx_px, cy_px, radius_px;
+  std::optional<double> sigma_px;  // the centre's 1σ from the tracker, where it gave one
 };
 std::vector<TrackedBall> tracked_balls(const Database& db, const std::string& run_id);
 
@@ -47,6 +48,8 @@ struct KinematicsRow {
   std::optional<double> theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, phi_rad;
   // Schema 012: the ball's centre in the pivot frame (with camera intrinsics).
   std::optional<double> x_m, y_m, z_m;
+  // Schema 014: θ's 1σ from the centre's and the pivot's.
+  std::optional<double> sigma_theta_rad;
 };
 // Replaces a run's whole angle history (call inside the stage's transaction).
 void replace_kinematics(const Database& db, const std::string& run_id,

@@ -15,6 +15,7 @@ namespace windbob::vision {
 
 struct Blob {
   cv::Point2d centre_px;                  // image coordinates (pixel centres at integers)
+  std::optional<double> centre_sigma_px;  // its 1σ, where the centre model gives one
   double area_px = 0;                     // after hole filling
   double r_minor_px = 0, r_major_px = 0;  // 2 sqrt(eigenvalues of the second moments)
   double solidity = 0;                    // area / convex hull area

@@ -139,7 +139,10 @@ BallTracker::Found BallTracker::search_roi(const video::YuvFrame& frame, cv::Rec
     centre_.calibrate_in_flight(frame, *best, speed, radius_px_, background_);
   if (f.kind == Found::kBall && !params_.coverage_weighted_centre && centre_.calibrated()) {
     const WeightedCentre::Result c = centre_.centre(frame, *best, speed, radius_px_, background_);
-    if (c.centre_px) f.blob.centre_px = *c.centre_px;
+    if (c.centre_px) {
+      f.blob.centre_px = *c.centre_px;
+      f.blob.centre_sigma_px = c.sigma_px;
+    }
     if (c.ring_disturbed) f.kind = Found::kPartial;
   }
   if (f.kind == Found::kBall && params_.coverage_weighted_centre) {
@@ -207,6 +210,7 @@ store::Detection BallTracker::accept(std::int64_t frame, const Blob& b) {
   d.status = "ok";
   d.cx_px = b.centre_px.x;
   d.cy_px = b.centre_px.y;
+  d.sigma_px = b.centre_sigma_px;
   const bool blurred = b.elongation() >= params_.blur_elongation;
   d.radius_px = blurred ? b.r_minor_px : std::sqrt(b.mask_area_px / CV_PI);
   if (radius_px_ <= 0) {

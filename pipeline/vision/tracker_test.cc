@@ -136,6 +136,50 @@ TEST(TrackerTest, SubpixelCentreOnLosslessFramesIsUnbiasedByShadingAndBlur) {
   EXPECT_LT(e_cal.rms_px, 0.5 * e_mask.rms_px);
 }
 
+// The centre's σ is the scatter pixel noise gives it: a ball held still in
+// lossless frames, whose only change from frame to frame is the sensor noise,
+// scatters by the σ the tracker states, and twice the noise doubles both.
+TEST(TrackerTest, CentreSigmaIsTheScatterThePixelNoiseGives) {
+  ScratchDir dir;
+  double stated[2] = {0, 0}, scatter[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    ClipSpec s;
+    s.n_frames = 60;
+    s.radius_px = 14;
+    s.centre_px = [](double) { return cv::Point2d(320.3, 200.6); };
+    s.clutter = false;
+    s.noise_sigma = k == 0 ? 2 : 4;
+    s.seed = 5;
+    const std::string seq = dir / ("still" + std::to_string(k));
+    video::testing::write_png_sequence(s, seq);
+    const TrackResult r = track(seq, {}, TrackOptions{});
+    std::vector<double> x, y, sigma;
+    for (const auto& d : r.detections) {
+      ASSERT_EQ(d.status, "ok") << d.frame;
+      ASSERT_TRUE(d.sigma_px) << "no σ at frame " << d.frame;
+      x.push_back(*d.cx_px);
+      y.push_back(*d.cy_px);
+      sigma.push_back(*d.sigma_px);
+    }
+    const auto variance = [](const std::vector<double>& v) {
+      double m = 0, q = 0;
+      for (double a : v) m += a / v.size();
+      for (double a : v) q += (a - m) * (a - m) / (v.size() - 1);
+      return q;
+    };
+    double sq = 0;
+    for (double a : sigma) sq += a * a / sigma.size();
+    stated[k] = std::sqrt(sq);
+    scatter[k] = std::sqrt(0.5 * (variance(x) + variance(y)));
+    std::printf("[sigma] noise %.0f: stated σ %.4f px, scatter %.4f px (%zu frames)\n",
+                s.noise_sigma, stated[k], scatter[k], x.size());
+    // 60 frames give the scatter to about ±13 % (1σ, two axes pooled).
+    EXPECT_GT(stated[k], 0.65 * scatter[k]);
+    EXPECT_LT(stated[k], 1.5 * scatter[k]);
+  }
+  EXPECT_NEAR(stated[1] / stated[0], 2.0, 0.3);
+}
+
 TEST(TrackerTest, OccludedFramesAreFlaggedNeverInvented) {
   ScratchDir dir;
   ClipSpec s = swing();

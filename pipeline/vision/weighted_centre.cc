@@ -70,12 +70,13 @@ WeightedCentre::Result WeightedCentre::centre(const video::YuvFrame& frame, cons
   // background); each way has its own offset.
   const int rim = speed <= params_.rim_only_max_speed_radii * r ? 1 : 0;
   std::optional<cv::Point2d> c;
+  double sigma_px = 0;
   ring_disturbed_ = false;
   if (centre_bias_[rim])
-    if (const auto wc = raw(frame, b, speed, radius_px, scene, false, rim))
+    if (const auto wc = raw(frame, b, speed, radius_px, scene, false, rim, &sigma_px))
       c = *wc - *centre_bias_[rim];
   if (!c && alpha_bias_[rim])
-    if (const auto wc = raw(frame, b, speed, radius_px, scene, true, rim))
+    if (const auto wc = raw(frame, b, speed, radius_px, scene, true, rim, &sigma_px))
       c = *wc - *alpha_bias_[rim];
   Result out;
   out.ring_disturbed = ring_disturbed_;
@@ -83,6 +84,7 @@ WeightedCentre::Result WeightedCentre::centre(const video::YuvFrame& frame, cons
     // It moves the mask's centroid by what shading x blur biased it, no more.
     if (distance_px(*c, b.centre_px) <= std::max(1.0, 0.04 * r) + 0.03 * speed) {
       out.centre_px = *c;
+      out.sigma_px = sigma_px;
       ++frames_;
     } else {
       ++disagreed_;
@@ -166,7 +168,7 @@ void WeightedCentre::calibrate_in_flight(const video::YuvFrame& frame, const Blo
 std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, const Blob& b,
                                                double speed, double radius_px,
                                                const StaticBackground& scene, bool chroma_only,
-                                               bool rim_only) {
+                                               bool rim_only, double* sigma_px) {
   const double r = radius_px > 0 ? radius_px : b.r_minor_px;
   // A band around the mask: the mask's threshold cuts a blurred ball's faint
   // ends, so the band reaches past them; a ring around it for the background.
@@ -195,6 +197,11 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
   // and weakens the other alike), over the band; unclamped, so noise cancels.
   const double k = chroma_.luma_per_alpha > 0 ? params_.chroma_weight * chroma_.luma_per_alpha : 0;
   double m00 = 0, m10 = 0, m01 = 0;
+  // Each pixel's coverage variance v from the ring's pixel noise, and its
+  // moments: the centroid's variance is Σ v (x − x̄)² / m00² (unclamped
+  // coverage is linear in the pixels, so their noise adds).
+  double v0 = 0, v1x = 0, v2x = 0, v1y = 0, v2y = 0;
+  const double var_l = noise_l_ * noise_l_, var_a = noise_a_ * noise_a_;
   const double cx = outer.width / 2.0, cy = outer.height / 2.0;
   // Rim only: the mask's interior, 2 px in from its edge, counts as covered.
   static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
@@ -215,19 +222,24 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
       if (dp[x] > band) continue;
       const double B = blp[x], aB = bap[x];
       double w = ap[x] - aB;  // chroma alone: luma's background is cluttered
-      if (ip[x])
+      double v = var_a;
+      if (ip[x]) {
         w = 1;
-      else if (!chroma_only) {
+        v = 0;
+      } else if (!chroma_only) {
         const double den = B - k * aB;
         if (den >= 10) {
           w = (B - lp[x] + k * w) / den;
+          v = (var_l + k * k * var_a) / (den * den);
         } else if (from_static && std::abs(pBp[x]) >= 8) {
           // Luma cannot tell the ball from this background (nor its chroma
           // along the ball's): off the ball's chroma line, where the ball has
           // none, perp = (1 - c) pB, whatever the shading.
           w = 1 - pp[x] / pBp[x];
+          v = var_l / (pBp[x] * pBp[x]);  // perp's noise taken as luma's
         } else if (from_static && 1 - aB >= 0.3) {
           w /= 1 - aB;  // alpha = c + (1 - c) aB (the rim's shading aside)
+          v /= (1 - aB) * (1 - aB);
         } else {
           return std::nullopt;  // the ball barely stands out from this background
         }
@@ -235,10 +247,21 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
       m00 += w;
       m10 += w * (x - cx);
       m01 += w * (y - cy);
+      v0 += v;
+      v1x += v * (x - cx);
+      v2x += v * (x - cx) * (x - cx);
+      v1y += v * (y - cy);
+      v2y += v * (y - cy) * (y - cy);
     }
   }
   if (m00 < (chroma_only ? 0.1 : 0.2) * CV_PI * r * r) return std::nullopt;
-  return cv::Point2d(outer.x + cx + m10 / m00, outer.y + cy + m01 / m00);
+  const double xm = m10 / m00, ym = m01 / m00;
+  if (sigma_px) {
+    const double var_x = (v2x - 2 * xm * v1x + xm * xm * v0) / (m00 * m00);
+    const double var_y = (v2y - 2 * ym * v1y + ym * ym * v0) / (m00 * m00);
+    *sigma_px = std::sqrt(std::max(0.0, 0.5 * (var_x + var_y)));
+  }
+  return cv::Point2d(outer.x + cx + xm, outer.y + cy + ym);
 }
 
 bool WeightedCentre::static_background_under(const cv::Rect& outer, double band, double ring,
@@ -299,6 +322,8 @@ bool WeightedCentre::static_background_under(const cv::Rect& outer, double band,
         ring_disturbed_ = true;  // (most of the ring, even, unlike the still scene)
         return false;
       }
+      noise_l_ = res.rms_l;
+      noise_a_ = res.rms_a;
     } else {
       lim_l = std::max(6.0, 3 * mad(res_l_));
       lim_a = std::max(0.05, 3 * mad(res_a_));
@@ -347,6 +372,8 @@ bool WeightedCentre::background_planes(const cv::Rect& outer, double band, doubl
       if (n < 0.8 * n_ring || (!chroma_only && res.rms_l > params_.max_background_luma_rms) ||
           res.rms_a > params_.max_background_alpha_rms)
         return false;
+      noise_l_ = res.rms_l;
+      noise_a_ = res.rms_a;
     } else {
       // Outliers by the median absolute residual (an rms is dragged by them).
       lim_l = chroma_only ? 1e9 : std::max(6.0, 3 * mad(res_l_));

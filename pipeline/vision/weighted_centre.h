@@ -50,8 +50,12 @@ class WeightedCentre {
   // centroid by more than shading and blur can. ring_disturbed: something is
   // beside the ball that the still scene did not have (a hand), and may hide
   // part of it.
+  // sigma_px: the centre's 1σ from the pixel noise of the background model's
+  // ring, carried through the coverage to its centroid (the white part of its
+  // error only: shading, blur and the codec add slower errors).
   struct Result {
     std::optional<cv::Point2d> centre_px;
+    std::optional<double> sigma_px;
     bool ring_disturbed = false;
   };
   Result centre(const video::YuvFrame& frame, const Blob& b, double speed, double radius_px,
@@ -72,9 +76,10 @@ class WeightedCentre {
   // calibrated offset); nullopt when the background there is not smooth.
   // chroma_only: the chroma coverage alone (luma's background cluttered).
   // rim_only: the mask's interior counts as covered (an unblurred ball).
+  // sigma_px, when given, gets the centroid's 1σ (Result::sigma_px).
   std::optional<cv::Point2d> raw(const video::YuvFrame& frame, const Blob& b, double speed,
                                  double radius_px, const StaticBackground& scene, bool chroma_only,
-                                 bool rim_only);
+                                 bool rim_only, double* sigma_px = nullptr);
   // The background under the ball in w_bl_, w_ba_ (luma, alpha over outer):
   // from the learnt scene, or planes fitted to the ring (w_dist_ in (band,
   // band + ring]); false when neither holds there.
@@ -85,6 +90,9 @@ class WeightedCentre {
 
   ChromaModel chroma_;
   TrackerParams params_;
+  // The RMS of the ring's luma and alpha about the last background model:
+  // the pixel noise the coverage inherits.
+  double noise_l_ = 0, noise_a_ = 0;
   // Calibrated offsets of either, [1] with the rim only.
   std::optional<cv::Point2d> centre_bias_[2], alpha_bias_[2];
   bool calibrated_ = false;
