@@ -8,6 +8,10 @@ namespace windbob::estimate {
 
 bool AngleHistory::has_theta(std::size_t k) const { return std::isfinite(theta_rad[k]); }
 
+double AngleHistory::sigma_theta(std::size_t k) const {
+  return k < sigma_theta_rad.size() ? sigma_theta_rad[k] : std::numeric_limits<double>::quiet_NaN();
+}
+
 void AngleHistory::validate(bool need_rates) const {
   const std::size_t n = t_s.size();
   auto check = [&](const std::vector<double>& v, const char* name) {
@@ -19,6 +23,7 @@ void AngleHistory::validate(bool need_rates) const {
   if (frame.size() != n)
     throw std::invalid_argument("angle history: frame and t_s differ in length");
   check(theta_rad, "theta_rad");
+  if (!sigma_theta_rad.empty()) check(sigma_theta_rad, "sigma_theta_rad");
   if (need_rates) {
     check(theta_dot_rad_s, "theta_dot_rad_s");
     check(theta_ddot_rad_s2, "theta_ddot_rad_s2");

@@ -17,6 +17,11 @@ struct AngleHistory {
   std::vector<double> theta_rad;
   std::vector<double> theta_dot_rad_s;    // needed by `dynamic` only
   std::vector<double> theta_ddot_rad_s2;  // needed by `dynamic` only
+  // θ's 1σ from tracking, per frame (kinematics' sigma_theta_rad); empty, or
+  // NaN at a frame, where there is none. The EKF's R never goes below the
+  // run's measured noise, whatever this says.
+  std::vector<double> sigma_theta_rad;
+  double sigma_theta(std::size_t k) const;  // NaN where there is none
 
   std::size_t size() const { return t_s.size(); }
   bool has_theta(std::size_t k) const;

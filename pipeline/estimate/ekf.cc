@@ -104,8 +104,12 @@ EkfPass run_ekf(const model::ParamsD& params, const AngleHistory& h, const EkfOp
     step.x_pred = x;
     step.P_pred = P;
     if (h.has_theta(k)) {
+      // The frame's own σ where the tracker says it is worse than the run's.
+      const double sk = h.sigma_theta(k);
+      const double Rk = std::isfinite(sk) && sk * sk > R ? sk * sk : R;
+      pass.frames_above_floor += Rk > R;
       const double innovation = h.theta_rad[k] - x(0);
-      const double S = P(0, 0) + R;
+      const double S = P(0, 0) + Rk;
       step.innovation_rad = innovation;
       step.innovation_sigma_rad = std::sqrt(S);
       if (o.gate_sigma > 0 && std::abs(innovation) > o.gate_sigma * std::sqrt(S) &&
@@ -119,7 +123,7 @@ EkfPass run_ekf(const model::ParamsD& params, const AngleHistory& h, const EkfOp
         x += K * innovation;
         Matrix3 IKH = Matrix3::Identity();
         IKH.col(0) -= K;
-        P = IKH * P * IKH.transpose() + R * K * K.transpose();
+        P = IKH * P * IKH.transpose() + Rk * K * K.transpose();
         step.measured = true;
       }
     } else {

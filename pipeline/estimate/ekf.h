@@ -8,6 +8,7 @@
 // without a ball is predicted through, never measured.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,9 @@ struct EkfPass {
   double measurement_noise_rad = 0;
   std::string measurement_noise_source;  // given | still start | whole run | moving ball | floor
   double measurement_noise_still_rad = 0, measurement_noise_moving_rad = 0;  // the candidates
+  // Frames whose own σ (AngleHistory::sigma_theta_rad) exceeded the run's
+  // measurement noise, and so were weighted by it instead.
+  std::int64_t frames_above_floor = 0;
   EkfOptions options;
 };
 

@@ -285,6 +285,43 @@ TEST(Ekf, GateRejectsATrackingGlitch) {
   EXPECT_NEAR(f.wind_m_s[401], run.true_wind_m_s[401], 0.05);
 }
 
+// A stretch the tracker itself calls poor (its σ far above the run's noise)
+// is weighted by that σ: the wind is hardly pulled by the stretch's error,
+// where without it the filter follows the error into the wind.
+TEST(Ekf, FramesWithTheirOwnLargerSigmaAreWeightedByIt) {
+  SimulationSpec spec;
+  spec.wind = reference::ramped_wind({3.0, 0}, 2.0, 1.0);
+  spec.duration_s = 20;
+  spec.theta_noise_rad = kNoise;
+  SimulatedRun run = simulate_history(spec);
+  const std::size_t begin = 400, end = 430;  // a second of poor frames
+  const double bias_rad = 0.01, poor_sigma_rad = 0.02;
+  AngleHistory poor = run.history;
+  for (std::size_t k = begin; k < end; ++k) poor.theta_rad[k] += bias_rad;
+  const WindSeries unweighted = ekf_wind(poor, run_ekf(spec.params, poor, {}));
+  poor.sigma_theta_rad.assign(poor.size(), std::nan(""));
+  for (std::size_t k = begin; k < end; ++k) poor.sigma_theta_rad[k] = poor_sigma_rad;
+  const EkfPass pass = run_ekf(spec.params, poor, {});
+  EXPECT_EQ(pass.frames_above_floor, static_cast<std::int64_t>(end - begin));
+  const WindSeries weighted = ekf_wind(poor, pass);
+  const WindSeries plain = ekf_wind(run.history, run_ekf(spec.params, run.history, {}));
+  // How far the stretch pulled the wind from the filter that never saw it.
+  const double pull_unweighted = std::abs(unweighted.wind_m_s[end] - plain.wind_m_s[end]);
+  const double pull_weighted = std::abs(weighted.wind_m_s[end] - plain.wind_m_s[end]);
+  std::printf("[per-frame R] wind pulled by the poor stretch: %.4f m/s unweighted, %.4f weighted\n",
+              pull_unweighted, pull_weighted);
+  EXPECT_GT(pull_unweighted, 0.02);
+  EXPECT_LT(pull_weighted, 0.1 * pull_unweighted);
+  // A σ below the run's own noise changes nothing: R has that floor.
+  AngleHistory fine = run.history;
+  fine.sigma_theta_rad.assign(fine.size(), 0.1 * kNoise);
+  const EkfPass floor_pass = run_ekf(spec.params, fine, {});
+  EXPECT_EQ(floor_pass.frames_above_floor, 0);
+  const WindSeries floored = ekf_wind(fine, floor_pass);
+  for (std::size_t k = 0; k < plain.size(); k += 50)
+    EXPECT_EQ(plain.wind_m_s[k], floored.wind_m_s[k]);
+}
+
 TEST(Ekf, NoMeasuredFrameIsAnError) {
   AngleHistory h;
   h.frame = {0, 1};

@@ -100,6 +100,7 @@ AngleHistory history_from_rows(const std::vector<store::KinematicsRow>& rows) {
     h.theta_rad.push_back(r.theta_rad.value_or(nan));
     h.theta_dot_rad_s.push_back(r.theta_dot_rad_s.value_or(nan));
     h.theta_ddot_rad_s2.push_back(r.theta_ddot_rad_s2.value_or(nan));
+    h.sigma_theta_rad.push_back(r.sigma_theta_rad.value_or(nan));
   }
   return h;
 }
@@ -114,6 +115,7 @@ RunEstimates estimate_run(const model::ParamsD& P, const AngleHistory& h,
   r.measurement_noise_source = pass.measurement_noise_source;
   r.measurement_noise_still_rad = pass.measurement_noise_still_rad;
   r.measurement_noise_moving_rad = pass.measurement_noise_moving_rad;
+  r.ekf_frames_above_floor = pass.frames_above_floor;
   r.ekf_mean_nis = mean_nis(pass);
   // The frames mean_nis averages (its second half's measured ones), for the
   // χ² band of a consistent filter (summary/quality.h).
@@ -178,6 +180,7 @@ std::int64_t store_run_estimates(const store::Database& db, const std::string& r
     ekf_options["ekf"][key] = finite_or_null(v);
   ekf_options["ekf"]["mean_nis"] = finite_or_null(est.ekf_mean_nis);
   ekf_options["ekf"]["nis_samples"] = est.ekf_nis_samples;
+  ekf_options["ekf"]["frames_above_floor"] = est.ekf_frames_above_floor;
   std::int64_t n_outliers_dynamic = 0;
   for (const WindSeries* s : {&est.equilibrium, &est.dynamic, &est.ekf, &est.ekf_smoothed}) {
     const bool ekf = s->method == "ekf" || s->method == "ekf_smoothed";

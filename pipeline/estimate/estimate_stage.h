@@ -47,8 +47,9 @@ struct RunEstimates {
   double measurement_noise_rad = 0;  // what the EKF used
   std::string measurement_noise_source;
   double measurement_noise_still_rad = 0, measurement_noise_moving_rad = 0;
-  double ekf_mean_nis = 0;           // mean_nis of its pass
-  std::int64_t ekf_nis_samples = 0;  // the measured frames that mean is over
+  std::int64_t ekf_frames_above_floor = 0;  // weighted by their own larger σ (EkfPass)
+  double ekf_mean_nis = 0;                  // mean_nis of its pass
+  std::int64_t ekf_nis_samples = 0;         // the measured frames that mean is over
 };
 
 // The methods' settings as estimate_info and the freshness hash record them.
