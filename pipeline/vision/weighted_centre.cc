@@ -201,7 +201,11 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
   // moments: the centroid's variance is Σ v (x − x̄)² / m00² (unclamped
   // coverage is linear in the pixels, so their noise adds).
   double v0 = 0, v1x = 0, v2x = 0, v1y = 0, v2y = 0;
-  const double var_l = noise_l_ * noise_l_, var_a = noise_a_ * noise_a_;
+  // A chroma sample serves 2^(shift_x + shift_y) pixels, whose coverages share
+  // its noise: counted as independent per pixel, that noise would average away
+  // faster than it does.
+  const double var_l = noise_l_ * noise_l_,
+               var_a = noise_a_ * noise_a_ * (1 << (frame.chroma_shift_x + frame.chroma_shift_y));
   const double cx = outer.width / 2.0, cy = outer.height / 2.0;
   // Rim only: the mask's interior, 2 px in from its edge, counts as covered.
   static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
