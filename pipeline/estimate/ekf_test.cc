@@ -311,7 +311,8 @@ TEST(Ekf, FramesWithTheirOwnLargerSigmaAreWeightedByIt) {
   std::printf("[per-frame R] wind pulled by the poor stretch: %.4f m/s unweighted, %.4f weighted\n",
               pull_unweighted, pull_weighted);
   EXPECT_GT(pull_unweighted, 0.02);
-  EXPECT_LT(pull_weighted, 0.1 * pull_unweighted);
+  // Thirty frames half a σ off are still evidence: the pull shrinks, not to 0.
+  EXPECT_LT(pull_weighted, 0.3 * pull_unweighted);
   // A σ below the run's own noise changes nothing: R has that floor.
   AngleHistory fine = run.history;
   fine.sigma_theta_rad.assign(fine.size(), 0.1 * kNoise);

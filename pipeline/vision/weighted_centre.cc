@@ -27,13 +27,14 @@ void for_each_ring_pixel(const cv::Mat& dist, double band, double ring, F&& f) {
 // every residual's size too (for the limits of a second pass).
 struct RingResiduals {
   double rms_l = 0, rms_a = 0;
+  double cov_la = 0;  // luma and alpha share their noise (both come from the same RGB)
 };
 template <class Predict>
 RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, const cv::Mat& luma,
                              const cv::Mat& alpha, Predict&& predict, double lim_l, double lim_a,
                              std::vector<float>* res_l = nullptr,
                              std::vector<float>* res_a = nullptr) {
-  double sq_l = 0, sq_a = 0;
+  double sq_l = 0, sq_a = 0, la = 0;
   int k = 0;
   if (res_l) res_l->clear();
   if (res_a) res_a->clear();
@@ -45,9 +46,11 @@ RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, cons
     if (std::abs(dl) > lim_l || std::abs(da) > lim_a) return;
     sq_l += dl * dl;
     sq_a += da * da;
+    la += dl * da;
     ++k;
   });
-  return {std::sqrt(sq_l / std::max(1, k)), std::sqrt(sq_a / std::max(1, k))};
+  const double n = std::max(1, k);
+  return {std::sqrt(sq_l / n), std::sqrt(sq_a / n), la / n};
 }
 
 // Robust spread of residuals: 1.4826 × their median absolute value (reorders v).
@@ -204,8 +207,9 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
   // A chroma sample serves 2^(shift_x + shift_y) pixels, whose coverages share
   // its noise: counted as independent per pixel, that noise would average away
   // faster than it does.
-  const double var_l = noise_l_ * noise_l_,
-               var_a = noise_a_ * noise_a_ * (1 << (frame.chroma_shift_x + frame.chroma_shift_y));
+  const int chroma_pixels = 1 << (frame.chroma_shift_x + frame.chroma_shift_y);
+  const double var_l = noise_l_ * noise_l_, var_a = noise_a_ * noise_a_ * chroma_pixels,
+               cov_la = noise_la_ * chroma_pixels;
   const double cx = outer.width / 2.0, cy = outer.height / 2.0;
   // Rim only: the mask's interior, 2 px in from its edge, counts as covered.
   static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
@@ -234,7 +238,7 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
         const double den = B - k * aB;
         if (den >= 10) {
           w = (B - lp[x] + k * w) / den;
-          v = (var_l + k * k * var_a) / (den * den);
+          v = (var_l + k * k * var_a - 2 * k * cov_la) / (den * den);
         } else if (from_static && std::abs(pBp[x]) >= 8) {
           // Luma cannot tell the ball from this background (nor its chroma
           // along the ball's): off the ball's chroma line, where the ball has
@@ -328,6 +332,7 @@ bool WeightedCentre::static_background_under(const cv::Rect& outer, double band,
       }
       noise_l_ = res.rms_l;
       noise_a_ = res.rms_a;
+      noise_la_ = res.cov_la;
     } else {
       lim_l = std::max(6.0, 3 * mad(res_l_));
       lim_a = std::max(0.05, 3 * mad(res_a_));
@@ -378,6 +383,7 @@ bool WeightedCentre::background_planes(const cv::Rect& outer, double band, doubl
         return false;
       noise_l_ = res.rms_l;
       noise_a_ = res.rms_a;
+      noise_la_ = res.cov_la;
     } else {
       // Outliers by the median absolute residual (an rms is dragged by them).
       lim_l = chroma_only ? 1e9 : std::max(6.0, 3 * mad(res_l_));
