@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "pipeline/store/kinematics.h"
 #include "pipeline/store/runs.h"
 
 namespace windbob::store {
@@ -29,6 +30,7 @@ TEST(DetectionsTest, RoundTripKeepsMissingCentresNullAndReplaces) {
     dets[0].radius_px = 7.75;
     dets[0].score = 0.9;
     dets[0].status = "ok";
+    dets[0].sigma_px = 0.0125;
     dets[1].status = "occluded";
     replace_detections(db, "r1", dets);
     replace_detections(db, "r1", dets);  // a rerun replaces, never appends
@@ -36,6 +38,20 @@ TEST(DetectionsTest, RoundTripKeepsMissingCentresNullAndReplaces) {
     ASSERT_EQ(got.size(), 3u);
     EXPECT_DOUBLE_EQ(*got[0].cx_px, 10.25);
     EXPECT_DOUBLE_EQ(*got[0].radius_px, 7.75);
+    EXPECT_DOUBLE_EQ(*got[0].sigma_px, 0.0125);
+    EXPECT_FALSE(got[1].sigma_px.has_value());
+    // Kinematics reads the centre's σ with the centre.
+    const auto balls = tracked_balls(db, "r1");
+    ASSERT_EQ(balls.size(), 3u);
+    EXPECT_DOUBLE_EQ(*balls[0].sigma_px, 0.0125);
+    EXPECT_FALSE(balls[2].sigma_px.has_value());
+    replace_kinematics(db, "r1",
+                       {{.frame = 0, .t_s = 0, .theta_rad = 0.1, .sigma_theta_rad = 2e-5},
+                        {.frame = 1, .t_s = 1 / 30.0}});
+    const auto k = get_kinematics(db, "r1");
+    ASSERT_EQ(k.size(), 2u);
+    EXPECT_DOUBLE_EQ(*k[0].sigma_theta_rad, 2e-5);
+    EXPECT_FALSE(k[1].sigma_theta_rad.has_value());
     EXPECT_EQ(got[1].status, "occluded");
     EXPECT_FALSE(got[1].cx_px.has_value());
     EXPECT_EQ(got[2].status, "lost");
