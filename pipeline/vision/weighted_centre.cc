@@ -28,6 +28,9 @@ void for_each_ring_pixel(const cv::Mat& dist, double band, double ring, F&& f) {
 struct RingResiduals {
   double rms_l = 0, rms_a = 0;
   double cov_la = 0;  // luma and alpha share their noise (both come from the same RGB)
+  // Correlation of neighbouring pixels' residuals (a codec's blocks and
+  // smoothing spread its noise over several pixels), luma and alpha.
+  double rho_l = 0, rho_a = 0;
 };
 template <class Predict>
 RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, const cv::Mat& luma,
@@ -50,7 +53,33 @@ RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, cons
     ++k;
   });
   const double n = std::max(1, k);
-  return {std::sqrt(sq_l / n), std::sqrt(sq_a / n), la / n};
+  RingResiduals out{std::sqrt(sq_l / n), std::sqrt(sq_a / n), la / n};
+  // Lag-one products of the ring's pairs of right and lower neighbours.
+  const auto in_ring = [&](int x, int y) {
+    if (x >= dist.cols || y >= dist.rows) return false;
+    const float d = dist.at<float>(y, x);
+    return d > band && d <= band + ring;
+  };
+  const auto residual = [&](int x, int y, cv::Vec2d* r) {
+    const cv::Vec2d p = predict(x, y);
+    *r = cv::Vec2d(luma.at<float>(y, x) - p[0], alpha.at<float>(y, x) - p[1]);
+    return std::abs((*r)[0]) <= lim_l && std::abs((*r)[1]) <= lim_a;
+  };
+  double pl = 0, pa = 0;
+  int pairs = 0;
+  for_each_ring_pixel(dist, band, ring, [&](int x, int y) {
+    cv::Vec2d r0, r1;
+    if (!residual(x, y, &r0)) return;
+    for (const cv::Point next : {cv::Point(x + 1, y), cv::Point(x, y + 1)})
+      if (in_ring(next.x, next.y) && residual(next.x, next.y, &r1)) {
+        pl += r0[0] * r1[0];
+        pa += r0[1] * r1[1];
+        ++pairs;
+      }
+  });
+  if (pairs > 0 && sq_l > 0) out.rho_l = (pl / pairs) / (sq_l / n);
+  if (pairs > 0 && sq_a > 0) out.rho_a = (pa / pairs) / (sq_a / n);
+  return out;
 }
 
 // Robust spread of residuals: 1.4826 × their median absolute value (reorders v).
@@ -207,9 +236,20 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
   // A chroma sample serves 2^(shift_x + shift_y) pixels, whose coverages share
   // its noise: counted as independent per pixel, that noise would average away
   // faster than it does.
-  const int chroma_pixels = 1 << (frame.chroma_shift_x + frame.chroma_shift_y);
-  const double var_l = noise_l_ * noise_l_, var_a = noise_a_ * noise_a_ * chroma_pixels,
-               cov_la = noise_la_ * chroma_pixels;
+  // Neighbours whose noise is alike add it coherently: over a region much
+  // larger than the correlation, exponential correlation ρ per pixel scales a
+  // sum's variance by ((1 + ρ) / (1 − ρ))² (ρ capped at 0.6: 16×). A chroma
+  // sample's noise is shared by the 2^(shift_x + shift_y) pixels it serves at
+  // the least.
+  const auto spread = [](double rho) {
+    const double r = std::clamp(rho, 0.0, 0.6);
+    return std::pow((1 + r) / (1 - r), 2);
+  };
+  const double f_l = spread(noise_rho_l_),
+               f_a = std::max<double>(spread(noise_rho_a_),
+                                      1 << (frame.chroma_shift_x + frame.chroma_shift_y));
+  const double var_l = noise_l_ * noise_l_ * f_l, var_a = noise_a_ * noise_a_ * f_a,
+               cov_la = noise_la_ * std::sqrt(f_l * f_a);
   const double cx = outer.width / 2.0, cy = outer.height / 2.0;
   // Rim only: the mask's interior, 2 px in from its edge, counts as covered.
   static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
@@ -333,6 +373,8 @@ bool WeightedCentre::static_background_under(const cv::Rect& outer, double band,
       noise_l_ = res.rms_l;
       noise_a_ = res.rms_a;
       noise_la_ = res.cov_la;
+      noise_rho_l_ = res.rho_l;
+      noise_rho_a_ = res.rho_a;
     } else {
       lim_l = std::max(6.0, 3 * mad(res_l_));
       lim_a = std::max(0.05, 3 * mad(res_a_));
@@ -384,6 +426,8 @@ bool WeightedCentre::background_planes(const cv::Rect& outer, double band, doubl
       noise_l_ = res.rms_l;
       noise_a_ = res.rms_a;
       noise_la_ = res.cov_la;
+      noise_rho_l_ = res.rho_l;
+      noise_rho_a_ = res.rho_a;
     } else {
       // Outliers by the median absolute residual (an rms is dragged by them).
       lim_l = chroma_only ? 1e9 : std::max(6.0, 3 * mad(res_l_));

@@ -93,6 +93,7 @@ class WeightedCentre {
   // The RMS of the ring's luma and alpha about the last background model:
   // the pixel noise the coverage inherits.
   double noise_l_ = 0, noise_a_ = 0, noise_la_ = 0;  // the last of their covariance
+  double noise_rho_l_ = 0, noise_rho_a_ = 0;         // neighbours' correlation
   // Calibrated offsets of either, [1] with the rim only.
   std::optional<cv::Point2d> centre_bias_[2], alpha_bias_[2];
   bool calibrated_ = false;
