@@ -24,7 +24,8 @@ void for_each_ring_pixel(const cv::Mat& dist, double band, double ring, F&& f) {
 
 // The ring's luma and alpha about a background model (predict(x, y) → their
 // values there): RMS of the residuals within the limits; with res_l and res_a,
-// every residual's size too (for the limits of a second pass).
+// every residual's size too (for the limits of a second pass); with
+// correlation, how alike neighbouring residuals are.
 struct RingResiduals {
   double rms_l = 0, rms_a = 0;
   double cov_la = 0;  // luma and alpha share their noise (both come from the same RGB)
@@ -36,7 +37,7 @@ template <class Predict>
 RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, const cv::Mat& luma,
                              const cv::Mat& alpha, Predict&& predict, double lim_l, double lim_a,
                              std::vector<float>* res_l = nullptr,
-                             std::vector<float>* res_a = nullptr) {
+                             std::vector<float>* res_a = nullptr, bool correlation = false) {
   double sq_l = 0, sq_a = 0, la = 0;
   int k = 0;
   if (res_l) res_l->clear();
@@ -54,6 +55,7 @@ RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, cons
   });
   const double n = std::max(1, k);
   RingResiduals out{std::sqrt(sq_l / n), std::sqrt(sq_a / n), la / n};
+  if (!correlation) return out;
   // Lag-one products of the ring's pairs of right and lower neighbours.
   const auto in_ring = [&](int x, int y) {
     if (x >= dist.cols || y >= dist.rows) return false;
@@ -233,9 +235,6 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
   // moments: the centroid's variance is Σ v (x − x̄)² / m00² (unclamped
   // coverage is linear in the pixels, so their noise adds).
   double v0 = 0, v1x = 0, v2x = 0, v1y = 0, v2y = 0;
-  // A chroma sample serves 2^(shift_x + shift_y) pixels, whose coverages share
-  // its noise: counted as independent per pixel, that noise would average away
-  // faster than it does.
   // Neighbours whose noise is alike add it coherently: over a region much
   // larger than the correlation, exponential correlation ρ per pixel scales a
   // sum's variance by ((1 + ρ) / (1 − ρ))² (ρ capped at 0.6: 16×). A chroma
@@ -363,7 +362,7 @@ bool WeightedCentre::static_background_under(const cv::Rect& outer, double band,
     g = s_lb / s_bb;
     const RingResiduals res =
         ring_residuals(w_dist_, band, ring, w_luma_, A, model, lim_l, lim_a,
-                       pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr);
+                       pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr, pass == 1);
     if (pass == 1) {
       if (res.rms_l > params_.max_background_luma_rms ||
           res.rms_a > params_.max_background_alpha_rms) {
@@ -417,7 +416,7 @@ bool WeightedCentre::background_planes(const cv::Rect& outer, double band, doubl
       return false;
     const RingResiduals res =
         ring_residuals(w_dist_, band, ring, w_luma_, A, planes, lim_l, lim_a,
-                       pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr);
+                       pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr, pass == 1);
     if (pass == 1) {
       // Cluttered: the planes say nothing about what is under the ball.
       if (n < 0.8 * n_ring || (!chroma_only && res.rms_l > params_.max_background_luma_rms) ||
