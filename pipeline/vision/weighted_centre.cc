@@ -26,13 +26,7 @@ void for_each_ring_pixel(const cv::Mat& dist, double band, double ring, F&& f) {
 // values there): RMS of the residuals within the limits; with res_l and res_a,
 // every residual's size too (for the limits of a second pass); with
 // correlation, how alike neighbouring residuals are.
-struct RingResiduals {
-  double rms_l = 0, rms_a = 0;
-  double cov_la = 0;  // luma and alpha share their noise (both come from the same RGB)
-  // Correlation of neighbouring pixels' residuals (a codec's blocks and
-  // smoothing spread its noise over several pixels), luma and alpha.
-  double rho_l = 0, rho_a = 0;
-};
+using RingResiduals = RingNoise;
 template <class Predict>
 RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, const cv::Mat& luma,
                              const cv::Mat& alpha, Predict&& predict, double lim_l, double lim_a,
@@ -244,11 +238,11 @@ std::optional<cv::Point2d> WeightedCentre::raw(const video::YuvFrame& frame, con
     const double r = std::clamp(rho, 0.0, 0.6);
     return std::pow((1 + r) / (1 - r), 2);
   };
-  const double f_l = spread(noise_rho_l_),
-               f_a = std::max<double>(spread(noise_rho_a_),
+  const double f_l = spread(noise_.rho_l),
+               f_a = std::max<double>(spread(noise_.rho_a),
                                       1 << (frame.chroma_shift_x + frame.chroma_shift_y));
-  const double var_l = noise_l_ * noise_l_ * f_l, var_a = noise_a_ * noise_a_ * f_a,
-               cov_la = noise_la_ * std::sqrt(f_l * f_a);
+  const double var_l = noise_.rms_l * noise_.rms_l * f_l, var_a = noise_.rms_a * noise_.rms_a * f_a,
+               cov_la = noise_.cov_la * std::sqrt(f_l * f_a);
   const double cx = outer.width / 2.0, cy = outer.height / 2.0;
   // Rim only: the mask's interior, 2 px in from its edge, counts as covered.
   static const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5});
@@ -369,11 +363,7 @@ bool WeightedCentre::static_background_under(const cv::Rect& outer, double band,
         ring_disturbed_ = true;  // (most of the ring, even, unlike the still scene)
         return false;
       }
-      noise_l_ = res.rms_l;
-      noise_a_ = res.rms_a;
-      noise_la_ = res.cov_la;
-      noise_rho_l_ = res.rho_l;
-      noise_rho_a_ = res.rho_a;
+      noise_ = res;
     } else {
       lim_l = std::max(6.0, 3 * mad(res_l_));
       lim_a = std::max(0.05, 3 * mad(res_a_));
@@ -422,11 +412,7 @@ bool WeightedCentre::background_planes(const cv::Rect& outer, double band, doubl
       if (n < 0.8 * n_ring || (!chroma_only && res.rms_l > params_.max_background_luma_rms) ||
           res.rms_a > params_.max_background_alpha_rms)
         return false;
-      noise_l_ = res.rms_l;
-      noise_a_ = res.rms_a;
-      noise_la_ = res.cov_la;
-      noise_rho_l_ = res.rho_l;
-      noise_rho_a_ = res.rho_a;
+      noise_ = res;
     } else {
       // Outliers by the median absolute residual (an rms is dragged by them).
       lim_l = chroma_only ? 1e9 : std::max(6.0, 3 * mad(res_l_));

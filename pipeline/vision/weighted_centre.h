@@ -21,6 +21,15 @@
 
 namespace windbob::vision {
 
+// The residuals of the ring around the ball about a background model.
+struct RingNoise {
+  double rms_l = 0, rms_a = 0;  // luma, alpha
+  double cov_la = 0;            // they share their noise (both come from the same RGB)
+  // Correlation of neighbouring pixels' residuals (a codec's blocks and
+  // smoothing spread its noise over several pixels).
+  double rho_l = 0, rho_a = 0;
+};
+
 class WeightedCentre {
  public:
   WeightedCentre(const ChromaModel& chroma, const TrackerParams& params)
@@ -90,10 +99,9 @@ class WeightedCentre {
 
   ChromaModel chroma_;
   TrackerParams params_;
-  // The RMS of the ring's luma and alpha about the last background model:
-  // the pixel noise the coverage inherits.
-  double noise_l_ = 0, noise_a_ = 0, noise_la_ = 0;  // the last of their covariance
-  double noise_rho_l_ = 0, noise_rho_a_ = 0;         // neighbours' correlation
+  // The ring's residuals about the last background model: the pixel noise
+  // the coverage inherits.
+  RingNoise noise_;
   // Calibrated offsets of either, [1] with the rim only.
   std::optional<cv::Point2d> centre_bias_[2], alpha_bias_[2];
   bool calibrated_ = false;
