@@ -265,11 +265,17 @@ TEST(Ekf, PredictsThroughMissingFramesWithGrowingUncertainty) {
   EXPECT_LT(sm.sigma_m_s[gap_begin + 15], f.sigma_m_s[gap_begin + 15]);
 }
 
-TEST(Ekf, GateRejectsATrackingGlitch) {
+// 20 s of a wind ramped to 3 m/s over 2–3 s, angles with good video's noise.
+SimulationSpec steady_3_m_s() {
   SimulationSpec spec;
   spec.wind = reference::ramped_wind({3.0, 0}, 2.0, 1.0);
   spec.duration_s = 20;
   spec.theta_noise_rad = kNoise;
+  return spec;
+}
+
+TEST(Ekf, GateRejectsATrackingGlitch) {
+  const SimulationSpec spec = steady_3_m_s();
   SimulatedRun run = simulate_history(spec);
   run.history.theta_rad[400] += 0.2;  // the tracker jumped to a pink object
   EkfOptions o;
@@ -289,10 +295,7 @@ TEST(Ekf, GateRejectsATrackingGlitch) {
 // is weighted by that σ: the wind is hardly pulled by the stretch's error,
 // where without it the filter follows the error into the wind.
 TEST(Ekf, FramesWithTheirOwnLargerSigmaAreWeightedByIt) {
-  SimulationSpec spec;
-  spec.wind = reference::ramped_wind({3.0, 0}, 2.0, 1.0);
-  spec.duration_s = 20;
-  spec.theta_noise_rad = kNoise;
+  const SimulationSpec spec = steady_3_m_s();
   SimulatedRun run = simulate_history(spec);
   const std::size_t begin = 400, end = 430;  // a second of poor frames
   const double bias_rad = 0.01, poor_sigma_rad = 0.02;

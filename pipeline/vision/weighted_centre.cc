@@ -26,12 +26,11 @@ void for_each_ring_pixel(const cv::Mat& dist, double band, double ring, F&& f) {
 // values there): RMS of the residuals within the limits; with res_l and res_a,
 // every residual's size too (for the limits of a second pass); with
 // correlation, how alike neighbouring residuals are.
-using RingResiduals = RingNoise;
 template <class Predict>
-RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, const cv::Mat& luma,
-                             const cv::Mat& alpha, Predict&& predict, double lim_l, double lim_a,
-                             std::vector<float>* res_l = nullptr,
-                             std::vector<float>* res_a = nullptr, bool correlation = false) {
+RingNoise ring_residuals(const cv::Mat& dist, double band, double ring, const cv::Mat& luma,
+                         const cv::Mat& alpha, Predict&& predict, double lim_l, double lim_a,
+                         std::vector<float>* res_l = nullptr, std::vector<float>* res_a = nullptr,
+                         bool correlation = false) {
   double sq_l = 0, sq_a = 0, la = 0;
   int k = 0;
   if (res_l) res_l->clear();
@@ -48,7 +47,7 @@ RingResiduals ring_residuals(const cv::Mat& dist, double band, double ring, cons
     ++k;
   });
   const double n = std::max(1, k);
-  RingResiduals out{std::sqrt(sq_l / n), std::sqrt(sq_a / n), la / n};
+  RingNoise out{std::sqrt(sq_l / n), std::sqrt(sq_a / n), la / n};
   if (!correlation) return out;
   // Lag-one products of the ring's pairs of right and lower neighbours.
   const auto in_ring = [&](int x, int y) {
@@ -354,7 +353,7 @@ bool WeightedCentre::static_background_under(const cv::Rect& outer, double band,
     }
     if (n < 20 || !(s_bb > 0)) return false;
     g = s_lb / s_bb;
-    const RingResiduals res =
+    const RingNoise res =
         ring_residuals(w_dist_, band, ring, w_luma_, A, model, lim_l, lim_a,
                        pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr, pass == 1);
     if (pass == 1) {
@@ -404,7 +403,7 @@ bool WeightedCentre::background_planes(const cv::Rect& outer, double band, doubl
     if (n < 20 || !cv::solve(ata, bl, pl, cv::DECOMP_CHOLESKY) ||
         !cv::solve(ata, ba, pa, cv::DECOMP_CHOLESKY))
       return false;
-    const RingResiduals res =
+    const RingNoise res =
         ring_residuals(w_dist_, band, ring, w_luma_, A, planes, lim_l, lim_a,
                        pass == 0 ? &res_l_ : nullptr, pass == 0 ? &res_a_ : nullptr, pass == 1);
     if (pass == 1) {
